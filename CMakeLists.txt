@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.22)
+project(airground VERSION 0.1.0 LANGUAGES CXX)
+
+# ViSP 3.5's headers do not compile as C++20 (template-id constructors), so C++17.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(AIRGROUND_BUILD_TESTS "Build the test suite" ON)
+
+find_package(VISP 3.5 REQUIRED COMPONENTS visp_core visp_vision visp_detection visp_io visp_sensor visp_ar)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio highgui aruco)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CLI11 2.1 REQUIRED)
+find_package(yaml-cpp 0.7 REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(benchmark 1.6 REQUIRED)
+find_package(Threads REQUIRED)
+
+# Warnings for our own targets only (third-party headers are system includes).
+add_library(airground_warnings INTERFACE)
+target_compile_options(airground_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+# ViSP's targets carry only library names; give its headers as system includes.
+add_library(airground_visp INTERFACE)
+target_include_directories(airground_visp SYSTEM INTERFACE ${VISP_INCLUDE_DIRS})
+target_link_libraries(airground_visp INTERFACE ${VISP_LIBRARIES})
+
+add_library(airground_opencv INTERFACE)
+target_include_directories(airground_opencv SYSTEM INTERFACE ${OpenCV_INCLUDE_DIRS})
+target_link_libraries(airground_opencv INTERFACE ${OpenCV_LIBS})
+
+add_subdirectory(core)
+add_subdirectory(control)
+add_subdirectory(perception)
+add_subdirectory(datasets)
+add_subdirectory(calib)
+add_subdirectory(mission)
+
+if(AIRGROUND_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,21 @@
+// airground: one program, git-style subcommands. Each library registers its own
+// subcommands; this file only wires them together.
+
+#include <CLI/CLI.hpp>
+
+#include "perception_commands.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"airground — cooperative air-ground target search"};
+  app.set_version_flag("--version", AIRGROUND_VERSION);
+  app.require_subcommand(1);
+
+  CLI::App* bench = app.add_subcommand("bench", "Reproducible benchmarks (Google Benchmark)");
+  bench->require_subcommand(1);
+
+  int exit_code = 0;
+  airground::perception::addPerceptionCommands(app, *bench, exit_code);
+
+  CLI11_PARSE(app, argc, argv);
+  return exit_code;
+}

@@ -1,0 +1,16 @@
+add_library(airground_perception
+  src/marker_detector.cpp
+)
+target_include_directories(airground_perception PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(airground_perception
+  PUBLIC airground_core airground_visp airground_opencv Eigen3::Eigen
+  PRIVATE airground_warnings)
+
+# The `airground detect` and `airground bench detect` subcommands.
+add_library(airground_perception_cli
+  cli/perception_commands.cpp
+)
+target_include_directories(airground_perception_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(airground_perception_cli
+  PUBLIC airground_perception CLI11::CLI11
+  PRIVATE nlohmann_json::nlohmann_json benchmark::benchmark airground_warnings)

@@ -1,0 +1,29 @@
+#pragma once
+// One detected fiducial marker in one image.
+
+#include <array>
+#include <optional>
+
+#include <visp3/core/vpHomogeneousMatrix.h>
+#include <visp3/core/vpImagePoint.h>
+
+namespace airground::perception {
+
+struct MarkerDetection {
+  int id = -1;
+  /// Corners in OpenCV's order (top-left, top-right, bottom-right, bottom-left of the
+  /// marker in its own frame M), in pixels; the centre of pixel (0,0) is at (0,0).
+  /// vpImagePoint stores (i, j) = (v, u).
+  std::array<vpImagePoint, 4> corners;
+  /// Bits corrected while decoding (0 for a perfect read).
+  int bit_errors = 0;
+  /// Pose of the marker in the camera frame (CTM), when a camera and marker size are set.
+  std::optional<vpHomogeneousMatrix> cMo;
+  /// RMS reprojection error of the four corners under cMo, in pixels.
+  double reprojection_error_px = 0.0;
+  /// True when the two planar-pose solutions of a square seen nearly head-on have close
+  /// reprojection errors, so the chosen one may be the mirror of the truth.
+  bool ambiguous = false;
+};
+
+}  // namespace airground::perception

@@ -1,0 +1,35 @@
+#pragma once
+// The interface every marker detector of this project implements (robust, OpenCV ArUco
+// baseline, AprilTag). It is a vpDetectorBase, so a ViSP user drives it the way they drive
+// vpDetectorAprilTag: detect(I), then getNbObjects(), getPolygon(i), getMessage(i), and
+// detections() for ids, refined corners and poses.
+
+#include <vector>
+
+#include <visp3/core/vpImage.h>
+#include <visp3/detection/vpDetectorBase.h>
+
+#include "airground/perception/marker_detection.h"
+
+namespace airground::perception {
+
+class MarkerDetector : public vpDetectorBase {
+public:
+  ~MarkerDetector() override = default;
+
+  /// Detects markers in a grey image; returns true when at least one was found.
+  /// Fills vpDetectorBase's polygons (corners as vpImagePoint), messages ("id N") and count.
+  bool detect(const vpImage<unsigned char>& I) override;
+
+  /// The detections of the last detect() call.
+  const std::vector<MarkerDetection>& detections() const { return detections_; }
+
+protected:
+  /// The detector proper: called by detect() with the image; returns its detections.
+  virtual std::vector<MarkerDetection> detectMarkers(const vpImage<unsigned char>& I) = 0;
+
+private:
+  std::vector<MarkerDetection> detections_;
+};
+
+}  // namespace airground::perception

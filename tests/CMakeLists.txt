@@ -1,0 +1,2 @@
+# One test executable per library; each subfolder adds its own.
+add_subdirectory(core)
