@@ -1,3 +1,27 @@
-# airground_datasets: see DESIGN.md. Placeholder until its issue lands.
-add_library(airground_datasets INTERFACE)
-target_include_directories(airground_datasets INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# airground_datasets: the synthetic scene renderer, synthetic frame presets, the dataset
+# format and loaders, detection evaluation.
+add_library(airground_datasets
+  src/scene.cpp
+  src/floor_texture.cpp
+  src/scene_renderer.cpp
+  src/marker_cells.cpp
+  src/synthetic_frames.cpp
+)
+target_include_directories(airground_datasets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(airground_datasets
+  PUBLIC airground_perception airground_core airground_visp airground_opencv
+  PRIVATE airground_warnings)
+
+# The demo frame of the README's main job: build/demo/frame.png and its camera.
+add_executable(airground_demo_frame tools/demo_frame.cpp)
+target_link_libraries(airground_demo_frame PRIVATE airground_datasets airground_warnings)
+set(AIRGROUND_DEMO_DIR ${PROJECT_BINARY_DIR}/demo)
+add_custom_command(
+  OUTPUT ${AIRGROUND_DEMO_DIR}/frame.png ${AIRGROUND_DEMO_DIR}/camera.xml
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${AIRGROUND_DEMO_DIR}
+  COMMAND airground_demo_frame ${AIRGROUND_DEMO_DIR}
+  DEPENDS airground_demo_frame
+  COMMENT "Rendering the demo frame build/demo/frame.png"
+  VERBATIM)
+add_custom_target(airground_demo ALL
+  DEPENDS ${AIRGROUND_DEMO_DIR}/frame.png ${AIRGROUND_DEMO_DIR}/camera.xml)

@@ -1,0 +1,115 @@
+#pragma once
+// Random synthetic frames for the presets of `airground dataset generate`: a scene, a camera
+// pose and the optics, drawn from ranges kept in one PresetParams struct. Frame k of a
+// generator depends only on (seed, k), so frames can be made in any order.
+//
+//   paper  — the reference experiment (paper sec. IV; issue 2's synthetic check): downward
+//            camera 320×240, f = 256 px, 0.8–1.6 m, a few degrees of tilt, 10 cm DICT_4X4_50
+//            markers with a 1.5-module white margin, dark curved strokes across the margin
+//            on half of them (paper Fig. 6), dark distractor blobs, Gaussian blur
+//            σ 0.4–0.9 px, noise σ 1–4 grey levels.
+//   stress — wider altitude, tilt, blur, noise; lighting gradients, vignetting, soft
+//            shadows, occluders, motion blur, lens distortion, markers cut by the image edge.
+//   clean  — the paper camera and markers without strokes, blobs or heavy optics.
+
+#include <cstdint>
+#include <string>
+
+#include <visp3/core/vpCameraParameters.h>
+#include <visp3/core/vpHomogeneousMatrix.h>
+
+#include "airground/core/result.h"
+#include "airground/datasets/scene.h"
+#include "airground/datasets/scene_renderer.h"
+
+namespace airground::datasets {
+
+enum class Preset { Paper, Stress, Clean };
+
+Result<Preset> parsePreset(const std::string& name);
+std::string presetName(Preset preset);
+
+struct Range {
+  double min = 0.0, max = 0.0;
+};
+
+/// Every knob of the frame generator. Defaults are the paper preset; presetParams() sets
+/// the others.
+struct PresetParams {
+  // Camera (used unless the caller gives its own).
+  unsigned width = 320, height = 240;
+  double focal_px = 256.0;
+  double kud = 0.0;                  ///< ViSP radial distortion (0: none)
+  // Camera pose.
+  Range altitude_m{0.8, 1.6};
+  double tilt_max_deg = 4.0;         ///< roll and pitch each uniform in ±this
+  // Markers.
+  std::string dictionary = "4X4_50";
+  double marker_side_m = 0.10;
+  double margin_modules = 1.5;
+  int markers_min = 1, markers_max = 4;
+  double truncated_probability = 0.0;  ///< chance that a marker may be cut by the image edge
+  // Strokes across the margin (paper Fig. 6).
+  double stroke_probability = 0.5;   ///< fraction of markers with strokes
+  int strokes_min = 1, strokes_max = 3;
+  Range stroke_thickness_modules{0.3, 0.8};
+  // Floor.
+  int supersampling = 2;             ///< RenderParams::supersampling of the frames
+  double texels_per_pixel = 3.0;     ///< floor texture resolution, per pixel footprint
+  double blobs_per_m2 = 25.0;
+  Range blob_radius_m{0.006, 0.04};
+  // Lighting and occlusion.
+  double shadow_probability = 0.0;   ///< chance of a soft shadow patch per frame
+  double occluder_probability = 0.0; ///< chance of an occluding plate over a marker
+  double obstacle_probability = 0.0; ///< chance of a box standing in view
+  Range illumination_gradient{0.0, 0.0};  ///< magnitude, random direction
+  Range vignetting{0.0, 0.0};
+  // Optics.
+  Range blur_sigma_px{0.4, 0.9};
+  Range noise_sigma{1.0, 4.0};
+  double motion_probability = 0.0;
+  Range speed_mps{0.0, 0.0};
+  double exposure_s = 0.008;
+};
+
+PresetParams presetParams(Preset preset);
+
+/// One frame to render: the scene, the exact camera and pose, the optics.
+struct SyntheticFrame {
+  Scene scene;
+  vpHomogeneousMatrix iTc;
+  vpCameraParameters cam;
+  unsigned width = 320, height = 240;
+  Optics optics;
+  RenderParams render_params;
+
+  RenderedFrame render() const;
+};
+
+class SyntheticFrameGenerator {
+public:
+  /// Fails when the dictionary is unknown.
+  static Result<SyntheticFrameGenerator> create(PresetParams params, std::uint64_t seed);
+  /// Same, with a given camera (its image size must be given too).
+  static Result<SyntheticFrameGenerator> create(PresetParams params, std::uint64_t seed,
+                                                const vpCameraParameters& cam, unsigned width,
+                                                unsigned height);
+
+  SyntheticFrame frame(std::uint64_t index) const;
+
+  const vpCameraParameters& camera() const { return cam_; }
+  const PresetParams& params() const { return params_; }
+
+private:
+  SyntheticFrameGenerator(PresetParams params, std::uint64_t seed, vpCameraParameters cam,
+                          int dictionary_size);
+  PresetParams params_;
+  std::uint64_t seed_;
+  vpCameraParameters cam_;
+  int dictionary_size_;
+};
+
+/// The camera of a preset: px = py = focal_px, principal point at the image centre.
+vpCameraParameters presetCamera(const PresetParams& params);
+
+}  // namespace airground::datasets

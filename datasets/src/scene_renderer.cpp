@@ -1,0 +1,547 @@
+#include "airground/datasets/scene_renderer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <mutex>
+
+#include <opencv2/imgproc.hpp>
+#include <visp3/core/vpRotationMatrix.h>
+#include <visp3/core/vpThetaUVector.h>
+#include <visp3/core/vpTranslationVector.h>
+
+#include "floor_texture.h"
+
+namespace airground::datasets {
+
+bool projectToPixel(const vpCameraParameters& cam, double xc, double yc, double zc, double& u,
+                    double& v) {
+  if (zc <= 1e-9) return false;
+  const double x = xc / zc, y = yc / zc;
+  double k = 1.0;
+  if (cam.get_projModel() == vpCameraParameters::perspectiveProjWithDistortion)
+    k = 1.0 + cam.get_kud() * (x * x + y * y);  // ViSP's model: u = u0 + px·x·(1 + kud·r²)
+  u = cam.get_u0() + cam.get_px() * x * k;
+  v = cam.get_v0() + cam.get_py() * y * k;
+  return true;
+}
+
+void pixelToRay(const vpCameraParameters& cam, double u, double v, double& x, double& y) {
+  const double xd = (u - cam.get_u0()) / cam.get_px(), yd = (v - cam.get_v0()) / cam.get_py();
+  const double kud = cam.get_projModel() == vpCameraParameters::perspectiveProjWithDistortion
+                         ? cam.get_kud()
+                         : 0.0;
+  const double rd = std::hypot(xd, yd);
+  if (kud == 0.0 || rd == 0.0) {
+    x = xd;
+    y = yd;
+    return;
+  }
+  // Solve r + kud·r³ = rd for the undistorted radius r (Newton from r = rd).
+  double r = rd;
+  for (int i = 0; i < 30; ++i) {
+    const double g = r + kud * r * r * r - rd, dg = 1.0 + 3.0 * kud * r * r;
+    const double step = g / dg;
+    r -= step;
+    if (std::abs(step) < 1e-15) break;
+  }
+  x = xd * r / rd;
+  y = yd * r / rd;
+}
+
+namespace {
+
+/// The rays of every pixel of one camera, computed once.
+struct CameraRays {
+  double px = 0, py = 0, u0 = 0, v0 = 0, kud = 0;
+  int model = -1;
+  unsigned width = 0, height = 0;
+  std::vector<float> x, y;    // undistorted normalised coordinates per pixel
+  std::vector<float> jx, jy;  // |dx/du|, |dy/dv|: the pixel's size in normalised units
+
+  bool matches(const vpCameraParameters& cam, unsigned w, unsigned h) const {
+    return w == width && h == height && cam.get_px() == px && cam.get_py() == py &&
+           cam.get_u0() == u0 && cam.get_v0() == v0 && cam.get_kud() == kud &&
+           static_cast<int>(cam.get_projModel()) == model;
+  }
+
+  CameraRays(const vpCameraParameters& cam, unsigned w, unsigned h)
+      : px(cam.get_px()), py(cam.get_py()), u0(cam.get_u0()), v0(cam.get_v0()),
+        kud(cam.get_kud()), model(static_cast<int>(cam.get_projModel())), width(w), height(h) {
+    x.resize(w * h);
+    y.resize(w * h);
+    jx.resize(w * h);
+    jy.resize(w * h);
+    for (unsigned r = 0; r < h; ++r)
+      for (unsigned c = 0; c < w; ++c) {
+        double xx, yy, xr, yr, xd, yd;
+        pixelToRay(cam, c, r, xx, yy);
+        pixelToRay(cam, c + 0.5, r, xr, yr);
+        pixelToRay(cam, c, r + 0.5, xd, yd);
+        const std::size_t i = r * w + c;
+        x[i] = static_cast<float>(xx);
+        y[i] = static_cast<float>(yy);
+        jx[i] = static_cast<float>(2.0 * std::hypot(xr - xx, yr - yy));
+        jy[i] = static_cast<float>(2.0 * std::hypot(xd - xx, yd - yy));
+      }
+  }
+};
+
+struct Plane {
+  cv::Vec3d n;  // outward normal
+  double c;     // inside: n·p ≤ c
+};
+
+/// A prism as the intersection of half-spaces (for Cyrus–Beck ray clipping).
+struct Prism {
+  std::vector<Plane> planes;  // [0] top, [1] bottom, then the sides
+  std::vector<cv::Point3d> vertices;
+  std::vector<float> shade;   // grey of the face of each plane
+};
+
+Prism makePrism(const Obstacle& o, const Light& light) {
+  Prism p;
+  cv::Vec3d l(light.direction.x, light.direction.y, light.direction.z);
+  l /= std::max(1e-12, cv::norm(l));
+  p.planes.push_back({cv::Vec3d(0, 0, 1), o.z_top});
+  p.planes.push_back({cv::Vec3d(0, 0, -1), -o.z_bottom});
+  auto lambert = [&](const cv::Vec3d& n) {
+    return static_cast<float>(o.grey * (0.45 + 0.55 * std::max(0.0, -n.dot(l))));
+  };
+  p.shade.push_back(static_cast<float>(o.grey));  // the top face is the reference grey
+  p.shade.push_back(static_cast<float>(o.grey * 0.3));
+  const std::size_t n = o.footprint.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const cv::Point2d a = o.footprint[i], b = o.footprint[(i + 1) % n];
+    cv::Vec3d normal(b.y - a.y, -(b.x - a.x), 0.0);  // outward for a counter-clockwise polygon
+    const double len = cv::norm(normal);
+    if (len < 1e-12) continue;
+    normal /= len;
+    p.planes.push_back({normal, normal.dot(cv::Vec3d(a.x, a.y, 0.0))});
+    p.shade.push_back(lambert(normal) * static_cast<float>(0.8));
+    p.vertices.emplace_back(a.x, a.y, o.z_bottom);
+    p.vertices.emplace_back(a.x, a.y, o.z_top);
+  }
+  return p;
+}
+
+/// Distance along the ray to the prism, or +inf; face receives the plane hit.
+double intersect(const Prism& p, const cv::Vec3d& o, const cv::Vec3d& d, int& face) {
+  double t_in = 0.0, t_out = std::numeric_limits<double>::infinity();
+  face = -1;
+  for (std::size_t i = 0; i < p.planes.size(); ++i) {
+    const double nd = p.planes[i].n.dot(d), dist = p.planes[i].c - p.planes[i].n.dot(o);
+    if (std::abs(nd) < 1e-15) {
+      if (dist < 0) return std::numeric_limits<double>::infinity();
+      continue;
+    }
+    const double t = dist / nd;
+    if (nd < 0) {
+      if (t > t_in) {
+        t_in = t;
+        face = static_cast<int>(i);
+      }
+    } else {
+      t_out = std::min(t_out, t);
+    }
+    if (t_in > t_out) return std::numeric_limits<double>::infinity();
+  }
+  return face < 0 ? std::numeric_limits<double>::infinity() : t_in;
+}
+
+struct Pose {
+  cv::Matx33d R;  // iRc
+  cv::Vec3d C;    // camera centre in I
+};
+
+Pose toPose(const vpHomogeneousMatrix& iTc) {
+  Pose p;
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 3; ++c) p.R(r, c) = iTc[r][c];
+    p.C[r] = iTc[r][3];
+  }
+  return p;
+}
+
+/// The camera pose tau seconds after mid-exposure (constant linear and angular velocity).
+vpHomogeneousMatrix poseDuringExposure(const vpHomogeneousMatrix& iTc, const Optics& optics,
+                                       double tau) {
+  vpTranslationVector t = iTc.getTranslationVector();
+  for (unsigned k = 0; k < 3; ++k) t[k] += optics.velocity_i[static_cast<int>(k)] * tau;
+  const vpThetaUVector tu(optics.angular_velocity_c[0] * tau, optics.angular_velocity_c[1] * tau,
+                          optics.angular_velocity_c[2] * tau);
+  return vpHomogeneousMatrix(t, iTc.getRotationMatrix() * vpRotationMatrix(tu));
+}
+
+double polygonArea(const std::array<vpImagePoint, 4>& q) {
+  double a = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    const vpImagePoint& p = q[i];
+    const vpImagePoint& n = q[(i + 1) % 4];
+    a += p.get_u() * n.get_v() - n.get_u() * p.get_v();
+  }
+  return 0.5 * std::abs(a);
+}
+
+}  // namespace
+
+struct SceneRenderer::Impl {
+  Scene scene;
+  RenderParams params;
+  FloorTexture texture;
+  std::vector<Prism> prisms;
+  mutable std::mutex rays_mutex;
+  mutable std::shared_ptr<const CameraRays> rays;
+
+  Impl(Scene s, RenderParams p) : scene(std::move(s)), params(p), texture(scene) {
+    for (const Obstacle& o : scene.obstacles) prisms.push_back(makePrism(o, scene.light));
+  }
+
+  std::shared_ptr<const CameraRays> raysFor(const vpCameraParameters& cam, unsigned w,
+                                            unsigned h) const {
+    std::lock_guard<std::mutex> lock(rays_mutex);
+    if (!rays || !rays->matches(cam, w, h)) rays = std::make_shared<CameraRays>(cam, w, h);
+    return rays;
+  }
+
+  /// Renders the camera at pose into out (CV_32F); adds weight × the hidden pixels of each
+  /// marker's black square to occluded_px.
+  void renderPose(const Pose& pose, const CameraRays& rays, double weight, cv::Mat& out,
+                  std::vector<double>& occluded_px) const;
+
+  /// Image displacement (px) during the exposure, for the number of motion samples.
+  double motionBlurPx(const vpHomogeneousMatrix& iTc, const vpCameraParameters& cam,
+                      unsigned w, unsigned h, const Optics& optics) const;
+
+  /// The truth of the markers in view; scene_index[k] is the scene marker of truth.markers[k].
+  FrameTruth groundTruth(const vpHomogeneousMatrix& iTc, const vpCameraParameters& cam,
+                         unsigned w, unsigned h, const Optics& optics,
+                         std::vector<std::size_t>* scene_index = nullptr) const;
+};
+
+void SceneRenderer::Impl::renderPose(const Pose& pose, const CameraRays& rays, double weight,
+                                     cv::Mat& acc, std::vector<double>& occluded_px) const {
+  const unsigned w = rays.width, h = rays.height;
+  const cv::Matx33d& R = pose.R;
+  const cv::Vec3d& C = pose.C;
+  const double u0 = rays.u0, v0 = rays.v0;
+  const float outside = static_cast<float>(scene.floor.outside_grey);
+  const float bias = static_cast<float>(params.mip_bias);
+  const double inv_texel = 1.0 / texture.texelM();
+  if (C[2] <= 0.0) {
+    acc.setTo(outside);  // below the floor: nothing to see
+    return;
+  }
+  // Per-frame constants in float: texture coordinates are relative to the camera centre,
+  // in texels, so float keeps ~1e-4 texel precision over the view.
+  const float r00 = static_cast<float>(R(0, 0)), r01 = static_cast<float>(R(0, 1)), r02 = static_cast<float>(R(0, 2));
+  const float r10 = static_cast<float>(R(1, 0)), r11 = static_cast<float>(R(1, 1)), r12 = static_cast<float>(R(1, 2));
+  const float r20 = static_cast<float>(R(2, 0)), r21 = static_cast<float>(R(2, 1)), r22 = static_cast<float>(R(2, 2));
+  const double cx = (C[0] - texture.originX()) * inv_texel, cy = (C[1] - texture.originY()) * inv_texel;
+  const float h_texels = static_cast<float>(C[2] * inv_texel);  // height above the floor
+  const float cxf = static_cast<float>(cx), cyf = static_cast<float>(cy);
+  const int ss = std::max(1, params.supersampling);
+  const float inv_ss = 1.0f / static_cast<float>(ss), inv_ss2 = inv_ss * inv_ss;
+  for (unsigned r = 0; r < h; ++r) {
+    float* out = acc.ptr<float>(r);
+    const float* xs = rays.x.data() + r * w;
+    const float* ys = rays.y.data() + r * w;
+    const float* jxs = rays.jx.data() + r * w;
+    const float* jys = rays.jy.data() + r * w;
+    for (unsigned c = 0; c < w; ++c) {
+      const float x = xs[c], y = ys[c];
+      // Ray direction in I and its intersection with the floor z = 0.
+      const float dx = r00 * x + r01 * y + r02;
+      const float dy = r10 * x + r11 * y + r12;
+      const float dz = r20 * x + r21 * y + r22;
+      if (dz >= -1e-6f) {
+        out[c] = outside;  // the ray misses the floor
+        continue;
+      }
+      const float inv_dz = 1.0f / dz;
+      const float ti = -h_texels * inv_dz;  // ray length to the floor, in texels
+      // Footprint: derivatives of the floor point along the ray's x and y (ray–plane
+      // Jacobian), times the pixel's size in normalised coordinates.
+      const float kx = r20 * inv_dz, ky = r21 * inv_dz;
+      const float ax = r00 - kx * dx, ay = r10 - kx * dy, az = r20 - kx * dz;
+      const float bx = r01 - ky * dx, by = r11 - ky * dy, bz = r21 - ky * dz;
+      const float sa = ti * jxs[c], sb = ti * jys[c];
+      const float fa = sa * sa * (ax * ax + ay * ay + az * az);
+      const float fb = sb * sb * (bx * bx + by * by + bz * bz);
+      const float tx = cxf + ti * dx, ty = cyf + ti * dy, f2 = std::max(fa, fb);
+      if (ss == 1) {
+        out[c] = texture.sampleTexels(tx, ty, f2, bias);
+        continue;
+      }
+      // n×n sub-pixel samples, each filtered over its own (n× smaller) footprint.
+      const float f2_sub = f2 * inv_ss2;
+      float sum = 0.0f;
+      for (int i = 0; i < ss; ++i)
+        for (int j = 0; j < ss; ++j) {
+          const float ou = (static_cast<float>(j) + 0.5f) * inv_ss - 0.5f;
+          const float ov = (static_cast<float>(i) + 0.5f) * inv_ss - 0.5f;
+          sum += texture.sampleTexels(tx + sa * ou * ax + sb * ov * bx,
+                                      ty + sa * ou * ay + sb * ov * by, f2_sub, bias);
+        }
+      out[c] = sum * inv_ss2;
+    }
+  }
+  if (prisms.empty()) return;
+
+  // Obstacles: ray-cast n×n rays per pixel inside each prism's image bounding box.
+  const cv::Matx33d Rt = R.t();
+  int u_min = static_cast<int>(w), u_max = -1, v_min = static_cast<int>(h), v_max = -1;
+  for (const Prism& p : prisms) {
+    bool behind = false;
+    for (const cv::Point3d& X : p.vertices) {
+      const cv::Vec3d pc = Rt * (cv::Vec3d(X.x, X.y, X.z) - C);
+      if (pc[2] < 1e-3) {
+        behind = true;
+        break;
+      }
+      const double u = u0 + rays.px * pc[0] / pc[2], v = v0 + rays.py * pc[1] / pc[2];
+      u_min = std::min(u_min, static_cast<int>(std::floor(u)));
+      u_max = std::max(u_max, static_cast<int>(std::ceil(u)));
+      v_min = std::min(v_min, static_cast<int>(std::floor(v)));
+      v_max = std::max(v_max, static_cast<int>(std::ceil(v)));
+    }
+    if (behind) {
+      u_min = v_min = 0;
+      u_max = static_cast<int>(w) - 1;
+      v_max = static_cast<int>(h) - 1;
+      break;
+    }
+  }
+  // Distortion bends the box: grow it with the largest radial displacement.
+  const int pad = 2 + static_cast<int>(std::ceil(std::abs(rays.kud) * (w + h)));
+  u_min = std::max(0, u_min - pad);
+  v_min = std::max(0, v_min - pad);
+  u_max = std::min(static_cast<int>(w) - 1, u_max + pad);
+  v_max = std::min(static_cast<int>(h) - 1, v_max + pad);
+  const int ss_obstacle = std::max(1, params.obstacle_supersampling);
+  for (int r = v_min; r <= v_max; ++r) {
+    float* out = acc.ptr<float>(r);
+    for (int c = u_min; c <= u_max; ++c) {
+      const std::size_t i = r * w + c;
+      // Neighbour rays give the sub-pixel ray offsets (locally linear camera model).
+      const std::size_t ir = c + 1 < static_cast<int>(w) ? i + 1 : i - 1;
+      const std::size_t id = r + 1 < static_cast<int>(h) ? i + w : i - w;
+      const double sr = c + 1 < static_cast<int>(w) ? 1.0 : -1.0;
+      const double sd = r + 1 < static_cast<int>(h) ? 1.0 : -1.0;
+      const double dxu = (rays.x[ir] - rays.x[i]) * sr, dyu = (rays.y[ir] - rays.y[i]) * sr;
+      const double dxv = (rays.x[id] - rays.x[i]) * sd, dyv = (rays.y[id] - rays.y[i]) * sd;
+      double shade_sum = 0.0;
+      int hits = 0;
+      for (int a = 0; a < ss_obstacle; ++a)
+        for (int b = 0; b < ss_obstacle; ++b) {
+          const double ou = (b + 0.5) / ss_obstacle - 0.5, ov = (a + 0.5) / ss_obstacle - 0.5;
+          const cv::Vec3d dc(rays.x[i] + ou * dxu + ov * dxv, rays.y[i] + ou * dyu + ov * dyv, 1.0);
+          const cv::Vec3d d = R * dc;
+          double best = std::numeric_limits<double>::infinity();
+          float shade = 0.0f;
+          for (const Prism& p : prisms) {
+            int face;
+            const double t = intersect(p, C, d, face);
+            if (t < best) {
+              best = t;
+              shade = p.shade[face];
+            }
+          }
+          if (std::isfinite(best)) {
+            ++hits;
+            shade_sum += shade;
+          }
+        }
+      if (!hits) continue;
+      const double n = ss_obstacle * ss_obstacle;
+      // Occlusion truth: the floor point behind this pixel's centre, in each marker's square.
+      const cv::Vec3d d = R * cv::Vec3d(rays.x[i], rays.y[i], 1.0);
+      if (d[2] < -1e-9 && C[2] > 0.0) {
+        const double t_floor = -C[2] / d[2];
+        const double X = C[0] + t_floor * d[0], Y = C[1] + t_floor * d[1];
+        for (std::size_t m = 0; m < scene.markers.size(); ++m) {
+          const SceneMarker& mk = scene.markers[m];
+          const double ex = X - mk.x, ey = Y - mk.y;
+          const double xm = std::cos(mk.yaw) * ex + std::sin(mk.yaw) * ey;
+          const double ym = -std::sin(mk.yaw) * ex + std::cos(mk.yaw) * ey;
+          if (std::abs(xm) <= 0.5 * mk.side_m && std::abs(ym) <= 0.5 * mk.side_m)
+            occluded_px[m] += weight * hits / n;
+        }
+      }
+      const float cover = static_cast<float>(hits / n);
+      out[c] = out[c] * (1.0f - cover) + static_cast<float>(shade_sum / hits) * cover;
+    }
+  }
+}
+
+double SceneRenderer::Impl::motionBlurPx(const vpHomogeneousMatrix& iTc,
+                                         const vpCameraParameters& cam, unsigned w, unsigned h,
+                                         const Optics& optics) const {
+  if (optics.exposure_s <= 0.0) return 0.0;
+  // Displacement of the image corners and centre between the start and end of the exposure,
+  // for floor points seen there.
+  double worst = 0.0;
+  const vpHomogeneousMatrix a = poseDuringExposure(iTc, optics, -0.5 * optics.exposure_s).inverse();
+  const vpHomogeneousMatrix b = poseDuringExposure(iTc, optics, 0.5 * optics.exposure_s).inverse();
+  const Pose mid = toPose(iTc);
+  for (double fu : {0.0, 0.5, 1.0})
+    for (double fv : {0.0, 0.5, 1.0}) {
+      double x, y;
+      pixelToRay(cam, fu * (w - 1), fv * (h - 1), x, y);
+      const cv::Vec3d d = mid.R * cv::Vec3d(x, y, 1.0);
+      if (d[2] >= -1e-9) continue;
+      const cv::Vec3d X = mid.C + (-mid.C[2] / d[2]) * d;
+      double ua, va, ub, vb;
+      const vpColVector Xi{X[0], X[1], X[2], 1.0};
+      const vpColVector pa = a * Xi, pb = b * Xi;
+      if (!projectToPixel(cam, pa[0], pa[1], pa[2], ua, va) ||
+          !projectToPixel(cam, pb[0], pb[1], pb[2], ub, vb))
+        continue;
+      worst = std::max(worst, std::hypot(ub - ua, vb - va));
+    }
+  return worst;
+}
+
+FrameTruth SceneRenderer::Impl::groundTruth(const vpHomogeneousMatrix& iTc,
+                                            const vpCameraParameters& cam, unsigned w,
+                                            unsigned h, const Optics& optics,
+                                            std::vector<std::size_t>* scene_index) const {
+  FrameTruth truth;
+  truth.iTc = iTc;
+  truth.conditions.blur_sigma_px = optics.blur_sigma_px;
+  truth.conditions.noise_sigma = optics.noise_sigma;
+  truth.conditions.motion_blur_px = motionBlurPx(iTc, cam, w, h, optics);
+  truth.conditions.illumination_gradient = optics.illumination_gradient;
+  const vpHomogeneousMatrix cTi = iTc.inverse();
+  const double margin = params.in_view_margin_px;
+  for (std::size_t index = 0; index < scene.markers.size(); ++index) {
+    const SceneMarker& m = scene.markers[index];
+    MarkerTruth mt;
+    mt.id = m.id;
+    mt.dictionary = m.dictionary;
+    mt.side_m = m.side_m;
+    mt.iTm = m.iTm();
+    mt.cTm = cTi * mt.iTm;
+    bool all_in_front = true, any_inside = false, all_inside = true;
+    const auto corners = markerCornersInMarkerFrame(m.side_m);
+    for (int k = 0; k < 4; ++k) {
+      const vpColVector Xm{corners[k].x, corners[k].y, corners[k].z, 1.0};
+      const vpColVector Xc = mt.cTm * Xm;
+      double u, v;
+      if (!projectToPixel(cam, Xc[0], Xc[1], Xc[2], u, v)) {
+        all_in_front = false;
+        continue;
+      }
+      mt.corners[k].set_uv(u, v);
+      const bool inside = u >= -margin && v >= -margin && u <= w - 1 + margin && v <= h - 1 + margin;
+      any_inside = any_inside || inside;
+      all_inside = all_inside && u >= 0 && v >= 0 && u <= w - 1 && v <= h - 1;
+    }
+    if (!all_in_front || !any_inside) continue;
+    mt.fully_visible = all_inside;
+    if (!m.strokes.empty()) mt.perturbations.push_back(perturbation::kStrokes);
+    if (!all_inside) mt.perturbations.push_back(perturbation::kTruncated);
+    // Shadowed when any corner or the centre lies in a (partial) shadow.
+    bool shadowed = texture.shadowFactor(m.x, m.y) < 0.97f;
+    for (int k = 0; k < 4 && !shadowed; ++k) {
+      const vpColVector Xi = mt.iTm * vpColVector{corners[k].x, corners[k].y, 0.0, 1.0};
+      shadowed = texture.shadowFactor(Xi[0], Xi[1]) < 0.97f;
+    }
+    if (shadowed) mt.perturbations.push_back(perturbation::kShadow);
+    if (truth.conditions.motion_blur_px >= 0.5) mt.perturbations.push_back(perturbation::kMotionBlur);
+    truth.markers.push_back(mt);
+    if (scene_index) scene_index->push_back(index);
+  }
+  return truth;
+}
+
+SceneRenderer::SceneRenderer(Scene scene, RenderParams params)
+    : impl_(std::make_unique<Impl>(std::move(scene), params)) {}
+SceneRenderer::~SceneRenderer() = default;
+SceneRenderer::SceneRenderer(SceneRenderer&&) noexcept = default;
+SceneRenderer& SceneRenderer::operator=(SceneRenderer&&) noexcept = default;
+
+const Scene& SceneRenderer::scene() const { return impl_->scene; }
+
+FrameTruth SceneRenderer::truth(const vpHomogeneousMatrix& iTc, const vpCameraParameters& cam,
+                                unsigned width, unsigned height, const Optics& optics) const {
+  return impl_->groundTruth(iTc, cam, width, height, optics);
+}
+
+RenderedFrame SceneRenderer::render(const vpHomogeneousMatrix& iTc, const vpCameraParameters& cam,
+                                    unsigned width, unsigned height, const Optics& optics) const {
+  RenderedFrame f;
+  render(iTc, cam, width, height, optics, f.image, f.truth);
+  return f;
+}
+
+void SceneRenderer::render(const vpHomogeneousMatrix& iTc, const vpCameraParameters& cam,
+                           unsigned width, unsigned height, const Optics& optics,
+                           vpImage<unsigned char>& image, FrameTruth& truth) const {
+  const auto rays = impl_->raysFor(cam, width, height);
+  std::vector<std::size_t> scene_index;
+  truth = impl_->groundTruth(iTc, cam, width, height, optics, &scene_index);
+  cv::Mat acc(static_cast<int>(height), static_cast<int>(width), CV_32F);
+  std::vector<double> occluded_px(impl_->scene.markers.size(), 0.0);
+
+  // Motion blur: the exposure as an average of poses spread evenly over it.
+  const double blur_px = truth.conditions.motion_blur_px;
+  int n = 1;
+  if (blur_px > 0.0)
+    n = std::clamp(static_cast<int>(std::ceil(blur_px * impl_->params.motion_samples_per_px)) + 1,
+                   1, std::max(1, impl_->params.max_motion_samples));
+  if (n == 1) {
+    impl_->renderPose(toPose(iTc), *rays, 1.0, acc, occluded_px);
+  } else {
+    cv::Mat one(acc.size(), CV_32F);
+    acc.setTo(0.0f);
+    for (int k = 0; k < n; ++k) {
+      const double tau = ((k + 0.5) / n - 0.5) * optics.exposure_s;
+      const vpHomogeneousMatrix moved = poseDuringExposure(iTc, optics, tau);
+      impl_->renderPose(toPose(moved), *rays, 1.0 / n, one, occluded_px);
+      acc += one * (1.0 / n);
+    }
+  }
+
+  // Occlusion ground truth: hidden pixels of the black square over its image area.
+  for (std::size_t k = 0; k < truth.markers.size(); ++k) {
+    MarkerTruth& mt = truth.markers[k];
+    const double hidden = occluded_px[scene_index[k]];
+    if (hidden <= 0.0) continue;
+    mt.occluded_fraction = std::min(1.0, hidden / std::max(1.0, polygonArea(mt.corners)));
+    mt.fully_visible = false;
+    mt.perturbations.push_back(perturbation::kOcclusion);
+  }
+
+  // Illumination: a linear gradient and radial vignetting over the scene's radiance.
+  if (optics.illumination_gradient != 0.0 || optics.vignetting != 0.0) {
+    const double ga = optics.illumination_gradient * std::cos(optics.illumination_angle) / width;
+    const double gb = optics.illumination_gradient * std::sin(optics.illumination_angle) / width;
+    const double r2_norm = 4.0 / (static_cast<double>(width) * width +
+                                  static_cast<double>(height) * height);
+    for (unsigned r = 0; r < height; ++r) {
+      float* p = acc.ptr<float>(r);
+      const double dv = r - cam.get_v0();
+      for (unsigned c = 0; c < width; ++c) {
+        const double du = c - cam.get_u0();
+        p[c] *= static_cast<float>((1.0 + ga * du + gb * dv) *
+                                   (1.0 - optics.vignetting * (du * du + dv * dv) * r2_norm));
+      }
+    }
+  }
+  if (optics.exposure_gain != 1.0) acc *= optics.exposure_gain;
+  if (optics.blur_sigma_px > 0.0)
+    cv::GaussianBlur(acc, acc, cv::Size(0, 0), optics.blur_sigma_px, optics.blur_sigma_px,
+                     cv::BORDER_REFLECT);
+  if (optics.noise_sigma > 0.0) {
+    cv::Mat noise(acc.size(), CV_32F);
+    cv::RNG rng(optics.seed ? optics.seed : 0x9E3779B97F4A7C15ULL);  // explicit, seeded
+    rng.fill(noise, cv::RNG::NORMAL, 0.0, optics.noise_sigma);
+    acc += noise;
+  }
+  image.resize(height, width);
+  cv::Mat out(static_cast<int>(height), static_cast<int>(width), CV_8U, image.bitmap);
+  acc.convertTo(out, CV_8U);  // rounds and saturates
+}
+
+}  // namespace airground::datasets

@@ -1,0 +1,294 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include <cmath>
+
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+#include <visp3/core/vpMeterPixelConversion.h>
+#include <visp3/core/vpRotationMatrix.h>
+#include <visp3/core/vpRxyzVector.h>
+#include <visp3/core/vpTranslationVector.h>
+
+#include "airground/datasets/marker_cells.h"
+#include "airground/datasets/scene_renderer.h"
+#include "airground/datasets/synthetic_frames.h"
+
+namespace airground::datasets {
+namespace {
+
+bool sameImage(const vpImage<unsigned char>& a, const vpImage<unsigned char>& b) {
+  return a.getWidth() == b.getWidth() && a.getHeight() == b.getHeight() &&
+         std::equal(a.bitmap, a.bitmap + a.getSize(), b.bitmap);
+}
+
+constexpr unsigned kW = 320, kH = 240;
+
+vpCameraParameters camera(double kud = 0.0) {
+  return kud == 0.0 ? vpCameraParameters(256, 256, 159.5, 119.5)
+                    : vpCameraParameters(256, 256, 159.5, 119.5, kud, -kud);
+}
+
+/// A camera at height z above (x, y) looking down, with yaw and a small roll/pitch.
+vpHomogeneousMatrix downwardCamera(double x, double y, double z, double yaw = 0.0,
+                                   double roll = 0.0, double pitch = 0.0) {
+  const vpRotationMatrix R = vpRotationMatrix(vpRxyzVector(0, 0, yaw)) *
+                             vpRotationMatrix(vpRxyzVector(M_PI, 0, 0)) *
+                             vpRotationMatrix(vpRxyzVector(roll, pitch, 0));
+  return vpHomogeneousMatrix(vpTranslationVector(x, y, z), R);
+}
+
+/// A flat floor with one 10 cm 4X4_50 marker at the origin.
+Scene oneMarkerScene(double yaw = 0.3, int id = 7) {
+  Scene s;
+  s.floor.octaves.clear();
+  s.floor.base_grey = 120;
+  s.floor.outside_grey = 120;
+  SceneMarker m;
+  m.id = id;
+  m.cells = *arucoMarkerCells("4X4_50", id);
+  m.yaw = yaw;
+  s.markers.push_back(m);
+  return s;
+}
+
+/// Bilinear interpolation of an image at (u, v).
+double bilinear(const vpImage<unsigned char>& I, double u, double v) {
+  const int c = static_cast<int>(std::floor(u)), r = static_cast<int>(std::floor(v));
+  const double fu = u - c, fv = v - r;
+  auto at = [&](int rr, int cc) { return static_cast<double>(I[rr][cc]); };
+  return (at(r, c) * (1 - fu) + at(r, c + 1) * fu) * (1 - fv) +
+         (at(r + 1, c) * (1 - fu) + at(r + 1, c + 1) * fu) * fv;
+}
+
+TEST(SceneRenderer, GroundTruthCornersMatchViSPAndOpenCVProjections) {
+  for (Preset preset : {Preset::Paper, Preset::Stress}) {
+    auto gen = SyntheticFrameGenerator::create(presetParams(preset), 11);
+    ASSERT_TRUE(gen.ok());
+    const vpCameraParameters& cam = gen->camera();
+    const cv::Matx33d K(cam.get_px(), 0, cam.get_u0(), 0, cam.get_py(), cam.get_v0(), 0, 0, 1);
+    const double k1 = cam.get_projModel() == vpCameraParameters::perspectiveProjWithDistortion
+                          ? cam.get_kud() : 0.0;
+    const std::vector<double> dist{k1, 0, 0, 0, 0};
+    int checked = 0;
+    for (std::uint64_t k = 0; k < 10; ++k) {
+      const SyntheticFrame f = gen->frame(k);
+      const FrameTruth truth = SceneRenderer(f.scene).truth(f.iTc, f.cam, f.width, f.height);
+      for (const MarkerTruth& m : truth.markers) {
+        const auto corners = markerCornersInMarkerFrame(m.side_m);
+        // Independent projection 1: ViSP.
+        for (int i = 0; i < 4; ++i) {
+          const vpColVector Xc = m.cTm * vpColVector{corners[i].x, corners[i].y, 0.0, 1.0};
+          double u, v;
+          vpMeterPixelConversion::convertPoint(cam, Xc[0] / Xc[2], Xc[1] / Xc[2], u, v);
+          EXPECT_NEAR(m.corners[i].get_u(), u, 0.05);
+          EXPECT_NEAR(m.corners[i].get_v(), v, 0.05);
+        }
+        // Independent projection 2: OpenCV from iTc and iTm.
+        const vpHomogeneousMatrix cTm = f.iTc.inverse() * m.iTm;
+        cv::Matx33d R;
+        cv::Vec3d t;
+        for (int r = 0; r < 3; ++r) {
+          for (int c = 0; c < 3; ++c) R(r, c) = cTm[r][c];
+          t[r] = cTm[r][3];
+        }
+        cv::Vec3d rvec;
+        cv::Rodrigues(R, rvec);
+        std::vector<cv::Point3d> object(corners.begin(), corners.end());
+        std::vector<cv::Point2d> image;
+        cv::projectPoints(object, rvec, t, K, dist, image);
+        for (int i = 0; i < 4; ++i) {
+          EXPECT_NEAR(m.corners[i].get_u(), image[i].x, 0.05);
+          EXPECT_NEAR(m.corners[i].get_v(), image[i].y, 0.05);
+        }
+        ++checked;
+      }
+    }
+    EXPECT_GT(checked, 10);
+  }
+}
+
+TEST(SceneRenderer, PixelToRayInvertsTheDistortedProjection) {
+  const vpCameraParameters cam = camera(0.12);
+  for (double u : {0.0, 40.3, 159.5, 300.0, 319.0})
+    for (double v : {0.0, 77.7, 239.0}) {
+      double x, y, uu, vv;
+      pixelToRay(cam, u, v, x, y);
+      ASSERT_TRUE(projectToPixel(cam, x, y, 1.0, uu, vv));
+      EXPECT_NEAR(uu, u, 1e-9);
+      EXPECT_NEAR(vv, v, 1e-9);
+    }
+}
+
+/// Sub-pixel position, along the image normal, of the 50% crossing between the margin's
+/// white and the border's black, measured against the projected edge; returns the largest
+/// offset over points along the four outer edges.
+double worstEdgeOffset(const SceneRenderer& renderer, const vpHomogeneousMatrix& iTc,
+                       const vpCameraParameters& cam) {
+  // A realistic defocus smooths the profile, so that interpolating it between pixel centres
+  // does not bias the crossing; a Gaussian does not move the edge.
+  Optics optics;
+  optics.blur_sigma_px = 0.6;
+  const RenderedFrame f = renderer.render(iTc, cam, kW, kH, optics);
+  const SceneMarker& m = renderer.scene().markers[0];
+  const vpHomogeneousMatrix cTm = iTc.inverse() * m.iTm();
+  auto project = [&](double x, double y) {
+    const vpColVector p = cTm * vpColVector{x, y, 0.0, 1.0};
+    double u, v;
+    projectToPixel(cam, p[0], p[1], p[2], u, v);
+    return cv::Point2d(u, v);
+  };
+  const double h = 0.5 * m.side_m;
+  double worst = 0.0;
+  const cv::Point2d outward[4] = {{0, 1}, {1, 0}, {0, -1}, {-1, 0}};
+  for (const cv::Point2d& n : outward) {
+    for (double s : {-0.3, -0.1, 0.1, 0.3}) {  // along the edge, in units of the side
+      const cv::Point2d along(-n.y, n.x);
+      const cv::Point2d on = n * h + along * (s * m.side_m);
+      const cv::Point2d p = project(on.x, on.y);
+      cv::Point2d dir = project(on.x + n.x * 1e-4, on.y + n.y * 1e-4) - p;
+      dir /= cv::norm(dir);
+      // Edge position from the area under the normalised profile: for a step at e seen
+      // through any symmetric blur, the integral of the white fraction over [-L, L] is
+      // L - e (less sensitive to interpolation between pixel centres than a crossing).
+      constexpr double L = 2.5, dt = 0.01;
+      double white = 0.0;
+      for (double t = -L + 0.5 * dt; t < L; t += dt)
+        white += (bilinear(f.image, p.x + dir.x * t, p.y + dir.y * t) - m.ink_grey) /
+                 (m.paper_grey - m.ink_grey) * dt;
+      worst = std::max(worst, std::abs(L - white));
+    }
+  }
+  return worst;
+}
+
+TEST(SceneRenderer, MarkerEdgesSitWhereTheProjectionPutsThem) {
+  const SceneRenderer renderer(oneMarkerScene(0.3));
+  EXPECT_LT(worstEdgeOffset(renderer, downwardCamera(0.01, -0.02, 0.8, 0.1), camera()), 0.05);
+  EXPECT_LT(worstEdgeOffset(renderer, downwardCamera(0.03, 0.01, 1.0, -0.7, 0.05, -0.04), camera()),
+            0.05);
+}
+
+TEST(SceneRenderer, SupersampledMarkerEdgesFollowTheLensDistortion) {
+  RenderParams rp;
+  rp.supersampling = 2;
+  const SceneRenderer renderer(oneMarkerScene(-0.4), rp);
+  // Off-centre, where kud moves the edges by pixels.
+  EXPECT_LT(worstEdgeOffset(renderer, downwardCamera(0.25, 0.18, 0.8, 0.2), camera(0.15)), 0.05);
+}
+
+TEST(SceneRenderer, RenderingIsDeterministicForASeed) {
+  auto gen = SyntheticFrameGenerator::create(presetParams(Preset::Stress), 3);
+  ASSERT_TRUE(gen.ok());
+  const SyntheticFrame f = gen->frame(5);
+  const RenderedFrame a = f.render(), b = f.render();
+  EXPECT_TRUE(sameImage(a.image, b.image));
+  Optics other = f.optics;
+  other.seed += 1;
+  other.noise_sigma = 3.0;
+  const RenderedFrame c = SceneRenderer(f.scene).render(f.iTc, f.cam, f.width, f.height, other);
+  EXPECT_FALSE(sameImage(a.image, c.image));
+}
+
+TEST(SceneRenderer, NoiseHasTheRequestedStandardDeviation) {
+  Scene s = oneMarkerScene();
+  s.markers.clear();
+  Optics optics;
+  optics.noise_sigma = 3.0;
+  optics.seed = 42;
+  const RenderedFrame f = SceneRenderer(s).render(downwardCamera(0, 0, 1), camera(), kW, kH, optics);
+  double sum = 0, sum2 = 0;
+  for (unsigned i = 0; i < f.image.getSize(); ++i) {
+    const double d = f.image.bitmap[i] - 120.0;
+    sum += d;
+    sum2 += d * d;
+  }
+  const double n = f.image.getSize();
+  EXPECT_NEAR(sum / n, 0.0, 0.1);
+  EXPECT_NEAR(std::sqrt(sum2 / n - (sum / n) * (sum / n)), 3.0, 0.1);  // 8-bit rounding adds 1/12
+}
+
+TEST(SceneRenderer, MotionBlurLengthIsTheImageDisplacementDuringExposure) {
+  Optics optics;
+  optics.velocity_i = cv::Vec3d(1.0, 0.0, 0.0);
+  optics.exposure_s = 0.01;
+  const FrameTruth t = SceneRenderer(oneMarkerScene())
+                           .truth(downwardCamera(0, 0, 1.0), camera(), kW, kH, optics);
+  EXPECT_NEAR(t.conditions.motion_blur_px, 256.0 * 1.0 * 0.01 / 1.0, 0.01);
+  ASSERT_EQ(t.markers.size(), 1u);
+  EXPECT_TRUE(t.markers[0].has(perturbation::kMotionBlur));
+}
+
+TEST(SceneRenderer, MotionBlurSmearsAlongTheMotionOnly) {
+  const SceneRenderer renderer(oneMarkerScene(0.0));
+  Optics optics;
+  optics.velocity_i = cv::Vec3d(1.0, 0.0, 0.0);  // image u direction for this camera
+  optics.exposure_s = 0.02;                       // 5 px at 1 m
+  const vpHomogeneousMatrix iTc = downwardCamera(0, 0, 1.0);
+  const RenderedFrame still = renderer.render(iTc, camera(), kW, kH);
+  const RenderedFrame moving = renderer.render(iTc, camera(), kW, kH, optics);
+  // Motion along u blurs the vertical edges (the u-gradient drops) and leaves the
+  // horizontal ones much as they are.
+  auto gradient = [](const vpImage<unsigned char>& I, int dx, int dy) {
+    cv::Mat m(static_cast<int>(I.getHeight()), static_cast<int>(I.getWidth()), CV_8U, I.bitmap);
+    cv::Mat g;
+    cv::Sobel(m, g, CV_32F, dx, dy);
+    return cv::sum(g.mul(g))[0];  // sum of squares: a blurred step has a lower one
+  };
+  EXPECT_LT(gradient(moving.image, 1, 0), 0.6 * gradient(still.image, 1, 0));
+  EXPECT_GT(gradient(moving.image, 0, 1), 0.85 * gradient(still.image, 0, 1));
+}
+
+TEST(SceneRenderer, MarkerCutByTheImageEdgeIsTruncated) {
+  const FrameTruth t =
+      SceneRenderer(oneMarkerScene()).truth(downwardCamera(0.6, 0.0, 1.0), camera(), kW, kH);
+  ASSERT_EQ(t.markers.size(), 1u);
+  EXPECT_FALSE(t.markers[0].fully_visible);
+  EXPECT_TRUE(t.markers[0].has(perturbation::kTruncated));
+}
+
+TEST(SceneRenderer, MarkerOutOfViewHasNoTruth) {
+  EXPECT_TRUE(SceneRenderer(oneMarkerScene())
+                  .truth(downwardCamera(2.0, 0.0, 1.0), camera(), kW, kH)
+                  .markers.empty());
+}
+
+TEST(SceneRenderer, PlateOverHalfTheMarkerOccludesHalfOfIt) {
+  Scene s = oneMarkerScene(0.0);
+  Obstacle plate;  // covers x > 0 of the marker, floating 20 cm above the floor
+  plate.footprint = {{0.0, -0.2}, {0.3, -0.2}, {0.3, 0.2}, {0.0, 0.2}};
+  plate.z_bottom = 0.2;
+  plate.z_top = 0.21;
+  plate.grey = 200;
+  s.obstacles.push_back(plate);
+  s.light.obstacles_cast_shadows = false;
+  // Camera straight above the plate's edge: the plate hides the floor with x > 0.
+  const RenderedFrame f = SceneRenderer(s).render(downwardCamera(0.0, 0.0, 1.0), camera(), kW, kH);
+  ASSERT_EQ(f.truth.markers.size(), 1u);
+  const MarkerTruth& m = f.truth.markers[0];
+  EXPECT_TRUE(m.has(perturbation::kOcclusion));
+  EXPECT_FALSE(m.fully_visible);
+  EXPECT_NEAR(m.occluded_fraction, 0.5, 0.05);
+  EXPECT_EQ(f.image[120][200], 200);  // the plate's top grey
+}
+
+TEST(SceneRenderer, ShadowDarkensTheMarkerAndIsReported) {
+  Scene s = oneMarkerScene(0.0);
+  ShadowPatch shadow;
+  shadow.radius_a = shadow.radius_b = 0.3;
+  shadow.darkness = 0.5;
+  shadow.softness_m = 0.01;
+  s.shadows.push_back(shadow);
+  const RenderedFrame lit = SceneRenderer(oneMarkerScene(0.0)).render(downwardCamera(0, 0, 1), camera(), kW, kH);
+  const RenderedFrame dark = SceneRenderer(s).render(downwardCamera(0, 0, 1), camera(), kW, kH);
+  ASSERT_EQ(dark.truth.markers.size(), 1u);
+  EXPECT_TRUE(dark.truth.markers[0].has(perturbation::kShadow));
+  EXPECT_FALSE(lit.truth.markers[0].has(perturbation::kShadow));
+  // A pixel of the white margin (1.25 modules outside the border on the +x side).
+  const int u = static_cast<int>(std::lround(159.5 + 256 * (0.05 + 1.25 * 0.1 / 6)));
+  EXPECT_NEAR(dark.image[120][u], 0.5 * lit.image[120][u], 2.0);
+}
+
+}  // namespace
+}  // namespace airground::datasets
