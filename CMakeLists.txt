@@ -12,7 +12,7 @@ endif()
 
 option(AIRGROUND_BUILD_TESTS "Build the test suite" ON)
 
-find_package(VISP 3.5 REQUIRED COMPONENTS visp_core visp_vision visp_detection visp_io visp_sensor visp_ar)
+find_package(VISP 3.5 REQUIRED COMPONENTS visp_core visp_vision visp_detection visp_io visp_sensor visp_ar visp_robot)
 find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio highgui aruco)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 2.1 REQUIRED)

@@ -25,3 +25,13 @@ add_custom_command(
   VERBATIM)
 add_custom_target(airground_demo ALL
   DEPENDS ${AIRGROUND_DEMO_DIR}/frame.png ${AIRGROUND_DEMO_DIR}/camera.xml)
+
+# `airground dataset generate|eval` and `airground bench render`.
+add_library(airground_datasets_cli
+  cli/dataset_commands.cpp
+  cli/render_benchmark.cpp
+)
+target_include_directories(airground_datasets_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(airground_datasets_cli
+  PUBLIC airground_datasets CLI11::CLI11
+  PRIVATE nlohmann_json::nlohmann_json yaml-cpp benchmark::benchmark airground_warnings)
