@@ -1,0 +1,116 @@
+#include "airground/control/planners/dynamic_window.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "../validation.h"
+
+namespace airground::control {
+
+Status validate(const DynamicWindowParams& p) {
+  for (Status s : {detail::requirePositive("window.max_linear_speed", p.max_linear_speed),
+                   detail::requirePositive("window.max_angular_speed", p.max_angular_speed),
+                   detail::requirePositive("window.max_linear_acceleration", p.max_linear_acceleration),
+                   detail::requirePositive("window.max_angular_acceleration", p.max_angular_acceleration),
+                   detail::requirePositive("window.control_period", p.control_period),
+                   detail::requirePositive("window.horizon", p.horizon),
+                   detail::requirePositive("window.robot_radius", p.robot_radius),
+                   detail::requireNonNegative("window.safety_margin", p.safety_margin),
+                   detail::requirePositive("window.clearance_cap", p.clearance_cap),
+                   detail::requirePositive("window.goal_tolerance", p.goal_tolerance),
+                   detail::requireFinite("window.min_linear_speed", p.min_linear_speed)})
+    if (!s) return s;
+  if (p.min_linear_speed < -p.max_linear_speed || p.min_linear_speed >= p.max_linear_speed)
+    return makeError("window.min_linear_speed: must lie in [-max_linear_speed, max_linear_speed)");
+  if (p.linear_samples < 2) return makeError("window.linear_samples: must be at least 2");
+  if (p.angular_samples < 2) return makeError("window.angular_samples: must be at least 2");
+  return okStatus();
+}
+
+DynamicWindow::DynamicWindow(const DynamicWindowParams& p, const VelocityCommand& current, const LidarScan& scan)
+    : params_(p) {
+  // Velocities reachable within one period, intersected with the speed limits. A current
+  // velocity outside the limits still yields a non-empty window at the nearest limit.
+  auto range = [](double now, double reach, double lo, double hi) {
+    return std::pair<double, double>{std::clamp(now - reach, lo, hi), std::clamp(now + reach, lo, hi)};
+  };
+  std::tie(window_.v_min, window_.v_max) = range(current.linear, p.max_linear_acceleration * p.control_period,
+                                                 p.min_linear_speed, p.max_linear_speed);
+  std::tie(window_.w_min, window_.w_max) = range(current.angular, p.max_angular_acceleration * p.control_period,
+                                                 -p.max_angular_speed, p.max_angular_speed);
+  const double reach = p.clearance_cap + inflatedRadius();
+  obstacles_.reserve(scan.size());
+  for (std::size_t i = 0; i < scan.size(); ++i)
+    if (scan.isValidReturn(i) && scan.ranges[i] <= reach) obstacles_.push_back(scan.point(i));
+}
+
+double DynamicWindow::linearStep() const {
+  return (window_.v_max - window_.v_min) / (params_.linear_samples - 1);
+}
+double DynamicWindow::angularStep() const {
+  return (window_.w_max - window_.w_min) / (params_.angular_samples - 1);
+}
+double DynamicWindow::linearSample(int i) const { return window_.v_min + i * linearStep(); }
+double DynamicWindow::angularSample(int j) const { return window_.w_min + j * angularStep(); }
+
+Pose2D DynamicWindow::predict(double v, double omega) const {
+  return integrateArc(Pose2D{}, v, omega, params_.horizon);
+}
+
+double DynamicWindow::freeLength(double v, double omega) const {
+  const double r = inflatedRadius();
+  const double r2 = r * r;
+  const double cap = params_.clearance_cap;
+  double free = cap;
+  if (std::abs(v) < 1e-9) {
+    // Turning in place: a disc sweeps nothing new.
+    for (const Eigen::Vector2d& p : obstacles_)
+      if (p.squaredNorm() < r2) return 0.0;
+    return cap;
+  }
+  const double sign_v = v > 0.0 ? 1.0 : -1.0;
+  const double curvature = omega / v;
+  if (std::abs(curvature) < 1e-6) {
+    // Straight line along ±x.
+    for (const Eigen::Vector2d& p : obstacles_) {
+      const double ahead = sign_v * p.x();
+      const double lateral2 = p.y() * p.y();
+      if (lateral2 >= r2) continue;
+      const double half = std::sqrt(r2 - lateral2);
+      if (ahead + half < 0.0) continue;          // behind
+      if (ahead - half <= 0.0) return 0.0;       // already touching
+      free = std::min(free, ahead - half);
+    }
+    return free;
+  }
+  // Arc of radius R = 1/κ about c = (0, R), mirrored so that it turns left (R > 0) and,
+  // for reversing, mirrored in x so that it drives forward. The disc centre is at
+  // angle θ ≥ 0 along the arc: c + R·(sin θ, −cos θ). It touches p when
+  // R² + d² − 2·R·d·cos(θ − θ_p) = r², with d = |p − c| and θ_p the angle of p.
+  const double R = 1.0 / std::abs(curvature);
+  const double mirror_y = curvature > 0.0 ? 1.0 : -1.0;  // after the x mirror the arc turns to sign(κ)
+  const double inner2 = R > r ? (R - r) * (R - r) : 0.0;
+  const double outer2 = (R + r) * (R + r);
+  for (const Eigen::Vector2d& point : obstacles_) {
+    const Eigen::Vector2d p(sign_v * point.x(), mirror_y * point.y());
+    const Eigen::Vector2d q(p.x(), p.y() - R);  // relative to the centre
+    const double d2 = q.squaredNorm();
+    if (d2 <= inner2 || d2 >= outer2) continue;  // the annulus the disc sweeps misses p
+    if (p.squaredNorm() < r2) return 0.0;
+    const double d = std::sqrt(d2);
+    double theta_p = std::atan2(q.y(), q.x()) + M_PI / 2;  // angle of p along the arc
+    if (theta_p < 0.0) theta_p += 2.0 * M_PI;
+    const double c = std::clamp((R * R + d2 - r2) / (2.0 * R * d), -1.0, 1.0);
+    const double half = std::acos(c);
+    const double first = theta_p - half;  // > 0: the start pose does not touch p
+    if (first > 0.0) free = std::min(free, R * first);
+  }
+  return free;
+}
+
+bool DynamicWindow::isAdmissible(double v, double free_length) const {
+  const double s = std::abs(v);
+  return s * params_.control_period + s * s / (2.0 * params_.max_linear_acceleration) <= free_length;
+}
+
+}  // namespace airground::control
