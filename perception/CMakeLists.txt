@@ -1,5 +1,9 @@
 add_library(airground_perception
   src/marker_detector.cpp
+  src/candidate_detector.cpp
+  src/marker_decoder.cpp
+  src/corner_refiner.cpp
+  src/robust_marker_detector.cpp
 )
 target_include_directories(airground_perception PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(airground_perception

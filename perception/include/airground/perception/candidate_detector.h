@@ -1,0 +1,148 @@
+#pragma once
+// The robust marker-candidate pipeline of the reference paper (section III.A.3): knowing
+// the side a = f·d/z a marker has in the image, find the dark square outlines of side
+// close to a even when dark objects thinner than a module (a/b) touch the marker's white
+// margin, the case where the classic ArUco pipeline (Garrido-Jurado et al. 2014) fails.
+//
+//   grey ─► thresholdDarkAdaptive ─► labelDarkComponents ─► selectComponentsOfMarkerSize
+//        ─► (per component, in its own ROI) cleanComponentMask ─► extractPolygons
+//        ─► isMarkerQuad ─► MarkerCandidate
+//
+// Each stage is a public function so it can be tested and timed alone; detectCandidates()
+// chains them. All functions are free of globals and allocate their own buffers, so they
+// may run concurrently on different images.
+
+#include <array>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+namespace airground::perception {
+
+/// Expected side of a marker in the image, in pixels: a = f·d/z (paper, section III.A.3),
+/// for a camera looking straight down at the ground plane.
+/// @param focal_px      focal length f in pixels
+/// @param marker_side_m side d of the marker's black square, in metres
+/// @param altitude_m    distance z from the camera to the ground, in metres (> 0)
+double expectedMarkerSidePx(double focal_px, double marker_side_m, double altitude_m);
+
+/// Range of marker sides searched, in pixels (min_px ≤ max_px, both > 0).
+struct MarkerSideRange {
+  double min_px = 0.0;
+  double max_px = 0.0;
+};
+
+/// Every knob of the candidate pipeline, with its default.
+struct RobustCandidateParams {
+  /// Marker sides to look for. With min_px == max_px (a known altitude) the pipeline runs
+  /// once with a = min_px; with a range (altitude unknown) it runs at a few scales a_k
+  /// spaced so that the side tolerance windows [a_k(1-t), a_k(1+t)] cover the range.
+  MarkerSideRange side_px{16.0, 32.0};
+  /// b: the marker's width in bits including its black border (6 for DICT_4X4_*).
+  int marker_bits = 6;
+
+  /// Stage 1. Local-mean window, in modules (a/b) of the smallest scale; rounded to an odd
+  /// number of pixels ≥ 3. A few modules: wide enough to see the white margin next to the
+  /// one-module black border, small enough to follow illumination changes.
+  double threshold_window_modules = 3.0;
+  /// Stage 1. A pixel is dark when it is this many grey levels below its local mean
+  /// (OpenCV's detector uses 7): above the sensor noise, below the marker contrast.
+  double threshold_offset = 7.0;
+
+  /// Stage 3. Components with fewer pixels than this fraction of a_min² are dropped. The
+  /// black border alone covers 4(b-1)/b² of a² (0.56 for b = 6), so 0.2 is "far below".
+  double min_area_fraction = 0.2;
+
+  /// Stage 4. Closing disk diameter in modules (paper: 2a/b): fills the white code cells.
+  double closing_diameter_modules = 2.0;
+  /// Stage 4. Opening disk diameter in modules (paper: a/b): removes dark objects thinner
+  /// than one module that touch the marker.
+  double opening_diameter_modules = 1.0;
+  /// Stage 4. Fill the holes of the closed component before the opening, so the opening
+  /// sees a solid square: without it a one-module border next to white code cells (which a
+  /// closing of two modules does not always fill) is as thin as the disk and breaks.
+  bool fill_holes = true;
+
+  /// Stage 5. Douglas-Peucker tolerance of the polygon approximation, as a fraction of a
+  /// (OpenCV's detector uses 3% of the perimeter, i.e. 0.12a): absorbs the corners the
+  /// opening rounds off; the corner refiner measures the true corners afterwards.
+  double polygon_epsilon_fraction = 0.12;
+
+  /// Stage 6. Relative tolerance t on each side length: sides within [a(1-t), a(1+t)]. It
+  /// covers the altitude error, a few degrees of tilt and the spacing of the scales.
+  double side_tolerance = 0.25;
+  /// Stage 6. Smallest accepted ratio of shortest to longest side (rejects thin shapes
+  /// when a range of sides is searched).
+  double min_side_ratio = 0.7;
+};
+
+/// A convex quadrilateral that may be a marker.
+struct MarkerCandidate {
+  /// Corners of the outline, in pixels, in clockwise order as seen in the image (OpenCV's
+  /// candidate order: y down, so cross((c1-c0),(c2-c0)) > 0); which corner is the
+  /// marker's top-left is decided when decoding.
+  std::array<cv::Point2f, 4> corners;
+  /// The expected side a (pixels) of the scale that produced the candidate.
+  double side_px = 0.0;
+};
+
+/// Stage 1: adaptive threshold with a box-mean window; dark pixels become 255, others 0.
+/// @param window_px odd, ≥ 3
+cv::Mat thresholdDarkAdaptive(const cv::Mat& grey, int window_px, double offset);
+
+/// Stage 2 output: the labelled image and, per label, its bounding box and area
+/// (cv::connectedComponentsWithStats, 8-connectivity; label 0 is the background).
+struct DarkComponents {
+  cv::Mat labels;  ///< CV_32S
+  cv::Mat stats;   ///< CV_32S, rows = number of labels, columns cv::CC_STAT_*
+  int count() const { return stats.rows; }
+  cv::Rect box(int label) const;
+  int area(int label) const;
+};
+
+/// Stage 2: labels the 8-connected dark components of a binary image.
+DarkComponents labelDarkComponents(const cv::Mat& dark);
+
+/// Stage 3: labels whose area is at least min_area_px and whose bounding box is at least
+/// min_extent_px in both directions (a component smaller than the marker cannot hold it).
+std::vector<int> selectComponentsOfMarkerSize(const DarkComponents& components,
+                                              double min_area_px, double min_extent_px);
+
+/// Stage 4 output: a component's cleaned mask in its own ROI.
+struct ComponentMask {
+  cv::Mat mask;       ///< CV_8U, 255 inside
+  cv::Point offset;   ///< image position of mask pixel (0,0)
+};
+
+/// Rounds a disk diameter in pixels to the odd kernel size OpenCV needs (≥ 1), so that the
+/// structuring element is centred on its anchor and the result is not shifted.
+int oddKernelSize(double diameter_px);
+
+/// Stage 4: takes one component alone (other labels in its box are ignored, so components
+/// never merge), in its bounding box grown by a margin that keeps the closing away from
+/// the ROI edge, then closes with a disk of closing_px, optionally fills its holes, and
+/// opens with a disk of opening_px. Diameters are odd kernel sizes (oddKernelSize).
+ComponentMask cleanComponentMask(const DarkComponents& components, int label, int closing_px,
+                                 int opening_px, bool fill_holes);
+
+/// Stage 5: outer contours of the mask, each approximated by a polygon (Douglas-Peucker
+/// with tolerance epsilon_px), in image coordinates.
+std::vector<std::vector<cv::Point>> extractPolygons(const ComponentMask& mask,
+                                                    double epsilon_px);
+
+/// Stage 6: true for a convex quadrilateral whose four sides lie in
+/// [min_side_px, max_side_px] and whose shortest/longest side ratio is ≥ min_side_ratio.
+bool isMarkerQuad(const std::vector<cv::Point>& polygon, double min_side_px,
+                  double max_side_px, double min_side_ratio);
+
+/// The sides a_k at which the pipeline runs for a range (one scale when the range is a
+/// single value), geometric with ratio (1+t)/(1-t) so the tolerance windows tile the range.
+std::vector<double> candidateScales(const MarkerSideRange& range, double side_tolerance);
+
+/// The whole pipeline on a grey (CV_8U) image. Returns quads in clockwise image order;
+/// an outline found at several scales is returned once per scale (the decoder's caller
+/// removes duplicates).
+std::vector<MarkerCandidate> detectCandidates(const cv::Mat& grey,
+                                              const RobustCandidateParams& params);
+
+}  // namespace airground::perception

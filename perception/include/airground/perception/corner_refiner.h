@@ -1,0 +1,84 @@
+#pragma once
+// Sub-pixel marker corners from lines fitted to the marker's outer edges.
+//
+// A candidate's corners come from contour pixel centres, about half a pixel inside the
+// true edge, and the opening of the candidate pipeline rounds them further. Here each side
+// is re-measured on the grey image: along the side's outward normal, the edge point is the
+// centroid of the dark-to-bright gradient around its maximum; a robust line (Tukey-weighted total
+// least squares) is fitted to each side's points, which rejects the points where a dark
+// stroke touches the border; adjacent lines are intersected. For an edge blurred by a
+// symmetric point-spread function the gradient's centroid is the edge itself, so the
+// corners are unbiased.
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+namespace airground::perception {
+
+/// Every knob of the corner refiner, with its default.
+struct CornerRefinerParams {
+  /// Half-length of the search along each side's normal, as a fraction of the side
+  /// length (0.1 ≈ 0.6 module for b = 6: reaches the edge from the rounded candidate
+  /// without reaching the border's inner edge, whose gradient has the other sign anyway).
+  double search_half_width_fraction = 0.1;
+  /// Lower bound of that half-length, in pixels, for small markers.
+  double min_search_half_width_px = 1.5;
+  /// Spacing of the intensity samples along the normal, in pixels.
+  double profile_step_px = 0.5;
+  /// Half-width of the gradient centroid around its maximum, in pixels: covers a step
+  /// blurred by σ ≤ 1 px plus the pixel's own width.
+  double centroid_half_width_px = 2.0;
+  /// Part of each side left out at both ends, as a fraction of its length: near the
+  /// corners the two edges' blurs mix.
+  double end_margin_fraction = 0.12;
+  /// Spacing of the edge points along a side, in pixels.
+  double point_spacing_px = 1.0;
+  /// Smallest accepted gradient maximum, in grey levels per pixel.
+  double min_gradient = 4.0;
+  /// Fewest edge points (after outlier rejection) a side needs.
+  int min_points_per_side = 5;
+  /// Tukey biweight constant in robust standard deviations (4.685: 95% efficiency).
+  double tukey_c = 4.685;
+  /// Floor on the robust standard deviation of the residuals, in pixels.
+  double min_residual_sigma_px = 0.05;
+  /// Re-weighting iterations of the robust line fit.
+  int robust_iterations = 5;
+  /// Measurement passes: the second searches again around the refined lines.
+  int passes = 2;
+  /// Refinement is refused when a corner would move farther than this fraction of the
+  /// mean side length (the lines locked onto something else).
+  double max_corner_shift_fraction = 0.2;
+};
+
+/// A 2D line through `point` with unit `direction`.
+struct Line2 {
+  cv::Point2d point;
+  cv::Point2d direction;
+};
+
+/// Sub-pixel points of the dark-to-bright edge along the side from `from` to `to`,
+/// searched along `outward_normal` (unit, pointing from the dark side to the bright side).
+std::vector<cv::Point2d> sideEdgePoints(const cv::Mat& grey, const cv::Point2d& from,
+                                        const cv::Point2d& to, const cv::Point2d& outward_normal,
+                                        double search_half_width_px,
+                                        const CornerRefinerParams& params);
+
+/// Robust total-least-squares line through points (Tukey-weighted IRLS from a Huber start).
+/// Empty when fewer than params.min_points_per_side points keep a weight.
+std::optional<Line2> fitLineRobust(const std::vector<cv::Point2d>& points,
+                                   const CornerRefinerParams& params);
+
+/// Intersection of two lines; empty when they are (nearly) parallel.
+std::optional<cv::Point2d> intersect(const Line2& l1, const Line2& l2);
+
+/// Refines the four corners of a dark square on a bright background, given in clockwise
+/// image order (y down). Returns the refined corners in the same order, or nothing when a
+/// side has too few edge points or a corner would move too far.
+std::optional<std::array<cv::Point2f, 4>> refineMarkerCorners(
+    const cv::Mat& grey, const std::array<cv::Point2f, 4>& corners,
+    const CornerRefinerParams& params = {});
+
+}  // namespace airground::perception

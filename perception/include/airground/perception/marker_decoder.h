@@ -1,0 +1,69 @@
+#pragma once
+// Decoding of a candidate quad against an ArUco dictionary (any OpenCV predefined one or a
+// custom one): the b×b cells are sampled through the quad's homography, thresholded
+// (Otsu on the cell means), the black border is checked, and the inner bits are matched
+// against the dictionary in its four rotations with error correction.
+//
+//   corners ─► sampleCellMeans ─► otsuThreshold ─► countBorderErrors ─► identify
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include <opencv2/aruco/dictionary.hpp>
+#include <opencv2/core.hpp>
+
+namespace airground::perception {
+
+/// Every knob of the decoder, with its default.
+struct MarkerDecoderParams {
+  /// Width of the black border, in bits (drawMarker's borderBits; 1 for standard ArUco).
+  int border_bits = 1;
+  /// Side of the sampled square at the centre of each cell, as a fraction of the cell:
+  /// away from the cell edges, where blur and corner error mix neighbouring cells.
+  double cell_sample_fraction = 0.5;
+  /// Samples per cell along each axis within that square (n² bilinear samples per cell).
+  int samples_per_cell_axis = 3;
+  /// Fraction of border cells allowed to read white (OpenCV's default is 0.35; lower is
+  /// stricter against false positives on textured ground).
+  double max_border_error_rate = 0.2;
+  /// Fraction of the dictionary's maxCorrectionBits corrected (1: its full capacity).
+  double error_correction_rate = 1.0;
+  /// Smallest difference between the mean of bright and dark cells, in grey levels: a
+  /// candidate without that contrast holds no code.
+  double min_cell_contrast = 20.0;
+};
+
+/// A decoded marker.
+struct DecodedMarker {
+  int id = -1;
+  /// Quarter turns applied to the candidate's corners so corner 0 is the marker's top-left.
+  int rotation = 0;
+  /// Bits that differ from the dictionary's code (0 for a perfect read).
+  int bit_errors = 0;
+  /// Corners in OpenCV's marker order: top-left, top-right, bottom-right, bottom-left.
+  std::array<cv::Point2f, 4> corners;
+};
+
+/// Mean grey level of each of the cells×cells cells of the quad (corners clockwise in the
+/// image, corner 0 at cell (0,0)), sampled through the homography that maps the unit
+/// square onto the quad. CV_64F, cells×cells, row-major; empty when a sample falls outside
+/// the image.
+cv::Mat sampleCellMeans(const cv::Mat& grey, const std::array<cv::Point2f, 4>& corners,
+                        int cells, const MarkerDecoderParams& params);
+
+/// Otsu's threshold (Otsu 1979) of a set of values: the split that maximises the
+/// between-class variance. Returns the mean of the two values around the split.
+double otsuThreshold(const cv::Mat& values);
+
+/// Number of cells in the outer border_bits rings of a bit matrix (1 = white) that are not
+/// black.
+int countBorderErrors(const cv::Mat& bits, int border_bits);
+
+/// Decodes the quad; empty when the border, the contrast or the code does not match.
+std::optional<DecodedMarker> decodeMarker(const cv::Mat& grey,
+                                          const std::array<cv::Point2f, 4>& corners,
+                                          const cv::aruco::Dictionary& dictionary,
+                                          const MarkerDecoderParams& params = {});
+
+}  // namespace airground::perception

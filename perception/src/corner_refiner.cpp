@@ -1,0 +1,187 @@
+#include "airground/perception/corner_refiner.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+#include "image_sampling.h"
+
+namespace airground::perception {
+
+namespace {
+
+double median(std::vector<double> values) {
+  const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+  std::nth_element(values.begin(), mid, values.end());
+  return *mid;
+}
+
+// Weighted total least squares: the line through the weighted centroid along the major
+// axis of the weighted scatter matrix.
+std::optional<Line2> fitLineWeighted(const std::vector<cv::Point2d>& points,
+                                     const std::vector<double>& weights) {
+  double sw = 0.0, sx = 0.0, sy = 0.0;
+  for (size_t i = 0; i < points.size(); ++i) {
+    sw += weights[i];
+    sx += weights[i] * points[i].x;
+    sy += weights[i] * points[i].y;
+  }
+  if (sw <= 0.0) return std::nullopt;
+  const cv::Point2d c(sx / sw, sy / sw);
+  double sxx = 0.0, sxy = 0.0, syy = 0.0;
+  for (size_t i = 0; i < points.size(); ++i) {
+    const cv::Point2d d = points[i] - c;
+    sxx += weights[i] * d.x * d.x;
+    sxy += weights[i] * d.x * d.y;
+    syy += weights[i] * d.y * d.y;
+  }
+  const double angle = 0.5 * std::atan2(2.0 * sxy, sxx - syy);  // major axis
+  return Line2{c, {std::cos(angle), std::sin(angle)}};
+}
+
+}  // namespace
+
+std::vector<cv::Point2d> sideEdgePoints(const cv::Mat& grey, const cv::Point2d& from,
+                                        const cv::Point2d& to, const cv::Point2d& outward_normal,
+                                        double search_half_width_px,
+                                        const CornerRefinerParams& params) {
+  std::vector<cv::Point2d> points;
+  const double length = cv::norm(to - from);
+  if (length <= 0.0) return points;
+  const double h = params.profile_step_px;
+  const int half = std::max(2, static_cast<int>(std::ceil(search_half_width_px / h)));
+  // Samples at offsets k·h for k in [-half-1, half+1].
+  std::vector<double> profile(2 * half + 3);
+  std::vector<double> gradient(2 * half + 2);
+  // The centroid spans at most this many differences each side of the maximum: the width
+  // of a blurred step, not the neighbouring edges.
+  const int reach = std::max(1, static_cast<int>(std::lround(params.centroid_half_width_px / h)));
+
+  const double t0 = params.end_margin_fraction;
+  const int n = std::max(2, static_cast<int>(length * (1.0 - 2.0 * t0) / params.point_spacing_px));
+  for (int i = 0; i <= n; ++i) {
+    const double t = t0 + (1.0 - 2.0 * t0) * i / n;
+    const cv::Point2d base = from + t * (to - from);
+    bool inside = true;
+    for (int k = 0; k < static_cast<int>(profile.size()) && inside; ++k) {
+      const cv::Point2d p = base + ((k - half - 1) * h) * outward_normal;
+      inside = sampleBilinear(grey, p.x, p.y, profile[k]);
+    }
+    if (!inside) continue;
+    // Forward differences: gradient[k] is the slope between samples k and k+1, at offset
+    // (k - half - 0.5)·h.
+    int best = -1;
+    for (int k = 0; k < static_cast<int>(gradient.size()); ++k) {
+      gradient[k] = (profile[k + 1] - profile[k]) / h;
+      if (best < 0 || gradient[k] > gradient[best]) best = k;
+    }
+    // A maximum on the window's edge means the edge lies beyond the window.
+    if (gradient[best] < params.min_gradient || best == 0 ||
+        best == static_cast<int>(gradient.size()) - 1) {
+      continue;
+    }
+    // Edge = centroid of the gradient over the rising transition around the maximum. The
+    // first moment of the derivative of a step blurred by any symmetric point-spread
+    // function (pixel area included) is the step itself, where the parabola through the
+    // peak is pulled towards pixel centres.
+    int lo = best, hi = best;
+    while (lo > 0 && best - lo < reach && gradient[lo - 1] > 0.0) --lo;
+    while (hi + 1 < static_cast<int>(gradient.size()) && hi - best < reach && gradient[hi + 1] > 0.0) ++hi;
+    double weight = 0.0, moment = 0.0;
+    for (int k = lo; k <= hi; ++k) {
+      weight += gradient[k];
+      moment += gradient[k] * (k - half - 0.5);
+    }
+    points.push_back(base + (moment / weight * h) * outward_normal);
+  }
+  return points;
+}
+
+std::optional<Line2> fitLineRobust(const std::vector<cv::Point2d>& points,
+                                   const CornerRefinerParams& params) {
+  const size_t min_points = static_cast<size_t>(std::max(2, params.min_points_per_side));
+  if (points.size() < min_points) return std::nullopt;
+  std::vector<cv::Point2f> points_f(points.begin(), points.end());
+  cv::Vec4f huber;
+  cv::fitLine(points_f, huber, cv::DIST_HUBER, 0.0, 0.01, 0.01);
+  Line2 line{{huber[2], huber[3]}, {huber[0], huber[1]}};
+
+  std::vector<double> residuals(points.size());
+  std::vector<double> weights(points.size());
+  for (int iteration = 0; iteration < params.robust_iterations; ++iteration) {
+    const cv::Point2d normal(-line.direction.y, line.direction.x);
+    for (size_t i = 0; i < points.size(); ++i) {
+      residuals[i] = std::abs((points[i] - line.point).dot(normal));
+    }
+    // Robust scale: MAD of the residuals (1.4826 makes it σ for Gaussian noise).
+    const double sigma = std::max(params.min_residual_sigma_px, 1.4826 * median(residuals));
+    const double c = params.tukey_c * sigma;
+    size_t kept = 0;
+    for (size_t i = 0; i < points.size(); ++i) {
+      const double u = residuals[i] / c;
+      weights[i] = u < 1.0 ? (1.0 - u * u) * (1.0 - u * u) : 0.0;  // Tukey biweight
+      kept += weights[i] > 0.0 ? 1 : 0;
+    }
+    if (kept < min_points) return std::nullopt;
+    const std::optional<Line2> refit = fitLineWeighted(points, weights);
+    if (!refit) return std::nullopt;
+    line = *refit;
+  }
+  return line;
+}
+
+std::optional<cv::Point2d> intersect(const Line2& l1, const Line2& l2) {
+  const double det = l1.direction.x * l2.direction.y - l1.direction.y * l2.direction.x;
+  if (std::abs(det) < 1e-6) return std::nullopt;
+  const cv::Point2d d = l2.point - l1.point;
+  const double s = (d.x * l2.direction.y - d.y * l2.direction.x) / det;
+  return l1.point + s * l1.direction;
+}
+
+std::optional<std::array<cv::Point2f, 4>> refineMarkerCorners(
+    const cv::Mat& grey, const std::array<cv::Point2f, 4>& corners,
+    const CornerRefinerParams& params) {
+  std::array<cv::Point2d, 4> current;
+  double perimeter = 0.0;
+  for (int i = 0; i < 4; ++i) {
+    current[i] = corners[i];
+    perimeter += cv::norm(corners[(i + 1) % 4] - corners[i]);
+  }
+  const double mean_side = perimeter / 4.0;
+  const double max_shift = params.max_corner_shift_fraction * mean_side;
+
+  for (int pass = 0; pass < params.passes; ++pass) {
+    // Later passes start from refined lines, so a narrower window suffices.
+    const double half_width =
+        std::max(params.min_search_half_width_px,
+                 params.search_half_width_fraction * mean_side / (1 << pass));
+    std::array<Line2, 4> lines;
+    for (int i = 0; i < 4; ++i) {
+      const cv::Point2d from = current[i];
+      const cv::Point2d to = current[(i + 1) % 4];
+      const cv::Point2d dir = (to - from) / cv::norm(to - from);
+      // Clockwise in the image (y down): the outward normal is the direction turned left.
+      const cv::Point2d outward(dir.y, -dir.x);
+      const std::optional<Line2> line =
+          fitLineRobust(sideEdgePoints(grey, from, to, outward, half_width, params), params);
+      if (!line) return std::nullopt;
+      lines[i] = *line;
+    }
+    for (int i = 0; i < 4; ++i) {
+      // Corner i is where side i-1 (ending at it) meets side i (starting at it).
+      const std::optional<cv::Point2d> corner = intersect(lines[(i + 3) % 4], lines[i]);
+      if (!corner) return std::nullopt;
+      current[i] = *corner;
+    }
+  }
+
+  std::array<cv::Point2f, 4> refined;
+  for (int i = 0; i < 4; ++i) {
+    if (cv::norm(current[i] - cv::Point2d(corners[i])) > max_shift) return std::nullopt;
+    refined[i] = cv::Point2f(current[i]);
+  }
+  return refined;
+}
+
+}  // namespace airground::perception

@@ -1,0 +1,167 @@
+#include "airground/perception/candidate_detector.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/aruco/dictionary.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace airground::perception {
+namespace {
+
+// A 4x4 ArUco marker of side `side` px with a white margin, upright at `top_left`.
+void drawMarkerAt(cv::Mat& image, int id, int side, cv::Point top_left) {
+  const auto dict = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
+  cv::Mat marker;
+  dict->drawMarker(id, side, marker, 1);
+  const int margin = side / 4;
+  cv::rectangle(image, cv::Rect(top_left - cv::Point(margin, margin), cv::Size(side + 2 * margin, side + 2 * margin)),
+                cv::Scalar(230), cv::FILLED);
+  marker.copyTo(image(cv::Rect(top_left, cv::Size(side, side))));
+}
+
+RobustCandidateParams paramsForSide(double a) {
+  RobustCandidateParams params;
+  params.side_px = {a, a};
+  return params;
+}
+
+TEST(ExpectedMarkerSidePx, IsFocalTimesSideOverAltitude) {
+  EXPECT_DOUBLE_EQ(expectedMarkerSidePx(256.0, 0.10, 1.0), 25.6);
+  EXPECT_DOUBLE_EQ(expectedMarkerSidePx(500.0, 0.20, 2.0), 50.0);
+}
+
+TEST(ThresholdDarkAdaptive, MarksDarkPixelsOnly) {
+  cv::Mat grey(40, 40, CV_8U, cv::Scalar(200));
+  cv::rectangle(grey, cv::Rect(10, 10, 8, 8), cv::Scalar(40), cv::FILLED);
+  const cv::Mat dark = thresholdDarkAdaptive(grey, 15, 7.0);
+  EXPECT_EQ(dark.at<unsigned char>(12, 12), 255);
+  EXPECT_EQ(dark.at<unsigned char>(30, 30), 0);
+  EXPECT_EQ(cv::countNonZero(dark), 64);
+}
+
+TEST(LabelDarkComponents, GivesEachBlobItsBoxAndArea) {
+  cv::Mat dark = cv::Mat::zeros(50, 50, CV_8U);
+  cv::rectangle(dark, cv::Rect(2, 3, 10, 5), cv::Scalar(255), cv::FILLED);
+  cv::rectangle(dark, cv::Rect(30, 30, 4, 4), cv::Scalar(255), cv::FILLED);
+  const DarkComponents components = labelDarkComponents(dark);
+  ASSERT_EQ(components.count(), 3);  // background + 2
+  const int big = components.area(1) == 50 ? 1 : 2;
+  EXPECT_EQ(components.box(big), cv::Rect(2, 3, 10, 5));
+  EXPECT_EQ(components.area(3 - big), 16);
+}
+
+TEST(SelectComponentsOfMarkerSize, DropsComponentsTooSmallToBeAMarker) {
+  cv::Mat dark = cv::Mat::zeros(60, 60, CV_8U);
+  cv::rectangle(dark, cv::Rect(2, 2, 20, 20), cv::Scalar(255), cv::FILLED);  // 400 px
+  cv::rectangle(dark, cv::Rect(40, 40, 5, 5), cv::Scalar(255), cv::FILLED);  // small
+  cv::rectangle(dark, cv::Rect(30, 2, 25, 3), cv::Scalar(255), cv::FILLED);  // thin line
+  const DarkComponents components = labelDarkComponents(dark);
+  const std::vector<int> kept = selectComponentsOfMarkerSize(components, 0.2 * 18 * 18, 18);
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_EQ(components.box(kept[0]), cv::Rect(2, 2, 20, 20));
+}
+
+TEST(OddKernelSize, RoundsToTheNearestOddDiameter) {
+  EXPECT_EQ(oddKernelSize(5.33), 5);
+  EXPECT_EQ(oddKernelSize(2.67), 3);
+  EXPECT_EQ(oddKernelSize(10.67), 11);
+  EXPECT_EQ(oddKernelSize(0.4), 1);
+}
+
+TEST(CleanComponentMask, RemovesAThinStrokeTouchingTheSquare) {
+  cv::Mat dark = cv::Mat::zeros(80, 80, CV_8U);
+  cv::rectangle(dark, cv::Rect(20, 20, 30, 30), cv::Scalar(255), cv::FILLED);
+  cv::line(dark, {35, 20}, {60, 2}, cv::Scalar(255), 2);  // 2 px stroke, module = 5 px
+  const DarkComponents components = labelDarkComponents(dark);
+  ASSERT_EQ(components.count(), 2);
+  const ComponentMask mask = cleanComponentMask(components, 1, 11, 5, true);
+  const auto polygons = extractPolygons(mask, 0.08 * 30);
+  ASSERT_EQ(polygons.size(), 1u);
+  EXPECT_TRUE(isMarkerQuad(polygons[0], 0.75 * 30, 1.25 * 30, 0.7));
+}
+
+TEST(CleanComponentMask, NeverMergesNeighbouringComponents) {
+  cv::Mat dark = cv::Mat::zeros(80, 80, CV_8U);
+  cv::rectangle(dark, cv::Rect(10, 10, 25, 25), cv::Scalar(255), cv::FILLED);
+  cv::rectangle(dark, cv::Rect(38, 10, 25, 25), cv::Scalar(255), cv::FILLED);  // 3 px gap
+  const DarkComponents components = labelDarkComponents(dark);
+  ASSERT_EQ(components.count(), 3);
+  const ComponentMask mask = cleanComponentMask(components, 1, 11, 5, true);
+  const auto polygons = extractPolygons(mask, 2.0);
+  ASSERT_EQ(polygons.size(), 1u);
+  EXPECT_LE(cv::boundingRect(polygons[0]).width, 26);
+}
+
+TEST(CleanComponentMask, FillsTheWhiteCodeCellsOfAMarker) {
+  cv::Mat grey(100, 100, CV_8U, cv::Scalar(230));
+  drawMarkerAt(grey, 3, 36, {30, 30});
+  const DarkComponents components = labelDarkComponents(thresholdDarkAdaptive(grey, 19, 7));
+  int marker = 0;
+  for (int l = 1; l < components.count(); ++l)
+    if (components.box(l).width >= 36) marker = l;
+  ASSERT_GT(marker, 0);
+  const ComponentMask mask = cleanComponentMask(components, marker, 13, 7, true);
+  EXPECT_GT(cv::countNonZero(mask.mask), 0.95 * 36 * 36);
+}
+
+TEST(IsMarkerQuad, AcceptsConvexQuadsOfTheExpectedSideOnly) {
+  const std::vector<cv::Point> square{{0, 0}, {30, 0}, {30, 30}, {0, 30}};
+  const std::vector<cv::Point> concave{{0, 0}, {30, 0}, {10, 10}, {0, 30}};
+  const std::vector<cv::Point> thin{{0, 0}, {30, 0}, {30, 8}, {0, 8}};
+  const std::vector<cv::Point> pentagon{{0, 0}, {30, 0}, {35, 15}, {30, 30}, {0, 30}};
+  EXPECT_TRUE(isMarkerQuad(square, 24, 36, 0.7));
+  EXPECT_FALSE(isMarkerQuad(square, 32, 40, 0.7));
+  EXPECT_FALSE(isMarkerQuad(concave, 5, 40, 0.0));
+  EXPECT_FALSE(isMarkerQuad(thin, 5, 40, 0.7));
+  EXPECT_FALSE(isMarkerQuad(pentagon, 5, 40, 0.0));
+}
+
+TEST(CandidateScales, TileTheSearchedRange) {
+  EXPECT_EQ(candidateScales({20, 20}, 0.25), std::vector<double>{20});
+  const std::vector<double> scales = candidateScales({12, 120}, 0.25);
+  ASSERT_GE(scales.size(), 2u);
+  EXPECT_NEAR(scales.front() * 0.75, 12.0, 1e-9);
+  EXPECT_GE(scales.back() * 1.25, 120.0);
+  for (size_t k = 1; k < scales.size(); ++k)
+    EXPECT_NEAR(scales[k] * 0.75, scales[k - 1] * 1.25, 1e-9);  // contiguous windows
+}
+
+TEST(DetectCandidates, FindsAMarkerOutlineInClockwiseOrder) {
+  cv::Mat grey(120, 160, CV_8U, cv::Scalar(180));
+  drawMarkerAt(grey, 7, 30, {60, 40});
+  const auto candidates = detectCandidates(grey, paramsForSide(30));
+  ASSERT_EQ(candidates.size(), 1u);
+  const auto& c = candidates[0].corners;
+  const cv::Point2f d1 = c[1] - c[0], d2 = c[2] - c[0];
+  EXPECT_GT(d1.x * d2.y - d1.y * d2.x, 0.0f);
+  const cv::Rect box = cv::boundingRect(std::vector<cv::Point2f>(c.begin(), c.end()));
+  EXPECT_NEAR(box.x, 60, 2);
+  EXPECT_NEAR(box.y, 40, 2);
+  EXPECT_NEAR(box.width, 30, 3);
+}
+
+TEST(DetectCandidates, IgnoresSquaresOfAnotherSize) {
+  cv::Mat grey(120, 160, CV_8U, cv::Scalar(180));
+  drawMarkerAt(grey, 7, 30, {60, 40});
+  EXPECT_TRUE(detectCandidates(grey, paramsForSide(60)).empty());
+  EXPECT_TRUE(detectCandidates(grey, paramsForSide(15)).empty());
+}
+
+TEST(DetectCandidates, SearchesARangeWhenTheAltitudeIsUnknown) {
+  cv::Mat grey(200, 300, CV_8U, cv::Scalar(180));
+  drawMarkerAt(grey, 1, 18, {20, 20});
+  drawMarkerAt(grey, 2, 90, {150, 60});
+  RobustCandidateParams params;
+  params.side_px = {12, 120};
+  const auto candidates = detectCandidates(grey, params);
+  bool small = false, large = false;
+  for (const auto& c : candidates) {
+    const double side = cv::norm(c.corners[1] - c.corners[0]);
+    small |= std::abs(side - 18) < 3;
+    large |= std::abs(side - 90) < 5;
+  }
+  EXPECT_TRUE(small);
+  EXPECT_TRUE(large);
+}
+
+}  // namespace
+}  // namespace airground::perception

@@ -1,0 +1,157 @@
+#include "airground/perception/corner_refiner.h"
+
+#include <cmath>
+#include <random>
+
+#include <gtest/gtest.h>
+#include <opencv2/imgproc.hpp>
+
+#include "airground/perception/candidate_detector.h"
+
+namespace airground::perception {
+namespace {
+
+constexpr int kSubsamples = 16;
+
+// A dark quad on a bright background: each pixel's value is its covered area, from 16×16
+// point samples at the centres of its sub-pixels (OpenCV's convention: pixel (x, y) covers
+// [x-½, x+½]×[y-½, y+½]), so the edges are exactly where `corners` say; then blurred.
+cv::Mat renderQuad(const std::array<cv::Point2f, 4>& corners, double blur_sigma) {
+  const std::vector<cv::Point2f> polygon(corners.begin(), corners.end());
+  cv::Mat image(120, 160, CV_8U);
+  for (int y = 0; y < image.rows; ++y) {
+    for (int x = 0; x < image.cols; ++x) {
+      // Only pixels the edge crosses need sub-samples.
+      const double distance = cv::pointPolygonTest(polygon, cv::Point2f(x, y), true);
+      if (std::abs(distance) > 1.0) {
+        image.at<unsigned char>(y, x) = distance > 0 ? 30 : 200;
+        continue;
+      }
+      int inside = 0;
+      for (int i = 0; i < kSubsamples; ++i) {
+        for (int j = 0; j < kSubsamples; ++j) {
+          const cv::Point2f p(x - 0.5f + (j + 0.5f) / kSubsamples, y - 0.5f + (i + 0.5f) / kSubsamples);
+          inside += cv::pointPolygonTest(polygon, p, false) > 0 ? 1 : 0;
+        }
+      }
+      const double covered = static_cast<double>(inside) / (kSubsamples * kSubsamples);
+      image.at<unsigned char>(y, x) = cv::saturate_cast<unsigned char>(200.0 - 170.0 * covered);
+    }
+  }
+  if (blur_sigma > 0) cv::GaussianBlur(image, image, cv::Size(0, 0), blur_sigma);
+  return image;
+}
+
+std::array<cv::Point2f, 4> squareCorners(cv::Point2f centre, double side, double angle) {
+  std::array<cv::Point2f, 4> corners;
+  const double offsets[4][2] = {{-0.5, -0.5}, {0.5, -0.5}, {0.5, 0.5}, {-0.5, 0.5}};
+  for (int i = 0; i < 4; ++i) {
+    const double x = offsets[i][0] * side, y = offsets[i][1] * side;
+    corners[i] = centre + cv::Point2f(static_cast<float>(x * std::cos(angle) - y * std::sin(angle)),
+                                      static_cast<float>(x * std::sin(angle) + y * std::cos(angle)));
+  }
+  return corners;
+}
+
+// The candidate pipeline's own outline of the rendered quad: contour pixel centres.
+std::array<cv::Point2f, 4> contourCorners(const cv::Mat& image, double side) {
+  RobustCandidateParams params;
+  params.side_px = {side, side};
+  params.threshold_window_modules = 8.0;
+  const std::vector<MarkerCandidate> candidates = detectCandidates(image, params);
+  EXPECT_EQ(candidates.size(), 1u) << "side " << side;
+  return candidates.empty() ? std::array<cv::Point2f, 4>{} : candidates.front().corners;
+}
+
+// The same clockwise corners, starting from the one nearest `first`.
+std::array<cv::Point2f, 4> startingNear(const std::array<cv::Point2f, 4>& corners, cv::Point2f first) {
+  int start = 0;
+  for (int k = 1; k < 4; ++k)
+    if (cv::norm(corners[k] - first) < cv::norm(corners[start] - first)) start = k;
+  std::array<cv::Point2f, 4> ordered;
+  for (int i = 0; i < 4; ++i) ordered[i] = corners[(start + i) % 4];
+  return ordered;
+}
+
+double cornerRms(const std::array<cv::Point2f, 4>& a, const std::array<cv::Point2f, 4>& b) {
+  double sum = 0;
+  for (int i = 0; i < 4; ++i) sum += std::pow(cv::norm(a[i] - b[i]), 2);
+  return std::sqrt(sum / 4);
+}
+
+TEST(CornerRefiner, RecoversSubPixelCornersOfRenderedSquares) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> frac(0.0, 1.0);
+  double sum_sq = 0;
+  int n = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const cv::Point2f centre(static_cast<float>(70 + 20 * frac(rng)), static_cast<float>(50 + 20 * frac(rng)));
+    const double side = 18 + 20 * frac(rng);
+    const auto truth = squareCorners(centre, side, frac(rng) * CV_PI / 2);
+    const cv::Mat image = renderQuad(truth, 0.4 + 0.5 * frac(rng));
+    const auto ordered = startingNear(contourCorners(image, side), truth[0]);
+    const auto refined = refineMarkerCorners(image, ordered);
+    ASSERT_TRUE(refined.has_value()) << "trial " << trial;
+    for (int i = 0; i < 4; ++i) {
+      sum_sq += std::pow(cv::norm((*refined)[i] - truth[i]), 2);
+      ++n;
+    }
+  }
+  EXPECT_LT(std::sqrt(sum_sq / n), 0.05);
+}
+
+TEST(CornerRefiner, RemovesTheHalfPixelBiasOfContourCorners) {
+  const auto truth = squareCorners({80.3f, 60.7f}, 30.0, 0.3);
+  const cv::Mat image = renderQuad(truth, 0.6);
+  const auto ordered = startingNear(contourCorners(image, 30.0), truth[0]);
+  const auto refined = refineMarkerCorners(image, ordered);
+  ASSERT_TRUE(refined.has_value());
+  // Contour pixel centres sit inside the edge (and the opening rounds the corners).
+  EXPECT_GT(cornerRms(ordered, truth), 0.4);
+  EXPECT_LT(cornerRms(*refined, truth), 0.05);
+}
+
+TEST(CornerRefiner, IgnoresADarkStrokeTouchingAnEdge) {
+  const auto truth = squareCorners({80.0f, 60.0f}, 32.0, 0.1);
+  cv::Mat image = renderQuad(truth, 0.0);
+  // A 2-px dark stroke leaving the top edge.
+  const cv::Point2f mid = 0.5f * (truth[0] + truth[1]);
+  cv::line(image, cv::Point(cvRound(mid.x), cvRound(mid.y)),
+           cv::Point(cvRound(mid.x + 8), cvRound(mid.y - 15)), cv::Scalar(30), 2);
+  cv::GaussianBlur(image, image, cv::Size(0, 0), 0.6);
+  std::array<cv::Point2f, 4> rough;
+  for (int i = 0; i < 4; ++i) rough[i] = truth[i] + 0.6f * (cv::Point2f(80, 60) - truth[i]) / 16.0f;
+  const auto refined = refineMarkerCorners(image, rough);
+  ASSERT_TRUE(refined.has_value());
+  EXPECT_LT(cornerRms(*refined, truth), 0.1);
+}
+
+TEST(CornerRefiner, RefusesAQuadWithoutEdges) {
+  const cv::Mat flat(120, 160, CV_8U, cv::Scalar(128));
+  EXPECT_FALSE(refineMarkerCorners(flat, squareCorners({80, 60}, 30, 0)).has_value());
+}
+
+TEST(FitLineRobust, RejectsOutliers) {
+  std::vector<cv::Point2d> points;
+  for (int i = 0; i < 30; ++i) points.emplace_back(i, 0.5 * i + 2.0);
+  points[10].y += 3.0;
+  points[11].y += 2.5;
+  points[12].y -= 4.0;
+  const auto line = fitLineRobust(points, CornerRefinerParams{});
+  ASSERT_TRUE(line.has_value());
+  EXPECT_NEAR(line->direction.y / line->direction.x, 0.5, 1e-6);
+  EXPECT_NEAR(line->point.y - 0.5 * line->point.x, 2.0, 1e-6);
+}
+
+TEST(Intersect, MeetsAtTheCommonPointAndRefusesParallelLines) {
+  const Line2 horizontal{{0, 3}, {1, 0}};
+  const Line2 vertical{{5, 0}, {0, 1}};
+  const auto p = intersect(horizontal, vertical);
+  ASSERT_TRUE(p.has_value());
+  EXPECT_NEAR(p->x, 5.0, 1e-12);
+  EXPECT_NEAR(p->y, 3.0, 1e-12);
+  EXPECT_FALSE(intersect(horizontal, Line2{{0, 7}, {-1, 0}}).has_value());
+}
+
+}  // namespace
+}  // namespace airground::perception

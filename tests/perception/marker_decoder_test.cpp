@@ -1,0 +1,139 @@
+#include "airground/perception/marker_decoder.h"
+
+#include <gtest/gtest.h>
+#include <opencv2/aruco.hpp>
+#include <opencv2/imgproc.hpp>
+
+namespace airground::perception {
+namespace {
+
+constexpr int kCanvas = 140;
+constexpr int kOrigin = 30;
+constexpr int kSide = 72;
+
+// An upright marker on a white canvas; returns its outline corners (TL, TR, BR, BL), on
+// the pixel edges: the marker covers pixels kOrigin .. kOrigin + kSide - 1.
+std::array<cv::Point2f, 4> drawUpright(cv::Mat& canvas, const cv::aruco::Dictionary& dict, int id) {
+  canvas = cv::Mat(kCanvas, kCanvas, CV_8U, cv::Scalar(220));
+  cv::Mat marker;
+  dict.drawMarker(id, kSide, marker, 1);
+  cv::Mat marker_grey = marker * (200.0 / 255.0) + 20;  // not pure black and white
+  marker_grey.copyTo(canvas(cv::Rect(kOrigin, kOrigin, kSide, kSide)));
+  const float lo = kOrigin - 0.5f, hi = kOrigin + kSide - 0.5f;
+  return {cv::Point2f(lo, lo), cv::Point2f(hi, lo), cv::Point2f(hi, hi), cv::Point2f(lo, hi)};
+}
+
+// Paints the inner cell (row, col) of the marker drawn by drawUpright with `value`.
+void paintCell(cv::Mat& canvas, int cells, int row, int col, int value) {
+  const int cell = kSide / cells;
+  canvas(cv::Rect(kOrigin + (col + 1) * cell, kOrigin + (row + 1) * cell, cell, cell)).setTo(value);
+}
+
+TEST(OtsuThreshold, SplitsTwoClusters) {
+  const cv::Mat values = (cv::Mat_<double>(1, 6) << 20, 25, 30, 200, 210, 190);
+  const double t = otsuThreshold(values);
+  EXPECT_GT(t, 30);
+  EXPECT_LT(t, 190);
+}
+
+TEST(CountBorderErrors, CountsWhiteCellsInTheBorderRing) {
+  cv::Mat bits = cv::Mat::ones(6, 6, CV_8U);
+  bits.row(0).setTo(0);
+  bits.row(5).setTo(0);
+  bits.col(0).setTo(0);
+  EXPECT_EQ(countBorderErrors(bits, 1), 4);  // column 5 minus its two corners
+}
+
+TEST(SampleCellMeans, ReadsEachCellOfTheQuad) {
+  const auto dict = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
+  cv::Mat canvas;
+  const auto corners = drawUpright(canvas, *dict, 0);
+  const cv::Mat means = sampleCellMeans(canvas, corners, 6, MarkerDecoderParams{});
+  ASSERT_EQ(means.rows, 6);
+  const cv::Mat bits = cv::aruco::Dictionary::getBitsFromByteList(dict->bytesList.row(0), 4);
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c)
+      EXPECT_NEAR(means.at<double>(r + 1, c + 1), bits.at<unsigned char>(r, c) ? 220 : 20, 1.0);
+  EXPECT_NEAR(means.at<double>(0, 0), 20, 1.0);
+}
+
+TEST(DecodeMarker, ReadsEveryIdAtEveryRotationWithCornerZeroAtTopLeft) {
+  const auto dict = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
+  for (int id = 0; id < dict->bytesList.rows; ++id) {
+    cv::Mat canvas;
+    std::array<cv::Point2f, 4> truth = drawUpright(canvas, *dict, id);
+    for (int quarter = 0; quarter < 4; ++quarter) {
+      // The candidate lists the outline clockwise from an arbitrary corner.
+      std::array<cv::Point2f, 4> candidate;
+      for (int i = 0; i < 4; ++i) candidate[i] = truth[(i + id + quarter) % 4];
+      const auto marker = decodeMarker(canvas, candidate, *dict);
+      ASSERT_TRUE(marker.has_value()) << "id " << id << " quarter " << quarter;
+      EXPECT_EQ(marker->id, id);
+      EXPECT_EQ(marker->bit_errors, 0);
+      for (int i = 0; i < 4; ++i) EXPECT_EQ(marker->corners[i], truth[i]) << "id " << id;
+      // Turn the image a quarter clockwise, and the truth with it.
+      cv::rotate(canvas, canvas, cv::ROTATE_90_CLOCKWISE);
+      std::array<cv::Point2f, 4> turned;
+      for (int i = 0; i < 4; ++i) turned[i] = {kCanvas - 1 - truth[i].y, truth[i].x};
+      truth = turned;
+    }
+  }
+}
+
+TEST(DecodeMarker, CorrectsBitErrorsUpToTheDictionaryCapacity) {
+  const auto dict = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_6X6_250);
+  ASSERT_GE(dict->maxCorrectionBits, 2);
+  cv::Mat canvas;
+  const int side_cells = 8;
+  const auto corners = drawUpright(canvas, *dict, 42);
+  const cv::Mat bits = cv::aruco::Dictionary::getBitsFromByteList(dict->bytesList.row(42), 6);
+  for (int k = 0; k < dict->maxCorrectionBits; ++k) {
+    const int r = k % 6, c = (2 * k + 1) % 6;
+    paintCell(canvas, side_cells, r, c, bits.at<unsigned char>(r, c) ? 20 : 220);
+  }
+  const auto marker = decodeMarker(canvas, corners, *dict);
+  ASSERT_TRUE(marker.has_value());
+  EXPECT_EQ(marker->id, 42);
+  EXPECT_EQ(marker->bit_errors, dict->maxCorrectionBits);
+}
+
+TEST(DecodeMarker, RejectsAQuadWhoseBorderIsNotBlack) {
+  const auto dict = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
+  cv::Mat canvas;
+  const auto corners = drawUpright(canvas, *dict, 5);
+  canvas(cv::Rect(kOrigin, kOrigin, kSide, kSide / 6)).setTo(220);  // top border row white
+  canvas(cv::Rect(kOrigin, kOrigin, kSide / 6, kSide)).setTo(220);  // left column white
+  EXPECT_FALSE(decodeMarker(canvas, corners, *dict).has_value());
+}
+
+TEST(DecodeMarker, RejectsAPlainDarkSquare) {
+  const auto dict = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
+  cv::Mat canvas(kCanvas, kCanvas, CV_8U, cv::Scalar(220));
+  canvas(cv::Rect(kOrigin, kOrigin, kSide, kSide)).setTo(30);
+  const float lo = kOrigin - 0.5f, hi = kOrigin + kSide - 0.5f;
+  EXPECT_FALSE(decodeMarker(canvas, {{{lo, lo}, {hi, lo}, {hi, hi}, {lo, hi}}}, *dict).has_value());
+}
+
+TEST(DecodeMarker, RejectsAQuadReachingOutOfTheImage) {
+  const auto dict = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
+  cv::Mat canvas;
+  drawUpright(canvas, *dict, 5);
+  EXPECT_FALSE(decodeMarker(canvas, {{{-20, -20}, {40, -20}, {40, 40}, {-20, 40}}}, *dict).has_value());
+}
+
+TEST(DecodeMarker, DecodesOtherPredefinedAndCustomDictionaries) {
+  const auto original = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_ARUCO_ORIGINAL);
+  const auto custom = cv::aruco::generateCustomDictionary(12, 5, 3);
+  const auto apriltag = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_APRILTAG_36h11);
+  for (const auto& dict : {original, custom, apriltag}) {
+    cv::Mat canvas;
+    const int id = dict->bytesList.rows - 1;
+    const auto corners = drawUpright(canvas, *dict, id);
+    const auto marker = decodeMarker(canvas, corners, *dict);
+    ASSERT_TRUE(marker.has_value()) << "markerSize " << dict->markerSize;
+    EXPECT_EQ(marker->id, id);
+  }
+}
+
+}  // namespace
+}  // namespace airground::perception
