@@ -6,11 +6,15 @@ add_library(airground_datasets
   src/scene_renderer.cpp
   src/marker_cells.cpp
   src/synthetic_frames.cpp
+  src/truth_json.cpp
+  src/dataset_format.cpp
+  src/dataset_loader.cpp
 )
 target_include_directories(airground_datasets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(airground_datasets
   PUBLIC airground_perception airground_core airground_visp airground_opencv
-  PRIVATE airground_warnings)
+         nlohmann_json::nlohmann_json
+  PRIVATE yaml-cpp airground_warnings)
 
 # The demo frame of the README's main job: build/demo/frame.png and its camera.
 add_executable(airground_demo_frame tools/demo_frame.cpp)
@@ -29,6 +33,8 @@ add_custom_target(airground_demo ALL
 # `airground dataset generate|eval` and `airground bench render`.
 add_library(airground_datasets_cli
   cli/dataset_commands.cpp
+  cli/generate_command.cpp
+  cli/progress_bar.cpp
   cli/render_benchmark.cpp
 )
 target_include_directories(airground_datasets_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)

@@ -4,12 +4,34 @@
 #include <string>
 #include <vector>
 
+#include "generate_command.h"
 #include "render_benchmark.h"
 
 namespace airground::datasets {
 
 void addDatasetsCommands(CLI::App& app, CLI::App& bench, int& exit_code) {
-  (void)app;
+  CLI::App* dataset = app.add_subcommand("dataset", "Synthetic datasets and detector evaluation");
+  dataset->require_subcommand(1);
+
+  auto generate_options = std::make_shared<GenerateOptions>();
+  CLI::App* generate = dataset->add_subcommand(
+      "generate", "Render a synthetic dataset (images + exact ground truth) into a folder");
+  generate->add_option("--out", generate_options->out, "Output folder (created)")->required();
+  generate->add_option("--preset", generate_options->preset, "paper | stress | clean")
+      ->capture_default_str();
+  generate->add_option("--frames", generate_options->frames, "Number of frames")
+      ->capture_default_str()->check(CLI::PositiveNumber);
+  generate->add_option("--seed", generate_options->seed, "Seed (same seed, same dataset)")
+      ->capture_default_str();
+  generate->add_option("--camera", generate_options->camera_file,
+                       "ViSP camera XML (default: the preset's camera)");
+  generate->add_option("--dict", generate_options->dictionary,
+                       "Marker dictionary (default: the preset's, 4X4_50)");
+  generate->add_option("--marker-size", generate_options->marker_side_m,
+                       "Marker side in metres (default: the preset's, 0.1)");
+  generate->add_flag("!--no-progress", generate_options->progress, "No progress bar");
+  generate->callback([generate_options, &exit_code] { exit_code = runGenerate(*generate_options); });
+
   CLI::App* render = bench.add_subcommand(
       "render", "Time the scene renderer per 320x240 frame (Google Benchmark; extra "
                 "--benchmark_* options are passed through)");

@@ -1,0 +1,60 @@
+#pragma once
+// The airground dataset format, version 1 (docs/datasets.md): a folder with
+//   dataset.yaml        format, version, camera, markers (dictionary, side), made_by, frames
+//   camera.xml          the same camera as ViSP camera XML (for `airground detect --camera`)
+//   images/NNNNNN.png   8-bit grey frames
+//   ground_truth.jsonl  one JSON object per frame (truth_json.h), in frame order
+// DatasetWriter writes it, readAirgroundDataset reads it; both go through the same field
+// names and number formatting, so a write then a read gives back the same values exactly.
+
+#include <fstream>
+#include <memory>
+#include <string>
+
+#include <visp3/core/vpImage.h>
+
+#include "airground/core/result.h"
+#include "airground/datasets/dataset.h"
+
+namespace airground::datasets {
+
+inline constexpr const char* kDatasetYaml = "dataset.yaml";
+inline constexpr const char* kGroundTruthFile = "ground_truth.jsonl";
+inline constexpr const char* kImagesFolder = "images";
+
+class DatasetWriter {
+public:
+  /// Creates dir (and dir/images), writes dataset.yaml and camera.xml, opens the ground
+  /// truth. Fails if dir holds a dataset already or cannot be written.
+  static Result<DatasetWriter> create(const std::string& dir, const DatasetInfo& info);
+
+  /// Appends one frame: images/NNNNNN.png and its line of ground truth.
+  Status add(const vpImage<unsigned char>& image, const FrameTruth& truth);
+
+  /// Writes the final frame count into dataset.yaml. Frames already added stay on disk
+  /// even if this is never called (the reader counts the lines).
+  Status finish();
+
+  std::size_t frames() const { return frames_; }
+
+private:
+  DatasetWriter(std::string dir, DatasetInfo info);
+  std::string dir_;
+  DatasetInfo info_;
+  std::unique_ptr<std::ofstream> truth_;
+  std::size_t frames_ = 0;
+};
+
+/// Writes dataset.yaml (frames: the count to record).
+Status writeDatasetYaml(const std::string& path, const DatasetInfo& info, std::size_t frames);
+
+/// Reads an airground dataset. Errors that make the whole dataset unusable (no or malformed
+/// dataset.yaml, wrong format version, unknown dictionary) fail; a missing image or a
+/// malformed ground-truth line skips that frame (Dataset::skipped, naming file and line).
+Result<Dataset> readAirgroundDataset(const std::string& dir);
+
+/// Whether a dictionary name is one the datasets know (OpenCV's predefined ArUco ones and
+/// AprilTag families such as "APRILTAG_36h11", "tag36h11", "36h11").
+bool isKnownDictionary(const std::string& name);
+
+}  // namespace airground::datasets

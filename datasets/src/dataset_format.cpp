@@ -1,0 +1,266 @@
+#include "airground/datasets/dataset_format.h"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdio>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <visp3/core/vpImageConvert.h>
+#include <visp3/core/vpXmlParserCamera.h>
+#include <yaml-cpp/yaml.h>
+
+#include "airground/datasets/marker_cells.h"
+#include "airground/datasets/truth_json.h"
+
+namespace airground::datasets {
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string imageName(std::size_t index) {
+  char name[32];
+  std::snprintf(name, sizeof name, "%06zu.png", index);
+  return std::string(kImagesFolder) + "/" + name;
+}
+
+/// Full-precision text of a double for YAML (the shortest form that reads back exactly).
+std::string exact(double v) { return nlohmann::json(v).dump(); }
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+}  // namespace
+
+bool isKnownDictionary(const std::string& name) {
+  if (arucoDictionarySize(name).ok()) return true;
+  std::string n = lower(name);
+  for (const char* prefix : {"apriltag_", "tag_", "tag"})
+    if (n.rfind(prefix, 0) == 0) {
+      n = n.substr(std::string(prefix).size());
+      break;
+    }
+  static const char* families[] = {"16h5",       "25h7",        "25h9",       "36h10",
+                                   "36h11",      "circle21h7",  "circle49h12", "custom48h12",
+                                   "standard41h12", "standard52h13"};
+  return std::find(std::begin(families), std::end(families), n) != std::end(families);
+}
+
+Status writeDatasetYaml(const std::string& path, const DatasetInfo& info, std::size_t frames) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "format" << YAML::Value << "airground-dataset";
+  out << YAML::Key << "version" << YAML::Value << kDatasetFormatVersion;
+  if (info.camera) {
+    const vpCameraParameters& c = info.camera->intrinsics;
+    const bool distorted = c.get_projModel() == vpCameraParameters::perspectiveProjWithDistortion;
+    out << YAML::Key << "camera" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "width" << YAML::Value << info.camera->width;
+    out << YAML::Key << "height" << YAML::Value << info.camera->height;
+    out << YAML::Key << "model" << YAML::Value << (distorted ? "visp_kud" : "pinhole");
+    out << YAML::Key << "px" << YAML::Value << exact(c.get_px());
+    out << YAML::Key << "py" << YAML::Value << exact(c.get_py());
+    out << YAML::Key << "u0" << YAML::Value << exact(c.get_u0());
+    out << YAML::Key << "v0" << YAML::Value << exact(c.get_v0());
+    if (distorted) {
+      out << YAML::Key << "kud" << YAML::Value << exact(c.get_kud());
+      out << YAML::Key << "kdu" << YAML::Value << exact(c.get_kdu());
+    }
+    out << YAML::EndMap;
+  }
+  out << YAML::Key << "markers" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "dictionary" << YAML::Value << info.dictionary;
+  out << YAML::Key << "side_m" << YAML::Value << exact(info.marker_side_m);
+  out << YAML::EndMap;
+  out << YAML::Key << "made_by" << YAML::Value << YAML::BeginMap;
+  for (const auto& [k, v] : info.made_by) out << YAML::Key << k << YAML::Value << v;
+  out << YAML::EndMap;
+  out << YAML::Key << "frames" << YAML::Value << frames;
+  out << YAML::Key << "images" << YAML::Value << kImagesFolder;
+  out << YAML::Key << "ground_truth" << YAML::Value << kGroundTruthFile;
+  out << YAML::EndMap;
+  std::ofstream f(path);
+  f << "# airground dataset (docs/datasets.md)\n" << out.c_str() << "\n";
+  if (!f) return makeError(path + ": cannot write");
+  return okStatus();
+}
+
+DatasetWriter::DatasetWriter(std::string dir, DatasetInfo info)
+    : dir_(std::move(dir)), info_(std::move(info)) {}
+
+Result<DatasetWriter> DatasetWriter::create(const std::string& dir, const DatasetInfo& info) {
+  std::error_code ec;
+  if (fs::exists(fs::path(dir) / kDatasetYaml))
+    return makeError(dir + ": holds a dataset already (remove it or choose another --out)");
+  fs::create_directories(fs::path(dir) / kImagesFolder, ec);
+  if (ec) return makeError(dir + ": cannot create (" + ec.message() + ")");
+  DatasetWriter w(dir, info);
+  auto yaml = writeDatasetYaml((fs::path(dir) / kDatasetYaml).string(), info, 0);
+  if (!yaml) return yaml.error();
+  if (info.camera) {
+    vpXmlParserCamera xml;
+    const std::string path = (fs::path(dir) / "camera.xml").string();
+    if (xml.save(info.camera->intrinsics, path, "camera", info.camera->width,
+                 info.camera->height) != vpXmlParserCamera::SEQUENCE_OK)
+      return makeError(path + ": cannot write");
+  }
+  w.truth_ = std::make_unique<std::ofstream>(fs::path(dir) / kGroundTruthFile);
+  if (!*w.truth_) return makeError(dir + "/" + kGroundTruthFile + ": cannot write");
+  return w;
+}
+
+Status DatasetWriter::add(const vpImage<unsigned char>& image, const FrameTruth& truth) {
+  const std::string name = imageName(frames_);
+  cv::Mat m;
+  vpImageConvert::convert(image, m);
+  const std::string path = (fs::path(dir_) / name).string();
+  try {
+    if (!cv::imwrite(path, m)) return makeError(path + ": cannot write");
+  } catch (const cv::Exception& e) {
+    return makeError(path + ": cannot write (" + e.what() + ")");
+  }
+  nlohmann::json j = toJson(truth);
+  j["frame"] = frames_;
+  j["image"] = name;
+  *truth_ << j.dump() << '\n';
+  truth_->flush();
+  if (!*truth_) return makeError(dir_ + "/" + kGroundTruthFile + ": cannot write");
+  ++frames_;
+  return okStatus();
+}
+
+Status DatasetWriter::finish() {
+  truth_->close();
+  return writeDatasetYaml((fs::path(dir_) / kDatasetYaml).string(), info_, frames_);
+}
+
+namespace {
+
+std::string at(const std::string& file, const YAML::Node& n) {
+  return file + ":" + std::to_string(n.Mark().line + 1);
+}
+
+Result<double> yamlNumber(const YAML::Node& map, const char* key, const std::string& file,
+                          const std::string& section) {
+  const YAML::Node n = map[key];
+  if (!n) return makeError(at(file, map) + ": field '" + section + key + "' is missing");
+  try {
+    return n.as<double>();
+  } catch (const YAML::Exception&) {
+    return makeError(at(file, n) + ": field '" + section + key + "' is not a number");
+  }
+}
+
+}  // namespace
+
+Result<Dataset> readAirgroundDataset(const std::string& dir) {
+  const std::string file = (fs::path(dir) / kDatasetYaml).string();
+  if (!fs::exists(file)) return makeError(file + ": missing (not an airground dataset)");
+  YAML::Node y;
+  try {
+    y = YAML::LoadFile(file);
+  } catch (const YAML::Exception& e) {
+    return makeError(file + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
+  }
+  if (!y.IsMap()) return makeError(file + ": not a YAML map");
+  if (!y["format"] || y["format"].as<std::string>("") != "airground-dataset")
+    return makeError(file + ": field 'format' must be 'airground-dataset'");
+  Dataset d;
+  d.root = dir;
+  int version = -1;
+  try {
+    version = y["version"].as<int>();
+  } catch (const YAML::Exception&) {
+    return makeError(file + ": field 'version' is missing or not an integer");
+  }
+  if (version != kDatasetFormatVersion)
+    return makeError(at(file, y["version"]) + ": format version " + std::to_string(version) +
+                     " is not supported (this airground reads version " +
+                     std::to_string(kDatasetFormatVersion) + ")");
+  d.info.version = version;
+  if (const YAML::Node c = y["camera"]) {
+    DatasetCamera cam;
+    double v[6] = {0, 0, 0, 0, 0, 0};
+    const char* keys[] = {"px", "py", "u0", "v0"};
+    for (int k = 0; k < 4; ++k) {
+      auto x = yamlNumber(c, keys[k], file, "camera.");
+      if (!x) return x.error();
+      v[k] = *x;
+    }
+    try {
+      cam.width = c["width"].as<unsigned>();
+      cam.height = c["height"].as<unsigned>();
+    } catch (const YAML::Exception&) {
+      return makeError(at(file, c) + ": fields 'camera.width' and 'camera.height' must be integers");
+    }
+    const std::string model = c["model"].as<std::string>("pinhole");
+    if (model == "visp_kud") {
+      auto kud = yamlNumber(c, "kud", file, "camera.");
+      auto kdu = yamlNumber(c, "kdu", file, "camera.");
+      if (!kud) return kud.error();
+      if (!kdu) return kdu.error();
+      cam.intrinsics.initPersProjWithDistortion(v[0], v[1], v[2], v[3], *kud, *kdu);
+    } else if (model == "pinhole") {
+      cam.intrinsics.initPersProjWithoutDistortion(v[0], v[1], v[2], v[3]);
+    } else {
+      return makeError(at(file, c["model"]) + ": field 'camera.model': unknown model '" + model +
+                       "' (expected pinhole or visp_kud)");
+    }
+    d.info.camera = cam;
+  }
+  const YAML::Node markers = y["markers"];
+  if (!markers || !markers["dictionary"])
+    return makeError(file + ": field 'markers.dictionary' is missing");
+  d.info.dictionary = markers["dictionary"].as<std::string>("");
+  if (!isKnownDictionary(d.info.dictionary))
+    return makeError(at(file, markers["dictionary"]) + ": field 'markers.dictionary': unknown dictionary '" +
+                     d.info.dictionary + "'");
+  auto side = yamlNumber(markers, "side_m", file, "markers.");
+  if (!side) return side.error();
+  d.info.marker_side_m = *side;
+  if (const YAML::Node m = y["made_by"])
+    for (const auto& kv : m) d.info.made_by.emplace_back(kv.first.as<std::string>(), kv.second.as<std::string>(""));
+
+  const std::string truth_file = (fs::path(dir) / kGroundTruthFile).string();
+  std::ifstream in(truth_file);
+  if (!in) return makeError(truth_file + ": missing or unreadable");
+  std::string line;
+  for (std::size_t n = 1; std::getline(in, line); ++n) {
+    if (line.empty()) continue;
+    const std::string where = std::string(kGroundTruthFile) + ":" + std::to_string(n);
+    nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
+    if (j.is_discarded()) {
+      d.skipped.push_back({where + ": not valid JSON"});
+      continue;
+    }
+    if (!j.contains("image") || !j["image"].is_string()) {
+      d.skipped.push_back({where + ": field 'image' is missing or not a string"});
+      continue;
+    }
+    auto truth = frameTruthFromJson(j);
+    if (!truth) {
+      d.skipped.push_back({where + ": " + truth.error().message});
+      continue;
+    }
+    bool bad_dictionary = false;
+    for (const MarkerTruth& m : truth->markers)
+      if (!m.dictionary.empty() && !isKnownDictionary(m.dictionary)) {
+        d.skipped.push_back({where + ": unknown dictionary '" + m.dictionary + "'"});
+        bad_dictionary = true;
+        break;
+      }
+    if (bad_dictionary) continue;
+    const std::string image = (fs::path(dir) / j["image"].get<std::string>()).string();
+    if (!fs::exists(image)) {
+      d.skipped.push_back({image + ": missing (" + where + ")"});
+      continue;
+    }
+    d.frames.push_back({image, std::move(*truth)});
+  }
+  return d;
+}
+
+}  // namespace airground::datasets

@@ -1,0 +1,225 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <string>
+
+#include "airground/datasets/dataset_format.h"
+#include "airground/datasets/dataset_loader.h"
+#include "airground/datasets/synthetic_frames.h"
+
+namespace airground::datasets {
+namespace {
+namespace fs = std::filesystem;
+
+/// A fresh empty folder under the system temp dir, removed at the end of the test.
+class TempDir {
+public:
+  TempDir() {
+    std::random_device rd;
+    path_ = fs::temp_directory_path() / ("airground_ds_" + std::to_string(rd()) + std::to_string(rd()));
+    fs::create_directories(path_);
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  std::string str(const std::string& sub = "") const { return (path_ / sub).string(); }
+
+private:
+  fs::path path_;
+};
+
+/// Writes a small paper dataset of n frames into dir.
+void writeDataset(const std::string& dir, int n) {
+  auto gen = SyntheticFrameGenerator::create(presetParams(Preset::Paper), 5);
+  ASSERT_TRUE(gen.ok());
+  DatasetInfo info;
+  info.camera = DatasetCamera{gen->camera(), 320, 240};
+  info.dictionary = "4X4_50";
+  info.marker_side_m = 0.1;
+  info.made_by = {{"tool", "test"}};
+  auto w = DatasetWriter::create(dir, info);
+  ASSERT_TRUE(w.ok()) << w.error().message;
+  for (int k = 0; k < n; ++k) {
+    const RenderedFrame f = gen->frame(k).render();
+    ASSERT_TRUE(w->add(f.image, f.truth).ok());
+  }
+  ASSERT_TRUE(w->finish().ok());
+}
+
+void replaceInFile(const std::string& path, const std::string& from, const std::string& to) {
+  std::ifstream in(path);
+  std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto pos = s.find(from);
+  ASSERT_NE(pos, std::string::npos) << from;
+  s.replace(pos, from.size(), to);
+  std::ofstream(path) << s;
+}
+
+void expectSameMatrix(const vpHomogeneousMatrix& a, const vpHomogeneousMatrix& b) {
+  for (unsigned r = 0; r < 4; ++r)
+    for (unsigned c = 0; c < 4; ++c) EXPECT_EQ(a[r][c], b[r][c]);
+}
+
+TEST(DatasetFormat, WriteThenReadGivesBackTheSameTruthExactly) {
+  TempDir tmp;
+  writeDataset(tmp.str("d"), 3);
+  auto gen = SyntheticFrameGenerator::create(presetParams(Preset::Paper), 5);
+  auto d = readAirgroundDataset(tmp.str("d"));
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  ASSERT_EQ(d->frames.size(), 3u);
+  EXPECT_TRUE(d->skipped.empty());
+  ASSERT_TRUE(d->info.camera);
+  EXPECT_EQ(d->info.camera->intrinsics.get_px(), gen->camera().get_px());
+  EXPECT_EQ(d->info.camera->intrinsics.get_u0(), gen->camera().get_u0());
+  EXPECT_EQ(d->info.dictionary, "4X4_50");
+  for (int k = 0; k < 3; ++k) {
+    const FrameTruth expected = gen->frame(k).render().truth;
+    const FrameTruth& got = *d->frames[k].truth;
+    expectSameMatrix(got.iTc, expected.iTc);
+    EXPECT_EQ(got.conditions.blur_sigma_px, expected.conditions.blur_sigma_px);
+    EXPECT_EQ(got.conditions.noise_sigma, expected.conditions.noise_sigma);
+    ASSERT_EQ(got.markers.size(), expected.markers.size());
+    for (std::size_t m = 0; m < got.markers.size(); ++m) {
+      EXPECT_EQ(got.markers[m].id, expected.markers[m].id);
+      EXPECT_EQ(got.markers[m].side_m, expected.markers[m].side_m);
+      EXPECT_EQ(got.markers[m].perturbations, expected.markers[m].perturbations);
+      EXPECT_EQ(got.markers[m].fully_visible, expected.markers[m].fully_visible);
+      for (int c = 0; c < 4; ++c) {
+        EXPECT_EQ(got.markers[m].corners[c].get_u(), expected.markers[m].corners[c].get_u());
+        EXPECT_EQ(got.markers[m].corners[c].get_v(), expected.markers[m].corners[c].get_v());
+      }
+      expectSameMatrix(got.markers[m].cTm, expected.markers[m].cTm);
+      expectSameMatrix(got.markers[m].iTm, expected.markers[m].iTm);
+    }
+  }
+}
+
+TEST(DatasetFormat, DistortedCameraRoundTrips) {
+  TempDir tmp;
+  DatasetInfo info;
+  vpCameraParameters cam;
+  cam.initPersProjWithDistortion(300.125, 301.5, 160.25, 120.75, 0.0123456789, -0.0121);
+  info.camera = DatasetCamera{cam, 320, 240};
+  info.dictionary = "5X5_100";
+  info.marker_side_m = 0.15;
+  auto w = DatasetWriter::create(tmp.str("d"), info);
+  ASSERT_TRUE(w.ok());
+  ASSERT_TRUE(w->finish().ok());
+  auto d = readAirgroundDataset(tmp.str("d"));
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  const vpCameraParameters& got = d->info.camera->intrinsics;
+  EXPECT_EQ(got.get_projModel(), vpCameraParameters::perspectiveProjWithDistortion);
+  EXPECT_EQ(got.get_kud(), 0.0123456789);
+  EXPECT_EQ(got.get_kdu(), -0.0121);
+  EXPECT_EQ(got.get_py(), 301.5);
+  EXPECT_EQ(d->info.marker_side_m, 0.15);
+}
+
+TEST(DatasetFormat, RefusesToOverwriteADataset) {
+  TempDir tmp;
+  writeDataset(tmp.str("d"), 1);
+  auto again = DatasetWriter::create(tmp.str("d"), DatasetInfo{});
+  ASSERT_FALSE(again.ok());
+  EXPECT_NE(again.error().message.find("holds a dataset already"), std::string::npos);
+}
+
+TEST(DatasetFormat, MissingImageIsSkippedAndNamed) {
+  TempDir tmp;
+  writeDataset(tmp.str("d"), 3);
+  fs::remove(tmp.str("d/images/000001.png"));
+  auto d = readAirgroundDataset(tmp.str("d"));
+  ASSERT_TRUE(d.ok());
+  EXPECT_EQ(d->frames.size(), 2u);
+  ASSERT_EQ(d->skipped.size(), 1u);
+  EXPECT_NE(d->skipped[0].what.find("000001.png: missing"), std::string::npos) << d->skipped[0].what;
+  EXPECT_NE(d->skipped[0].what.find("ground_truth.jsonl:2"), std::string::npos) << d->skipped[0].what;
+}
+
+TEST(DatasetFormat, MalformedGroundTruthLineIsSkippedWithFileAndLine) {
+  TempDir tmp;
+  writeDataset(tmp.str("d"), 3);
+  replaceInFile(tmp.str("d/ground_truth.jsonl"), "\"frame\":2", "\"frame\":2,,");
+  replaceInFile(tmp.str("d/ground_truth.jsonl"), "\"iTc\":[", "\"iTc\":[\"x\",");
+  auto d = readAirgroundDataset(tmp.str("d"));
+  ASSERT_TRUE(d.ok());
+  EXPECT_EQ(d->frames.size(), 1u);
+  ASSERT_EQ(d->skipped.size(), 2u);
+  EXPECT_NE(d->skipped[0].what.find("ground_truth.jsonl:1: field 'iTc'"), std::string::npos) << d->skipped[0].what;
+  EXPECT_NE(d->skipped[1].what.find("ground_truth.jsonl:3: not valid JSON"), std::string::npos) << d->skipped[1].what;
+}
+
+TEST(DatasetFormat, WrongFormatVersionIsAnErrorNamingFileAndLine) {
+  TempDir tmp;
+  writeDataset(tmp.str("d"), 1);
+  replaceInFile(tmp.str("d/dataset.yaml"), "version: 1", "version: 7");
+  auto d = readAirgroundDataset(tmp.str("d"));
+  ASSERT_FALSE(d.ok());
+  EXPECT_NE(d.error().message.find("dataset.yaml:3: format version 7 is not supported"), std::string::npos)
+      << d.error().message;
+}
+
+TEST(DatasetFormat, UnknownDictionaryIsAnErrorNamingFileAndLine) {
+  TempDir tmp;
+  writeDataset(tmp.str("d"), 1);
+  replaceInFile(tmp.str("d/dataset.yaml"), "dictionary: 4X4_50", "dictionary: 9X9_3");
+  auto d = readAirgroundDataset(tmp.str("d"));
+  ASSERT_FALSE(d.ok());
+  EXPECT_NE(d.error().message.find("dataset.yaml:"), std::string::npos);
+  EXPECT_NE(d.error().message.find("unknown dictionary '9X9_3'"), std::string::npos) << d.error().message;
+}
+
+TEST(DatasetFormat, UnknownDictionaryInAGroundTruthLineSkipsThatFrame) {
+  TempDir tmp;
+  writeDataset(tmp.str("d"), 2);
+  replaceInFile(tmp.str("d/ground_truth.jsonl"), "\"dictionary\":\"4X4_50\"", "\"dictionary\":\"4X4_51\"");
+  auto d = readAirgroundDataset(tmp.str("d"));
+  ASSERT_TRUE(d.ok());
+  EXPECT_EQ(d->frames.size(), 1u);
+  ASSERT_EQ(d->skipped.size(), 1u);
+  EXPECT_NE(d->skipped[0].what.find("ground_truth.jsonl:1: unknown dictionary '4X4_51'"), std::string::npos)
+      << d->skipped[0].what;
+}
+
+TEST(DatasetLoader, ReadsTheViSPAprilTagBenchmark) {
+  const std::string dir = "/usr/share/visp-images-data/ViSP-images/AprilTag/benchmark/640x480";
+  if (!fs::exists(dir)) GTEST_SKIP() << "visp-images-data is not installed";
+  auto d = loadDataset(dir);
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  EXPECT_EQ(d->info.layout, "visp-apriltag-benchmark");
+  ASSERT_GE(d->frames.size(), 4u);
+  for (const DatasetFrame& f : d->frames) {
+    ASSERT_TRUE(f.truth);
+    ASSERT_EQ(f.truth->markers.size(), 5u);
+    // The corners, reordered to TL, TR, BR, BL, are the projection of the tag's corners
+    // under its pose (file and poses agree within 1.5 px, the circle families being the loosest).
+    for (const MarkerTruth& m : f.truth->markers) {
+      const double h = 0.5 * m.side_m;
+      const double xm[4] = {-h, h, h, -h}, ym[4] = {h, h, -h, -h};
+      for (int c = 0; c < 4; ++c) {
+        const vpColVector X = m.cTm * vpColVector{xm[c], ym[c], 0.0, 1.0};
+        EXPECT_NEAR(m.corners[c].get_u(), 320.0 + 700.0 * X[0] / X[2], 1.5) << f.image << " id " << m.id;
+        EXPECT_NEAR(m.corners[c].get_v(), 240.0 + 700.0 * X[1] / X[2], 1.5) << f.image << " id " << m.id;
+      }
+    }
+  }
+}
+
+TEST(DatasetLoader, PlainFolderOfImagesHasNoTruth) {
+  TempDir tmp;
+  writeDataset(tmp.str("d"), 2);
+  auto d = loadDataset(tmp.str("d/images"));
+  ASSERT_TRUE(d.ok());
+  EXPECT_EQ(d->info.layout, "images");
+  ASSERT_EQ(d->frames.size(), 2u);
+  EXPECT_FALSE(d->frames[0].truth);
+}
+
+TEST(DatasetLoader, EmptyFolderIsAnError) {
+  TempDir tmp;
+  auto d = loadDataset(tmp.str());
+  ASSERT_FALSE(d.ok());
+  EXPECT_NE(d.error().message.find("no images"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace airground::datasets
