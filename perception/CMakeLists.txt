@@ -1,5 +1,14 @@
 add_library(airground_perception
+  src/apriltag_detector.cpp
+  src/camera_file.cpp
+  src/camera_model.cpp
+  src/frames.cpp
   src/marker_detector.cpp
+  src/marker_detector_factory.cpp
+  src/marker_dictionary.cpp
+  src/marker_fusion.cpp
+  src/marker_pose.cpp
+  src/opencv_aruco_detector.cpp
 )
 target_include_directories(airground_perception PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(airground_perception
@@ -8,6 +17,8 @@ target_link_libraries(airground_perception
 
 # The `airground detect` and `airground bench detect` subcommands.
 add_library(airground_perception_cli
+  cli/bench_detect_command.cpp
+  cli/detect_command.cpp
   cli/perception_commands.cpp
 )
 target_include_directories(airground_perception_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)

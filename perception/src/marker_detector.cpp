@@ -6,6 +6,7 @@ namespace airground::perception {
 
 bool MarkerDetector::detect(const vpImage<unsigned char>& I) {
   detections_ = detectMarkers(I);
+  if (pose_) addMarkerPoses(detections_, pose_->marker_side_m, pose_->camera, pose_->params);
   m_polygon.clear();
   m_message.clear();
   for (const MarkerDetection& d : detections_) {
@@ -14,6 +15,11 @@ bool MarkerDetector::detect(const vpImage<unsigned char>& I) {
   }
   m_nb_objects = detections_.size();
   return !detections_.empty();
+}
+
+void MarkerDetector::setPoseEstimation(const CameraModel& camera, double marker_side_m,
+                                       const MarkerPoseParams& params) {
+  pose_ = PoseSetup{camera, marker_side_m, params};
 }
 
 }  // namespace airground::perception

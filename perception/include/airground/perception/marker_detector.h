@@ -2,14 +2,18 @@
 // The interface every marker detector of this project implements (robust, OpenCV ArUco
 // baseline, AprilTag). It is a vpDetectorBase, so a ViSP user drives it the way they drive
 // vpDetectorAprilTag: detect(I), then getNbObjects(), getPolygon(i), getMessage(i), and
-// detections() for ids, refined corners and poses.
+// detections() for ids, refined corners and poses. After setPoseEstimation(camera, side),
+// every detect() also fills each detection's cMo, reprojection error and ambiguity.
 
+#include <optional>
 #include <vector>
 
 #include <visp3/core/vpImage.h>
 #include <visp3/detection/vpDetectorBase.h>
 
+#include "airground/perception/camera_model.h"
 #include "airground/perception/marker_detection.h"
+#include "airground/perception/marker_pose.h"
 
 namespace airground::perception {
 
@@ -24,12 +28,25 @@ public:
   /// The detections of the last detect() call.
   const std::vector<MarkerDetection>& detections() const { return detections_; }
 
+  /// From now on detect() estimates the pose CTM of each marker, of side `marker_side_m`
+  /// metres, seen by `camera` (see marker_pose.h).
+  void setPoseEstimation(const CameraModel& camera, double marker_side_m,
+                         const MarkerPoseParams& params = {});
+  /// detect() stops estimating poses.
+  void clearPoseEstimation() { pose_.reset(); }
+
 protected:
   /// The detector proper: called by detect() with the image; returns its detections.
   virtual std::vector<MarkerDetection> detectMarkers(const vpImage<unsigned char>& I) = 0;
 
 private:
+  struct PoseSetup {
+    CameraModel camera;
+    double marker_side_m = 0.0;
+    MarkerPoseParams params;
+  };
   std::vector<MarkerDetection> detections_;
+  std::optional<PoseSetup> pose_;
 };
 
 }  // namespace airground::perception

@@ -1,0 +1,165 @@
+#include "bench_detect_command.h"
+
+#include <cstdio>
+#include <iomanip>
+#include <map>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+#include <opencv2/aruco.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "airground/perception/marker_detector_factory.h"
+
+namespace airground::perception {
+namespace {
+
+struct BenchFrame {
+  std::string name;  ///< "320x240"
+  vpImage<unsigned char> image;
+  double marker_side_px = 0.0;
+};
+
+// A frame like the downward camera's: a textured floor, dark distractor blobs and a grid of
+// 4X4_50 markers with a white margin of 1.5 modules, slightly blurred and noisy. Markers are
+// 0.1 m seen from 1 m by a camera of focal 0.8·width px, so 25.6 px on 320×240.
+BenchFrame composeFrame(int width, int height, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  const double side = 0.08 * width;
+  const double module = side / 6.0;  // 4 data bits + 2 border bits
+  cv::Mat floor(height / 8 + 1, width / 8 + 1, CV_8UC1);
+  cv::theRNG().state = rng();  // cv::randu/randn draw from OpenCV's RNG: seed it from ours
+  cv::randu(floor, 90, 170);
+  cv::Mat image;
+  cv::resize(floor, image, cv::Size(width, height), 0, 0, cv::INTER_CUBIC);
+
+  std::uniform_real_distribution<double> u01(0.0, 1.0);
+  for (int k = 0; k < 12; ++k) {
+    const cv::Point centre(static_cast<int>(u01(rng) * width), static_cast<int>(u01(rng) * height));
+    cv::ellipse(image, centre, cv::Size(static_cast<int>(side * (0.2 + 0.4 * u01(rng))),
+                                        static_cast<int>(side * (0.2 + 0.4 * u01(rng)))),
+                u01(rng) * 180.0, 0, 360, cv::Scalar(25 + 30 * u01(rng)), cv::FILLED, cv::LINE_AA);
+  }
+
+  const cv::Ptr<cv::aruco::Dictionary> dictionary =
+      cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
+  const int side_px = static_cast<int>(std::lround(side));
+  const int margin_px = static_cast<int>(std::lround(1.5 * module));
+  const int pitch = side_px + 2 * margin_px + static_cast<int>(side);
+  int id = 0;
+  for (int y = margin_px + 4; y + side_px + 2 * margin_px < height; y += pitch) {
+    for (int x = margin_px + 4; x + side_px + 2 * margin_px < width; x += pitch) {
+      cv::Mat marker;
+      cv::aruco::drawMarker(dictionary, id++ % 50, side_px, marker, 1);
+      cv::rectangle(image, cv::Rect(x, y, side_px + 2 * margin_px, side_px + 2 * margin_px),
+                    cv::Scalar(235), cv::FILLED);
+      marker = marker * (200.0 / 255.0) + 30.0;  // print contrast: black 30, white 230
+      marker.copyTo(image(cv::Rect(x + margin_px, y + margin_px, side_px, side_px)));
+    }
+  }
+  cv::GaussianBlur(image, image, cv::Size(0, 0), 0.6);
+  cv::Mat noise(image.size(), CV_16SC1);
+  cv::randn(noise, 0, 2.0);
+  cv::Mat noisy;
+  image.convertTo(noisy, CV_16SC1);
+  noisy += noise;
+  noisy.convertTo(image, CV_8UC1);
+
+  BenchFrame frame;
+  frame.name = std::to_string(width) + "x" + std::to_string(height);
+  frame.marker_side_px = side;
+  frame.image.resize(static_cast<unsigned>(height), static_cast<unsigned>(width));
+  for (int r = 0; r < height; ++r)
+    std::copy(image.ptr<unsigned char>(r), image.ptr<unsigned char>(r) + width,
+              frame.image[static_cast<unsigned>(r)]);
+  return frame;
+}
+
+// Google Benchmark's console table, plus each run's time kept for the ratios.
+class RatioReporter : public benchmark::ConsoleReporter {
+public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& run : runs) {
+      if (run.error_occurred) continue;
+      ms_[run.benchmark_name()] = run.GetAdjustedRealTime();
+    }
+  }
+  const std::map<std::string, double>& milliseconds() const { return ms_; }
+
+private:
+  std::map<std::string, double> ms_;
+};
+
+}  // namespace
+
+int runBenchDetect(const BenchDetectOptions& options, std::ostream& out, std::ostream& err) {
+  const std::vector<BenchFrame> frames = {composeFrame(320, 240, options.seed),
+                                          composeFrame(640, 480, options.seed + 1)};
+  const std::vector<std::string> detectors = {"robust", "opencv"};
+  std::vector<std::unique_ptr<MarkerDetector>> owned;
+  for (const BenchFrame& frame : frames) {
+    for (const std::string& name : detectors) {
+      DetectorChoice choice;
+      choice.detector = name;
+      choice.dictionary = "4X4_50";
+      choice.expected_side_px = frame.marker_side_px;
+      auto made = makeMarkerDetector(choice);
+      if (!made) {
+        err << "airground bench detect: " << made.error().message << "\n";
+        continue;
+      }
+      MarkerDetector* detector = made->get();
+      owned.push_back(std::move(*made));
+      const vpImage<unsigned char>* image = &frame.image;
+      benchmark::RegisterBenchmark(("detect/" + name + "/" + frame.name).c_str(),
+                                   [detector, image](benchmark::State& state) {
+                                     for (auto _ : state) detector->detect(*image);
+                                     state.counters["markers"] = static_cast<double>(
+                                         detector->detections().size());
+                                   })
+          ->Unit(benchmark::kMillisecond)
+          ->MinTime(options.min_time_s);
+    }
+  }
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::ClearRegisteredBenchmarks();
+
+  const auto& ms = reporter.milliseconds();
+  out << "\nframe      robust_ms  opencv_ms  robust/opencv\n";
+  int status = 0;
+  for (const BenchFrame& frame : frames) {
+    const auto robust = ms.find("detect/robust/" + frame.name);
+    const auto opencv = ms.find("detect/opencv/" + frame.name);
+    out << std::left << std::setw(10) << frame.name << std::right << std::fixed
+        << std::setprecision(3);
+    out << std::setw(11);
+    if (robust != ms.end()) out << robust->second; else out << "n/a";
+    out << std::setw(11);
+    if (opencv != ms.end()) out << opencv->second; else out << "n/a";
+    out << std::setw(15);
+    if (robust != ms.end() && opencv != ms.end()) out << robust->second / opencv->second;
+    else out << "n/a";
+    out << "\n";
+    if (robust == ms.end() || opencv == ms.end()) status = 1;
+  }
+  return status;
+}
+
+void addBenchDetectCommand(CLI::App& bench, int& exit_code) {
+  auto options = std::make_shared<BenchDetectOptions>();
+  CLI::App* cmd = bench.add_subcommand(
+      "detect", "Time robust and opencv detectors on 320x240 and 640x480 frames (one thread)");
+  cmd->add_option("--min-time", options->min_time_s, "Minimum seconds per benchmark")
+      ->capture_default_str();
+  cmd->add_option("--seed", options->seed, "Seed of the composed frames")->capture_default_str();
+  cmd->callback([options, &exit_code] {
+    exit_code = runBenchDetect(*options, std::cout, std::cerr);
+  });
+}
+
+}  // namespace airground::perception

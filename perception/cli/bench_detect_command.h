@@ -1,0 +1,23 @@
+#pragma once
+// `airground bench detect`: Google Benchmark, one thread, times the robust detector and
+// OpenCV's baseline on the same 320×240 and 640×480 frames in one run, then prints both
+// times and the ratio robust/opencv per frame size (below 1: robust is faster).
+
+#include <cstdint>
+#include <ostream>
+
+#include <CLI/CLI.hpp>
+
+namespace airground::perception {
+
+struct BenchDetectOptions {
+  double min_time_s = 0.5;  ///< Google Benchmark's minimum time per benchmark
+  std::uint64_t seed = 1;   ///< seed of the composed frames
+};
+
+/// Runs the benchmarks; returns 0, or 1 when a detector cannot be built.
+int runBenchDetect(const BenchDetectOptions& options, std::ostream& out, std::ostream& err);
+
+void addBenchDetectCommand(CLI::App& bench, int& exit_code);
+
+}  // namespace airground::perception

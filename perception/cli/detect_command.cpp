@@ -1,0 +1,175 @@
+#include "detect_command.h"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <fstream>
+#include <memory>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "airground/perception/camera_file.h"
+#include "airground/perception/marker_detector_factory.h"
+#include "airground/perception/marker_pose.h"
+
+namespace airground::perception {
+namespace {
+
+// libpng prints its own diagnostics ("libpng error: Read Error") on stderr while OpenCV
+// decodes a corrupt PNG; our error is the one line, so fd 2 is muted for the decode.
+class MutedStderr {
+public:
+  MutedStderr() : saved_(::dup(STDERR_FILENO)) {
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (null >= 0) {
+      ::dup2(null, STDERR_FILENO);
+      ::close(null);
+    }
+  }
+  ~MutedStderr() {
+    if (saved_ >= 0) {
+      ::dup2(saved_, STDERR_FILENO);
+      ::close(saved_);
+    }
+  }
+  MutedStderr(const MutedStderr&) = delete;
+  MutedStderr& operator=(const MutedStderr&) = delete;
+
+private:
+  int saved_;
+};
+
+// Reads a grey image; errors name the file and say what is wrong with it.
+Result<vpImage<unsigned char>> readGreyImage(const std::string& path) {
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
+  if (!in) return makeError(path + ": cannot open image (missing or unreadable)");
+  if (in.tellg() == 0) return makeError(path + ": empty image file");
+  in.close();
+  cv::Mat mat;
+  try {
+    const MutedStderr mute;
+    mat = cv::imread(path, cv::IMREAD_GRAYSCALE);
+  } catch (const cv::Exception&) {
+    mat.release();
+  }
+  if (mat.empty()) return makeError(path + ": not a readable image (corrupt or unknown format)");
+  vpImage<unsigned char> I(static_cast<unsigned>(mat.rows), static_cast<unsigned>(mat.cols));
+  for (int r = 0; r < mat.rows; ++r)
+    std::copy(mat.ptr<unsigned char>(r), mat.ptr<unsigned char>(r) + mat.cols, I[r]);
+  return I;
+}
+
+nlohmann::json detectionJson(const MarkerDetection& d) {
+  nlohmann::json j;
+  j["id"] = d.id;
+  nlohmann::json corners = nlohmann::json::array();
+  for (const vpImagePoint& c : d.corners) corners.push_back({c.get_u(), c.get_v()});
+  j["corners"] = corners;
+  j["ambiguous"] = d.ambiguous;
+  if (d.cMo) {
+    const vpHomogeneousMatrix& M = *d.cMo;
+    j["pose"]["t"] = {M[0][3], M[1][3], M[2][3]};
+    nlohmann::json R = nlohmann::json::array();
+    for (unsigned r = 0; r < 3; ++r)
+      for (unsigned c = 0; c < 3; ++c) R.push_back(M[r][c]);
+    j["pose"]["R"] = R;
+    j["reprojection_error_px"] = d.reprojection_error_px;
+  }
+  return j;
+}
+
+}  // namespace
+
+int runDetect(const DetectOptions& options, std::ostream& out, std::ostream& err) {
+  const std::string prefix = "airground detect: ";
+  if (options.marker_size_m && !(*options.marker_size_m > 0.0)) {
+    err << prefix << "--marker-size must be positive\n";
+    return 2;
+  }
+  std::optional<CameraModel> camera;
+  if (!options.camera_file.empty()) {
+    const Result<CameraModel> read = readCameraFile(options.camera_file);
+    if (!read) {
+      err << prefix << read.error().message << "\n";
+      return 2;
+    }
+    camera = *read;
+  }
+
+  DetectorChoice choice;
+  choice.detector = options.detector;
+  choice.dictionary = options.dictionary;
+  if (options.marker_px) {
+    choice.expected_side_px = *options.marker_px;
+  } else if (options.altitude_m) {
+    if (!camera || !options.marker_size_m) {
+      err << prefix << "--altitude needs --camera and --marker-size (a = f·d/z)\n";
+      return 2;
+    }
+    const double f = 0.5 * (camera->intrinsics.get_px() + camera->intrinsics.get_py());
+    choice.expected_side_px = f * *options.marker_size_m / *options.altitude_m;
+  }
+  const auto detector = makeMarkerDetector(choice);
+  if (!detector) {
+    err << prefix << detector.error().message << "\n";
+    return 2;
+  }
+
+  int status = 0;
+  for (const std::string& path : options.images) {
+    const Result<vpImage<unsigned char>> image = readGreyImage(path);
+    if (!image) {
+      err << prefix << image.error().message << "\n";
+      status = 1;
+      continue;
+    }
+    if (camera && camera->width != 0 &&
+        (image->getWidth() != camera->width || image->getHeight() != camera->height)) {
+      err << prefix << path << ": image is " << image->getWidth() << "x" << image->getHeight()
+          << " but camera file " << options.camera_file << " is for " << camera->width << "x"
+          << camera->height << "\n";
+      status = 1;
+      continue;
+    }
+    const auto start = std::chrono::steady_clock::now();
+    (*detector)->detect(*image);
+    const auto stop = std::chrono::steady_clock::now();
+
+    std::vector<MarkerDetection> detections = (*detector)->detections();
+    if (camera && options.marker_size_m) addMarkerPoses(detections, *options.marker_size_m, *camera);
+
+    nlohmann::json line;
+    line["image"] = path;
+    line["ms"] = std::chrono::duration<double, std::milli>(stop - start).count();
+    line["detections"] = nlohmann::json::array();
+    for (const MarkerDetection& d : detections) line["detections"].push_back(detectionJson(d));
+    out << line.dump() << "\n" << std::flush;
+  }
+  return status;
+}
+
+void addDetectCommand(CLI::App& app, int& exit_code) {
+  auto options = std::make_shared<DetectOptions>();
+  CLI::App* cmd = app.add_subcommand("detect", "Detect fiducial markers in images (JSON lines)");
+  cmd->add_option("images", options->images, "Images to read (PNG, PGM, JPEG, …)")
+      ->required();
+  cmd->add_option("--detector", options->detector, "robust | opencv | apriltag")
+      ->check(CLI::IsMember({"robust", "opencv", "apriltag"}))
+      ->capture_default_str();
+  cmd->add_option("--dict", options->dictionary,
+                  "ArUco dictionary (4X4_50, …, ARUCO_ORIGINAL, APRILTAG_36h11) or dictionary "
+                  "file; AprilTag family for --detector apriltag [default: 4X4_50 / 36h11]");
+  cmd->add_option("--marker-size", options->marker_size_m, "Marker side in metres (for pose)");
+  cmd->add_option("--camera", options->camera_file,
+                  "Camera file: ViSP camera XML or OpenCV YAML (for pose)");
+  auto* altitude =
+      cmd->add_option("--altitude", options->altitude_m, "Camera height over the markers (m)");
+  auto* marker_px = cmd->add_option("--marker-px", options->marker_px,
+                                    "Expected marker side in pixels (instead of --altitude)");
+  altitude->excludes(marker_px);
+  cmd->callback([options, &exit_code] { exit_code = runDetect(*options, std::cout, std::cerr); });
+}
+
+}  // namespace airground::perception

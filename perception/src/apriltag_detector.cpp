@@ -1,0 +1,75 @@
+#include "airground/perception/apriltag_detector.h"
+
+#include <algorithm>
+#include <cctype>
+
+namespace airground::perception {
+namespace {
+
+struct NamedFamily {
+  const char* name;
+  vpDetectorAprilTag::vpAprilTagFamily family;
+};
+
+constexpr NamedFamily kFamilies[] = {
+    {"36h11", vpDetectorAprilTag::TAG_36h11},
+    {"36h10", vpDetectorAprilTag::TAG_36h10},
+    {"25h9", vpDetectorAprilTag::TAG_25h9},
+    {"25h7", vpDetectorAprilTag::TAG_25h7},
+    {"16h5", vpDetectorAprilTag::TAG_16h5},
+    {"circle21h7", vpDetectorAprilTag::TAG_CIRCLE21h7},
+#if defined(VISP_HAVE_APRILTAG_BIG_FAMILY)
+    {"circle49h12", vpDetectorAprilTag::TAG_CIRCLE49h12},
+    {"custom48h12", vpDetectorAprilTag::TAG_CUSTOM48h12},
+    {"standard41h12", vpDetectorAprilTag::TAG_STANDARD41h12},
+    {"standard52h13", vpDetectorAprilTag::TAG_STANDARD52h13},
+#endif
+};
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+}  // namespace
+
+Result<vpDetectorAprilTag::vpAprilTagFamily> aprilTagFamily(const std::string& name) {
+  std::string key = lower(name);
+  for (const char* prefix : {"tag_", "tag"}) {
+    if (key.rfind(prefix, 0) == 0) {
+      key = key.substr(std::string(prefix).size());
+      break;
+    }
+  }
+  for (const NamedFamily& f : kFamilies) {
+    if (key == f.name) return f.family;
+  }
+  return makeError("unknown AprilTag family '" + name +
+                   "' (expected 36h11, 25h9, 16h5, circle21h7, 36h10 or 25h7)");
+}
+
+AprilTagMarkerDetector::AprilTagMarkerDetector(vpDetectorAprilTag::vpAprilTagFamily family,
+                                               const AprilTagDetectorParams& params)
+    : detector_(family) {
+  detector_.setAprilTagQuadDecimate(params.quad_decimate);
+  detector_.setAprilTagQuadSigma(params.quad_sigma);
+  detector_.setAprilTagNbThreads(params.threads);
+}
+
+std::vector<MarkerDetection> AprilTagMarkerDetector::detectMarkers(
+    const vpImage<unsigned char>& I) {
+  detector_.detect(I);
+  const std::vector<int> ids = detector_.getTagsId();
+  const std::vector<std::vector<vpImagePoint>> corners = detector_.getTagsCorners();
+  std::vector<MarkerDetection> detections(ids.size());
+  for (size_t k = 0; k < ids.size(); ++k) {
+    detections[k].id = ids[k];
+    // The AprilTag library gives BL, BR, TR, TL of the tag (its frame: x right, y up, ViSP's
+    // default tag frame and ours); ours run TL, TR, BR, BL.
+    for (size_t c = 0; c < 4; ++c) detections[k].corners[c] = corners[k][3 - c];
+  }
+  return detections;
+}
+
+}  // namespace airground::perception

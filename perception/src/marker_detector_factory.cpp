@@ -1,0 +1,31 @@
+#include "airground/perception/marker_detector_factory.h"
+
+#include "airground/perception/apriltag_detector.h"
+#include "airground/perception/marker_dictionary.h"
+#include "airground/perception/opencv_aruco_detector.h"
+
+namespace airground::perception {
+
+Result<std::unique_ptr<MarkerDetector>> makeMarkerDetector(const DetectorChoice& choice) {
+  if (choice.detector == "apriltag") {
+    std::string family = choice.dictionary.empty() ? "36h11" : choice.dictionary;
+    for (const char* prefix : {"DICT_APRILTAG_", "APRILTAG_"}) {
+      if (family.rfind(prefix, 0) == 0) family = family.substr(std::string(prefix).size());
+    }
+    const auto f = aprilTagFamily(family);
+    if (!f) return f.error();
+    return std::unique_ptr<MarkerDetector>(std::make_unique<AprilTagMarkerDetector>(*f));
+  }
+  if (choice.detector != "robust" && choice.detector != "opencv")
+    return makeError("unknown detector '" + choice.detector +
+                     "' (expected robust, opencv or apriltag)");
+  const auto dictionary =
+      loadDictionary(choice.dictionary.empty() ? std::string("4X4_50") : choice.dictionary);
+  if (!dictionary) return dictionary.error();
+  if (choice.detector == "opencv")
+    return std::unique_ptr<MarkerDetector>(std::make_unique<OpenCvArucoDetector>(*dictionary));
+  // The robust pipeline lands on its own branch (robust_marker_detector.h).
+  return makeError("detector 'robust' is not built yet; use --detector opencv or apriltag");
+}
+
+}  // namespace airground::perception

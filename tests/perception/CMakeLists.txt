@@ -1,0 +1,13 @@
+add_executable(test_perception
+  apriltag_detector_test.cpp
+  camera_file_test.cpp
+  detect_command_test.cpp
+  frames_test.cpp
+  marker_dictionary_test.cpp
+  marker_fusion_test.cpp
+  marker_pose_test.cpp
+  opencv_aruco_detector_test.cpp
+)
+target_link_libraries(test_perception PRIVATE
+  airground_perception airground_perception_cli GTest::gtest_main airground_warnings)
+gtest_discover_tests(test_perception DISCOVERY_MODE PRE_TEST)

@@ -1,0 +1,162 @@
+// `airground detect` through its command function: JSON lines, and each bad input of the
+// issue (corrupt PNG, empty file, missing file, unknown dictionary, malformed camera file)
+// gives one error line naming it while the other images are still processed.
+
+#include "detect_command.h"
+
+#include <algorithm>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "airground/perception/marker_dictionary.h"
+#include "synthetic_marker_image.h"
+#include "temp_file.h"
+
+namespace airground::perception {
+namespace {
+
+class DetectCommand : public ::testing::Test {
+protected:
+  void SetUp() override {
+    const auto dictionary = predefinedDictionary("4X4_50");
+    ASSERT_TRUE(dictionary);
+    const test::DrawnMarkers drawn = test::drawMarkerGrid(**dictionary, {7, 9}, 64, 320, 240);
+    cv::Mat mat(240, 320, CV_8UC1, const_cast<unsigned char*>(drawn.image.bitmap));
+    good_ = ::testing::TempDir() + "detect_good.png";
+    cv::imwrite(good_, mat);
+  }
+
+  static std::vector<nlohmann::json> lines(const std::string& text) {
+    std::vector<nlohmann::json> out;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) out.push_back(nlohmann::json::parse(line));
+    return out;
+  }
+
+  static size_t lineCount(const std::string& text) {
+    return static_cast<size_t>(std::count(text.begin(), text.end(), '\n'));
+  }
+
+  int run(const DetectOptions& options) {
+    out_.str("");
+    err_.str("");
+    return runDetect(options, out_, err_);
+  }
+
+  std::string good_;
+  std::ostringstream out_;
+  std::ostringstream err_;
+};
+
+TEST_F(DetectCommand, PrintsOneJsonObjectPerImageWithIdsCornersAndTime) {
+  DetectOptions options;
+  options.images = {good_, good_};
+  options.detector = "opencv";
+  EXPECT_EQ(run(options), 0);
+  const auto objects = lines(out_.str());
+  ASSERT_EQ(objects.size(), 2u);
+  EXPECT_EQ(objects[0]["image"], good_);
+  EXPECT_GE(objects[0]["ms"].get<double>(), 0.0);
+  ASSERT_EQ(objects[0]["detections"].size(), 2u);
+  const auto& d = objects[0]["detections"][0];
+  EXPECT_TRUE(d["id"] == 7 || d["id"] == 9);
+  EXPECT_EQ(d["corners"].size(), 4u);
+  EXPECT_FALSE(d.contains("pose"));  // no camera given
+  EXPECT_TRUE(err_.str().empty());
+}
+
+TEST_F(DetectCommand, GivesPosesWithCameraAndMarkerSize) {
+  const std::string camera = ::testing::TempDir() + "detect_camera.yml";
+  {
+    cv::FileStorage fs(camera, cv::FileStorage::WRITE);
+    fs << "camera_matrix" << cv::Mat(cv::Matx33d(640, 0, 159.5, 0, 640, 119.5, 0, 0, 1));
+  }
+  DetectOptions options;
+  options.images = {good_};
+  options.detector = "opencv";
+  options.camera_file = camera;
+  options.marker_size_m = 0.1;
+  EXPECT_EQ(run(options), 0) << err_.str();
+  const auto objects = lines(out_.str());
+  ASSERT_EQ(objects.size(), 1u);
+  const auto& pose = objects[0]["detections"][0]["pose"];
+  ASSERT_EQ(pose["t"].size(), 3u);
+  ASSERT_EQ(pose["R"].size(), 9u);
+  EXPECT_NEAR(pose["t"][2].get<double>(), 1.0, 0.03);
+}
+
+TEST_F(DetectCommand, CorruptPngIsNamedAndTheNextImageStillProcessed) {
+  // A PNG signature followed by garbage.
+  const std::string corrupt = test::writeTempFile("corrupt.png", std::string("\x89PNG\r\n\x1a\n", 8) + "garbage");
+  DetectOptions options;
+  options.images = {corrupt, good_};
+  options.detector = "opencv";
+  EXPECT_NE(run(options), 0);
+  EXPECT_EQ(lineCount(err_.str()), 1u);
+  EXPECT_NE(err_.str().find(corrupt), std::string::npos);
+  ASSERT_EQ(lines(out_.str()).size(), 1u);
+  EXPECT_EQ(lines(out_.str())[0]["image"], good_);
+}
+
+TEST_F(DetectCommand, EmptyFileIsNamedAndTheNextImageStillProcessed) {
+  const std::string empty = test::writeTempFile("empty.png", "");
+  DetectOptions options;
+  options.images = {empty, good_};
+  options.detector = "opencv";
+  EXPECT_NE(run(options), 0);
+  EXPECT_EQ(lineCount(err_.str()), 1u);
+  EXPECT_NE(err_.str().find(empty), std::string::npos);
+  EXPECT_NE(err_.str().find("empty"), std::string::npos);
+  EXPECT_EQ(lines(out_.str()).size(), 1u);
+}
+
+TEST_F(DetectCommand, MissingFileIsNamedAndTheOtherImagesStillProcessed) {
+  const std::string missing = ::testing::TempDir() + "does_not_exist.png";
+  DetectOptions options;
+  options.images = {good_, missing, good_};
+  options.detector = "opencv";
+  EXPECT_NE(run(options), 0);
+  EXPECT_EQ(lineCount(err_.str()), 1u);
+  EXPECT_NE(err_.str().find(missing), std::string::npos);
+  EXPECT_EQ(lines(out_.str()).size(), 2u);
+}
+
+TEST_F(DetectCommand, UnknownDictionaryIsNamed) {
+  DetectOptions options;
+  options.images = {good_};
+  options.detector = "opencv";
+  options.dictionary = "4X4_77";
+  EXPECT_NE(run(options), 0);
+  EXPECT_EQ(lineCount(err_.str()), 1u);
+  EXPECT_NE(err_.str().find("4X4_77"), std::string::npos);
+  EXPECT_TRUE(out_.str().empty());
+}
+
+TEST_F(DetectCommand, MalformedCameraFileIsNamed) {
+  const std::string camera = test::writeTempFile("bad_camera.xml", "<root><camera><px>abc</px></root");
+  DetectOptions options;
+  options.images = {good_};
+  options.detector = "opencv";
+  options.camera_file = camera;
+  options.marker_size_m = 0.1;
+  EXPECT_NE(run(options), 0);
+  EXPECT_EQ(lineCount(err_.str()), 1u);
+  EXPECT_NE(err_.str().find(camera), std::string::npos);
+}
+
+TEST_F(DetectCommand, AltitudeWithoutCameraIsAnErrorNamingTheOption) {
+  DetectOptions options;
+  options.images = {good_};
+  options.detector = "opencv";
+  options.altitude_m = 1.0;
+  EXPECT_NE(run(options), 0);
+  EXPECT_NE(err_.str().find("--altitude"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace airground::perception
