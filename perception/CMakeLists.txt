@@ -4,11 +4,15 @@ add_library(airground_perception
   src/camera_model.cpp
   src/frames.cpp
   src/marker_detector.cpp
+  src/candidate_detector.cpp
+  src/corner_refiner.cpp
+  src/marker_decoder.cpp
   src/marker_detector_factory.cpp
   src/marker_dictionary.cpp
   src/marker_fusion.cpp
   src/marker_pose.cpp
   src/opencv_aruco_detector.cpp
+  src/robust_marker_detector.cpp
 )
 target_include_directories(airground_perception PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(airground_perception

@@ -1,8 +1,11 @@
 #include "airground/perception/marker_detector_factory.h"
 
+#include <utility>
+
 #include "airground/perception/apriltag_detector.h"
 #include "airground/perception/marker_dictionary.h"
 #include "airground/perception/opencv_aruco_detector.h"
+#include "airground/perception/robust_marker_detector.h"
 
 namespace airground::perception {
 
@@ -24,8 +27,16 @@ Result<std::unique_ptr<MarkerDetector>> makeMarkerDetector(const DetectorChoice&
   if (!dictionary) return dictionary.error();
   if (choice.detector == "opencv")
     return std::unique_ptr<MarkerDetector>(std::make_unique<OpenCvArucoDetector>(*dictionary));
-  // The robust pipeline lands on its own branch (robust_marker_detector.h).
-  return makeError("detector 'robust' is not built yet; use --detector opencv or apriltag");
+  RobustMarkerDetectorParams params;
+  params.dictionary = *dictionary;
+  // A known side a = f·d/z is the one-scale range [a, a]; otherwise the default range.
+  if (choice.expected_side_px) {
+    params.side_range_px = {*choice.expected_side_px, *choice.expected_side_px};
+  }
+  auto robust = RobustMarkerDetector::create(std::move(params));
+  if (!robust) return robust.error();
+  return std::unique_ptr<MarkerDetector>(
+      std::make_unique<RobustMarkerDetector>(std::move(*robust)));
 }
 
 }  // namespace airground::perception
