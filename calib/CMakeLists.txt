@@ -1,3 +1,12 @@
-# airground_calib: see DESIGN.md. Placeholder until its issue lands.
-add_library(airground_calib INTERFACE)
-target_include_directories(airground_calib INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# airground_calib: intrinsic calibration, camera-to-body (hand-eye) calibration,
+# calibration-file I/O and the synthetic calibration data they are validated on.
+add_library(airground_calib
+  src/calibration_pattern.cpp
+  src/pattern_detector.cpp
+  src/pinhole_camera.cpp
+  src/calibration_target_renderer.cpp
+)
+target_include_directories(airground_calib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(airground_calib
+  PUBLIC airground_perception airground_core airground_visp airground_opencv
+  PRIVATE yaml-cpp airground_warnings)

@@ -1,0 +1,56 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "airground/calib/calibration_target_renderer.h"
+#include "airground/calib/pattern_detector.h"
+
+namespace airground::calib {
+namespace {
+
+PinholeCamera testCamera() {
+  PinholeCamera camera;
+  camera.K = cv::Matx33d(600.0, 0, 322.5, 0, 596.0, 238.5, 0, 0, 1);
+  camera.distortion = {-0.12, 0, 0, 0, 0};
+  camera.image_size = {640, 480};
+  return camera;
+}
+
+double rmsError(const std::vector<cv::Point2f>& found, const std::vector<cv::Point2d>& truth) {
+  double sum = 0.0;
+  for (size_t k = 0; k < found.size(); ++k) {
+    const cv::Point2d e = cv::Point2d(found[k]) - truth[k];
+    sum += e.dot(e);
+  }
+  return std::sqrt(sum / static_cast<double>(found.size()));
+}
+
+class PatternDetection : public ::testing::TestWithParam<PatternKind> {};
+
+TEST_P(PatternDetection, FindsRenderedPatternPointsWithinATenthOfAPixelRms) {
+  PatternSpec spec;
+  spec.kind = GetParam();
+  if (spec.kind == PatternKind::circles) { spec.cols = 7; spec.rows = 5; }
+  if (spec.kind == PatternKind::charuco) { spec.cols = 8; spec.rows = 6; spec.marker_m = 0.022; }
+  ASSERT_TRUE(validatePattern(spec).ok());
+  const PinholeCamera camera = testCamera();
+  std::mt19937_64 rng(7);
+  const auto poses = sampleTargetPoses(spec, camera, 3, rng);
+  ASSERT_EQ(poses.size(), 3u);
+  CalibrationTargetRenderer renderer(spec, camera);
+  for (const auto& cTo : poses) {
+    const cv::Mat image = renderer.render(cTo, {}, rng);
+    const PatternObservation observation = detectPattern(image, spec);
+    ASSERT_TRUE(observation.found) << observation.reason;
+    const auto truth = camera.project(observation.object_points, cTo);
+    EXPECT_LT(rmsError(observation.image_points, truth), 0.1);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllPatterns, PatternDetection,
+                         ::testing::Values(PatternKind::chessboard, PatternKind::circles,
+                                           PatternKind::charuco));
+
+}  // namespace
+}  // namespace airground::calib
