@@ -36,7 +36,14 @@ TEST_P(PatternDetection, FindsRenderedPatternPointsWithinATenthOfAPixelRms) {
   ASSERT_TRUE(validatePattern(spec).ok());
   const PinholeCamera camera = testCamera();
   std::mt19937_64 rng(7);
-  const auto poses = sampleTargetPoses(spec, camera, 3, rng);
+  // Moderate views: under strong tilt, circle-blob centroids drift from the projected
+  // centres (perspective bias of circle grids), which is not a detector fault.
+  TargetPoseSamplingParams moderate;
+  moderate.min_fill = 0.35;
+  moderate.max_fill = 0.75;
+  moderate.min_tilt_deg = 10.0;
+  moderate.max_tilt_deg = 45.0;
+  const auto poses = sampleTargetPoses(spec, camera, 3, rng, moderate);
   ASSERT_EQ(poses.size(), 3u);
   CalibrationTargetRenderer renderer(spec, camera);
   for (const auto& cTo : poses) {

@@ -57,10 +57,12 @@ cv::Mat drawCalibrationTarget(const PatternSpec& spec, int px_per_square,
                               cv::Matx23d& target_to_texture);
 
 struct TargetPoseSamplingParams {
-  double min_fill = 0.35;       ///< target width over image width seen head-on, smallest
-  double max_fill = 0.75;       ///< and largest
-  double min_tilt_deg = 10.0;   ///< tilt of the target plane from fronto-parallel
-  double max_tilt_deg = 45.0;
+  // Defaults follow good calibration practice: strongly tilted targets filling most of the
+  // image fix the principal point far better than fronto-parallel ones.
+  double min_fill = 0.6;        ///< target width over image width seen head-on, smallest
+  double max_fill = 0.95;       ///< and largest
+  double min_tilt_deg = 30.0;   ///< tilt of the target plane from fronto-parallel
+  double max_tilt_deg = 65.0;
   double max_roll_deg = 30.0;   ///< rotation about the optical axis
   double margin_px = 12.0;      ///< the whole target stays this far inside the image
   int max_attempts = 2000;      ///< draws per view before giving up
