@@ -7,6 +7,7 @@ add_library(airground_calib
   src/calibration_target_renderer.cpp
   src/intrinsic_calibration.cpp
   src/synthetic_calibration.cpp
+  src/hand_eye_calibration.cpp
 )
 target_include_directories(airground_calib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(airground_calib

@@ -82,10 +82,12 @@ std::vector<SyntheticPosePair> makeSyntheticPosePairs(const SyntheticPosePairsPa
       case SyntheticMotion::general:
         roll = uniform(-tilt, tilt);
         pitch = uniform(-tilt, tilt);
-        yaw = uniform(-M_PI, M_PI);
+        yaw = uniform(-vpMath::rad(params.max_yaw_deg), vpMath::rad(params.max_yaw_deg));
         break;
       case SyntheticMotion::pure_translation: break;
-      case SyntheticMotion::yaw_only: yaw = uniform(-M_PI, M_PI); break;
+      case SyntheticMotion::yaw_only:
+        yaw = uniform(-vpMath::rad(params.max_yaw_deg), vpMath::rad(params.max_yaw_deg));
+        break;
     }
     const vpRotationMatrix iRb(vpRxyzVector(roll, pitch, yaw));
     // Place the camera above the target, then the body from the camera.

@@ -57,7 +57,10 @@ struct SyntheticPosePairsParams {
   double min_height_m = 0.9;         ///< camera above the target
   double max_height_m = 1.4;
   double horizontal_spread_m = 0.15;
-  double max_tilt_deg = 25.0;        ///< roll and pitch
+  double max_tilt_deg = 40.0;        ///< roll and pitch (the body tilted by hand)
+  /// Yaw range (±). Relative rotations near 180° break the Tsai, Horaud and Daniilidis
+  /// parameterisations OpenCV uses (ViSP's and Park's are fine), so keep them apart.
+  double max_yaw_deg = 60.0;
   double translation_noise_m = 0.0;  ///< σ per axis, on ITB and on CTO
   double rotation_noise_deg = 0.0;   ///< σ per axis of the rotation vector, on ITB and CTO
   SyntheticPosePairsParams();

@@ -1,0 +1,73 @@
+#pragma once
+// Camera-to-body (hand-eye, eye-in-hand) calibration: from pairs of a body pose ITB (motion
+// capture) and the pose CTO of a target fixed in I, the constant BTC such that
+// ITO = ITB · BTC · CTO is the same for every pair. Solved with ViSP's
+// vpHandEyeCalibration and cross-checked against OpenCV's calibrateHandEye methods.
+
+#include <string>
+#include <vector>
+
+#include <visp3/core/vpHomogeneousMatrix.h>
+
+#include "airground/core/result.h"
+
+namespace airground::calib {
+
+struct HandEyePair {
+  std::string name;  ///< for reports ("pair 3", the image file, ...)
+  vpHomogeneousMatrix iTb;
+  vpHomogeneousMatrix cTo;
+};
+
+struct HandEyeParams {
+  /// Fewer pairs is an error: two relative motions with distinct rotation axes need three.
+  int min_pairs = 3;
+  /// Below this largest relative rotation the motions are pure translation (BTC's rotation
+  /// is not determined), degrees.
+  double min_rotation_deg = 5.0;
+  /// Below this spread of the relative rotation axes (sqrt of the ratio of the second to
+  /// the first eigenvalue of Σ θ²·a·aᵀ) the rotations share one axis, and BTC's translation
+  /// along it is not determined.
+  double min_axis_spread = 0.1;
+};
+
+/// How far one pair is from the consensus: ITB·BTC·CTO against the mean ITO.
+struct PairResidual {
+  std::string name;
+  double translation_m = 0.0;
+  double rotation_deg = 0.0;
+};
+
+/// Another solver's BTC and how far it is from ViSP's.
+struct HandEyeCrossCheck {
+  std::string method;  ///< "opencv-tsai", "opencv-park", "opencv-horaud", "opencv-daniilidis"
+  vpHomogeneousMatrix bTc;
+  double translation_diff_m = 0.0;
+  double rotation_diff_deg = 0.0;
+};
+
+struct HandEyeCalibration {
+  vpHomogeneousMatrix bTc;  ///< ViSP's estimate
+  vpHomogeneousMatrix iTo;  ///< the target's mean pose in I under bTc
+  std::vector<PairResidual> residuals;
+  double rms_translation_m = 0.0;
+  double rms_rotation_deg = 0.0;
+  std::vector<HandEyeCrossCheck> cross_checks;
+  /// Empty when the motions determine BTC; otherwise one sentence per problem.
+  std::vector<std::string> degeneracies;
+};
+
+/// Problems of the motion set that leave BTC undetermined (see HandEyeParams).
+std::vector<std::string> motionDegeneracies(const std::vector<HandEyePair>& pairs,
+                                            const HandEyeParams& params = {});
+
+/// Errors: fewer pairs than params.min_pairs, or ViSP's solver failing. A degenerate set is
+/// solved anyway and reported in `degeneracies`.
+Result<HandEyeCalibration> calibrateHandEye(const std::vector<HandEyePair>& pairs,
+                                            const HandEyeParams& params = {});
+
+/// Translation distance (m) and rotation angle (deg) between two poses.
+double translationDistance(const vpHomogeneousMatrix& a, const vpHomogeneousMatrix& b);
+double rotationAngleDeg(const vpHomogeneousMatrix& a, const vpHomogeneousMatrix& b);
+
+}  // namespace airground::calib
