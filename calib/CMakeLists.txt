@@ -8,6 +8,9 @@ add_library(airground_calib
   src/intrinsic_calibration.cpp
   src/synthetic_calibration.cpp
   src/hand_eye_calibration.cpp
+  src/yaml_pose.cpp
+  src/extrinsics_file.cpp
+  src/pose_pairs_file.cpp
 )
 target_include_directories(airground_calib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(airground_calib

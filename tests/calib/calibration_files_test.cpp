@@ -1,0 +1,105 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "airground/calib/extrinsics_file.h"
+#include "airground/calib/pose_pairs_file.h"
+
+namespace airground::calib {
+namespace {
+
+std::string tempPath(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / "airground_calib_test";
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+std::string writeText(const std::string& name, const std::string& text) {
+  const std::string path = tempPath(name);
+  std::ofstream(path) << text;
+  return path;
+}
+
+const vpHomogeneousMatrix kAwkwardPose(0.0812345678901234, -0.0234567890123456, -0.0613,
+                                       0.1234567, -3.0123456, 0.0298765);
+
+TEST(ExtrinsicsFile, RoundTripsTheMatrixBitForBit) {
+  CameraExtrinsics written;
+  written.bTc = kAwkwardPose;
+  written.provenance = ExtrinsicsProvenance{"visp-hand-eye", 10, 0.0021, 0.13};
+  const std::string path = tempPath("extrinsics.yaml");
+  ASSERT_TRUE(writeExtrinsicsFile(path, written).ok());
+  const auto read = readExtrinsicsFile(path);
+  ASSERT_TRUE(read.ok()) << read.error().message;
+  for (unsigned r = 0; r < 4; ++r) {
+    for (unsigned c = 0; c < 4; ++c) EXPECT_EQ(read->bTc[r][c], written.bTc[r][c]) << r << "," << c;
+  }
+  ASSERT_TRUE(read->provenance.has_value());
+  EXPECT_EQ(read->provenance->pairs, 10);
+  EXPECT_EQ(read->provenance->rms_translation_m, 0.0021);
+}
+
+TEST(ExtrinsicsFile, AcceptsTranslationAndQuaternionWithoutMatrix) {
+  const std::string path = writeText("extrinsics_quaternion.yaml",
+                                     "format: airground-extrinsics\nversion: 1\nBTC:\n"
+                                     "  translation_m: [0.1, 0.2, 0.3]\n  quaternion_wxyz: [0, 1, 0, 0]\n");
+  const auto read = readExtrinsicsFile(path);
+  ASSERT_TRUE(read.ok()) << read.error().message;
+  EXPECT_DOUBLE_EQ(read->bTc[1][1], -1.0);
+  EXPECT_DOUBLE_EQ(read->bTc[2][3], 0.3);
+}
+
+TEST(ExtrinsicsFile, MissingFileIsAnErrorNamingIt) {
+  const auto read = readExtrinsicsFile("/nonexistent/extrinsics.yaml");
+  ASSERT_FALSE(read.ok());
+  EXPECT_NE(read.error().message.find("/nonexistent/extrinsics.yaml"), std::string::npos);
+}
+
+TEST(ExtrinsicsFile, NonUnitQuaternionIsAnErrorNamingTheField) {
+  const std::string path = writeText("extrinsics_bad.yaml",
+                                     "format: airground-extrinsics\nversion: 1\nBTC:\n"
+                                     "  translation_m: [0.1, 0.2, 0.3]\n  quaternion_wxyz: [1, 1, 0, 0]\n");
+  const auto read = readExtrinsicsFile(path);
+  ASSERT_FALSE(read.ok());
+  EXPECT_NE(read.error().message.find("BTC.quaternion_wxyz"), std::string::npos);
+}
+
+TEST(PosePairsFile, RoundTripsPosesAndResolvesImagePaths) {
+  PosePairsFile written;
+  written.camera = "camera.xml";
+  written.target = PatternSpec{};
+  written.pairs.push_back({"a", kAwkwardPose, kAwkwardPose.inverse(), ""});
+  written.pairs.push_back({"b", kAwkwardPose, std::nullopt, "images/b.png"});
+  const std::string path = tempPath("pairs.yaml");
+  ASSERT_TRUE(writePosePairsFile(path, written).ok());
+  const auto read = readPosePairsFile(path);
+  ASSERT_TRUE(read.ok()) << read.error().message;
+  ASSERT_EQ(read->pairs.size(), 2u);
+  for (unsigned r = 0; r < 3; ++r) {
+    for (unsigned c = 0; c < 4; ++c) EXPECT_EQ((*read->pairs[0].cTo)[r][c], kAwkwardPose.inverse()[r][c]);
+  }
+  EXPECT_EQ(read->pairs[1].image, tempPath("images/b.png"));
+  EXPECT_EQ(read->camera, tempPath("camera.xml"));
+}
+
+TEST(PosePairsFile, MalformedPoseIsAnErrorNamingThePairAndField) {
+  const std::string path = writeText("pairs_bad.yaml",
+                                     "format: airground-pose-pairs\nversion: 1\npairs:\n"
+                                     "  - ITB: {translation_m: [0, 0, 1], quaternion_wxyz: [1, 0, 0, 0]}\n"
+                                     "    CTO: {translation_m: [0, 0], quaternion_wxyz: [1, 0, 0, 0]}\n");
+  const auto read = readPosePairsFile(path);
+  ASSERT_FALSE(read.ok());
+  EXPECT_NE(read.error().message.find("pairs[0]"), std::string::npos) << read.error().message;
+  EXPECT_NE(read.error().message.find("CTO.translation_m"), std::string::npos) << read.error().message;
+}
+
+TEST(PosePairsFile, NotYamlIsAnErrorWithTheLine) {
+  const std::string path = writeText("pairs_garbage.yaml", "format: [unclosed\n");
+  const auto read = readPosePairsFile(path);
+  ASSERT_FALSE(read.ok());
+  EXPECT_NE(read.error().message.find("not valid YAML"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace airground::calib
