@@ -2,3 +2,4 @@
 add_subdirectory(core)
 add_subdirectory(datasets)
 add_subdirectory(perception)
+add_subdirectory(calib)
