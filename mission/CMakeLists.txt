@@ -1,6 +1,13 @@
-# airground_mission: messages, bus, nodes, allocator, the twin (lands with the mission issue).
-add_library(airground_mission INTERFACE)
-target_include_directories(airground_mission INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# airground_mission: messages, bus, scheduler, nodes, allocator, the twin.
+add_library(airground_mission
+  src/messages.cpp
+  src/in_process_bus.cpp
+  src/scheduler.cpp
+)
+target_include_directories(airground_mission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(airground_mission
+  PUBLIC airground_core Eigen3::Eigen
+  PRIVATE airground_warnings)
 
 # The one program: every library's subcommands wired together.
 add_executable(airground app/main.cpp)

@@ -1,0 +1,149 @@
+#pragma once
+// The typed messages the mission's nodes exchange. They are plain structs of fixed-size
+// numbers, strings and vectors (no pointers, no Eigen, no ViSP), so each maps one to one
+// onto an IDL struct: on DDS the type `Foo` here is `airground::msg::dds_::Foo_`, which
+// ROS 2 tools read like any ROS message. Field names follow ROS conventions
+// (geometry_msgs, sensor_msgs) where one exists.
+//
+// Units are SI; poses and positions are in the inertial frame I unless a field says
+// otherwise; quaternions are Hamilton (w, x, y, z). Every message carries the simulated
+// (or wall) time it refers to, `stamp_ns`, in nanoseconds since the mission start.
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace airground::mission {
+
+/// Time in nanoseconds since the mission start (integer, so periods never drift).
+using TimeNs = std::int64_t;
+
+constexpr TimeNs kNanosecondsPerSecond = 1'000'000'000;
+inline double toSeconds(TimeNs t) { return static_cast<double>(t) * 1e-9; }
+
+struct Vector3 {
+  double x = 0.0;
+  double y = 0.0;
+  double z = 0.0;
+};
+
+/// Hamilton quaternion (w, x, y, z); identity by default.
+struct Quaternion {
+  double w = 1.0;
+  double x = 0.0;
+  double y = 0.0;
+  double z = 0.0;
+};
+
+/// A robot's pose ITB as motion capture measures it (noise included), with its velocity.
+struct RobotPose {
+  TimeNs stamp_ns = 0;
+  std::string robot;  ///< "uav", "ugv0", "ugv1", ...
+  Vector3 position;
+  Quaternion orientation;
+  Vector3 linear_velocity;   ///< in I
+  Vector3 angular_velocity;  ///< in B
+};
+
+/// A planar 360° LiDAR scan in the robot's body frame (sensor_msgs/LaserScan layout):
+/// ray k points at angle_min + k·angle_increment about z; a range outside
+/// [range_min, range_max] means nothing was hit.
+struct LidarScan {
+  TimeNs stamp_ns = 0;
+  std::string robot;
+  double angle_min = 0.0;
+  double angle_increment = 0.0;
+  double range_min = 0.0;
+  double range_max = 0.0;
+  std::vector<float> ranges;
+};
+
+/// One grey image from a robot's camera (sensor_msgs/Image with encoding "mono8"):
+/// row-major, `step` bytes per row.
+struct CameraFrame {
+  TimeNs stamp_ns = 0;
+  std::string robot;
+  std::uint32_t width = 0;
+  std::uint32_t height = 0;
+  std::uint32_t step = 0;
+  std::vector<std::uint8_t> data;
+};
+
+/// The quadrotor's inputs (paper eq. 1–3): total thrust along body z and body torques.
+struct ActuatorCommand {
+  TimeNs stamp_ns = 0;
+  std::string robot;
+  double thrust = 0.0;  ///< N
+  Vector3 torque;       ///< N·m, in B
+};
+
+/// A ground robot's inputs (unicycle, paper eq. 4).
+struct VelocityCommand {
+  TimeNs stamp_ns = 0;
+  std::string robot;
+  double linear = 0.0;   ///< m/s along body x
+  double angular = 0.0;  ///< rad/s about body z
+};
+
+/// One marker seen in one camera frame, its position already in I (paper eq. 8).
+struct TargetObservation {
+  TimeNs stamp_ns = 0;
+  std::string robot;     ///< the observer
+  std::int32_t marker_id = -1;
+  Vector3 position;      ///< ITM translation
+  double reprojection_error_px = 0.0;
+};
+
+/// A target as fused from every observation of its marker.
+struct Target {
+  std::int32_t marker_id = -1;
+  Vector3 position;  ///< mean of the observations
+  std::uint32_t observation_count = 0;
+};
+
+/// The targets found so far (the UAV republishes it whenever it changes).
+struct TargetList {
+  TimeNs stamp_ns = 0;
+  std::vector<Target> targets;
+};
+
+/// The task given to one ground robot by one allocation round. target_id = -1 means
+/// "no task: stop". `round` increases with every allocation so a robot can ignore stale ones.
+struct Assignment {
+  TimeNs stamp_ns = 0;
+  std::uint32_t round = 0;
+  std::string robot;
+  std::int32_t target_id = -1;
+  Vector3 goal;
+};
+
+/// A ground robot came within the reach radius of its assigned target.
+struct ReachedEvent {
+  TimeNs stamp_ns = 0;
+  std::string robot;
+  std::int32_t target_id = -1;
+  Vector3 position;  ///< where the robot was when it reached
+};
+
+/// The phases of the mission (paper section III), in the order they happen.
+enum class Phase : std::uint8_t {
+  kIdle = 0,
+  kTakeOff,
+  kCoverage,
+  kToCentroid,
+  kReaching,
+  kLanding,
+  kDone,
+};
+
+/// Announced by the UAV on every phase change; `end_reason` is set with kDone.
+struct MissionPhase {
+  TimeNs stamp_ns = 0;
+  Phase phase = Phase::kIdle;
+  std::string end_reason;
+};
+
+/// Lower-case name of a phase, as logs and summary.json write it.
+const char* phaseName(Phase phase);
+
+}  // namespace airground::mission

@@ -1,0 +1,52 @@
+#pragma once
+// Steps the nodes of the twin on one simulated clock. Each task runs at its own rate
+// (dynamics ≥ 500 Hz, motion capture 100 Hz, camera 15 Hz, planners 10–20 Hz); tasks due
+// at the same instant run in the order they were added; after each step the bus delivers
+// what that step published, so the next task already sees it. Time is integer
+// nanoseconds and tick k of a task is at llround(k·1e9/rate), so no period drifts and the
+// run is the same on every call with the same inputs.
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "airground/mission/in_process_bus.h"
+#include "airground/mission/node.h"
+
+namespace airground::mission {
+
+class Scheduler {
+public:
+  explicit Scheduler(InProcessBus& bus) : bus_(bus) {}
+
+  /// Adds a task; fails (returns false) on a rate that is not positive and finite.
+  bool add(PeriodicTask task);
+  /// Adds every task of a node, in the node's order.
+  bool add(Node& node);
+
+  /// Runs every task due at times ≤ end, in time order; between two instants it calls
+  /// `stop()` and returns early when it answers true. Returns the time reached (the
+  /// last instant stepped, or `end` if nothing was due after it).
+  TimeNs runUntil(TimeNs end, const std::function<bool()>& stop = {});
+
+  TimeNs now() const { return now_; }
+  /// How many times each task has been stepped, in the order tasks were added.
+  std::vector<std::uint64_t> stepCounts() const;
+  std::vector<std::string> taskNames() const;
+
+private:
+  struct Entry {
+    PeriodicTask task;
+    std::uint64_t tick = 0;  ///< ticks done; the next is due at tickTime(tick)
+    TimeNs due = 0;
+  };
+  static TimeNs tickTime(std::uint64_t k, double rate_hz);
+
+  InProcessBus& bus_;
+  std::vector<Entry> entries_;
+  TimeNs now_ = 0;
+};
+
+}  // namespace airground::mission
