@@ -3,16 +3,30 @@ add_library(airground_mission
   src/messages.cpp
   src/in_process_bus.cpp
   src/scheduler.cpp
+  src/task_allocator.cpp
+  src/greedy_allocator.cpp
+  src/hungarian_allocator.cpp
 )
 target_include_directories(airground_mission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(airground_mission
   PUBLIC airground_core Eigen3::Eigen
   PRIVATE airground_warnings)
 
+# The `airground mission` and `airground bench allocation` subcommands.
+add_library(airground_mission_cli
+  cli/mission_commands.cpp
+  cli/allocation_bench.cpp
+)
+target_include_directories(airground_mission_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(airground_mission_cli
+  PUBLIC airground_mission CLI11::CLI11
+  PRIVATE nlohmann_json::nlohmann_json benchmark::benchmark airground_warnings)
+
 # The one program: every library's subcommands wired together.
 add_executable(airground app/main.cpp)
 target_compile_definitions(airground PRIVATE AIRGROUND_VERSION="${PROJECT_VERSION}")
 target_link_libraries(airground PRIVATE
   airground_perception_cli
+  airground_mission_cli
   CLI11::CLI11 airground_warnings)
 set_target_properties(airground PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
