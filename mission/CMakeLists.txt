@@ -6,11 +6,13 @@ add_library(airground_mission
   src/task_allocator.cpp
   src/greedy_allocator.cpp
   src/hungarian_allocator.cpp
+  src/world.cpp
+  src/world_file.cpp
 )
 target_include_directories(airground_mission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(airground_mission
   PUBLIC airground_core Eigen3::Eigen
-  PRIVATE airground_warnings)
+  PRIVATE yaml-cpp airground_warnings)
 
 # The `airground mission` and `airground bench allocation` subcommands.
 add_library(airground_mission_cli

@@ -2,6 +2,8 @@ add_executable(test_mission
   in_process_bus_test.cpp
   scheduler_test.cpp
   task_allocator_test.cpp
+  world_file_test.cpp
 )
 target_link_libraries(test_mission PRIVATE airground_mission GTest::gtest_main airground_warnings)
+target_compile_definitions(test_mission PRIVATE AIRGROUND_WORLDS_DIR="${PROJECT_SOURCE_DIR}/mission/worlds")
 gtest_discover_tests(test_mission DISCOVERY_MODE PRE_TEST)

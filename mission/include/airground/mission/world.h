@@ -1,0 +1,131 @@
+#pragma once
+// The simulated twin's world, as a world file (docs/mission.md) describes it: the search
+// area, the markers to find, the obstacles no map holds, the robots with their start
+// poses and parameters, the UAV's camera, motion capture and LiDAR, and the seed of every
+// random draw of the run. Positions are in the inertial frame I (z up, metres, radians).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+namespace airground::mission {
+
+/// The world-file format this code reads and writes.
+constexpr int kWorldFileVersion = 1;
+
+/// A simple polygon on the ground (counter-clockwise or clockwise, not closed).
+using Polygon = std::vector<Eigen::Vector2d>;
+
+struct SearchArea {
+  Polygon boundary;  ///< a rectangle is stored as its four corners
+  bool is_rectangle = false;
+};
+
+struct MarkerSpec {
+  int id = 0;               ///< id in the world's dictionary
+  Eigen::Vector2d position; ///< centre, on the floor (z = 0)
+  double yaw = 0.0;         ///< rotation of the marker's x axis about I z
+  double size = 0.10;       ///< side of the black square, m
+  double margin = 0.025;    ///< width of the white margin around it, m
+  int strokes = 0;          ///< black strokes drawn across the margin (paper Fig. 6)
+};
+
+struct Obstacle {
+  enum class Shape { kCircle, kBox, kPolygon };
+  Shape shape = Shape::kCircle;
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();  ///< circle and box
+  double radius = 0.0;                               ///< circle
+  Eigen::Vector2d size = Eigen::Vector2d::Zero();    ///< box: full length along x, y
+  double yaw = 0.0;                                  ///< box
+  Polygon vertices;                                  ///< polygon
+  double height = 0.3;                               ///< for the renderer and the LiDAR
+};
+
+struct UavSpec {
+  std::string name = "uav";
+  Eigen::Vector3d start = Eigen::Vector3d::Zero();
+  double start_yaw = 0.0;
+  double mass = 0.42;                                ///< kg (AR.Drone 2.0 with indoor hull)
+  Eigen::Vector3d inertia{2.2e-3, 2.9e-3, 5.3e-3};   ///< kg·m², diagonal of J
+  double max_thrust = 8.0;                           ///< N
+  double radius = 0.25;                              ///< footprint for start-pose checks, m
+  double coverage_altitude = 1.0;                    ///< m; fixes a = f·d/z (paper III-A-3)
+  double coverage_speed = 0.3;                       ///< m/s along the lanes
+  double lane_spacing = 0.5;                         ///< m between coverage lanes
+};
+
+struct UgvSpec {
+  std::string name;
+  Eigen::Vector3d start = Eigen::Vector3d::Zero();  ///< x, y, yaw
+  double radius = 0.105;                            ///< m (TurtleBot3 Burger)
+  double max_linear_speed = 0.22;                   ///< m/s
+  double max_angular_speed = 2.84;                  ///< rad/s
+  double max_linear_accel = 1.0;                    ///< m/s²
+  double max_angular_accel = 4.0;                   ///< rad/s²
+};
+
+struct CameraSpec {
+  int width = 320;
+  int height = 240;
+  double px = 320.0, py = 320.0;  ///< focal lengths in pixels (ViSP naming)
+  double u0 = 159.5, v0 = 119.5;  ///< principal point, pixels
+  double kud = 0.0, kdu = 0.0;    ///< ViSP radial distortion (undistorted→distorted, inverse)
+  /// Pose of the camera in the body frame (BTC); the default looks straight down with the
+  /// image top towards the front.
+  Eigen::Isometry3d body_T_camera = Eigen::Isometry3d::Identity();
+  double frame_rate = 15.0;  ///< Hz
+  double exposure = 0.004;   ///< s, for motion blur
+};
+
+struct MotionCaptureSpec {
+  double rate = 100.0;              ///< Hz
+  double position_noise = 0.001;    ///< m, standard deviation per axis (OptiTrack ~1 mm)
+  double orientation_noise = 0.002; ///< rad, standard deviation per axis
+};
+
+struct LidarSpec {
+  int rays = 360;             ///< over 360°
+  double range_min = 0.12;    ///< m (LDS-01)
+  double range_max = 3.5;     ///< m
+  double rate = 10.0;         ///< Hz
+  double range_noise = 0.01;  ///< m, standard deviation
+};
+
+struct MissionSpec {
+  double reach_radius = 0.15;  ///< a target is reached within this distance, m
+  double time_limit = 600.0;   ///< simulated seconds before the mission gives up
+  double dynamics_rate = 500.0;  ///< Hz, quadrotor and unicycle integration
+  double planner_rate = 10.0;    ///< Hz, UGV local planners
+};
+
+struct World {
+  int version = kWorldFileVersion;
+  std::uint64_t seed = 1;
+  std::string marker_dictionary = "DICT_4X4_50";
+  SearchArea area;
+  std::vector<MarkerSpec> markers;
+  std::vector<Obstacle> obstacles;
+  UavSpec uav;
+  std::vector<UgvSpec> ugvs;
+  CameraSpec camera;
+  MotionCaptureSpec motion_capture;
+  LidarSpec lidar;
+  MissionSpec mission;
+};
+
+/// BTC of a camera looking straight down: C z = −B z, image top towards B x.
+Eigen::Isometry3d downwardCameraPose(double height_below_body = 0.0);
+
+/// R = Rz(yaw)·Ry(pitch)·Rx(roll), the convention of the world file's `rpy`.
+Eigen::Matrix3d rotationFromRpy(const Eigen::Vector3d& rpy);
+
+bool contains(const Polygon& polygon, const Eigen::Vector2d& point);
+/// Signed distance from a point to the obstacle's outline: negative inside.
+double signedDistance(const Obstacle& obstacle, const Eigen::Vector2d& point);
+/// The obstacle's outline as a polygon (circles with `segments` sides).
+Polygon outline(const Obstacle& obstacle, int segments = 32);
+
+}  // namespace airground::mission

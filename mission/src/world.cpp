@@ -1,0 +1,87 @@
+#include "airground/mission/world.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace airground::mission {
+namespace {
+
+double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  const Eigen::Vector2d ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * ab)).norm();
+}
+
+double signedDistanceToPolygon(const Polygon& polygon, const Eigen::Vector2d& p) {
+  double d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < polygon.size(); ++i)
+    d = std::min(d, distanceToSegment(p, polygon[i], polygon[(i + 1) % polygon.size()]));
+  return contains(polygon, p) ? -d : d;
+}
+
+Polygon boxCorners(const Obstacle& box) {
+  const Eigen::Rotation2Dd r(box.yaw);
+  const Eigen::Vector2d h = box.size / 2.0;
+  return {box.center + r * Eigen::Vector2d(-h.x(), -h.y()), box.center + r * Eigen::Vector2d(h.x(), -h.y()),
+          box.center + r * Eigen::Vector2d(h.x(), h.y()), box.center + r * Eigen::Vector2d(-h.x(), h.y())};
+}
+
+}  // namespace
+
+Eigen::Matrix3d rotationFromRpy(const Eigen::Vector3d& rpy) {
+  return (Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX())).toRotationMatrix();
+}
+
+Eigen::Isometry3d downwardCameraPose(double height_below_body) {
+  Eigen::Matrix3d r;
+  // Columns are C's axes in B: x_C = −y_B (right), y_C = −x_B (image down = backwards), z_C = −z_B.
+  r << 0, -1, 0,
+      -1, 0, 0,
+       0, 0, -1;
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  t.linear() = r;
+  t.translation() = Eigen::Vector3d(0.0, 0.0, -height_below_body);
+  return t;
+}
+
+bool contains(const Polygon& polygon, const Eigen::Vector2d& p) {
+  bool inside = false;  // even-odd rule
+  for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+    const Eigen::Vector2d& a = polygon[i];
+    const Eigen::Vector2d& b = polygon[j];
+    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
+      inside = !inside;
+  }
+  return inside;
+}
+
+double signedDistance(const Obstacle& obstacle, const Eigen::Vector2d& p) {
+  switch (obstacle.shape) {
+    case Obstacle::Shape::kCircle: return (p - obstacle.center).norm() - obstacle.radius;
+    case Obstacle::Shape::kBox: return signedDistanceToPolygon(boxCorners(obstacle), p);
+    case Obstacle::Shape::kPolygon: return signedDistanceToPolygon(obstacle.vertices, p);
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+Polygon outline(const Obstacle& obstacle, int segments) {
+  switch (obstacle.shape) {
+    case Obstacle::Shape::kCircle: {
+      Polygon circle;
+      for (int k = 0; k < segments; ++k) {
+        const double a = 2.0 * M_PI * k / segments;
+        circle.push_back(obstacle.center + obstacle.radius * Eigen::Vector2d(std::cos(a), std::sin(a)));
+      }
+      return circle;
+    }
+    case Obstacle::Shape::kBox: return boxCorners(obstacle);
+    case Obstacle::Shape::kPolygon: return obstacle.vertices;
+  }
+  return {};
+}
+
+}  // namespace airground::mission
