@@ -9,6 +9,7 @@ add_library(airground_mission
   src/world.cpp
   src/world_file.cpp
   src/world_generator.cpp
+  src/coordinator_node.cpp
 )
 target_include_directories(airground_mission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(airground_mission

@@ -117,12 +117,19 @@ struct Assignment {
   Vector3 goal;
 };
 
-/// A ground robot came within the reach radius of its assigned target.
+/// How a ground robot's task ended.
+enum class TaskOutcome : std::uint8_t {
+  kReached = 0,  ///< within the reach radius of the target
+  kGaveUp,       ///< no progress for too long: the target is taken as unreachable
+};
+
+/// A ground robot's task ended: normally it came within the reach radius of its target.
 struct ReachedEvent {
   TimeNs stamp_ns = 0;
   std::string robot;
   std::int32_t target_id = -1;
-  Vector3 position;  ///< where the robot was when it reached
+  TaskOutcome outcome = TaskOutcome::kReached;
+  Vector3 position;  ///< where the robot was
 };
 
 /// The phases of the mission (paper section III), in the order they happen.
