@@ -10,11 +10,14 @@ add_library(airground_mission
   src/world_file.cpp
   src/world_generator.cpp
   src/coordinator_node.cpp
+  src/gcs_node.cpp
+  src/mission_summary.cpp
+  src/mission_report.cpp
 )
 target_include_directories(airground_mission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(airground_mission
   PUBLIC airground_core Eigen3::Eigen
-  PRIVATE yaml-cpp airground_warnings)
+  PRIVATE yaml-cpp nlohmann_json::nlohmann_json airground_warnings)
 
 # The `airground mission` and `airground bench allocation` subcommands.
 add_library(airground_mission_cli

@@ -49,6 +49,11 @@ inline Topic<TargetObservation> targetObservations() { return {"targets/observat
 inline Topic<TargetList> targetList() { return {"targets/list"}; }
 inline Topic<ReachedEvent> reached() { return {"targets/reached"}; }
 inline Topic<MissionPhase> missionPhase() { return {"mission/phase"}; }
+/// The UAV's desired state ξ_qd, ξ̇_qd (orientation: the desired yaw), for logs and plots.
+inline Topic<RobotPose> desiredPose(const std::string& robot) { return {robot + "/desired_pose"}; }
+/// Ground truth, published by the twin's sim node for the ground station's evaluation
+/// only; no robot node subscribes to it (on robots there is no such topic).
+inline Topic<RobotPose> truePose(const std::string& robot) { return {robot + "/true_pose"}; }
 }  // namespace topics
 
 }  // namespace airground::mission

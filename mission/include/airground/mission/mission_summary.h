@@ -1,0 +1,62 @@
+#pragma once
+// The score of one mission run, computed from the ground station's record and the world's
+// ground truth: what summary.json holds. Everything but `timing` depends only on the world,
+// the options and the seed, so two runs with the same inputs give the same summary.
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "airground/mission/gcs_node.h"
+#include "airground/mission/world.h"
+
+namespace airground::mission {
+
+/// How the run was made and how it ended.
+struct RunInfo {
+  std::string world;      ///< world file, or "random:<seed>"
+  std::string planner;    ///< gd-dwa | dwa
+  std::string allocator;  ///< greedy | hungarian
+  std::uint64_t seed = 0;
+  std::string end_reason;       ///< e.g. "all targets reached", "time limit 600 s"
+  bool finished = false;        ///< ended because every target's task ended
+  double simulated_s = 0.0;
+  double wall_s = 0.0;
+};
+
+struct TargetScore {
+  int id = -1;
+  Eigen::Vector3d truth = Eigen::Vector3d::Zero();
+  bool detected = false;
+  Eigen::Vector3d estimate = Eigen::Vector3d::Zero();
+  double error_mm = 0.0;        ///< ‖estimate − truth‖
+  unsigned observations = 0;
+  bool reached = false;
+  std::string reached_by;
+  double reached_at_s = 0.0;
+};
+
+struct MissionSummary {
+  RunInfo run;
+  std::vector<TargetScore> targets;  ///< one per marker of the world, in world order
+  std::vector<int> false_targets;    ///< ids detected that no marker of the world has
+  int markers_detected = 0;
+  int targets_reached = 0;
+  double mean_error_mm = 0.0;        ///< over the detected markers
+  double max_error_mm = 0.0;
+  std::vector<std::pair<std::string, double>> phase_durations_s;  ///< in order
+  double coverage_rms_m = 0.0;       ///< UAV ‖ξ − ξ_d‖ RMS during the coverage
+  double reaching_rms_m = 0.0;       ///< UAV ‖ξ − ξ_d‖ RMS while tracking the UGV centroid
+  std::map<std::string, double> distance_travelled_m;
+  std::vector<MissionRecord::Collision> collisions;
+  int allocation_rounds = 0;
+  /// Every target detected and reached, no collision, and the mission finished.
+  bool success = false;
+};
+
+MissionSummary summarizeMission(const MissionRecord& record, const World& world, const RunInfo& run);
+
+/// summary.json's text (2-space indent, keys in a fixed order).
+std::string summaryJson(const MissionSummary& summary, const MissionRecord& record);
+
+}  // namespace airground::mission

@@ -1,0 +1,132 @@
+#include "airground/mission/mission_summary.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+namespace airground::mission {
+namespace {
+
+double rmsTracking(const MissionRecord& record, Phase phase) {
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (const auto& s : record.uav)
+    if (s.phase == phase) sum += (s.position - s.desired).squaredNorm(), ++n;
+  return n ? std::sqrt(sum / static_cast<double>(n)) : 0.0;
+}
+
+// Rounded so that the JSON text does not depend on the last bits of a double's printing.
+double rounded(double v, double unit) { return std::round(v / unit) * unit; }
+
+}  // namespace
+
+MissionSummary summarizeMission(const MissionRecord& record, const World& world, const RunInfo& run) {
+  MissionSummary s;
+  s.run = run;
+  std::map<int, const Target*> estimates;
+  for (const auto& t : record.targets.targets) estimates[t.marker_id] = &t;
+  std::map<int, const ReachedEvent*> reached;
+  for (const auto& e : record.task_ends)
+    if (e.outcome == TaskOutcome::kReached && !reached.count(e.target_id)) reached[e.target_id] = &e;
+
+  double error_sum = 0.0;
+  for (const auto& m : world.markers) {
+    TargetScore score;
+    score.id = m.id;
+    score.truth = Eigen::Vector3d(m.position.x(), m.position.y(), 0.0);
+    if (auto it = estimates.find(m.id); it != estimates.end()) {
+      score.detected = true;
+      score.estimate = {it->second->position.x, it->second->position.y, it->second->position.z};
+      score.error_mm = 1000.0 * (score.estimate - score.truth).norm();
+      score.observations = it->second->observation_count;
+      ++s.markers_detected;
+      error_sum += score.error_mm;
+      s.max_error_mm = std::max(s.max_error_mm, score.error_mm);
+    }
+    if (auto it = reached.find(m.id); it != reached.end()) {
+      score.reached = true;
+      score.reached_by = it->second->robot;
+      score.reached_at_s = toSeconds(it->second->stamp_ns);
+      ++s.targets_reached;
+    }
+    s.targets.push_back(score);
+  }
+  for (const auto& [id, target] : estimates)
+    if (std::none_of(world.markers.begin(), world.markers.end(), [id = id](const MarkerSpec& m) { return m.id == id; }))
+      s.false_targets.push_back(id);
+  s.mean_error_mm = s.markers_detected ? error_sum / s.markers_detected : 0.0;
+
+  for (std::size_t i = 0; i < record.phases.size(); ++i) {
+    const double start = toSeconds(record.phases[i].stamp_ns);
+    const double end = i + 1 < record.phases.size() ? toSeconds(record.phases[i + 1].stamp_ns) : run.simulated_s;
+    if (record.phases[i].phase != Phase::kDone)
+      s.phase_durations_s.emplace_back(phaseName(record.phases[i].phase), end - start);
+  }
+  s.coverage_rms_m = rmsTracking(record, Phase::kCoverage);
+  s.reaching_rms_m = rmsTracking(record, Phase::kReaching);
+  s.distance_travelled_m = record.distance_travelled;
+  s.collisions = record.collisions;
+  std::set<std::uint32_t> rounds;
+  for (const auto& a : record.assignments) rounds.insert(a.round);
+  s.allocation_rounds = static_cast<int>(rounds.size());
+  s.success = run.finished && s.collisions.empty() && s.false_targets.empty() &&
+              s.markers_detected == static_cast<int>(world.markers.size()) &&
+              s.targets_reached == static_cast<int>(world.markers.size());
+  return s;
+}
+
+std::string summaryJson(const MissionSummary& s, const MissionRecord& record) {
+  using nlohmann::ordered_json;
+  auto mm = [](double v) { return rounded(v, 0.01); };
+  auto m = [](double v) { return rounded(v, 1e-5); };
+  auto xyz = [&](const Eigen::Vector3d& p) { return ordered_json::array({m(p.x()), m(p.y()), m(p.z())}); };
+
+  ordered_json j;
+  j["format"] = "airground-mission-summary";
+  j["version"] = 1;
+  j["world"] = s.run.world;
+  j["seed"] = s.run.seed;
+  j["planner"] = s.run.planner;
+  j["allocator"] = s.run.allocator;
+  j["success"] = s.success;
+  j["end_reason"] = s.run.end_reason;
+  j["markers"] = {{"detected", s.markers_detected}, {"total", s.targets.size()},
+                  {"reached", s.targets_reached}, {"false_detections", s.false_targets}};
+  j["estimate_error_mm"] = {{"mean", mm(s.mean_error_mm)}, {"max", mm(s.max_error_mm)}};
+  ordered_json targets = ordered_json::array();
+  for (const auto& t : s.targets) {
+    ordered_json o{{"id", t.id}, {"truth", xyz(t.truth)}, {"detected", t.detected}};
+    if (t.detected) {
+      o["estimate"] = xyz(t.estimate);
+      o["error_mm"] = mm(t.error_mm);
+      o["observations"] = t.observations;
+    }
+    o["reached"] = t.reached;
+    if (t.reached) o["reached_by"] = t.reached_by, o["reached_at_s"] = m(t.reached_at_s);
+    targets.push_back(o);
+  }
+  j["targets"] = targets;
+  ordered_json phases = ordered_json::object();
+  for (const auto& [name, d] : s.phase_durations_s) phases[name] = m(d);
+  j["phase_durations_s"] = phases;
+  j["uav_tracking_rms_m"] = {{"coverage", m(s.coverage_rms_m)}, {"reaching", m(s.reaching_rms_m)}};
+  ordered_json distances = ordered_json::object();
+  for (const auto& [robot, d] : s.distance_travelled_m) distances[robot] = m(d);
+  j["distance_travelled_m"] = distances;
+  ordered_json collisions = ordered_json::array();
+  for (const auto& c : s.collisions) collisions.push_back({{"t", m(c.t)}, {"robot", c.robot}, {"with", c.with}});
+  j["collisions"] = {{"count", s.collisions.size()}, {"events", collisions}};
+  ordered_json rounds = ordered_json::array();
+  for (const auto& a : record.assignments)
+    rounds.push_back({{"t", m(toSeconds(a.stamp_ns))}, {"round", a.round}, {"robot", a.robot}, {"target", a.target_id}});
+  j["allocation"] = {{"rounds", s.allocation_rounds}, {"assignments", rounds}};
+  j["simulated_s"] = m(s.run.simulated_s);
+  // The only part that changes from run to run with the same inputs.
+  j["timing"] = {{"wall_s", rounded(s.run.wall_s, 1e-3)},
+                 {"simulated_over_wall", s.run.wall_s > 0 ? rounded(s.run.simulated_s / s.run.wall_s, 0.01) : 0.0}};
+  return j.dump(2) + "\n";
+}
+
+}  // namespace airground::mission
