@@ -38,6 +38,7 @@ add_subdirectory(core)
 add_subdirectory(control)
 add_subdirectory(perception)
 add_subdirectory(datasets)
+add_subdirectory(live)
 add_subdirectory(calib)
 add_subdirectory(mission)
 

@@ -7,5 +7,6 @@ add_executable(airground app/main.cpp)
 target_compile_definitions(airground PRIVATE AIRGROUND_VERSION="${PROJECT_VERSION}")
 target_link_libraries(airground PRIVATE
   airground_perception_cli
+  airground_live_cli
   CLI11::CLI11 airground_warnings)
 set_target_properties(airground PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "live_commands.h"
 #include "perception_commands.h"
 
 int main(int argc, char** argv) {
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
 
   int exit_code = 0;
   airground::perception::addPerceptionCommands(app, *bench, exit_code);
+  airground::live::addLiveCommands(app, *bench, exit_code);
 
   CLI11_PARSE(app, argc, argv);
   return exit_code;

@@ -1,0 +1,38 @@
+# airground_live: the live camera pipeline (frame sources, capture/processing threads,
+# body poses, JSON output, publishing, recording). Sits above perception and datasets.
+add_library(airground_live
+  src/body_pose_file.cpp
+  src/body_pose_source.cpp
+  src/camera_extrinsics_file.cpp
+  src/detection_display.cpp
+  src/endpoint.cpp
+  src/frame_queue.cpp
+  src/frame_recorder.cpp
+  src/frame_source.cpp
+  src/image_sequence_source.cpp
+  src/latency_histogram.cpp
+  src/live_pipeline.cpp
+  src/live_statistics.cpp
+  src/marker_frame_processor.cpp
+  src/marker_fusion.cpp
+  src/stream_publisher.cpp
+  src/udp_body_pose_receiver.cpp
+  src/v4l2_frame_source.cpp
+  src/video_file_source.cpp
+)
+target_include_directories(airground_live PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(airground_live
+  PUBLIC airground_perception airground_core airground_visp airground_opencv Eigen3::Eigen
+         nlohmann_json::nlohmann_json Threads::Threads
+  PRIVATE yaml-cpp airground_warnings)
+
+# The `airground live` subcommand.
+add_library(airground_live_cli
+  cli/live_commands.cpp
+  cli/live_run.cpp
+  cli/signal_watch.cpp
+)
+target_include_directories(airground_live_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(airground_live_cli
+  PUBLIC airground_live CLI11::CLI11
+  PRIVATE airground_warnings)

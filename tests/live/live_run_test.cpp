@@ -1,0 +1,202 @@
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include "line_receiver.h"
+#include "live_run.h"
+#include "live_test_doubles.h"
+
+namespace airground::live {
+namespace {
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int exit_code = 0;
+  std::string out;
+  std::string err;
+};
+
+Outcome run(LiveOptions options, std::unique_ptr<FrameSource> source = nullptr) {
+  LiveParts parts;
+  parts.source = std::move(source);
+  parts.detector = std::make_unique<testing::PixelIdDetector>();
+  options.pipeline.stats_period_s = 0.0;
+  std::ostringstream out, err;
+  std::atomic<bool> stop{false};
+  Outcome o;
+  o.exit_code = runLive(options, std::move(parts), out, err, stop);
+  o.out = out.str();
+  o.err = err.str();
+  return o;
+}
+
+std::vector<std::string> lines(const std::string& text) {
+  std::vector<std::string> v;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) v.push_back(l);
+  return v;
+}
+
+fs::path freshDir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("airground_live_run_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+TEST(LiveRun, WritesOneJsonLinePerProcessedFrame) {
+  auto source = std::make_unique<testing::ScriptedFrameSource>();
+  source->frames = 5;
+  source->live = false;
+  LiveOptions options;
+  const Outcome o = run(options, std::move(source));
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const auto out = lines(o.out);
+  ASSERT_EQ(out.size(), 5u);  // a file source is not paced and never drops
+  for (int i = 0; i < 5; ++i) {
+    const auto j = nlohmann::json::parse(out[i]);
+    EXPECT_EQ(j["frame"], i);
+    EXPECT_DOUBLE_EQ(j["stamp_s"].get<double>(), i / 100.0);
+    EXPECT_GE(j["latency_ms"].get<double>(), 0.0);
+    ASSERT_EQ(j["detections"].size(), 1u);
+    EXPECT_EQ(j["detections"][0]["id"], i);
+    EXPECT_EQ(j["detections"][0]["corners"][1], nlohmann::json::array({5.0, 1.0}));
+  }
+  EXPECT_NE(o.err.find("summary: "), std::string::npos);
+}
+
+TEST(LiveRun, GroundStationReceivesEveryJsonLineOverTcp) {
+  testing::LineReceiver station(true);
+  auto source = std::make_unique<testing::ScriptedFrameSource>();
+  source->frames = 200;
+  source->live = false;
+  LiveOptions options;
+  options.publish = "tcp://127.0.0.1:" + std::to_string(station.port());
+  const Outcome o = run(options, std::move(source));
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const auto out = lines(o.out);
+  ASSERT_EQ(station.waitFor(out.size()), out.size());
+  EXPECT_EQ(station.lines(), out);
+  EXPECT_NE(o.err.find("published " + std::to_string(out.size()) + " lines"), std::string::npos);
+}
+
+TEST(LiveRun, PlacesMarkersInTheInertialFrameWithPosesAndExtrinsics) {
+  const fs::path dir = freshDir("poses");
+  std::ofstream(dir / "poses.csv") << "0,1,2,3,1,0,0,0\n1,1,2,3,1,0,0,0\n";
+  std::ofstream(dir / "extrinsics.yaml") << "bTc:\n  translation: [0, 0, 0]\n  quaternion: [0, 0.7071067811865476, -0.7071067811865476, 0]\n";
+  auto source = std::make_unique<testing::ScriptedFrameSource>();
+  source->frames = 3;
+  source->live = false;
+  LiveOptions options;
+  options.pose_source = (dir / "poses.csv").string();
+  options.extrinsics_file = (dir / "extrinsics.yaml").string();
+  LiveParts parts;
+  parts.source = std::move(source);
+  auto detector = std::make_unique<testing::PixelIdDetector>();
+  detector->pose_z_m = 2.0;  // 2 m along the optical axis, which points down
+  parts.detector = std::move(detector);
+  options.pipeline.stats_period_s = 0.0;
+  std::ostringstream out, err;
+  std::atomic<bool> stop{false};
+  ASSERT_EQ(runLive(options, std::move(parts), out, err, stop), 0) << err.str();
+  const auto j = nlohmann::json::parse(lines(out.str()).back());
+  const auto& t = j["detections"][0]["iTm"]["t"];
+  EXPECT_NEAR(t[0].get<double>(), 1.0, 1e-9);
+  EXPECT_NEAR(t[1].get<double>(), 2.0, 1e-9);
+  EXPECT_NEAR(t[2].get<double>(), 1.0, 1e-9);  // 3 m up, 2 m down
+  EXPECT_EQ(j["detections"][0]["fused"]["observations"], 1u);  // id differs per frame
+}
+
+TEST(LiveRun, RecordKeepsFramesAndJsonLines) {
+  const fs::path dir = freshDir("record");
+  auto source = std::make_unique<testing::ScriptedFrameSource>();
+  source->frames = 4;
+  source->live = false;
+  LiveOptions options;
+  options.record_dir = (dir / "rec").string();
+  const Outcome o = run(options, std::move(source));
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  std::ifstream jsonl(dir / "rec" / "detections.jsonl");
+  std::stringstream recorded;
+  recorded << jsonl.rdbuf();
+  EXPECT_EQ(recorded.str(), o.out);
+  const cv::Mat last = cv::imread((dir / "rec" / "images" / "000003.png").string(), cv::IMREAD_GRAYSCALE);
+  ASSERT_FALSE(last.empty());
+  EXPECT_EQ(last.at<unsigned char>(0, 0), 3);
+}
+
+TEST(LiveRun, DeviceThatDoesNotExistIsAClearErrorAndNonZeroExit) {
+  LiveOptions options;
+  options.source = "/dev/video93";
+  const Outcome o = run(options);
+  EXPECT_NE(o.exit_code, 0);
+  EXPECT_EQ(o.err, "airground live: source '/dev/video93': no such device\n");
+}
+
+TEST(LiveRun, FileThatIsNotAVideoIsAClearErrorAndNonZeroExit) {
+  const fs::path dir = freshDir("notvideo");
+  const std::string path = (dir / "flight.mp4").string();
+  std::ofstream(path) << "not a video\n";
+  LiveOptions options;
+  options.source = path;
+  const Outcome o = run(options);
+  EXPECT_NE(o.exit_code, 0);
+  EXPECT_EQ(o.err, "airground live: source '" + path + "': not a video file FFmpeg can decode\n");
+}
+
+TEST(LiveRun, CameraFileThatDoesNotMatchTheFrameSizeIsAClearErrorAndNonZeroExit) {
+  const fs::path dir = freshDir("camera");
+  std::ofstream(dir / "camera.xml") << R"(<?xml version="1.0"?>
+<root>
+  <camera>
+    <name>cam</name>
+    <image_width>800</image_width>
+    <image_height>600</image_height>
+    <model>
+      <type>perspectiveProjWithoutDistortion</type>
+      <px>600</px><py>600</py><u0>400</u0><v0>300</v0>
+    </model>
+  </camera>
+</root>
+)";
+  for (int i = 0; i < 3; ++i)
+    cv::imwrite((dir / ("f" + std::to_string(i) + ".png")).string(), cv::Mat(480, 640, CV_8UC1, cv::Scalar(0)));
+  LiveOptions options;
+  options.source = dir.string();
+  options.camera_file = (dir / "camera.xml").string();
+  const Outcome o = run(options);
+  EXPECT_NE(o.exit_code, 0);
+  EXPECT_NE(o.err.find("airground live: camera file '" + options.camera_file +
+                       "' is calibrated for 800x600 but source '" + dir.string() + "' delivers 640x480"),
+            std::string::npos)
+      << o.err;
+  EXPECT_TRUE(o.out.empty());
+}
+
+TEST(LiveRun, PoseSourceWithoutExtrinsicsIsAnError) {
+  LiveOptions options;
+  options.source = "/dev/video93";
+  options.pose_source = "udp://127.0.0.1:0";
+  const Outcome o = run(options);
+  EXPECT_NE(o.exit_code, 0);
+  EXPECT_NE(o.err.find("--pose-source: needs --extrinsics"), std::string::npos);
+}
+
+TEST(LiveRun, BadPublishUrlIsAnError) {
+  LiveOptions options;
+  options.source = "/dev/video93";
+  options.publish = "http://station:80";
+  const Outcome o = run(options);
+  EXPECT_NE(o.exit_code, 0);
+  EXPECT_EQ(o.err, "airground live: argument --publish: 'http://station:80' must start with tcp:// or udp://\n");
+}
+
+}  // namespace
+}  // namespace airground::live
