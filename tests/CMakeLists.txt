@@ -1,3 +1,4 @@
 # One test executable per library; each subfolder adds its own.
 add_subdirectory(core)
+add_subdirectory(perception)
 add_subdirectory(live)
