@@ -36,3 +36,8 @@ target_include_directories(airground_live_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(airground_live_cli
   PUBLIC airground_live CLI11::CLI11
   PRIVATE airground_warnings)
+
+# Acceptance tools (docs/live.md): compare live's JSON lines with the test video's truth.
+add_executable(airground_live_match tools/live_match.cpp)
+target_link_libraries(airground_live_match PRIVATE airground_live CLI11::CLI11 airground_warnings)
+set_target_properties(airground_live_match PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

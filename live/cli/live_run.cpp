@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <map>
 #include <fstream>
 #include <iterator>
 #include <regex>
@@ -16,6 +17,7 @@
 #include "airground/live/frame_recorder.h"
 #include "airground/live/marker_frame_processor.h"
 #include "airground/live/stream_publisher.h"
+#include "airground/perception/robust_marker_detector.h"
 
 namespace airground::live {
 
@@ -50,8 +52,23 @@ Result<CameraFile> readCamera(const std::string& path) {
   return c;
 }
 
-Result<std::unique_ptr<perception::MarkerDetector>> makeDetector(const LiveOptions& o) {
-  return makeError("argument --detector: '" + o.detector + "' is not available in this build");
+// Until perception's detector factory lands: the robust detector, predefined 4x4 dictionaries.
+Result<std::unique_ptr<perception::MarkerDetector>> makeDetector(const LiveOptions& o,
+                                                                 const std::optional<CameraFile>& camera) {
+  if (o.detector != "robust") return makeError("argument --detector: '" + o.detector + "' is not available in this build");
+  static const std::map<std::string, int> kDictionaries = {
+      {"4X4_50", cv::aruco::DICT_4X4_50}, {"4X4_100", cv::aruco::DICT_4X4_100},
+      {"4X4_250", cv::aruco::DICT_4X4_250}, {"4X4_1000", cv::aruco::DICT_4X4_1000}};
+  const auto dict = kDictionaries.find(o.dictionary);
+  if (dict == kDictionaries.end()) return makeError("argument --dict: unknown dictionary '" + o.dictionary + "'");
+  perception::RobustMarkerDetectorParams p;
+  p.dictionary = cv::aruco::getPredefinedDictionary(dict->second);
+  if (o.marker_size_m > 0.0) p.marker_side_m = o.marker_size_m;
+  if (camera) p.focal_px = camera->cam.get_px();
+  if (o.altitude_m > 0.0) p.altitude_m = o.altitude_m;
+  Result<perception::RobustMarkerDetector> d = perception::RobustMarkerDetector::create(p);
+  if (!d) return d.error();
+  return std::unique_ptr<perception::MarkerDetector>(std::make_unique<perception::RobustMarkerDetector>(std::move(*d)));
 }
 
 double secondsSince(std::chrono::steady_clock::time_point t) {
@@ -106,7 +123,7 @@ int runLive(const LiveOptions& o, LiveParts parts, std::ostream& out, std::ostre
     parts.source = std::move(*s);
   }
   if (!parts.detector) {
-    Result<std::unique_ptr<perception::MarkerDetector>> d = makeDetector(o);
+    Result<std::unique_ptr<perception::MarkerDetector>> d = makeDetector(o, camera);
     if (!d) return fail(d.error().message);
     parts.detector = std::move(*d);
   }
