@@ -6,6 +6,7 @@
 #include "dataset_commands.h"
 #include "mission_commands.h"
 #include "control_commands.h"
+#include "live_commands.h"
 #include "perception_commands.h"
 
 int main(int argc, char** argv) {
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   airground::datasets::addDatasetsCommands(app, *bench, exit_code);
   airground::mission::addMissionCommands(app, *bench, exit_code);
   airground::control::addControlCommands(app, *bench, exit_code);
+  airground::live::addLiveCommands(app, *bench, exit_code);
 
   CLI11_PARSE(app, argc, argv);
   return exit_code;
