@@ -9,6 +9,7 @@ add_library(airground_datasets
   src/truth_json.cpp
   src/dataset_format.cpp
   src/dataset_loader.cpp
+  src/detection_evaluation.cpp
 )
 target_include_directories(airground_datasets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(airground_datasets
@@ -34,6 +35,8 @@ add_custom_target(airground_demo ALL
 add_library(airground_datasets_cli
   cli/dataset_commands.cpp
   cli/generate_command.cpp
+  cli/eval_command.cpp
+  cli/eval_report.cpp
   cli/progress_bar.cpp
   cli/render_benchmark.cpp
 )

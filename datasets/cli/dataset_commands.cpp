@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "eval_command.h"
 #include "generate_command.h"
 #include "render_benchmark.h"
 
@@ -31,6 +32,20 @@ void addDatasetsCommands(CLI::App& app, CLI::App& bench, int& exit_code) {
                        "Marker side in metres (default: the preset's, 0.1)");
   generate->add_flag("!--no-progress", generate_options->progress, "No progress bar");
   generate->callback([generate_options, &exit_code] { exit_code = runGenerate(*generate_options); });
+
+  auto eval_options = std::make_shared<EvalOptions>();
+  CLI::App* eval = dataset->add_subcommand(
+      "eval", "Run detectors on a dataset (airground, ViSP AprilTag benchmark or a folder of "
+              "images) and report recall, precision, corner and pose errors, latency");
+  eval->add_option("DIR", eval_options->dataset, "Dataset folder")->required();
+  eval->add_option("--detector", eval_options->detectors, "Comma-separated: robust,opencv,apriltag")
+      ->capture_default_str();
+  eval->add_option("--out", eval_options->out, "Report folder: CSV, Markdown, PNG+SVG plots");
+  eval->add_flag("--json", eval_options->json, "Print JSON instead of the table");
+  eval->add_flag("--unknown-altitude", eval_options->unknown_altitude,
+                 "Do not give the robust detector the expected marker side from the altitude");
+  eval->add_flag("!--no-progress", eval_options->progress, "No progress bar");
+  eval->callback([eval_options, &exit_code] { exit_code = runEval(*eval_options); });
 
   CLI::App* render = bench.add_subcommand(
       "render", "Time the scene renderer per 320x240 frame (Google Benchmark; extra "

@@ -2,6 +2,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <cstdio>
+#include <map>
+
 #include <visp3/core/vpImagePoint.h>
 #include <visp3/robot/vpImageSimulator.h>
 
@@ -69,6 +72,20 @@ void BM_VispImageSimulator320x240(benchmark::State& state) {
   }
 }
 
+/// The console table, keeping each run's real and CPU time (ms) for the ratios.
+class RenderRatioReporter : public benchmark::ConsoleReporter {
+public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& run : runs)
+      if (!run.error_occurred) times_[run.benchmark_name()] = {run.GetAdjustedRealTime(), run.GetAdjustedCPUTime()};
+  }
+  const std::map<std::string, std::pair<double, double>>& times() const { return times_; }
+
+private:
+  std::map<std::string, std::pair<double, double>> times_;
+};
+
 }  // namespace
 
 int runRenderBenchmarks(const std::vector<std::string>& extra_args) {
@@ -87,8 +104,18 @@ int runRenderBenchmarks(const std::vector<std::string>& extra_args) {
   int argc = static_cast<int>(argv.size());
   benchmark::Initialize(&argc, argv.data());
   if (benchmark::ReportUnrecognizedArguments(argc, argv.data())) return 2;
-  benchmark::RunSpecifiedBenchmarks();
+  RenderRatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
+  // Ratios against ViSP's vpImageSimulator on the same camera, from the same run.
+  const auto& t = reporter.times();
+  const auto base = t.find("baseline/visp_image_simulator_320x240");
+  std::printf("\n%-36s %10s %10s %14s\n", "renderer", "real_ms", "cpu_ms", "cpu/baseline");
+  for (const auto& [name, ms] : t) {
+    std::printf("%-36s %10.3f %10.3f", name.c_str(), ms.first, ms.second);
+    if (base != t.end() && base->second.second > 0) std::printf(" %14.3f", ms.second / base->second.second);
+    std::printf("\n");
+  }
   return 0;
 }
 

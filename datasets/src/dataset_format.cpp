@@ -11,7 +11,8 @@
 #include <visp3/core/vpXmlParserCamera.h>
 #include <yaml-cpp/yaml.h>
 
-#include "airground/datasets/marker_cells.h"
+#include "airground/perception/apriltag_detector.h"
+#include "airground/perception/marker_dictionary.h"
 #include "airground/datasets/truth_json.h"
 
 namespace airground::datasets {
@@ -35,18 +36,15 @@ std::string lower(std::string s) {
 
 }  // namespace
 
+std::string aprilTagFamilyOf(const std::string& dictionary) {
+  const std::string prefix = "apriltag_";
+  if (lower(dictionary).rfind(prefix, 0) == 0) return dictionary.substr(prefix.size());
+  return dictionary;
+}
+
 bool isKnownDictionary(const std::string& name) {
-  if (arucoDictionarySize(name).ok()) return true;
-  std::string n = lower(name);
-  for (const char* prefix : {"apriltag_", "tag_", "tag"})
-    if (n.rfind(prefix, 0) == 0) {
-      n = n.substr(std::string(prefix).size());
-      break;
-    }
-  static const char* families[] = {"16h5",       "25h7",        "25h9",       "36h10",
-                                   "36h11",      "circle21h7",  "circle49h12", "custom48h12",
-                                   "standard41h12", "standard52h13"};
-  return std::find(std::begin(families), std::end(families), n) != std::end(families);
+  return perception::loadDictionary(name).ok() ||
+         perception::aprilTagFamily(aprilTagFamilyOf(name)).ok();
 }
 
 Status writeDatasetYaml(const std::string& path, const DatasetInfo& info, std::size_t frames) {

@@ -57,4 +57,8 @@ Result<Dataset> readAirgroundDataset(const std::string& dir);
 /// AprilTag families such as "APRILTAG_36h11", "tag36h11", "36h11").
 bool isKnownDictionary(const std::string& name);
 
+/// The AprilTag family part of a dictionary name ("APRILTAG_36h11" → "36h11"); other names
+/// are returned unchanged.
+std::string aprilTagFamilyOf(const std::string& dictionary);
+
 }  // namespace airground::datasets

@@ -1,0 +1,52 @@
+#include "eval_command.h"
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "airground/datasets/dataset_loader.h"
+#include "eval_report.h"
+#include "progress_bar.h"
+
+namespace airground::datasets {
+
+int runEval(const EvalOptions& o) {
+  EvaluationParams params;
+  params.detectors.clear();
+  std::stringstream list(o.detectors);
+  for (std::string d; std::getline(list, d, ',');)
+    if (!d.empty()) params.detectors.push_back(d);
+  if (params.detectors.empty()) {
+    std::fprintf(stderr, "airground dataset eval: --detector: no detector given\n");
+    return 2;
+  }
+  params.known_altitude = !o.unknown_altitude;
+  auto dataset = loadDataset(o.dataset);
+  if (!dataset) {
+    std::fprintf(stderr, "airground dataset eval: %s\n", dataset.error().message.c_str());
+    return 1;
+  }
+  ProgressBar bar("eval", dataset->frames.size(), o.progress);
+  auto result = evaluateDetectors(*dataset, params, [&](std::size_t done, std::size_t) { bar.update(done); });
+  bar.finish();
+  if (!result) {
+    std::fprintf(stderr, "airground dataset eval: %s\n", result.error().message.c_str());
+    return 2;
+  }
+  for (const std::string& s : result->skipped) std::fprintf(stderr, "skipped: %s\n", s.c_str());
+  if (o.json)
+    std::cout << evaluationJson(*result, params).dump() << "\n";
+  else
+    std::cout << evaluationTable(*result, params);
+  int status = result->skipped.empty() ? 0 : 1;
+  if (!o.out.empty()) {
+    auto written = writeEvaluationReport(o.out, *result, params);
+    if (!written) {
+      std::fprintf(stderr, "airground dataset eval: %s\n", written.error().message.c_str());
+      status = 1;
+    }
+  }
+  return status;
+}
+
+}  // namespace airground::datasets

@@ -1,0 +1,21 @@
+#pragma once
+// `airground dataset eval`: runs detectors on a dataset and reports against its truth.
+
+#include <string>
+
+#include "airground/datasets/detection_evaluation.h"
+
+namespace airground::datasets {
+
+struct EvalOptions {
+  std::string dataset;
+  std::string detectors = "robust,opencv,apriltag";
+  std::string out;  ///< report folder; empty: none
+  bool json = false;
+  bool unknown_altitude = false;
+  bool progress = true;
+};
+
+int runEval(const EvalOptions& options);
+
+}  // namespace airground::datasets

@@ -1,0 +1,331 @@
+#include "eval_report.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+
+namespace airground::datasets {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+json statJson(const Statistic& s) {
+  return {{"n", s.n}, {"mean", s.mean}, {"median", s.median}, {"p95", s.p95}};
+}
+
+json summaryJson(const DetectorSummary& s) {
+  return {{"markers", s.markers},
+          {"detected", s.detected},
+          {"recall", s.recall},
+          {"wrong_ids", s.wrong_ids},
+          {"corner_rms_px", statJson(s.corner_rms_px)},
+          {"translation_error_mm", statJson(s.translation_error_mm)},
+          {"translation_error_pct", statJson(s.translation_error_pct)},
+          {"rotation_error_deg", statJson(s.rotation_error_deg)}};
+}
+
+std::string bandName(double lo, double band) {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.2f-%.2f", lo, lo + band);
+  return b;
+}
+
+/// The breakdown groups: (section, key, predicate).
+struct Group {
+  std::string section, key;
+  std::function<bool(const MarkerRecord&)> keep;
+};
+
+std::vector<Group> groups(const EvaluationResult& result, const EvaluationParams& params) {
+  std::vector<Group> g;
+  for (const std::string& p : perturbationGroups(result))
+    g.push_back({"perturbation", p, [p](const MarkerRecord& r) { return inPerturbationGroup(r, p); }});
+  for (double lo : distanceBands(result, params.distance_band_m)) {
+    const double band = params.distance_band_m;
+    g.push_back({"distance_m", bandName(lo, band), [lo, band](const MarkerRecord& r) {
+                   return r.distance_m >= lo && r.distance_m < lo + band;
+                 }});
+  }
+  return g;
+}
+
+bool ran(const EvaluationResult& result, const std::string& detector) {
+  for (const FrameRecord& f : result.frames)
+    if (f.detector == detector) return true;
+  return false;
+}
+
+std::string pct(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.1f%%", 100.0 * x);
+  return b;
+}
+std::string num(double x, int digits = 3) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.*f", digits, x);
+  return b;
+}
+std::string stat3(const Statistic& s, int digits = 3) {
+  if (!s.n) return "-";
+  return num(s.mean, digits) + " / " + num(s.median, digits) + " / " + num(s.p95, digits);
+}
+
+/// Rows of the overall comparison: (label, value per detector).
+std::vector<std::pair<std::string, std::vector<std::string>>> overallRows(const EvaluationResult& result) {
+  std::vector<std::pair<std::string, std::vector<std::string>>> rows = {
+      {"markers in view", {}}, {"recall", {}}, {"precision", {}}, {"wrong ids", {}},
+      {"corner RMS px (mean/median/p95)", {}}, {"translation error mm (mean/median/p95)", {}},
+      {"translation error % of distance", {}}, {"rotation error deg", {}},
+      {"fused position error mm (mean fusion)", {}}, {"fused position error mm (robust fusion)", {}},
+      {"latency ms (median / p95)", {}}};
+  for (const std::string& d : result.detectors) {
+    const bool has = ran(result, d);
+    const DetectorOverall o = overall(result, d);
+    const DetectorSummary& s = o.summary;
+    std::vector<std::string> v = {
+        std::to_string(s.markers), has ? pct(s.recall) : "n/a", has ? pct(o.precision) : "n/a",
+        has ? std::to_string(s.wrong_ids) : "n/a", stat3(s.corner_rms_px), stat3(s.translation_error_mm, 1),
+        stat3(s.translation_error_pct, 2), stat3(s.rotation_error_deg, 2), stat3(o.fused_mean_error_mm, 1),
+        stat3(o.fused_robust_error_mm, 1),
+        o.latency_ms.n ? num(o.latency_ms.median, 2) + " / " + num(o.latency_ms.p95, 2) : "n/a"};
+    for (std::size_t k = 0; k < rows.size(); ++k) rows[k].second.push_back(v[k]);
+  }
+  return rows;
+}
+
+std::string pad(const std::string& s, std::size_t w) {
+  // Pads by characters, counting UTF-8 continuation bytes as nothing.
+  std::size_t len = 0;
+  for (unsigned char c : s) len += (c & 0xC0) != 0x80;
+  return s + std::string(w > len ? w - len : 0, ' ');
+}
+
+}  // namespace
+
+json evaluationJson(const EvaluationResult& result, const EvaluationParams& params) {
+  json j;
+  j["dataset"] = result.dataset;
+  j["skipped"] = result.skipped;
+  j["notes"] = result.notes;
+  j["known_altitude"] = params.known_altitude;
+  json dets = json::object();
+  const auto gs = groups(result, params);
+  for (const std::string& d : result.detectors) {
+    const DetectorOverall o = overall(result, d);
+    json dj;
+    dj["ran"] = ran(result, d);
+    dj["overall"] = summaryJson(o.summary);
+    dj["overall"]["detections"] = o.detections;
+    dj["overall"]["false_detections"] = o.false_detections;
+    dj["overall"]["precision"] = o.precision;
+    dj["overall"]["latency_ms"] = statJson(o.latency_ms);
+    dj["overall"]["fused_mean_error_mm"] = statJson(o.fused_mean_error_mm);
+    dj["overall"]["fused_robust_error_mm"] = statJson(o.fused_robust_error_mm);
+    for (const Group& g : gs) dj["by_" + g.section][g.key] = summaryJson(summarize(select(result, d, g.keep)));
+    json fused = json::array();
+    for (const FusedMarkerRecord& f : result.fused)
+      if (f.detector == d)
+        fused.push_back({{"id", f.id}, {"observations", f.observations},
+                         {"mean_error_mm", f.mean_error_m * 1000}, {"robust_error_mm", f.robust_error_m * 1000}});
+    dj["fused_per_marker"] = fused;
+    dets[d] = dj;
+  }
+  j["detectors"] = dets;
+  return j;
+}
+
+std::string evaluationTable(const EvaluationResult& result, const EvaluationParams& params) {
+  std::ostringstream out;
+  const std::size_t w0 = 42, w = 24;
+  out << "dataset " << result.dataset << "\n";
+  out << pad("", w0);
+  for (const std::string& d : result.detectors) out << pad(d, w);
+  out << "\n";
+  for (const auto& [label, values] : overallRows(result)) {
+    out << pad(label, w0);
+    for (const std::string& v : values) out << pad(v, w);
+    out << "\n";
+  }
+  std::string section;
+  for (const Group& g : groups(result, params)) {
+    if (g.section != section) {
+      section = g.section;
+      out << "\nby " << (section == "distance_m" ? "distance (m)" : section)
+          << ": recall, wrong ids, corner RMS median px, translation error median %\n";
+    }
+    const auto first = select(result, result.detectors.front(), g.keep);
+    out << pad("  " + g.key + " (n=" + std::to_string(first.size()) + ")", w0);
+    for (const std::string& d : result.detectors) {
+      const DetectorSummary s = summarize(select(result, d, g.keep));
+      out << pad(ran(result, d) ? pct(s.recall) + " " + std::to_string(s.wrong_ids) + " " +
+                                      (s.corner_rms_px.n ? num(s.corner_rms_px.median) : "-") + " " +
+                                      (s.translation_error_pct.n ? num(s.translation_error_pct.median, 2) : "-")
+                                : "n/a",
+                 w);
+    }
+    out << "\n";
+  }
+  for (const std::string& n : result.notes) out << "note: " << n << "\n";
+  if (!result.skipped.empty()) out << "skipped " << result.skipped.size() << " frame(s), see stderr\n";
+  return out.str();
+}
+
+std::string evaluationMarkdown(const EvaluationResult& result, const EvaluationParams& params) {
+  std::ostringstream out;
+  out << "# Detection evaluation\n\nDataset: `" << result.dataset << "`\n\n| |";
+  for (const std::string& d : result.detectors) out << " " << d << " |";
+  out << "\n|---|";
+  for (std::size_t k = 0; k < result.detectors.size(); ++k) out << "---|";
+  out << "\n";
+  for (const auto& [label, values] : overallRows(result)) {
+    out << "| " << label << " |";
+    for (const std::string& v : values) out << " " << v << " |";
+    out << "\n";
+  }
+  std::string section;
+  for (const Group& g : groups(result, params)) {
+    if (g.section != section) {
+      section = g.section;
+      out << "\n## By " << (section == "distance_m" ? "distance (m)" : section)
+          << "\n\nrecall · wrong ids · corner RMS median (px) · translation error median (%)\n\n| group |";
+      for (const std::string& d : result.detectors) out << " " << d << " |";
+      out << "\n|---|";
+      for (std::size_t k = 0; k < result.detectors.size(); ++k) out << "---|";
+      out << "\n";
+    }
+    out << "| " << g.key << " (n=" << select(result, result.detectors.front(), g.keep).size() << ") |";
+    for (const std::string& d : result.detectors) {
+      const DetectorSummary s = summarize(select(result, d, g.keep));
+      out << " " << (ran(result, d) ? pct(s.recall) + " · " + std::to_string(s.wrong_ids) + " · " +
+                                          (s.corner_rms_px.n ? num(s.corner_rms_px.median) : "-") + " · " +
+                                          (s.translation_error_pct.n ? num(s.translation_error_pct.median, 2) : "-")
+                                    : "n/a")
+          << " |";
+    }
+    out << "\n";
+  }
+  if (!result.notes.empty() || !result.skipped.empty()) out << "\n";
+  for (const std::string& n : result.notes) out << "- note: " << n << "\n";
+  for (const std::string& s : result.skipped) out << "- skipped: " << s << "\n";
+  out << "\n![recall vs distance](recall_vs_distance.svg)\n![corner error](corner_error.svg)\n"
+         "![pose error](pose_error.svg)\n";
+  return out.str();
+}
+
+Status writeEvaluationReport(const std::string& dir, const EvaluationResult& result,
+                             const EvaluationParams& params) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) return makeError(dir + ": cannot create (" + ec.message() + ")");
+  auto file = [&](const std::string& name) { return (fs::path(dir) / name).string(); };
+  {
+    std::ofstream f(file("summary.csv"));
+    f << "detector,section,group,markers,detected,recall,wrong_ids,corner_rms_px_mean,corner_rms_px_median,"
+         "corner_rms_px_p95,translation_error_mm_mean,translation_error_mm_median,translation_error_mm_p95,"
+         "translation_error_pct_median,rotation_error_deg_mean,rotation_error_deg_median,rotation_error_deg_p95\n";
+    auto row = [&](const std::string& d, const std::string& sec, const std::string& key, const DetectorSummary& s) {
+      f << d << "," << sec << "," << key << "," << s.markers << "," << s.detected << "," << s.recall << ","
+        << s.wrong_ids << "," << s.corner_rms_px.mean << "," << s.corner_rms_px.median << ","
+        << s.corner_rms_px.p95 << "," << s.translation_error_mm.mean << "," << s.translation_error_mm.median
+        << "," << s.translation_error_mm.p95 << "," << s.translation_error_pct.median << ","
+        << s.rotation_error_deg.mean << "," << s.rotation_error_deg.median << "," << s.rotation_error_deg.p95 << "\n";
+    };
+    for (const std::string& d : result.detectors) {
+      row(d, "overall", "all", summarize(select(result, d)));
+      for (const Group& g : groups(result, params)) row(d, g.section, g.key, summarize(select(result, d, g.keep)));
+    }
+    if (!f) return makeError(file("summary.csv") + ": cannot write");
+  }
+  {
+    std::ofstream f(file("markers.csv"));
+    f << "detector,frame,id,distance_m,side_px,perturbations,fully_visible,detected,wrong_id,corner_rms_px,"
+         "translation_error_m,translation_error_pct,rotation_error_deg\n";
+    for (const MarkerRecord& r : result.markers) {
+      std::string p;
+      for (const std::string& s : r.perturbations) p += (p.empty() ? "" : ";") + s;
+      f << r.detector << "," << r.frame << "," << r.id << "," << r.distance_m << "," << r.side_px << "," << p << ","
+        << r.fully_visible << "," << r.detected << "," << r.wrong_id << "," << r.corner_rms_px << ","
+        << r.translation_error_m << "," << r.translation_error_pct << "," << r.rotation_error_deg << "\n";
+    }
+  }
+  {
+    std::ofstream f(file("frames.csv"));
+    f << "detector,frame,detect_ms,detections\n";
+    for (const FrameRecord& r : result.frames)
+      f << r.detector << "," << r.frame << "," << r.detect_ms << "," << r.detections << "\n";
+  }
+  std::ofstream(file("report.md")) << evaluationMarkdown(result, params);
+  std::ofstream(file("report.json")) << evaluationJson(result, params).dump(2) << "\n";
+
+  // Plot data: recall per distance band, and sorted errors (empirical CDFs) per detector.
+  std::vector<std::string> ran_detectors;
+  for (const std::string& d : result.detectors)
+    if (ran(result, d)) ran_detectors.push_back(d);
+  {
+    std::ofstream f(file("recall_vs_distance.dat"));
+    f << "# distance_m";
+    for (const std::string& d : ran_detectors) f << " " << d;
+    f << "\n";
+    for (double lo : distanceBands(result, params.distance_band_m)) {
+      f << lo + 0.5 * params.distance_band_m;
+      for (const std::string& d : ran_detectors)
+        f << " " << summarize(select(result, d, [&](const MarkerRecord& r) {
+                     return r.distance_m >= lo && r.distance_m < lo + params.distance_band_m;
+                   })).recall * 100.0;
+      f << "\n";
+    }
+  }
+  for (const std::string& d : ran_detectors) {
+    std::vector<double> c, t;
+    for (const MarkerRecord* r : select(result, d)) {
+      if (r->detected) c.push_back(r->corner_rms_px);
+      if (r->has_pose) t.push_back(r->translation_error_pct);
+    }
+    std::sort(c.begin(), c.end());
+    std::sort(t.begin(), t.end());
+    std::ofstream fc(file("corner_error_" + d + ".dat")), ft(file("pose_error_" + d + ".dat"));
+    for (std::size_t k = 0; k < c.size(); ++k) fc << c[k] << " " << 100.0 * (k + 1) / c.size() << "\n";
+    for (std::size_t k = 0; k < t.size(); ++k) ft << t[k] << " " << 100.0 * (k + 1) / t.size() << "\n";
+  }
+  {
+    std::ofstream g(file("plots.gp"));
+    g << "# gnuplot script written by airground dataset eval; run: gnuplot plots.gp\n";
+    for (const char* term : {"pngcairo size 800,500", "svg size 800,500"}) {
+      const std::string ext = std::string(term).rfind("png", 0) == 0 ? "png" : "svg";
+      g << "set terminal " << term << "\nset key bottom left\nset grid\n";
+      g << "set output 'recall_vs_distance." << ext << "'\nset title 'Recall vs distance'\n"
+        << "set xlabel 'camera-to-marker distance (m)'\nset ylabel 'recall (%)'\nset yrange [0:105]\n";
+      g << "plot ";
+      for (std::size_t k = 0; k < ran_detectors.size(); ++k)
+        g << (k ? ", " : "") << "'recall_vs_distance.dat' using 1:" << k + 2 << " with linespoints title '"
+          << ran_detectors[k] << "'";
+      if (ran_detectors.empty()) g << "0 notitle";
+      g << "\nset yrange [0:100]\nset key bottom right\n";
+      g << "set output 'corner_error." << ext << "'\nset title 'Corner RMS error (cumulative)'\n"
+        << "set xlabel 'corner RMS error (px)'\nset ylabel 'detected markers (%)'\nset logscale x\nplot ";
+      for (std::size_t k = 0; k < ran_detectors.size(); ++k)
+        g << (k ? ", " : "") << "'corner_error_" << ran_detectors[k] << ".dat' using 1:2 with lines title '"
+          << ran_detectors[k] << "'";
+      if (ran_detectors.empty()) g << "1 notitle";
+      g << "\nset output 'pose_error." << ext << "'\nset title 'Pose translation error (cumulative)'\n"
+        << "set xlabel 'translation error (% of distance)'\nplot ";
+      for (std::size_t k = 0; k < ran_detectors.size(); ++k)
+        g << (k ? ", " : "") << "'pose_error_" << ran_detectors[k] << ".dat' using 1:2 with lines title '"
+          << ran_detectors[k] << "'";
+      if (ran_detectors.empty()) g << "1 notitle";
+      g << "\nunset logscale x\n";
+    }
+  }
+  // Empty data files make gnuplot warn; quiet it and judge by its exit status.
+  const std::string cmd = "cd '" + dir + "' && gnuplot plots.gp 2>/dev/null";
+  if (std::system(cmd.c_str()) != 0)
+    return makeError(file("plots.gp") + ": gnuplot failed (is gnuplot installed?); CSV and Markdown are written");
+  return okStatus();
+}
+
+}  // namespace airground::datasets

@@ -1,0 +1,341 @@
+#include "airground/datasets/detection_evaluation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <set>
+#include <tuple>
+
+#include <opencv2/imgcodecs.hpp>
+#include <visp3/core/vpImageConvert.h>
+#include <visp3/core/vpThetaUVector.h>
+
+#include "airground/datasets/dataset_format.h"
+#include "airground/perception/apriltag_detector.h"
+#include "airground/perception/marker_detector_factory.h"
+#include "airground/perception/marker_dictionary.h"
+#include "airground/perception/marker_fusion.h"
+#include "airground/perception/marker_pose.h"
+
+namespace airground::datasets {
+namespace {
+
+using perception::MarkerDetection;
+
+cv::Point2d centroid(const std::array<vpImagePoint, 4>& q) {
+  cv::Point2d c(0, 0);
+  for (const vpImagePoint& p : q) c += cv::Point2d(p.get_u(), p.get_v());
+  return c * 0.25;
+}
+
+double meanSidePx(const std::array<vpImagePoint, 4>& q) {
+  double s = 0.0;
+  for (int k = 0; k < 4; ++k) s += vpImagePoint::distance(q[k], q[(k + 1) % 4]);
+  return 0.25 * s;
+}
+
+double cornerRms(const std::array<vpImagePoint, 4>& a, const std::array<vpImagePoint, 4>& b) {
+  double s = 0.0;
+  for (int k = 0; k < 4; ++k) s += vpImagePoint::sqrDistance(a[k], b[k]);
+  return std::sqrt(s / 4.0);
+}
+
+double rotationErrorDeg(const vpHomogeneousMatrix& a, const vpHomogeneousMatrix& b) {
+  const vpThetaUVector tu(a.getRotationMatrix().t() * b.getRotationMatrix());
+  return std::sqrt(tu[0] * tu[0] + tu[1] * tu[1] + tu[2] * tu[2]) * 180.0 / M_PI;
+}
+
+/// The dictionary to give a detector for markers of `dictionary`, or nothing when that
+/// detector cannot read them (ViSP's AprilTag detector reads AprilTag families only).
+std::optional<std::string> dictionaryFor(const std::string& detector, const std::string& dictionary) {
+  const std::string family = aprilTagFamilyOf(dictionary);
+  const bool april = perception::aprilTagFamily(family).ok();
+  if (detector == "apriltag") return april ? std::optional<std::string>(family) : std::nullopt;
+  // The ArUco detectors read AprilTag families through OpenCV's APRILTAG_* dictionaries.
+  if (april && perception::loadDictionary("APRILTAG_" + family).ok()) return "APRILTAG_" + family;
+  if (perception::loadDictionary(dictionary).ok()) return dictionary;
+  return std::nullopt;
+}
+
+/// The altitude a UAV would know: the camera's height over the floor, else the median
+/// depth of the markers (a camera pose given as identity, as in ViSP's benchmark).
+double frameAltitude(const FrameTruth& t) {
+  if (t.iTc[2][3] > 0.0) return t.iTc[2][3];
+  std::vector<double> z;
+  for (const MarkerTruth& m : t.markers) z.push_back(m.cTm[2][3]);
+  if (z.empty()) return 0.0;
+  std::nth_element(z.begin(), z.begin() + z.size() / 2, z.end());
+  return z[z.size() / 2];
+}
+
+}  // namespace
+
+Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const EvaluationParams& params,
+                                           const EvaluationProgress& progress) {
+  EvaluationResult result;
+  result.detectors = params.detectors;
+  result.dataset = dataset.root;
+  for (const SkippedFrame& s : dataset.skipped) result.skipped.push_back(s.what);
+  for (const std::string& d : params.detectors)
+    if (std::find(std::begin(perception::kDetectorNames), std::end(perception::kDetectorNames), d) ==
+        std::end(perception::kDetectorNames))
+      return makeError("--detector: unknown detector '" + d + "' (expected robust, opencv or apriltag)");
+  if (!dataset.info.camera)
+    return makeError(dataset.root + ": no camera (a folder of images has no ground truth to evaluate against)");
+  perception::CameraModel camera;
+  camera.intrinsics = dataset.info.camera->intrinsics;
+  camera.width = dataset.info.camera->width;
+  camera.height = dataset.info.camera->height;
+
+  // Detectors by (name, dictionary); the robust one with a known altitude is made per frame.
+  std::map<std::pair<std::string, std::string>, std::unique_ptr<perception::MarkerDetector>> cache;
+  std::set<std::string> noted;
+  // Observations per detector and physical marker (id, true position) for the fusion.
+  struct PhysicalKey {
+    int id;
+    long x, y, z;  // true position in millimetres
+    bool operator<(const PhysicalKey& o) const {
+      return std::tie(id, x, y, z) < std::tie(o.id, o.x, o.y, o.z);
+    }
+  };
+  std::map<std::string, std::map<PhysicalKey, std::pair<vpTranslationVector, std::vector<perception::MarkerObservation>>>> sightings;
+  const bool camera_poses_known = dataset.info.layout == "airground";
+
+  std::size_t done = 0;
+  for (std::size_t f = 0; f < dataset.frames.size(); ++f) {
+    const DatasetFrame& frame = dataset.frames[f];
+    if (!frame.truth) {
+      result.skipped.push_back(frame.image + ": no ground truth");
+      continue;
+    }
+    cv::Mat grey = cv::imread(frame.image, cv::IMREAD_GRAYSCALE);
+    if (grey.empty()) {
+      result.skipped.push_back(frame.image + ": unreadable image");
+      continue;
+    }
+    vpImage<unsigned char> I;
+    vpImageConvert::convert(grey, I);
+    const FrameTruth& truth = *frame.truth;
+    std::string dictionary = dataset.info.dictionary;
+    if (!truth.markers.empty() && !truth.markers.front().dictionary.empty())
+      dictionary = truth.markers.front().dictionary;
+
+    for (const std::string& name : params.detectors) {
+      const auto dict = dictionaryFor(name, dictionary);
+      if (!dict) {
+        if (noted.insert(name + dictionary).second)
+          result.notes.push_back(name + ": cannot read dictionary " + dictionary +
+                                 (name == "apriltag" ? " (ViSP's AprilTag detector reads AprilTag families only)"
+                                                     : " (no ArUco dictionary of that name)"));
+      }
+      std::unique_ptr<perception::MarkerDetector> per_frame;
+      perception::MarkerDetector* detector = nullptr;
+      if (dict) {
+        perception::DetectorChoice choice;
+        choice.detector = name;
+        choice.dictionary = *dict;
+        const double altitude = frameAltitude(truth);
+        if (name == "robust" && params.known_altitude && altitude > 0.0) {
+          choice.expected_side_px = camera.intrinsics.get_px() * dataset.info.marker_side_m / altitude;
+          auto made = perception::makeMarkerDetector(choice);
+          if (!made) return makeError(name + ": " + made.error().message);
+          per_frame = std::move(*made);
+          detector = per_frame.get();
+        } else {
+          auto& slot = cache[{name, *dict}];
+          if (!slot) {
+            auto made = perception::makeMarkerDetector(choice);
+            if (!made) return makeError(name + ": " + made.error().message);
+            slot = std::move(*made);
+          }
+          detector = slot.get();
+        }
+      }
+      std::vector<MarkerDetection> detections;
+      FrameRecord fr{name, f, 0.0, 0};
+      if (detector) {
+        const auto t0 = std::chrono::steady_clock::now();
+        detector->detect(I);
+        fr.detect_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        detections = detector->detections();
+      }
+      fr.detections = static_cast<int>(detections.size());
+      if (detector) result.frames.push_back(fr);
+
+      // Match: each detection to the true marker whose centroid is nearest (within the
+      // fraction of its side), preferring one with the same id.
+      std::vector<int> truth_of(detections.size(), -1);
+      for (std::size_t d = 0; d < detections.size(); ++d) {
+        const cv::Point2d c = centroid(detections[d].corners);
+        double best = 1e18;
+        for (std::size_t t = 0; t < truth.markers.size(); ++t) {
+          const MarkerTruth& m = truth.markers[t];
+          const double dist = cv::norm(c - centroid(m.corners));
+          if (dist > params.match_fraction_of_side * meanSidePx(m.corners)) continue;
+          const double score = dist + (m.id == detections[d].id ? 0.0 : 1e9);
+          if (score < best) {
+            best = score;
+            truth_of[d] = static_cast<int>(t);
+          }
+        }
+        if (truth_of[d] < 0) result.false_detections.push_back({name, f, detections[d].id});
+      }
+      for (std::size_t t = 0; t < truth.markers.size(); ++t) {
+        const MarkerTruth& m = truth.markers[t];
+        MarkerRecord r;
+        r.detector = name;
+        r.frame = f;
+        r.id = m.id;
+        r.distance_m = m.cTm[2][3];
+        r.side_px = meanSidePx(m.corners);
+        r.perturbations = m.perturbations;
+        r.fully_visible = m.fully_visible;
+        const MarkerDetection* hit = nullptr;
+        for (std::size_t d = 0; d < detections.size(); ++d) {
+          if (truth_of[d] != static_cast<int>(t)) continue;
+          if (detections[d].id == m.id) {
+            if (!hit) hit = &detections[d];
+          } else {
+            r.wrong_id = true;
+          }
+        }
+        if (hit) {
+          r.detected = true;
+          r.corner_rms_px = cornerRms(hit->corners, m.corners);
+          auto pose = perception::estimateMarkerPose(hit->corners, m.side_m, camera);
+          if (pose) {
+            r.has_pose = true;
+            const vpTranslationVector e = pose->cMo.getTranslationVector() - m.cTm.getTranslationVector();
+            r.translation_error_m = e.frobeniusNorm();
+            r.translation_error_pct = 100.0 * r.translation_error_m / m.cTm.getTranslationVector().frobeniusNorm();
+            r.rotation_error_deg = rotationErrorDeg(pose->cMo, m.cTm);
+            if (camera_poses_known) {
+              const vpHomogeneousMatrix iTm = truth.iTc * pose->cMo;
+              const vpTranslationVector p = m.iTm.getTranslationVector();
+              const PhysicalKey key{m.id, std::lround(p[0] * 1000), std::lround(p[1] * 1000), std::lround(p[2] * 1000)};
+              perception::MarkerObservation o;
+              o.position = Eigen::Vector3d(iTm[0][3], iTm[1][3], iTm[2][3]);
+              const cv::Point2d c = centroid(hit->corners);
+              o.distance_to_image_centre_px = std::hypot(c.x - camera.intrinsics.get_u0(), c.y - camera.intrinsics.get_v0());
+              o.reprojection_error_px = pose->reprojection_error_px;
+              auto& entry = sightings[name][key];
+              entry.first = p;
+              entry.second.push_back(o);
+            }
+          }
+        }
+        result.markers.push_back(std::move(r));
+      }
+    }
+    if (progress) progress(++done, dataset.frames.size());
+  }
+  for (const auto& [name, per_marker] : sightings)
+    for (const auto& [key, entry] : per_marker) {
+      const Eigen::Vector3d truth_p(entry.first[0], entry.first[1], entry.first[2]);
+      FusedMarkerRecord fr;
+      fr.detector = name;
+      fr.id = key.id;
+      fr.observations = static_cast<int>(entry.second.size());
+      fr.mean_error_m = (perception::fuseByMean(entry.second).position - truth_p).norm();
+      fr.robust_error_m = (perception::fuseRobust(entry.second).position - truth_p).norm();
+      result.fused.push_back(fr);
+    }
+  return result;
+}
+
+Statistic statistic(std::vector<double> v) {
+  Statistic s;
+  s.n = v.size();
+  if (v.empty()) return s;
+  std::sort(v.begin(), v.end());
+  double sum = 0.0;
+  for (double x : v) sum += x;
+  s.mean = sum / v.size();
+  auto quantile = [&](double q) {  // linear interpolation between order statistics
+    const double pos = q * (v.size() - 1);
+    const std::size_t i = static_cast<std::size_t>(pos);
+    const double f = pos - i;
+    return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
+  };
+  s.median = quantile(0.5);
+  s.p95 = quantile(0.95);
+  return s;
+}
+
+DetectorSummary summarize(const std::vector<const MarkerRecord*>& records) {
+  DetectorSummary s;
+  std::vector<double> corners, t_mm, t_pct, r_deg;
+  for (const MarkerRecord* r : records) {
+    ++s.markers;
+    s.wrong_ids += r->wrong_id;
+    if (!r->detected) continue;
+    ++s.detected;
+    corners.push_back(r->corner_rms_px);
+    if (r->has_pose) {
+      t_mm.push_back(r->translation_error_m * 1000.0);
+      t_pct.push_back(r->translation_error_pct);
+      r_deg.push_back(r->rotation_error_deg);
+    }
+  }
+  s.recall = s.markers ? static_cast<double>(s.detected) / s.markers : 0.0;
+  s.corner_rms_px = statistic(corners);
+  s.translation_error_mm = statistic(t_mm);
+  s.translation_error_pct = statistic(t_pct);
+  s.rotation_error_deg = statistic(r_deg);
+  return s;
+}
+
+std::vector<const MarkerRecord*> select(const EvaluationResult& result, const std::string& detector,
+                                        const std::function<bool(const MarkerRecord&)>& keep) {
+  std::vector<const MarkerRecord*> out;
+  for (const MarkerRecord& r : result.markers)
+    if (r.detector == detector && (!keep || keep(r))) out.push_back(&r);
+  return out;
+}
+
+DetectorOverall overall(const EvaluationResult& result, const std::string& detector) {
+  DetectorOverall o;
+  o.summary = summarize(select(result, detector));
+  std::vector<double> ms;
+  for (const FrameRecord& f : result.frames)
+    if (f.detector == detector) {
+      ms.push_back(f.detect_ms);
+      o.detections += f.detections;
+    }
+  for (const FalseDetection& f : result.false_detections) o.false_detections += f.detector == detector;
+  o.precision = o.detections ? 1.0 - static_cast<double>(o.false_detections + o.summary.wrong_ids) / o.detections : 0.0;
+  o.precision = std::max(0.0, o.precision);
+  o.latency_ms = statistic(ms);
+  std::vector<double> mean_mm, robust_mm;
+  for (const FusedMarkerRecord& f : result.fused)
+    if (f.detector == detector) {
+      mean_mm.push_back(f.mean_error_m * 1000.0);
+      robust_mm.push_back(f.robust_error_m * 1000.0);
+    }
+  o.fused_mean_error_mm = statistic(mean_mm);
+  o.fused_robust_error_mm = statistic(robust_mm);
+  return o;
+}
+
+bool inPerturbationGroup(const MarkerRecord& r, const std::string& group) {
+  if (group == "clean") return r.perturbations.empty();
+  return std::find(r.perturbations.begin(), r.perturbations.end(), group) != r.perturbations.end();
+}
+
+std::vector<std::string> perturbationGroups(const EvaluationResult& result) {
+  std::set<std::string> seen;
+  for (const MarkerRecord& r : result.markers) seen.insert(r.perturbations.begin(), r.perturbations.end());
+  std::vector<std::string> groups{"clean"};
+  groups.insert(groups.end(), seen.begin(), seen.end());
+  return groups;
+}
+
+std::vector<double> distanceBands(const EvaluationResult& result, double band_m) {
+  std::set<double> bands;
+  for (const MarkerRecord& r : result.markers) bands.insert(std::floor(r.distance_m / band_m) * band_m);
+  return {bands.begin(), bands.end()};
+}
+
+}  // namespace airground::datasets
