@@ -125,10 +125,13 @@ Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const Evaluat
     for (const std::string& name : params.detectors) {
       const auto dict = dictionaryFor(name, dictionary);
       if (!dict) {
+        // Markers this detector cannot read are not counted against it.
         if (noted.insert(name + dictionary).second)
           result.notes.push_back(name + ": cannot read dictionary " + dictionary +
                                  (name == "apriltag" ? " (ViSP's AprilTag detector reads AprilTag families only)"
-                                                     : " (no ArUco dictionary of that name)"));
+                                                     : " (no ArUco dictionary of that name)") +
+                                 "; its markers are not counted for it");
+        continue;
       }
       std::unique_ptr<perception::MarkerDetector> per_frame;
       perception::MarkerDetector* detector = nullptr;

@@ -93,6 +93,7 @@ TEST(DetectionEvaluation, AprilTagOnAnArucoDatasetIsNotedNotRun) {
   ASSERT_EQ(r->notes.size(), 1u);
   EXPECT_NE(r->notes[0].find("AprilTag families only"), std::string::npos);
   EXPECT_EQ(overall(*r, "apriltag").latency_ms.n, 0u);
+  EXPECT_EQ(overall(*r, "apriltag").summary.markers, 0u);
 }
 
 TEST(DetectionEvaluation, DatasetWithoutCameraIsAnError) {
