@@ -42,7 +42,16 @@ public:
   /// Same in texel units: (tx, ty) from the texture's corner in level-0 texels (not centres),
   /// footprint2 the squared footprint in level-0 texels.
   float sampleTexels(float tx, float ty, float footprint2, float level_bias) const {
-    float level = 0.5f * fastLog2(std::max(footprint2, 1e-12f)) + level_bias;
+    return sampleAtLevel(tx, ty, levelFor(footprint2, level_bias));
+  }
+
+  /// The mip level (fractional) for a squared footprint in level-0 texels.
+  float levelFor(float footprint2, float level_bias) const {
+    return 0.5f * fastLog2(std::max(footprint2, 1e-12f)) + level_bias;
+  }
+
+  /// Trilinear sample at a fractional mip level (clamped to the pyramid).
+  float sampleAtLevel(float tx, float ty, float level) const {
     level = std::min(std::max(level, 0.0f), top_level_);
     const int l0 = static_cast<int>(level);
     const float f = level - static_cast<float>(l0);

@@ -242,12 +242,35 @@ void SceneRenderer::Impl::renderPose(const Pose& pose, const CameraRays& rays, d
   const float cxf = static_cast<float>(cx), cyf = static_cast<float>(cy);
   const int ss = std::max(1, params.supersampling);
   const float inv_ss = 1.0f / static_cast<float>(ss), inv_ss2 = inv_ss * inv_ss;
+  // The mip level varies slowly across the image: compute it every kLevelStep pixels of a
+  // row (from the ray–plane Jacobian) and interpolate between.
+  constexpr unsigned kLevelStep = 8;
+  std::vector<float> knots(w / kLevelStep + 2);
+  const float sub_level = -fastLog2(static_cast<float>(ss));  // each sub-sample: 1/ss footprint
   for (unsigned r = 0; r < h; ++r) {
     float* out = acc.ptr<float>(r);
     const float* xs = rays.x.data() + r * w;
     const float* ys = rays.y.data() + r * w;
     const float* jxs = rays.jx.data() + r * w;
     const float* jys = rays.jy.data() + r * w;
+    auto levelAt = [&](unsigned c) {
+      const float x = xs[c], y = ys[c];
+      const float dx = r00 * x + r01 * y + r02, dy = r10 * x + r11 * y + r12;
+      const float dz = r20 * x + r21 * y + r22;
+      if (dz >= -1e-6f) return 0.0f;
+      const float inv_dz = 1.0f / dz;
+      const float ti = -h_texels * inv_dz;  // ray length to the floor, in texels
+      // Derivatives of the floor point along the ray's x and y, times the pixel's size in
+      // normalised coordinates: the pixel's footprint on the floor.
+      const float kx = r20 * inv_dz, ky = r21 * inv_dz;
+      const float ax = r00 - kx * dx, ay = r10 - kx * dy, az = r20 - kx * dz;
+      const float bx = r01 - ky * dx, by = r11 - ky * dy, bz = r21 - ky * dz;
+      const float sa = ti * jxs[c], sb = ti * jys[c];
+      const float fa = sa * sa * (ax * ax + ay * ay + az * az);
+      const float fb = sb * sb * (bx * bx + by * by + bz * bz);
+      return texture.levelFor(std::max(fa, fb), bias);
+    };
+    for (unsigned k = 0; k < knots.size(); ++k) knots[k] = levelAt(std::min(k * kLevelStep, w - 1));
     for (unsigned c = 0; c < w; ++c) {
       const float x = xs[c], y = ys[c];
       // Ray direction in I and its intersection with the floor z = 0.
@@ -258,30 +281,35 @@ void SceneRenderer::Impl::renderPose(const Pose& pose, const CameraRays& rays, d
         out[c] = outside;  // the ray misses the floor
         continue;
       }
-      const float inv_dz = 1.0f / dz;
-      const float ti = -h_texels * inv_dz;  // ray length to the floor, in texels
-      // Footprint: derivatives of the floor point along the ray's x and y (ray–plane
-      // Jacobian), times the pixel's size in normalised coordinates.
-      const float kx = r20 * inv_dz, ky = r21 * inv_dz;
-      const float ax = r00 - kx * dx, ay = r10 - kx * dy, az = r20 - kx * dz;
-      const float bx = r01 - ky * dx, by = r11 - ky * dy, bz = r21 - ky * dz;
-      const float sa = ti * jxs[c], sb = ti * jys[c];
-      const float fa = sa * sa * (ax * ax + ay * ay + az * az);
-      const float fb = sb * sb * (bx * bx + by * by + bz * bz);
-      const float tx = cxf + ti * dx, ty = cyf + ti * dy, f2 = std::max(fa, fb);
+      const float ti = -h_texels / dz;
+      const unsigned k = c / kLevelStep;
+      const float f = static_cast<float>(c - k * kLevelStep) / static_cast<float>(kLevelStep);
+      const float level = knots[k] + (knots[k + 1] - knots[k]) * f;
+      const float tx = cxf + ti * dx, ty = cyf + ti * dy;
       if (ss == 1) {
-        out[c] = texture.sampleTexels(tx, ty, f2, bias);
+        out[c] = texture.sampleAtLevel(tx, ty, level);
         continue;
       }
-      // n×n sub-pixel samples, each filtered over its own (n× smaller) footprint.
-      const float f2_sub = f2 * inv_ss2;
+      // n×n sub-pixel samples, each filtered over its own (n× smaller) footprint; the
+      // sub-pixel offsets follow the local ray Jacobian (neighbouring rays).
+      const unsigned cr = c + 1 < w ? c + 1 : c - 1;
+      const float sgn = c + 1 < w ? 1.0f : -1.0f;
+      const unsigned rr = r + 1 < h ? r + 1 : r - 1;
+      const float sgv = r + 1 < h ? 1.0f : -1.0f;
+      const float* xs2 = rays.x.data() + rr * w;
+      const float* ys2 = rays.y.data() + rr * w;
+      const float xu = (xs[cr] - x) * sgn, yu = (ys[cr] - y) * sgn;
+      const float xv = (xs2[c] - x) * sgv, yv = (ys2[c] - y) * sgv;
       float sum = 0.0f;
       for (int i = 0; i < ss; ++i)
         for (int j = 0; j < ss; ++j) {
           const float ou = (static_cast<float>(j) + 0.5f) * inv_ss - 0.5f;
           const float ov = (static_cast<float>(i) + 0.5f) * inv_ss - 0.5f;
-          sum += texture.sampleTexels(tx + sa * ou * ax + sb * ov * bx,
-                                      ty + sa * ou * ay + sb * ov * by, f2_sub, bias);
+          const float sx = x + ou * xu + ov * xv, sy = y + ou * yu + ov * yv;
+          const float sdx = r00 * sx + r01 * sy + r02, sdy = r10 * sx + r11 * sy + r12;
+          const float sdz = r20 * sx + r21 * sy + r22;
+          const float st = -h_texels / sdz;
+          sum += texture.sampleAtLevel(cxf + st * sdx, cyf + st * sdy, level + sub_level);
         }
       out[c] = sum * inv_ss2;
     }
