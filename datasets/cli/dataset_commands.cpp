@@ -25,7 +25,7 @@ void addDatasetsCommands(CLI::App& app, CLI::App& bench, int& exit_code) {
   generate->add_option("--seed", generate_options->seed, "Seed (same seed, same dataset)")
       ->capture_default_str();
   generate->add_option("--camera", generate_options->camera_file,
-                       "ViSP camera XML (default: the preset's camera)");
+                       "Camera file, ViSP XML or OpenCV YAML (default: the preset's camera)");
   generate->add_option("--dict", generate_options->dictionary,
                        "Marker dictionary (default: the preset's, 4X4_50)");
   generate->add_option("--marker-size", generate_options->marker_side_m,

@@ -2,11 +2,11 @@
 
 #include <cstdio>
 
-#include <visp3/core/vpXmlParserCamera.h>
 
 #include "airground/datasets/dataset_format.h"
 #include "airground/datasets/scene_renderer.h"
 #include "airground/datasets/synthetic_frames.h"
+#include "airground/perception/camera_file.h"
 #include "progress_bar.h"
 
 namespace airground::datasets {
@@ -17,23 +17,28 @@ int fail(const std::string& message) {
   return 1;
 }
 
-/// Reads a ViSP camera XML (the first camera in it), with its distortion if it has one.
+/// Reads a camera file (ViSP XML or OpenCV YAML, perception/camera_file.h) for the
+/// renderer, which models ViSP's kud distortion: an OpenCV k1 maps onto it exactly, other
+/// OpenCV coefficients are refused.
 Result<DatasetCamera> readCamera(const std::string& path) {
-  vpXmlParserCamera parser;
+  auto model = perception::readCameraFile(path);
+  if (!model) return model.error();
   DatasetCamera c;
-  for (auto model : {vpCameraParameters::perspectiveProjWithDistortion,
-                     vpCameraParameters::perspectiveProjWithoutDistortion}) {
-    vpCameraParameters cam;
-    if (parser.parse(cam, path, "", model) == vpXmlParserCamera::SEQUENCE_OK) {
-      c.intrinsics = cam;
-      c.width = parser.getWidth();
-      c.height = parser.getHeight();
-      if (c.width == 0 || c.height == 0)
-        return makeError(path + ": camera has no image_width/image_height");
-      return c;
-    }
+  c.intrinsics = model->intrinsics;
+  c.width = model->width;
+  c.height = model->height;
+  if (c.width == 0 || c.height == 0) return makeError(path + ": the camera has no image size");
+  if (model->opencv_distortion) {
+    const auto& k = *model->opencv_distortion;
+    if (k[1] != 0.0 || k[2] != 0.0 || k[3] != 0.0 || k[4] != 0.0)
+      return makeError(path + ": distortion_coefficients: the renderer models k1 only (ViSP's kud)");
+    const vpCameraParameters& i = model->intrinsics;
+    if (k[0] != 0.0)
+      c.intrinsics.initPersProjWithDistortion(i.get_px(), i.get_py(), i.get_u0(), i.get_v0(), k[0], -k[0]);
   }
-  return makeError(path + ": not a readable ViSP camera XML file");
+  if (c.intrinsics.get_projModel() == vpCameraParameters::ProjWithKannalaBrandtDistortion)
+    return makeError(path + ": Kannala-Brandt distortion is not modelled by the renderer");
+  return c;
 }
 
 }  // namespace

@@ -228,7 +228,7 @@ Result<Dataset> readAirgroundDataset(const std::string& dir) {
   std::string line;
   for (std::size_t n = 1; std::getline(in, line); ++n) {
     if (line.empty()) continue;
-    const std::string where = std::string(kGroundTruthFile) + ":" + std::to_string(n);
+    const std::string where = truth_file + ":" + std::to_string(n);
     nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
     if (j.is_discarded()) {
       d.skipped.push_back({where + ": not valid JSON"});
