@@ -2,6 +2,9 @@
 
 #include <algorithm>
 
+#include <opencv2/aruco.hpp>
+
+#include "airground/datasets/marker_cells.h"
 #include "airground/datasets/scene_renderer.h"
 #include "airground/datasets/synthetic_frames.h"
 
@@ -75,6 +78,17 @@ TEST(SyntheticFrames, UnknownPresetIsAnError) {
   auto p = parsePreset("fancy");
   ASSERT_FALSE(p.ok());
   EXPECT_NE(p.error().message.find("fancy"), std::string::npos);
+}
+
+TEST(MarkerCells, AprilTagFamiliesAreDrawnAsAprilTagDrawsThem) {
+  // OpenCV 4 draws its APRILTAG_* markers turned by 180°; the renderer turns them back.
+  auto april = arucoMarkerCells("APRILTAG_16h5", 3);
+  ASSERT_TRUE(april.ok());
+  cv::Mat drawn;
+  cv::aruco::getPredefinedDictionary(cv::aruco::DICT_APRILTAG_16h5)->drawMarker(3, 6, drawn, 1);
+  cv::Mat turned;
+  cv::rotate(drawn, turned, cv::ROTATE_180);
+  EXPECT_EQ(cv::countNonZero(*april != turned), 0);
 }
 
 }  // namespace

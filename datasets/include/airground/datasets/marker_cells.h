@@ -13,7 +13,8 @@ namespace airground::datasets {
 /// Cells of marker `id` of an ArUco dictionary: a predefined name ("4X4_50", "DICT_4X4_50",
 /// "APRILTAG_36h11", …) or a custom dictionary file (perception/marker_dictionary.h), one
 /// element per module, 0 black / 255 white, with a one-module black border. Errors name the
-/// dictionary or the id.
+/// dictionary or the id. AprilTag families are drawn as AprilTag draws them (OpenCV 4
+/// turns them by 180°).
 Result<cv::Mat> arucoMarkerCells(const std::string& dictionary, int id);
 
 /// Number of markers in that dictionary.
