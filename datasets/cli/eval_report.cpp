@@ -141,7 +141,7 @@ json evaluationJson(const EvaluationResult& result, const EvaluationParams& para
 
 std::string evaluationTable(const EvaluationResult& result, const EvaluationParams& params) {
   std::ostringstream out;
-  const std::size_t w0 = 42, w = 24;
+  const std::size_t w0 = 42, w = 27;
   out << "dataset " << result.dataset << "\n";
   out << pad("", w0);
   for (const std::string& d : result.detectors) out << pad(d, w);
