@@ -10,6 +10,7 @@
 
 #include <benchmark/benchmark.h>
 #include <opencv2/aruco.hpp>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "airground/perception/marker_detector_factory.h"
@@ -78,14 +79,18 @@ BenchFrame composeFrame(int width, int height, std::uint64_t seed) {
   return frame;
 }
 
-// Google Benchmark's console table, plus each run's time kept for the ratios.
+// Google Benchmark's console table, plus each run's CPU time kept for the ratios: on a
+// shared machine CPU time is what one thread of detection costs; wall time also counts the
+// waits for a core.
 class RatioReporter : public benchmark::ConsoleReporter {
 public:
+  RatioReporter() : ConsoleReporter(OO_Tabular) {}
+
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& run : runs) {
       if (run.error_occurred) continue;
-      ms_[run.benchmark_name()] = run.GetAdjustedRealTime();
+      ms_[run.run_name.function_name] = run.GetAdjustedCPUTime();
     }
   }
   const std::map<std::string, double>& milliseconds() const { return ms_; }
@@ -125,12 +130,18 @@ int runBenchDetect(const BenchDetectOptions& options, std::ostream& out, std::os
           ->MinTime(options.min_time_s);
     }
   }
+  // One thread: OpenCV would otherwise spread detectMarkers' thresholds over its pool, and
+  // Google Benchmark's CPU time counts the calling thread only.
+  const int opencv_threads = cv::getNumThreads();
+  cv::setNumThreads(1);
   RatioReporter reporter;
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::ClearRegisteredBenchmarks();
+  cv::setNumThreads(opencv_threads);
 
   const auto& ms = reporter.milliseconds();
-  out << "\nframe      robust_ms  opencv_ms  robust/opencv\n";
+  out << "\nCPU time per frame, one thread\n"
+      << "frame      robust_ms  opencv_ms  robust/opencv\n";
   int status = 0;
   for (const BenchFrame& frame : frames) {
     const auto robust = ms.find("detect/robust/" + frame.name);

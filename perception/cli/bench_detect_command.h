@@ -1,7 +1,7 @@
 #pragma once
 // `airground bench detect`: Google Benchmark, one thread, times the robust detector and
 // OpenCV's baseline on the same 320×240 and 640×480 frames in one run, then prints both
-// times and the ratio robust/opencv per frame size (below 1: robust is faster).
+// CPU times and the ratio robust/opencv per frame size (below 1: robust is faster).
 
 #include <cstdint>
 #include <ostream>

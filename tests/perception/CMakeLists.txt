@@ -12,6 +12,7 @@ add_executable(test_perception
   marker_fusion_test.cpp
   marker_pose_test.cpp
   opencv_aruco_detector_test.cpp
+  pose_accuracy_test.cpp
   robust_marker_detector_test.cpp
 )
 target_link_libraries(test_perception PRIVATE

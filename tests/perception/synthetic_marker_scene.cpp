@@ -98,6 +98,8 @@ Scene renderScene(const cv::aruco::Dictionary& dictionary, const SceneOptions& o
     SceneMarker marker;
     marker.id = ids[static_cast<size_t>(m) % ids.size()];
     marker.side_px = a;
+    marker.R = R;
+    marker.t = t;
     const double h = 0.5 * o.marker_side_m;
     const double corner_xy[4][2] = {{-h, h}, {h, h}, {h, -h}, {-h, -h}};
     for (int i = 0; i < 4; ++i) marker.corners[i] = project(H, corner_xy[i][0], corner_xy[i][1]);

@@ -41,6 +41,8 @@ struct SceneMarker {
   std::array<cv::Point2f, 4> corners;
   bool perturbed = false;  ///< carries strokes
   double side_px = 0.0;    ///< f·d/z at the marker's depth
+  cv::Matx33d R;           ///< true pose CTM: rotation…
+  cv::Vec3d t;             ///< …and translation (m)
 };
 
 struct Scene {
