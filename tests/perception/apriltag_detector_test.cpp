@@ -6,7 +6,9 @@
 #include "airground/perception/apriltag_detector.h"
 
 #include <fstream>
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <set>
 #include <string>
@@ -84,6 +86,10 @@ TEST(AprilTagMarkerDetector, RealImageMatchesViSPsRegressionGroundTruth) {
     }
     ASSERT_TRUE(d.cMo);
     const vpPoseVector pose(*d.cMo);
+    double worst = 0.0;
+    for (unsigned k = 0; k < 6; ++k) worst = std::max(worst, std::abs(pose[k] - poses_truth[d.id][k]));
+    std::printf("AprilTag.pgm id %d: largest pose-vector difference %.5f (ViSP's tolerance 0.005)\n",
+                d.id, worst);
     for (unsigned k = 0; k < 6; ++k)
       EXPECT_NEAR(pose[k], poses_truth[d.id][k], 0.005) << "id " << d.id << " component " << k;
   }
@@ -148,6 +154,10 @@ TEST_P(AprilTagBenchmark, RenderedTagsMeetViSPsPoseAndCornerTolerances) {
       e_t += (p[k] - t[k]) * (p[k] - t[k]) / 3.0;
       e_r += (p[k + 3] - t[k + 3]) * (p[k + 3] - t[k + 3]) / 3.0;
     }
+    std::printf("%s id %d: translation error %.4f m (ViSP's threshold %.3f), rotation error "
+                "%.4f rad (%.3f)\n",
+                f.file_stem, d.id, std::sqrt(e_t), translation_thresh.at(d.id), std::sqrt(e_r),
+                rotation_thresh.at(d.id));
     EXPECT_LT(std::sqrt(e_t), translation_thresh.at(d.id)) << "id " << d.id;
     EXPECT_LT(std::sqrt(e_r), rotation_thresh.at(d.id)) << "id " << d.id;
   }
