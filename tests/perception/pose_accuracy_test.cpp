@@ -13,7 +13,6 @@
 
 #include "airground/perception/marker_dictionary.h"
 #include "airground/perception/marker_pose.h"
-#include "airground/perception/opencv_aruco_detector.h"
 #include "airground/perception/robust_marker_detector.h"
 #include "synthetic_marker_scene.h"
 
@@ -91,14 +90,29 @@ TEST(PoseAccuracy, RobustDetectorMedianTranslationErrorIsAtMostOnePercentOfDista
   EXPECT_LE(m, 0.01);
 }
 
-TEST(PoseAccuracy, OpenCvBaselineMedianTranslationErrorIsReported) {
-  OpenCvArucoDetector opencv(*predefinedDictionary("4X4_50"));
-  const PoseErrors errors = measure(opencv);
-  std::printf("opencv: %zu/%d markers with pose, median translation error %.3f%% of distance\n",
-              errors.translation_fraction.size(), errors.markers,
-              100.0 * median(errors.translation_fraction));
-  // The baseline misses most perturbed markers; what it finds still gets a finite pose.
-  for (double e : errors.translation_fraction) EXPECT_TRUE(std::isfinite(e));
+TEST(PoseAccuracy, TrueCornersWithQuarterPixelNoiseGiveAtMostOnePercentMedianError) {
+  // The pose stage alone, at the corner accuracy the robust detector is held to (0.25 px).
+  const test::SceneOptions options;
+  const CameraModel camera = pinholeCamera(options.focal_px, options.focal_px,
+                                           0.5 * (options.width - 1), 0.5 * (options.height - 1));
+  std::mt19937_64 rng(17);
+  std::normal_distribution<double> noise(0.0, 0.25);
+  std::vector<double> errors;
+  for (const test::Scene& scene : scenes()) {
+    for (const test::SceneMarker& truth : scene.markers) {
+      std::array<vpImagePoint, 4> corners;
+      for (size_t k = 0; k < 4; ++k)
+        corners[k] = vpImagePoint(truth.corners[k].y + noise(rng), truth.corners[k].x + noise(rng));
+      const auto pose = estimateMarkerPose(corners, options.marker_side_m, camera);
+      ASSERT_TRUE(pose) << pose.error().message;
+      const vpTranslationVector t = pose->cMo.getTranslationVector();
+      errors.push_back(cv::norm(cv::Vec3d(t[0], t[1], t[2]) - truth.t) / cv::norm(truth.t));
+    }
+  }
+  const double m = median(errors);
+  std::printf("true corners + 0.25 px noise: median translation error %.3f%% of distance\n",
+              100.0 * m);
+  EXPECT_LE(m, 0.01);
 }
 
 }  // namespace
