@@ -54,6 +54,20 @@ TEST(MarkerPose, RecoversAKnownTiltedPoseExactly) {
   EXPECT_FALSE(pose->ambiguous);
 }
 
+TEST(MarkerPose, RecoversExactlyHeadOnMarkersAtEveryQuarterTurn) {
+  // Head-on, M's z faces C's: a half turn, where cv::Rodrigues loses the axis.
+  const CameraModel camera = pinholeCamera(640, 640, 159.5, 119.5, 320, 240);
+  for (int quarter = 0; quarter < 4; ++quarter) {
+    const vpHomogeneousMatrix truth =
+        markerBelow(-0.025, 0.0, 1.0, 0.0, 0.0) *
+        vpHomogeneousMatrix(vpTranslationVector(),
+                            vpRotationMatrix(vpRxyzVector(0.0, 0.0, quarter * M_PI / 2)));
+    const auto pose = estimateMarkerPose(project(truth, camera), kSide, camera);
+    ASSERT_TRUE(pose) << pose.error().message;
+    expectSamePose(pose->cMo, truth, 1e-6);
+  }
+}
+
 TEST(MarkerPose, UndistortsCornersWithTheOpenCvModel) {
   CameraModel camera = pinholeCamera(256, 256, 160, 120, 320, 240);
   camera.opencv_distortion = std::array<double, 5>{-0.3, 0.1, 0.002, -0.001, 0.0};
