@@ -1,2 +1,3 @@
 # One test executable per library; each subfolder adds its own.
 add_subdirectory(core)
+add_subdirectory(control)

@@ -58,52 +58,58 @@ Pose2D DynamicWindow::predict(double v, double omega) const {
 }
 
 double DynamicWindow::freeLength(double v, double omega) const {
-  const double r = inflatedRadius();
-  const double r2 = r * r;
+  const double r_inflated = inflatedRadius();
+  const double r_robot2 = params_.robot_radius * params_.robot_radius;
   const double cap = params_.clearance_cap;
+  // A return already inside the inflated disc (but outside the robot) only forbids getting
+  // closer to it: its contact radius shrinks to its current distance. Without this, a robot
+  // that grazed its margin could never move again.
+  auto contactRadius = [&](const Eigen::Vector2d& p) {
+    return std::min(r_inflated, std::sqrt(p.squaredNorm()) - 1e-6);
+  };
   double free = cap;
-  if (std::abs(v) < 1e-9) {
-    // Turning in place: a disc sweeps nothing new.
-    for (const Eigen::Vector2d& p : obstacles_)
-      if (p.squaredNorm() < r2) return 0.0;
-    return cap;
-  }
+  for (const Eigen::Vector2d& p : obstacles_)
+    if (p.squaredNorm() <= r_robot2) return 0.0;  // touching the robot itself
+  if (std::abs(v) < 1e-9) return cap;               // turning in place sweeps nothing new
   const double sign_v = v > 0.0 ? 1.0 : -1.0;
   const double curvature = omega / v;
+  const double r_max2 = r_inflated * r_inflated;
   if (std::abs(curvature) < 1e-6) {
     // Straight line along ±x.
     for (const Eigen::Vector2d& p : obstacles_) {
       const double ahead = sign_v * p.x();
       const double lateral2 = p.y() * p.y();
-      if (lateral2 >= r2) continue;
-      const double half = std::sqrt(r2 - lateral2);
-      if (ahead + half < 0.0) continue;          // behind
-      if (ahead - half <= 0.0) return 0.0;       // already touching
+      if (lateral2 >= r_max2) continue;
+      const double r = p.squaredNorm() < r_max2 ? contactRadius(p) : r_inflated;
+      if (lateral2 >= r * r) continue;
+      const double half = std::sqrt(r * r - lateral2);
+      if (ahead - half <= 0.0) continue;  // behind, or beside and moving away
       free = std::min(free, ahead - half);
     }
     return free;
   }
-  // Arc of radius R = 1/κ about c = (0, R), mirrored so that it turns left (R > 0) and,
-  // for reversing, mirrored in x so that it drives forward. The disc centre is at
-  // angle θ ≥ 0 along the arc: c + R·(sin θ, −cos θ). It touches p when
-  // R² + d² − 2·R·d·cos(θ − θ_p) = r², with d = |p − c| and θ_p the angle of p.
+  // Arc of radius R = 1/|κ| about c = (0, R), mirrored so that it turns left and, for
+  // reversing, mirrored in x so that it drives forward. The disc centre is at angle θ ≥ 0
+  // along the arc: c + R·(sin θ, −cos θ). It touches p when R² + d² − 2·R·d·cos(θ − θ_p) =
+  // r², with d = |p − c| and θ_p the angle of p along the arc.
   const double R = 1.0 / std::abs(curvature);
   const double mirror_y = curvature > 0.0 ? 1.0 : -1.0;  // after the x mirror the arc turns to sign(κ)
-  const double inner2 = R > r ? (R - r) * (R - r) : 0.0;
-  const double outer2 = (R + r) * (R + r);
+  const double inner2 = R > r_inflated ? (R - r_inflated) * (R - r_inflated) : 0.0;
+  const double outer2 = (R + r_inflated) * (R + r_inflated);
   for (const Eigen::Vector2d& point : obstacles_) {
     const Eigen::Vector2d p(sign_v * point.x(), mirror_y * point.y());
     const Eigen::Vector2d q(p.x(), p.y() - R);  // relative to the centre
     const double d2 = q.squaredNorm();
     if (d2 <= inner2 || d2 >= outer2) continue;  // the annulus the disc sweeps misses p
-    if (p.squaredNorm() < r2) return 0.0;
+    const double r = p.squaredNorm() < r_max2 ? contactRadius(p) : r_inflated;
     const double d = std::sqrt(d2);
+    if (std::abs(d - R) >= r) continue;
     double theta_p = std::atan2(q.y(), q.x()) + M_PI / 2;  // angle of p along the arc
     if (theta_p < 0.0) theta_p += 2.0 * M_PI;
-    const double c = std::clamp((R * R + d2 - r2) / (2.0 * R * d), -1.0, 1.0);
-    const double half = std::acos(c);
-    const double first = theta_p - half;  // > 0: the start pose does not touch p
-    if (first > 0.0) free = std::min(free, R * first);
+    const double half = std::acos(std::clamp((R * R + d2 - r * r) / (2.0 * R * d), -1.0, 1.0));
+    double first = theta_p - half;  // the start pose is outside the contact interval
+    if (first <= 0.0) first += 2.0 * M_PI;  // only for shrunk radii: p is being left behind
+    free = std::min(free, R * first);
   }
   return free;
 }

@@ -44,7 +44,7 @@ Result<GdDwaPlanner> GdDwaPlanner::create(const DynamicWindowParams& window, con
                    detail::requireNonNegative("gd_dwa.distance_weight", p.distance_weight),
                    detail::requireNonNegative("gd_dwa.velocity_weight", p.velocity_weight),
                    detail::requirePositive("gd_dwa.safe_lookahead", p.safe_lookahead),
-                   detail::requireNonNegative("gd_dwa.safe_direction_margin", p.safe_direction_margin),
+                   detail::requireNonNegative("gd_dwa.safe_corridor_margin", p.safe_corridor_margin),
                    detail::requirePositive("gd_dwa.initial_step", p.initial_step)})
     if (!s) return s.error();
   if (p.direction_bins < 8) return makeError("gd_dwa.direction_bins: must be at least 8");
@@ -59,16 +59,16 @@ double GdDwaPlanner::safeDirection(const DynamicWindow& window, const Eigen::Vec
     const int k = static_cast<int>(std::floor((wrapAngle(angle) + M_PI) / bin + 0.5));
     return ((k % n) + n) % n;
   };
-  const double r = window.inflatedRadius();
+  const double r = window.inflatedRadius() + params_.safe_corridor_margin;
   const double lookahead = std::min(params_.safe_lookahead, goal.norm());
-  // A return at range ρ and bearing φ blocks the bearings within asin(r/ρ) of φ (the
-  // inflated disc would touch it driving straight), widened by the margin.
+  // A return at range ρ and bearing φ blocks the bearings within asin(r/ρ) of φ: a corridor
+  // of half-width r along them would touch it.
   std::vector<char> blocked(n, 0);
   for (const Eigen::Vector2d& p : window.obstacles()) {
     const double rho = p.norm();
     if (rho > lookahead + r) continue;
-    if (rho <= r) return kNaN;  // already touching: no direction is safe
-    const double half = std::asin(r / rho) + params_.safe_direction_margin;
+    // Inside the margin, the whole half-plane toward the return is blocked.
+    const double half = std::asin(std::min(1.0, r / rho));
     const double phi = std::atan2(p.y(), p.x());
     const int centre = index(phi);
     const int span = static_cast<int>(std::ceil(half / bin));
@@ -79,7 +79,8 @@ double GdDwaPlanner::safeDirection(const DynamicWindow& window, const Eigen::Vec
   const double goal_bearing = std::atan2(goal.y(), goal.x());
   const int g = index(goal_bearing);
   const int toward_ahead = goal_bearing > 0.0 ? -1 : 1;
-  for (int k = 0; k <= n / 2; ++k)
+  if (!blocked[g]) return goal_bearing;
+  for (int k = 1; k <= n / 2; ++k)
     for (int side : {toward_ahead, -toward_ahead}) {
       const int b = ((g + side * k) % n + n) % n;
       if (!blocked[b]) return wrapAngle(b * bin - M_PI);
@@ -93,9 +94,12 @@ LocalPlanner::Search GdDwaPlanner::search(const DynamicWindow& window, const Eig
   const double T = wp.horizon;
   const double v_max = wp.max_linear_speed;
   const double reach = v_max * T;
-  // The goal as the loss sees it: at most one horizon's drive away, on its bearing.
-  const Eigen::Vector2d target = goal.norm() > reach ? Eigen::Vector2d(goal.normalized() * reach) : goal;
+  // The goal as the heading loss sees it: at most one horizon's drive away, and moved onto
+  // the safe bearing φ_s when its own bearing is blocked (φ_s is the goal's bearing when
+  // that is free).
   const double phi_s = safeDirection(window, goal);
+  const double bearing = std::isfinite(phi_s) ? phi_s : std::atan2(goal.y(), goal.x());
+  const Eigen::Vector2d target = std::min(goal.norm(), reach) * Eigen::Vector2d(std::cos(bearing), std::sin(bearing));
   const double dist_weight = std::isfinite(phi_s) ? params_.distance_weight : 0.0;
 
   Search out;

@@ -30,9 +30,6 @@ Status validatePolygon(const std::vector<Eigen::Vector2d>& poly) {
     if ((poly[i] - poly[(i + 1) % n]).norm() < 1e-12)
       return makeError("polygon[" + std::to_string(i) + "]: repeats the next vertex");
   }
-  double area2 = 0.0;
-  for (std::size_t i = 0; i < n; ++i) area2 += cross(poly[i], poly[(i + 1) % n]);
-  if (std::abs(area2) < 1e-12) return makeError("polygon: has zero area");
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 2; j < n; ++j) {
       if (i == 0 && j == n - 1) continue;  // adjacent through the closing edge
@@ -40,6 +37,9 @@ Status validatePolygon(const std::vector<Eigen::Vector2d>& poly) {
         return makeError("polygon: edges " + std::to_string(i) + " and " + std::to_string(j) +
                          " cross (the polygon must be simple)");
     }
+  double area2 = 0.0;
+  for (std::size_t i = 0; i < n; ++i) area2 += cross(poly[i], poly[(i + 1) % n]);
+  if (std::abs(area2) < 1e-12) return makeError("polygon: has zero area");
   return okStatus();
 }
 

@@ -13,7 +13,7 @@ namespace airground::control {
 /// Weights and normalisation of eq. 9; each term lies in [0, 1].
 struct DwaParams {
   double heading_weight = 1.0;   ///< α; heading = 1 − |bearing of the goal from the predicted pose| / π
-  double distance_weight = 0.4;  ///< δ; dist = free arc length / clearance_cap
+  double distance_weight = 1.0;  ///< δ; dist = free arc length / clearance_cap
   double velocity_weight = 0.3;  ///< γ; velocity = v / max_linear_speed
 };
 

@@ -3,7 +3,8 @@
 // window and prediction as DWA, but the three terms of eq. 9 become convex losses
 //   L(v, ω) = α·heading_loss + δ·dist_loss + γ·velocity_loss
 //   heading_loss  = ‖p(v, ω) − g‖² / (v_max·T)²  distance of the predicted position p to
-//                   the goal g (taken at most v_max·T away along its bearing)
+//                   the goal g, taken at most v_max·T away and, when the goal's own bearing
+//                   is blocked, moved onto the safe bearing φ_s
 //   dist_loss     = (ω·T/2 − φ_s)²               angular gap between the predicted
 //                   displacement's bearing (the arc's chord, ω·T/2) and φ_s, the safe
 //                   direction in the scan nearest the goal's bearing
@@ -26,8 +27,9 @@ struct GdDwaParams {
   /// Safe directions: a bearing is safe when the inflated disc can drive straight along it
   /// for min(safe_lookahead, goal distance) [m] without touching a return …
   double safe_lookahead = 1.0;
-  /// … and so are all bearings within this angle of it [rad] (keeps φ_s off obstacle edges).
-  double safe_direction_margin = 0.1;
+  /// … in a corridor this much wider on each side than the inflated disc [m] (keeps φ_s
+  /// off obstacle edges while a gap of 2·(robot_radius + safety_margin + this) stays open).
+  double safe_corridor_margin = 0.03;
   int direction_bins = 360;      ///< resolution of the safe-direction search over the full turn
   int max_iterations = 12;       ///< projected-gradient iterations per cycle
   double initial_step = 64.0;    ///< first step length of the line search [grid cells² per loss unit]
@@ -41,8 +43,9 @@ public:
   const char* name() const override { return "gd-dwa"; }
   const GdDwaParams& params() const { return params_; }
 
-  /// φ_s for a window and a goal in B: the safe bearing nearest the goal's bearing (ties
-  /// broken toward straight ahead), or NaN when every bearing is blocked.
+  /// φ_s for a window and a goal in B: the goal's bearing when it is safe, else the safe
+  /// bearing nearest to it (ties broken toward straight ahead), or NaN when every bearing
+  /// is blocked.
   double safeDirection(const DynamicWindow& window, const Eigen::Vector2d& goal_in_body) const;
 
 protected:
