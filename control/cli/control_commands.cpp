@@ -45,7 +45,7 @@ struct PlannerTally {
   std::map<std::string, std::pair<int, int>> by_kind;  // kind → (successes, episodes)
   std::vector<double> times_to_goal, path_lengths, min_clearances;
   std::vector<std::size_t> evaluations;
-  std::vector<double> cycle_seconds;
+  std::vector<double> cycle_seconds, cycle_cpu_seconds;
 
   void add(const PlannerScene& scene, const EpisodeResult& r) {
     ++episodes;
@@ -60,6 +60,7 @@ struct PlannerTally {
     min_clearances.push_back(r.min_clearance);
     evaluations.insert(evaluations.end(), r.cycle_evaluations.begin(), r.cycle_evaluations.end());
     cycle_seconds.insert(cycle_seconds.end(), r.cycle_seconds.begin(), r.cycle_seconds.end());
+    cycle_cpu_seconds.insert(cycle_cpu_seconds.end(), r.cycle_cpu_seconds.begin(), r.cycle_cpu_seconds.end());
   }
 
   Json toJson() const {
@@ -79,6 +80,9 @@ struct PlannerTally {
     j["time_per_cycle_us"] = {{"mean", 1e6 * mean(cycle_seconds)},
                               {"median", 1e6 * quantile(cycle_seconds, 0.5)},
                               {"p95", 1e6 * quantile(cycle_seconds, 0.95)}};
+    j["cpu_time_per_cycle_us"] = {{"mean", 1e6 * mean(cycle_cpu_seconds)},
+                                  {"median", 1e6 * quantile(cycle_cpu_seconds, 0.5)},
+                                  {"p95", 1e6 * quantile(cycle_cpu_seconds, 0.95)}};
     j["cycles"] = evaluations.size();
     return j;
   }
@@ -87,26 +91,30 @@ struct PlannerTally {
 void printPlannerTable(const std::vector<Json>& rows, const Json& ratio, int scenes, std::uint64_t seed) {
   std::printf("bench planners: %d scenes, seed %llu, closed loop, 360-beam LiDAR 0.12-3.5 m\n", scenes,
               static_cast<unsigned long long>(seed));
-  std::printf("%-8s %8s %6s %10s %10s %10s %14s %14s\n", "planner", "success", "coll.", "t_goal s",
-              "path m", "min clr m", "evals med/p95", "us med/p95");
+  std::printf("%-8s %8s %6s %10s %10s %10s %14s %16s %16s\n", "planner", "success", "coll.", "t_goal s",
+              "path m", "min clr m", "evals med/p95", "wall us med/p95", "cpu us med/p95");
   for (const Json& r : rows) {
-    char evals[32], times[32];
+    char evals[32], times[32], cpu[32];
     std::snprintf(evals, sizeof evals, "%.0f/%.0f", r["evaluations_per_cycle"]["median"].get<double>(),
                   r["evaluations_per_cycle"]["p95"].get<double>());
     std::snprintf(times, sizeof times, "%.1f/%.1f", r["time_per_cycle_us"]["median"].get<double>(),
                   r["time_per_cycle_us"]["p95"].get<double>());
-    std::printf("%-8s %7.1f%% %6d %10.2f %10.2f %10.3f %14s %14s\n", r["planner"].get<std::string>().c_str(),
+    std::snprintf(cpu, sizeof cpu, "%.1f/%.1f", r["cpu_time_per_cycle_us"]["median"].get<double>(),
+                  r["cpu_time_per_cycle_us"]["p95"].get<double>());
+    std::printf("%-8s %7.1f%% %6d %10.2f %10.2f %10.3f %14s %16s %16s\n", r["planner"].get<std::string>().c_str(),
                 100.0 * r["success_rate"].get<double>(), r["collisions"].get<int>(),
                 r["time_to_goal_s"]["median"].get<double>(), r["path_length_m"]["median"].get<double>(),
-                r["min_clearance_m"]["min"].get<double>(), evals, times);
+                r["min_clearance_m"]["min"].get<double>(), evals, times, cpu);
     std::printf("         by kind:");
     for (const auto& [kind, rate] : r["success_rate_by_kind"].items())
       std::printf(" %s %.1f%%", kind.c_str(), 100.0 * rate.get<double>());
     std::printf("\n");
   }
-  std::printf("gd-dwa / dwa: evaluations per cycle x%.3f (mean), x%.3f (median); time per cycle x%.3f (median), x%.3f (mean)\n",
+  std::printf("gd-dwa / dwa: evaluations per cycle x%.3f (mean), x%.3f (median); wall time per cycle x%.3f (median), "
+              "x%.3f (mean); cpu time per cycle x%.3f (median), x%.3f (mean)\n",
               ratio["evaluations_mean"].get<double>(), ratio["evaluations_median"].get<double>(),
-              ratio["time_median"].get<double>(), ratio["time_mean"].get<double>());
+              ratio["time_median"].get<double>(), ratio["time_mean"].get<double>(),
+              ratio["cpu_time_median"].get<double>(), ratio["cpu_time_mean"].get<double>());
 }
 
 int runBenchPlanners(int scenes, std::uint64_t seed, bool json) {
@@ -134,8 +142,11 @@ int runBenchPlanners(int scenes, std::uint64_t seed, bool json) {
   r["evaluations_median"] = ratio("evaluations_per_cycle", "median");
   r["time_median"] = ratio("time_per_cycle_us", "median");
   r["time_mean"] = ratio("time_per_cycle_us", "mean");
+  r["cpu_time_median"] = ratio("cpu_time_per_cycle_us", "median");
+  r["cpu_time_mean"] = ratio("cpu_time_per_cycle_us", "mean");
   if (json) {
     Json out;
+    out["schema"] = 1;
     out["bench"] = "planners";
     out["scenes"] = scenes;
     out["seed"] = seed;
@@ -166,6 +177,7 @@ int runBenchFlight(bool json) {
   const double ratio = wall > 0.0 ? flight->simulated_seconds / wall : 0.0;
   if (json) {
     Json out;
+    out["schema"] = 1;
     out["bench"] = "flight";
     out["area_m"] = {params.area.length_x, params.area.length_y};
     out["altitude_m"] = params.altitude;

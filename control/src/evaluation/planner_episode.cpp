@@ -2,10 +2,20 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <limits>
 
 namespace airground::control {
+namespace {
+
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+}  // namespace
 
 EpisodeResult runPlannerEpisode(const LocalPlanner& planner, const PlannerScene& scene, const EpisodeParams& params) {
   EpisodeResult result;
@@ -26,10 +36,14 @@ EpisodeResult runPlannerEpisode(const LocalPlanner& planner, const PlannerScene&
       next_plan += period;
       const LidarScan scan = lidar->simulate(state.pose, scene.field);
       const PlannerInput input{state.pose, state.velocity, scene.goal, &scan};
+      const double cpu_begin = params.time_cycles ? threadCpuSeconds() : 0.0;
       const auto begin = std::chrono::steady_clock::now();
       const PlanResult plan = planner.computeVelocity(input);
       const auto end = std::chrono::steady_clock::now();
-      if (params.time_cycles) result.cycle_seconds.push_back(std::chrono::duration<double>(end - begin).count());
+      if (params.time_cycles) {
+        result.cycle_cpu_seconds.push_back(threadCpuSeconds() - cpu_begin);
+        result.cycle_seconds.push_back(std::chrono::duration<double>(end - begin).count());
+      }
       result.cycle_evaluations.push_back(plan.cost_evaluations);
       if (plan.status == PlanStatus::kGoalReached) {
         result.success = true;

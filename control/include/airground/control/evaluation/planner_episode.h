@@ -18,7 +18,9 @@ struct EpisodeParams {
   double time_limit = 120.0;      ///< an episode not at the goal by then fails [s]
   UnicycleParams robot;           ///< the simulated base
   ScanSimulatorParams lidar;      ///< the simulated LiDAR (noise-free by default)
-  bool time_cycles = false;       ///< measure each computeVelocity call with a steady clock
+  /// Measure each computeVelocity call: wall time (steady clock) and the calling thread's
+  /// CPU time (unaffected by other processes on a busy machine).
+  bool time_cycles = false;
 };
 
 struct EpisodeResult {
@@ -29,6 +31,7 @@ struct EpisodeResult {
   double min_clearance = 0.0;      ///< smallest gap between the robot's disc and an obstacle [m]
   std::vector<std::size_t> cycle_evaluations;  ///< cost evaluations of every cycle
   std::vector<double> cycle_seconds;           ///< wall time of every cycle, when time_cycles
+  std::vector<double> cycle_cpu_seconds;       ///< thread CPU time of every cycle, when time_cycles
 };
 
 /// The robot's disc is the planner's window robot_radius (without the safety margin).
