@@ -218,7 +218,7 @@ void addControlCommands(CLI::App& /*app*/, CLI::App& bench, int& exit_code) {
   auto scenes = std::make_shared<int>(500);
   auto seed = std::make_shared<std::uint64_t>(1);
   auto planners_json = std::make_shared<bool>(false);
-  planners->add_option("--scenes", *scenes, "number of random scenes")->check(CLI::PositiveNumber)->capture_default_str();
+  planners->add_option("--scenes", *scenes, "number of random scenes")->check(CLI::Range(1, 1000000))->capture_default_str();
   planners->add_option("--seed", *seed, "seed of the scene generator")->capture_default_str();
   planners->add_flag("--json", *planners_json, "print one JSON object instead of a table");
   planners->callback([scenes, seed, planners_json, &exit_code] {

@@ -45,7 +45,8 @@ Result<GdDwaPlanner> GdDwaPlanner::create(const DynamicWindowParams& window, con
                    detail::requireNonNegative("gd_dwa.velocity_weight", p.velocity_weight),
                    detail::requirePositive("gd_dwa.safe_lookahead", p.safe_lookahead),
                    detail::requireNonNegative("gd_dwa.safe_corridor_margin", p.safe_corridor_margin),
-                   detail::requirePositive("gd_dwa.initial_step", p.initial_step)})
+                   detail::requirePositive("gd_dwa.initial_step", p.initial_step),
+                   detail::requireNonNegative("gd_dwa.ahead_preference", p.ahead_preference)})
     if (!s) return s.error();
   if (p.direction_bins < 8) return makeError("gd_dwa.direction_bins: must be at least 8");
   if (p.max_iterations < 1) return makeError("gd_dwa.max_iterations: must be at least 1");
@@ -74,18 +75,22 @@ double GdDwaPlanner::safeDirection(const DynamicWindow& window, const Eigen::Vec
     const int span = static_cast<int>(std::ceil(half / bin));
     for (int k = -span; k <= span; ++k) blocked[((centre + k) % n + n) % n] = 1;
   }
-  // Nearest free bin to the goal's bearing, searching outward; ties go to the side nearer
-  // straight ahead, so that the choice is stable from one cycle to the next.
+  // Nearest free bin to the goal's bearing, leaning toward straight ahead; exact ties go to
+  // the side nearer straight ahead.
   const double goal_bearing = std::atan2(goal.y(), goal.x());
   const int g = index(goal_bearing);
-  const int toward_ahead = goal_bearing > 0.0 ? -1 : 1;
   if (!blocked[g]) return goal_bearing;
-  for (int k = 1; k <= n / 2; ++k)
-    for (int side : {toward_ahead, -toward_ahead}) {
-      const int b = ((g + side * k) % n + n) % n;
-      if (!blocked[b]) return wrapAngle(b * bin - M_PI);
+  double best = kNaN, best_cost = std::numeric_limits<double>::infinity();
+  for (int b = 0; b < n; ++b) {
+    if (blocked[b]) continue;
+    const double phi = wrapAngle(b * bin - M_PI);
+    const double cost = std::abs(wrapAngle(phi - goal_bearing)) + params_.ahead_preference * std::abs(phi);
+    if (cost < best_cost - 1e-12 || (cost < best_cost + 1e-12 && std::abs(phi) < std::abs(best))) {
+      best_cost = cost;
+      best = phi;
     }
-  return kNaN;
+  }
+  return best;
 }
 
 LocalPlanner::Search GdDwaPlanner::search(const DynamicWindow& window, const Eigen::Vector2d& goal) const {

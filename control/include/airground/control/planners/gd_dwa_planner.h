@@ -7,7 +7,8 @@
 //                   is blocked, moved onto the safe bearing φ_s
 //   dist_loss     = (ω·T/2 − φ_s)²               angular gap between the predicted
 //                   displacement's bearing (the arc's chord, ω·T/2) and φ_s, the safe
-//                   direction in the scan nearest the goal's bearing
+//                   direction in the scan nearest the goal's bearing (leaning toward
+//                   straight ahead, see ahead_preference)
 //   velocity_loss = ((v_max − v) / v_max)²
 // minimised by projected gradient descent inside the window (analytic gradient, Armijo
 // backtracking, in units of the window's grid cells, stopped when a step moves less than
@@ -30,6 +31,13 @@ struct GdDwaParams {
   /// … in a corridor this much wider on each side than the inflated disc [m] (keeps φ_s
   /// off obstacle edges while a gap of 2·(robot_radius + safety_margin + this) stays open).
   double safe_corridor_margin = 0.03;
+  /// When the goal's bearing is blocked, φ_s minimises |φ − goal bearing| + this × |φ|:
+  /// a preference for bearings near straight ahead that keeps the choice of side stable
+  /// from one cycle to the next (the planner keeps no memory). At 1, every safe bearing
+  /// between straight ahead and the goal costs the same and the one nearest straight ahead
+  /// wins, so the robot keeps going round an obstacle instead of turning back toward the
+  /// goal's side of it; this is what gets it out of dead ends and through offset passages.
+  double ahead_preference = 1.0;
   int direction_bins = 360;      ///< resolution of the safe-direction search over the full turn
   int max_iterations = 12;       ///< projected-gradient iterations per cycle
   double initial_step = 64.0;    ///< first step length of the line search [grid cells² per loss unit]
