@@ -101,6 +101,7 @@ Result<DatasetWriter> DatasetWriter::create(const std::string& dir, const Datase
   if (info.camera) {
     vpXmlParserCamera xml;
     const std::string path = (fs::path(dir) / "camera.xml").string();
+    fs::remove(path, ec);  // vpXmlParserCamera will not save a camera name the file holds
     if (xml.save(info.camera->intrinsics, path, "camera", info.camera->width,
                  info.camera->height) != vpXmlParserCamera::SEQUENCE_OK)
       return makeError(path + ": cannot write");

@@ -3,6 +3,7 @@
 // camera.xml (its exact camera, ViSP format, camera name "airground").
 
 #include <cstdio>
+#include <filesystem>
 #include <string>
 
 #include <opencv2/imgcodecs.hpp>
@@ -42,6 +43,9 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "airground_demo_frame: cannot write %s/frame.png\n", dir.c_str());
       return 1;
     }
+    // vpXmlParserCamera refuses to save a camera name the file holds already: rewrite it.
+    std::error_code ec;
+    std::filesystem::remove(dir + "/camera.xml", ec);
     vpXmlParserCamera xml;
     if (xml.save(f.cam, dir + "/camera.xml", "airground", f.width, f.height) !=
         vpXmlParserCamera::SEQUENCE_OK) {
