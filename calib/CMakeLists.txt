@@ -16,3 +16,15 @@ target_include_directories(airground_calib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/in
 target_link_libraries(airground_calib
   PUBLIC airground_perception airground_core airground_visp airground_opencv
   PRIVATE yaml-cpp airground_warnings)
+
+# The `airground calib` subcommands.
+add_library(airground_calib_cli
+  cli/calib_commands.cpp
+  cli/intrinsics_command.cpp
+  cli/extrinsics_command.cpp
+  cli/synth_command.cpp
+)
+target_include_directories(airground_calib_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(airground_calib_cli
+  PUBLIC airground_calib CLI11::CLI11
+  PRIVATE nlohmann_json::nlohmann_json airground_warnings)

@@ -8,5 +8,6 @@ target_compile_definitions(airground PRIVATE AIRGROUND_VERSION="${PROJECT_VERSIO
 target_link_libraries(airground PRIVATE
   airground_perception_cli
   airground_control_cli
+  airground_calib_cli
   CLI11::CLI11 airground_warnings)
 set_target_properties(airground PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

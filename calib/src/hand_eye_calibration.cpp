@@ -83,6 +83,13 @@ private:
   int saved_ = -1;
 };
 
+/// "; degenerate motion: ..." when there are problems, so a failed solve says why.
+std::string degeneracyNote(const std::vector<std::string>& problems) {
+  std::string note;
+  for (const std::string& p : problems) note += "; degenerate motion: " + p;
+  return note;
+}
+
 /// Mean of poses: mean translation and the rotation nearest (Frobenius) to the mean matrix.
 vpHomogeneousMatrix meanPose(const std::vector<vpHomogeneousMatrix>& poses) {
   Eigen::Matrix3d sum = Eigen::Matrix3d::Zero();
@@ -140,10 +147,11 @@ Result<HandEyeCalibration> calibrateHandEye(const std::vector<HandEyePair>& pair
     const SilencedStdout silence;
     // ViSP's eye-in-hand names: rMe = ITB, cMo = CTO, eMc = BTC.
     if (vpHandEyeCalibration::calibrate(cTo, iTb, result.bTc) != 0) {
-      return makeError("vpHandEyeCalibration::calibrate failed on these pairs");
+      return makeError("vpHandEyeCalibration::calibrate failed on these pairs" + degeneracyNote(result.degeneracies));
     }
   } catch (const vpException& e) {
-    return makeError(std::string("vpHandEyeCalibration failed: ") + e.getStringMessage());
+    return makeError(std::string("vpHandEyeCalibration failed: ") + e.getStringMessage() +
+                     degeneracyNote(result.degeneracies));
   }
 
   std::vector<vpHomogeneousMatrix> iTo;
@@ -185,8 +193,10 @@ Result<HandEyeCalibration> calibrateHandEye(const std::vector<HandEyePair>& pair
       for (unsigned c = 0; c < 3; ++c) bTc[r][c] = R.at<double>(static_cast<int>(r), static_cast<int>(c));
       bTc[r][3] = t.at<double>(static_cast<int>(r));
     }
-    result.cross_checks.push_back({name, bTc, translationDistance(bTc, result.bTc),
-                                   rotationAngleDeg(bTc, result.bTc)});
+    HandEyeCrossCheck check{name, bTc, translationDistance(bTc, result.bTc), rotationAngleDeg(bTc, result.bTc), true};
+    check.agrees = check.translation_diff_m <= params.cross_check_tolerance_m &&
+                   check.rotation_diff_deg <= params.cross_check_tolerance_deg;
+    result.cross_checks.push_back(check);
   }
   return result;
 }

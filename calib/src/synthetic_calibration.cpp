@@ -90,14 +90,15 @@ std::vector<SyntheticPosePair> makeSyntheticPosePairs(const SyntheticPosePairsPa
         break;
     }
     const vpRotationMatrix iRb(vpRxyzVector(roll, pitch, yaw));
-    // Place the camera above the target, then the body from the camera.
-    const vpTranslationVector o = params.iTo.getTranslationVector();
-    const vpTranslationVector camera_position(
-        o[0] + uniform(-params.horizontal_spread_m, params.horizontal_spread_m),
-        o[1] + uniform(-params.horizontal_spread_m, params.horizontal_spread_m),
-        o[2] + uniform(params.min_height_m, params.max_height_m));
+    // Put the camera on its optical axis at distance d from the target (plus a lateral
+    // offset), so that the target is in view whatever the attitude; then the body.
     const vpRotationMatrix iRc = iRb * params.bTc.getRotationMatrix();
-    const vpHomogeneousMatrix iTc(camera_position, iRc);
+    const vpTranslationVector o = params.iTo.getTranslationVector();
+    const double d = uniform(params.min_height_m, params.max_height_m);
+    const vpTranslationVector axis(iRc[0][2], iRc[1][2], iRc[2][2]);
+    const vpTranslationVector lateral(uniform(-params.horizontal_spread_m, params.horizontal_spread_m),
+                                      uniform(-params.horizontal_spread_m, params.horizontal_spread_m), 0.0);
+    const vpHomogeneousMatrix iTc(o - axis * d + lateral, iRc);
     SyntheticPosePair pair;
     pair.iTb_true = iTc * cTb;
     pair.cTo_true = iTc.inverse() * params.iTo;

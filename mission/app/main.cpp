@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "calib_commands.h"
 #include "control_commands.h"
 #include "perception_commands.h"
 
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   airground::perception::addPerceptionCommands(app, *bench, exit_code);
   airground::control::addControlCommands(app, *bench, exit_code);
+  airground::calib::addCalibCommands(app, *bench, exit_code);
 
   CLI11_PARSE(app, argc, argv);
   return exit_code;

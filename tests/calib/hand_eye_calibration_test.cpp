@@ -47,16 +47,30 @@ TEST(HandEyeCalibration, RmsErrorOverNoisySetsWithinThreeMillimetresAndThreeTent
   EXPECT_LT(std::sqrt(sum_r / sets), 0.3);
 }
 
-TEST(HandEyeCalibration, OpenCvMethodsAgreeWithVispOnNoiselessPairs) {
+TEST(HandEyeCalibration, OpenCvParkAgreesWithVispOnNoiselessPairs) {
+  // Park is the OpenCV 4.6 method without the known failures (see HandEyeParams).
   SyntheticPosePairsParams params;
   std::mt19937_64 rng(13);
-  const auto result = calibrateHandEye(pairsOf(makeSyntheticPosePairs(params, rng)));
-  ASSERT_TRUE(result.ok());
-  ASSERT_EQ(result->cross_checks.size(), 4u);
-  for (const HandEyeCrossCheck& check : result->cross_checks) {
-    EXPECT_LT(check.translation_diff_m, 1e-4) << check.method;
-    EXPECT_LT(check.rotation_diff_deg, 0.01) << check.method;
+  for (int set = 0; set < 10; ++set) {
+    const auto result = calibrateHandEye(pairsOf(makeSyntheticPosePairs(params, rng)));
+    ASSERT_TRUE(result.ok());
+    ASSERT_EQ(result->cross_checks.size(), 4u);
+    const HandEyeCrossCheck& park = result->cross_checks[1];
+    ASSERT_EQ(park.method, "opencv-park");
+    EXPECT_LT(park.translation_diff_m, 1e-6);
+    EXPECT_LT(park.rotation_diff_deg, 1e-4);
+    EXPECT_TRUE(park.agrees);
   }
+}
+
+TEST(HandEyeCalibration, FlagsACrossCheckBeyondTolerance) {
+  SyntheticPosePairsParams params;
+  std::mt19937_64 rng(13);
+  HandEyeParams strict;
+  strict.cross_check_tolerance_m = -1.0;  // nothing can agree
+  const auto result = calibrateHandEye(pairsOf(makeSyntheticPosePairs(params, rng)), strict);
+  ASSERT_TRUE(result.ok());
+  for (const HandEyeCrossCheck& check : result->cross_checks) EXPECT_FALSE(check.agrees) << check.method;
 }
 
 TEST(HandEyeCalibration, ReportsPureTranslationAsDegenerate) {

@@ -29,6 +29,12 @@ struct HandEyeParams {
   /// the first eigenvalue of Σ θ²·a·aᵀ) the rotations share one axis, and BTC's translation
   /// along it is not determined.
   double min_axis_spread = 0.1;
+  /// A cross-check further than this from ViSP's BTC is flagged as disagreeing. OpenCV 4.6's
+  /// Tsai, Horaud and Daniilidis break on some motion sets (relative rotations near 180°,
+  /// quaternion sign; opencv/opencv#24871, fixed in 4.10), so a disagreement there alone
+  /// does not condemn ViSP's estimate; Park's method is the reliable one in 4.6.
+  double cross_check_tolerance_m = 0.005;
+  double cross_check_tolerance_deg = 0.5;
 };
 
 /// How far one pair is from the consensus: ITB·BTC·CTO against the mean ITO.
@@ -44,6 +50,7 @@ struct HandEyeCrossCheck {
   vpHomogeneousMatrix bTc;
   double translation_diff_m = 0.0;
   double rotation_diff_deg = 0.0;
+  bool agrees = true;  ///< within HandEyeParams' cross-check tolerances
 };
 
 struct HandEyeCalibration {

@@ -54,9 +54,9 @@ struct SyntheticPosePairsParams {
   vpHomogeneousMatrix bTc;           ///< truth; default: the downward camera of body frame B
   vpHomogeneousMatrix iTo;           ///< target on the floor, in I
   SyntheticMotion motion = SyntheticMotion::general;
-  double min_height_m = 0.9;         ///< camera above the target
+  double min_height_m = 0.9;         ///< camera-to-target distance along the optical axis
   double max_height_m = 1.4;
-  double horizontal_spread_m = 0.15;
+  double horizontal_spread_m = 0.1;  ///< lateral offset of the camera (±, in I's x and y)
   double max_tilt_deg = 40.0;        ///< roll and pitch (the body tilted by hand)
   /// Yaw range (±). Relative rotations near 180° break the Tsai, Horaud and Daniilidis
   /// parameterisations OpenCV uses (ViSP's and Park's are fine), so keep them apart.
