@@ -1,0 +1,194 @@
+// The `airground calib` commands on synthetic data and on bad input, run in process.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include <opencv2/core/persistence.hpp>
+#include <opencv2/imgcodecs.hpp>
+
+#include <visp3/core/vpXmlParserCamera.h>
+
+#include "airground/calib/extrinsics_file.h"
+#include "calib_cli.h"
+#include "calib_commands.h"
+
+namespace airground::calib {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// Runs `airground <args...>` and returns its exit status (CLI parse errors count as 2).
+int run(std::vector<std::string> args) {
+  CLI::App app;
+  CLI::App* bench = app.add_subcommand("bench");
+  int exit_code = 0;
+  addCalibCommands(app, *bench, exit_code);
+  std::reverse(args.begin(), args.end());  // CLI11 takes the arguments reversed
+  try {
+    app.parse(args);
+  } catch (const CLI::ParseError&) {
+    return 2;
+  }
+  return exit_code;
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / "airground_calib_commands" / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+/// Four synthetic chessboard views (written once) and their file names.
+const std::vector<std::string>& views() {
+  static const std::vector<std::string> files = [] {
+    const fs::path dir = scratch("views");
+    EXPECT_EQ(run({"calib", "synth", "intrinsics", "--out", dir.string(), "--views", "4", "--seed", "5"}), 0);
+    std::vector<std::string> names;
+    for (int i = 0; i < 4; ++i) names.push_back((dir / ("view_0" + std::to_string(i) + ".png")).string());
+    return names;
+  }();
+  return files;
+}
+
+std::vector<std::string> intrinsicsArgs(const std::vector<std::string>& images, const fs::path& out) {
+  std::vector<std::string> args{"calib", "intrinsics"};
+  args.insert(args.end(), images.begin(), images.end());
+  for (const char* a : {"--pattern", "chessboard", "--cols", "11", "--rows", "8", "--square", "0.025", "--model", "opencv"}) {
+    args.emplace_back(a);
+  }
+  args.insert(args.end(), {"--yaml", (out / "camera.yaml").string(), "--report", (out / "report.json").string()});
+  return args;
+}
+
+TEST(CalibIntrinsicsCommand, ListsAnImageWithoutThePatternWithItsReasonAndSkipsIt) {
+  const fs::path out = scratch("not_found");
+  const std::string blank = (out / "blank.png").string();
+  cv::imwrite(blank, cv::Mat(480, 640, CV_8UC1, cv::Scalar(128)));
+  std::vector<std::string> images = views();
+  images.push_back(blank);
+  ASSERT_EQ(run(intrinsicsArgs(images, out)), 0);
+  std::ifstream report(out / "report.json");
+  const std::string text((std::istreambuf_iterator<char>(report)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("no chessboard of 11x8 inner corners found"), std::string::npos);
+  EXPECT_TRUE(fs::exists(out / "camera.yaml"));
+}
+
+TEST(CalibIntrinsicsCommand, FewerViewsThanNeededExitsNonZeroAndWritesNothing) {
+  const fs::path out = scratch("too_few");
+  const std::vector<std::string> two(views().begin(), views().begin() + 2);
+  EXPECT_NE(run(intrinsicsArgs(two, out)), 0);
+  EXPECT_FALSE(fs::exists(out / "camera.yaml"));
+}
+
+TEST(CalibIntrinsicsCommand, MissingImageExitsNonZero) {
+  const fs::path out = scratch("missing");
+  std::vector<std::string> images = views();
+  images.push_back((out / "no_such_image.png").string());
+  EXPECT_NE(run(intrinsicsArgs(images, out)), 0);
+}
+
+TEST(CalibIntrinsicsCommand, UnknownPatternExitsNonZero) {
+  const fs::path out = scratch("bad_pattern");
+  std::vector<std::string> args = intrinsicsArgs(views(), out);
+  *std::find(args.begin(), args.end(), "chessboard") = "hexagons";
+  EXPECT_NE(run(args), 0);
+}
+
+TEST(CalibIntrinsicsCommand, WritesCameraFilesThatVispAndOpenCvRead) {
+  const fs::path out = scratch("round_trip");
+  std::vector<std::string> args = intrinsicsArgs(views(), out);
+  *std::find(args.begin(), args.end(), "opencv") = "both";
+  args.insert(args.end(), {"-o", (out / "camera.xml").string()});
+  ASSERT_EQ(run(args), 0);
+  // ViSP XML, read back through vpXmlParserCamera.
+  vpXmlParserCamera parser;
+  vpCameraParameters cam;
+  ASSERT_EQ(parser.parse(cam, (out / "camera.xml").string(), "camera", vpCameraParameters::perspectiveProjWithDistortion),
+            vpXmlParserCamera::SEQUENCE_OK);
+  EXPECT_EQ(parser.getWidth(), 640u);
+  EXPECT_NEAR(cam.get_px(), 600.0, 6.0);
+  // OpenCV YAML, read back through cv::FileStorage.
+  cv::FileStorage first((out / "camera.yaml").string(), cv::FileStorage::READ);
+  cv::Mat K, D;
+  first["camera_matrix"] >> K;
+  first["distortion_coefficients"] >> D;
+  EXPECT_NEAR(K.at<double>(0, 0), 600.0, 6.0);
+  EXPECT_EQ(D.total(), 5u);
+}
+
+TEST(CameraFiles, OpenCvYamlRoundTripsBitForBit) {
+  const fs::path out = scratch("camera_yaml");
+  PinholeCamera camera;
+  camera.K = cv::Matx33d(601.123456789012345, 0, 322.987654321098765, 0, 596.1111111111111, 238.2222222222222, 0, 0, 1);
+  camera.distortion = {-0.1234567890123456, 0.0123456789012345, 1.1e-5, -2.2e-5, 0.3333333333333333};
+  camera.image_size = {640, 480};
+  ASSERT_TRUE(writeOpenCvCamera((out / "c.yaml").string(), camera, 0.4).ok());
+  const auto read = readCamera((out / "c.yaml").string());
+  ASSERT_TRUE(read.ok()) << read.error().message;
+  for (int i = 0; i < 9; ++i) EXPECT_EQ(read->K.val[i], camera.K.val[i]) << i;
+  for (int i = 0; i < 5; ++i) EXPECT_EQ(read->distortion[i], camera.distortion[i]) << i;
+  EXPECT_EQ(read->image_size, camera.image_size);
+}
+
+TEST(CameraFiles, VispXmlRoundTripsBitForBit) {
+  const fs::path out = scratch("camera_xml");
+  const vpCameraParameters cam(601.123456789012345, 596.1111111111111, 322.987654321098765, 238.2222222222222,
+                               -0.1234567890123456, 0.1287654321098765);
+  ASSERT_TRUE(writeVispCamera((out / "c.xml").string(), cam, {640, 480}, "camera").ok());
+  vpXmlParserCamera parser;
+  vpCameraParameters read;
+  ASSERT_EQ(parser.parse(read, (out / "c.xml").string(), "camera", vpCameraParameters::perspectiveProjWithDistortion),
+            vpXmlParserCamera::SEQUENCE_OK);
+  EXPECT_EQ(read.get_px(), cam.get_px());
+  EXPECT_EQ(read.get_py(), cam.get_py());
+  EXPECT_EQ(read.get_u0(), cam.get_u0());
+  EXPECT_EQ(read.get_v0(), cam.get_v0());
+  EXPECT_EQ(read.get_kud(), cam.get_kud());
+  EXPECT_EQ(read.get_kdu(), cam.get_kdu());
+}
+
+TEST(CalibExtrinsicsCommand, RecoversTheSyntheticTruthAndWritesIt) {
+  const fs::path out = scratch("extrinsics");
+  ASSERT_EQ(run({"calib", "synth", "extrinsics", "--out", out.string(), "--pairs", "10", "--seed", "3"}), 0);
+  ASSERT_EQ(run({"calib", "extrinsics", "--pairs", (out / "pairs.yaml").string(), "-o", (out / "extrinsics.yaml").string()}), 0);
+  const auto estimate = readExtrinsicsFile((out / "extrinsics.yaml").string());
+  const auto truth = readExtrinsicsFile((out / "extrinsics_truth.yaml").string());
+  ASSERT_TRUE(estimate.ok() && truth.ok());
+  const vpTranslationVector d = estimate->bTc.getTranslationVector() - truth->bTc.getTranslationVector();
+  EXPECT_LT(d.frobeniusNorm(), 1e-4);
+}
+
+TEST(CalibExtrinsicsCommand, EstimatesTargetPosesFromImagePairs) {
+  const fs::path out = scratch("extrinsics_images");
+  ASSERT_EQ(run({"calib", "synth", "extrinsics", "--out", out.string(), "--pairs", "6", "--seed", "4", "--images",
+                 "--cols", "9", "--rows", "6", "--square", "0.05"}), 0);
+  ASSERT_EQ(run({"calib", "extrinsics", "--pairs", (out / "pairs.yaml").string(), "-o", (out / "extrinsics.yaml").string()}), 0);
+  const auto estimate = readExtrinsicsFile((out / "extrinsics.yaml").string());
+  const auto truth = readExtrinsicsFile((out / "extrinsics_truth.yaml").string());
+  ASSERT_TRUE(estimate.ok() && truth.ok());
+  const vpTranslationVector d = estimate->bTc.getTranslationVector() - truth->bTc.getTranslationVector();
+  EXPECT_LT(d.frobeniusNorm(), 0.005);
+}
+
+TEST(CalibExtrinsicsCommand, DegenerateMotionExitsNonZeroWithoutWriting) {
+  const fs::path out = scratch("degenerate");
+  ASSERT_EQ(run({"calib", "synth", "extrinsics", "--out", out.string(), "--motion", "translation"}), 0);
+  EXPECT_NE(run({"calib", "extrinsics", "--pairs", (out / "pairs.yaml").string(), "-o", (out / "extrinsics.yaml").string()}), 0);
+  EXPECT_FALSE(fs::exists(out / "extrinsics.yaml"));
+}
+
+TEST(CalibExtrinsicsCommand, MalformedPoseFileExitsNonZero) {
+  const fs::path out = scratch("malformed");
+  std::ofstream(out / "pairs.yaml") << "format: airground-pose-pairs\nversion: 1\npairs:\n  - ITB: {translation_m: [0, 0]}\n";
+  EXPECT_NE(run({"calib", "extrinsics", "--pairs", (out / "pairs.yaml").string(), "-o", (out / "e.yaml").string()}), 0);
+}
+
+TEST(CalibExtrinsicsCommand, MissingPoseFileExitsNonZero) {
+  EXPECT_NE(run({"calib", "extrinsics", "--pairs", "/nonexistent/pairs.yaml", "-o", "/tmp/e.yaml"}), 0);
+}
+
+}  // namespace
+}  // namespace airground::calib
