@@ -4,7 +4,10 @@
 #include <CLI/CLI.hpp>
 
 #include "calib_commands.h"
+#include "dataset_commands.h"
+#include "mission_commands.h"
 #include "control_commands.h"
+#include "live_commands.h"
 #include "perception_commands.h"
 
 int main(int argc, char** argv) {
@@ -17,8 +20,11 @@ int main(int argc, char** argv) {
 
   int exit_code = 0;
   airground::perception::addPerceptionCommands(app, *bench, exit_code);
+  airground::datasets::addDatasetsCommands(app, *bench, exit_code);
+  airground::mission::addMissionCommands(app, *bench, exit_code);
   airground::control::addControlCommands(app, *bench, exit_code);
   airground::calib::addCalibCommands(app, *bench, exit_code);
+  airground::live::addLiveCommands(app, *bench, exit_code);
 
   CLI11_PARSE(app, argc, argv);
   return exit_code;
