@@ -25,12 +25,13 @@ struct PatternOptions {
   Result<PatternSpec> resolve() const;
 };
 
-/// ViSP camera XML through vpXmlParserCamera (overwrites the file).
+/// Camera files through the perception library (perception/camera_file.h), which
+/// `airground detect --camera` and the mission read: ViSP camera XML (overwritten, not
+/// appended to) and OpenCV YAML.
 Status writeVispCamera(const std::string& path, const vpCameraParameters& cam, cv::Size size,
                        const std::string& camera_name);
-/// OpenCV YAML as cv::FileStorage and OpenCV's calibration sample write it.
-Status writeOpenCvCamera(const std::string& path, const PinholeCamera& camera, double rms_px);
-/// Reads either format (by extension: .xml is ViSP's, otherwise OpenCV's).
+Status writeOpenCvCamera(const std::string& path, const PinholeCamera& camera);
+/// Either format; errors name the file.
 Result<PinholeCamera> readCamera(const std::string& path);
 
 /// "\r[k/n] what" on stderr when it is a terminal; nothing otherwise.

@@ -6,9 +6,7 @@
 
 #include <unistd.h>
 
-#include <opencv2/core/persistence.hpp>
-
-#include <visp3/core/vpXmlParserCamera.h>
+#include "airground/perception/camera_file.h"
 
 #include "calib_cli.h"
 
@@ -56,58 +54,23 @@ Status writeVispCamera(const std::string& path, const vpCameraParameters& cam, c
   // vpXmlParserCamera appends to an existing file and refuses a duplicate name: start afresh.
   std::error_code ignored;
   std::filesystem::remove(path, ignored);
-  vpXmlParserCamera parser;
-  if (parser.save(cam, path, camera_name, static_cast<unsigned>(size.width),
-                  static_cast<unsigned>(size.height)) != vpXmlParserCamera::SEQUENCE_OK) {
-    return makeError(path + ": cannot write ViSP camera XML");
-  }
-  return okStatus();
+  perception::CameraModel model;
+  model.intrinsics = cam;
+  model.width = static_cast<unsigned>(size.width);
+  model.height = static_cast<unsigned>(size.height);
+  return perception::writeVispCameraXml(path, model, camera_name);
 }
 
-Status writeOpenCvCamera(const std::string& path, const PinholeCamera& camera, double rms_px) {
-  try {
-    cv::FileStorage fs(path, cv::FileStorage::WRITE);
-    if (!fs.isOpened()) return makeError(path + ": cannot open for writing");
-    fs << "image_width" << camera.image_size.width;
-    fs << "image_height" << camera.image_size.height;
-    fs << "camera_matrix" << cv::Mat(camera.K);
-    fs << "distortion_coefficients" << cv::Mat(camera.distortion).reshape(1, 1);
-    fs << "avg_reprojection_error" << rms_px;
-  } catch (const cv::Exception& e) {
-    return makeError(path + ": " + e.msg);
-  }
-  return okStatus();
+Status writeOpenCvCamera(const std::string& path, const PinholeCamera& camera) {
+  return perception::writeOpenCvCameraYaml(path, cameraModelFromPinhole(camera));
 }
 
 Result<PinholeCamera> readCamera(const std::string& path) {
-  if (!std::filesystem::exists(path)) return makeError(path + ": camera file not found");
-  if (std::filesystem::path(path).extension() == ".xml") {
-    vpXmlParserCamera parser;
-    vpCameraParameters cam;
-    if (parser.parse(cam, path, "", vpCameraParameters::perspectiveProjWithDistortion) !=
-        vpXmlParserCamera::SEQUENCE_OK) {
-      return makeError(path + ": not a ViSP camera XML with a perspectiveProjWithDistortion model");
-    }
-    return pinholeFromVisp(cam, cv::Size(static_cast<int>(parser.getWidth()), static_cast<int>(parser.getHeight())));
-  }
-  try {
-    cv::FileStorage fs(path, cv::FileStorage::READ);
-    if (!fs.isOpened()) return makeError(path + ": not an OpenCV YAML camera file");
-    cv::Mat K, D;
-    fs["camera_matrix"] >> K;
-    fs["distortion_coefficients"] >> D;
-    if (K.rows != 3 || K.cols != 3) return makeError(path + ": field 'camera_matrix' must be 3 x 3");
-    if (D.total() != 5) return makeError(path + ": field 'distortion_coefficients' must hold 5 numbers");
-    PinholeCamera camera;
-    K.convertTo(K, CV_64F);
-    D.convertTo(D, CV_64F);
-    camera.K = cv::Matx33d(K);
-    for (int i = 0; i < 5; ++i) camera.distortion[i] = D.at<double>(i);
-    camera.image_size = {static_cast<int>(fs["image_width"]), static_cast<int>(fs["image_height"])};
-    return camera;
-  } catch (const cv::Exception& e) {
-    return makeError(path + ": " + e.msg);
-  }
+  auto model = perception::readCameraFile(path);
+  if (!model) return model.error();
+  auto camera = pinholeFromCameraModel(*model);
+  if (!camera) return makeError(path + ": " + camera.error().message);
+  return camera;
 }
 
 void showProgress(size_t k, size_t n, const std::string& what) {

@@ -77,7 +77,7 @@ int runSynthIntrinsics(const SynthOptions& o) {
     }
   }
   const std::string truth = (dir / "camera_truth.yaml").string();
-  if (Status s = writeOpenCvCamera(truth, set->camera, 0.0); !s) {
+  if (Status s = writeOpenCvCamera(truth, set->camera); !s) {
     std::cerr << "calib synth: " << s.error().message << "\n";
     return 1;
   }
@@ -109,7 +109,7 @@ int runSynthExtrinsics(const SynthOptions& o) {
     const PinholeCamera camera = referenceSyntheticCamera();
     file.camera = "camera_truth.yaml";
     file.target = spec;
-    if (Status s = writeOpenCvCamera((dir / file.camera).string(), camera, 0.0); !s) {
+    if (Status s = writeOpenCvCamera((dir / file.camera).string(), camera); !s) {
       std::cerr << "calib synth: " << s.error().message << "\n";
       return 1;
     }

@@ -39,6 +39,32 @@ PinholeCamera pinholeFromVisp(const vpCameraParameters& cam, cv::Size image_size
   return camera;
 }
 
+perception::CameraModel cameraModelFromPinhole(const PinholeCamera& camera) {
+  perception::CameraModel model;
+  model.intrinsics.initPersProjWithoutDistortion(camera.K(0, 0), camera.K(1, 1), camera.K(0, 2), camera.K(1, 2));
+  model.width = static_cast<unsigned>(camera.image_size.width);
+  model.height = static_cast<unsigned>(camera.image_size.height);
+  model.opencv_distortion = std::array<double, 5>{camera.distortion[0], camera.distortion[1], camera.distortion[2],
+                                                  camera.distortion[3], camera.distortion[4]};
+  return model;
+}
+
+Result<PinholeCamera> pinholeFromCameraModel(const perception::CameraModel& model) {
+  const cv::Size size(static_cast<int>(model.width), static_cast<int>(model.height));
+  if (!model.opencv_distortion) {
+    if (model.intrinsics.get_projModel() == vpCameraParameters::ProjWithKannalaBrandtDistortion) {
+      return makeError("a Kannala-Brandt camera cannot be used here (pinhole with radial distortion only)");
+    }
+    return pinholeFromVisp(model.intrinsics, size);
+  }
+  PinholeCamera camera;
+  const vpCameraParameters& c = model.intrinsics;
+  camera.K = cv::Matx33d(c.get_px(), 0, c.get_u0(), 0, c.get_py(), c.get_v0(), 0, 0, 1);
+  for (int i = 0; i < 5; ++i) camera.distortion[i] = (*model.opencv_distortion)[static_cast<size_t>(i)];
+  camera.image_size = size;
+  return camera;
+}
+
 void poseToRvecTvec(const vpHomogeneousMatrix& cTo, cv::Vec3d& rvec, cv::Vec3d& tvec) {
   const vpThetaUVector tu = cTo.getThetaUVector();
   rvec = {tu[0], tu[1], tu[2]};

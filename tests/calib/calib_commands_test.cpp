@@ -11,7 +11,9 @@
 #include <visp3/core/vpXmlParserCamera.h>
 
 #include "airground/calib/extrinsics_file.h"
+#include "airground/perception/camera_file.h"
 #include "calib_cli.h"
+#include "perception_commands.h"
 #include "calib_commands.h"
 
 namespace airground::calib {
@@ -125,7 +127,7 @@ TEST(CameraFiles, OpenCvYamlRoundTripsBitForBit) {
   camera.K = cv::Matx33d(601.123456789012345, 0, 322.987654321098765, 0, 596.1111111111111, 238.2222222222222, 0, 0, 1);
   camera.distortion = {-0.1234567890123456, 0.0123456789012345, 1.1e-5, -2.2e-5, 0.3333333333333333};
   camera.image_size = {640, 480};
-  ASSERT_TRUE(writeOpenCvCamera((out / "c.yaml").string(), camera, 0.4).ok());
+  ASSERT_TRUE(writeOpenCvCamera((out / "c.yaml").string(), camera).ok());
   const auto read = readCamera((out / "c.yaml").string());
   ASSERT_TRUE(read.ok()) << read.error().message;
   for (int i = 0; i < 9; ++i) EXPECT_EQ(read->K.val[i], camera.K.val[i]) << i;
@@ -138,16 +140,46 @@ TEST(CameraFiles, VispXmlRoundTripsBitForBit) {
   const vpCameraParameters cam(601.123456789012345, 596.1111111111111, 322.987654321098765, 238.2222222222222,
                                -0.1234567890123456, 0.1287654321098765);
   ASSERT_TRUE(writeVispCamera((out / "c.xml").string(), cam, {640, 480}, "camera").ok());
-  vpXmlParserCamera parser;
-  vpCameraParameters read;
-  ASSERT_EQ(parser.parse(read, (out / "c.xml").string(), "camera", vpCameraParameters::perspectiveProjWithDistortion),
-            vpXmlParserCamera::SEQUENCE_OK);
+  // Read the way `airground detect --camera` and the mission read it.
+  const auto model = perception::readCameraFile((out / "c.xml").string());
+  ASSERT_TRUE(model.ok()) << model.error().message;
+  const vpCameraParameters& read = model->intrinsics;
+  EXPECT_EQ(model->width, 640u);
   EXPECT_EQ(read.get_px(), cam.get_px());
   EXPECT_EQ(read.get_py(), cam.get_py());
   EXPECT_EQ(read.get_u0(), cam.get_u0());
   EXPECT_EQ(read.get_v0(), cam.get_v0());
   EXPECT_EQ(read.get_kud(), cam.get_kud());
   EXPECT_EQ(read.get_kdu(), cam.get_kdu());
+}
+
+/// Runs `airground detect <args...>` (perception's command) and returns its exit status.
+int runDetect(std::vector<std::string> args) {
+  CLI::App app;
+  CLI::App* bench = app.add_subcommand("bench");
+  int exit_code = 0;
+  perception::addPerceptionCommands(app, *bench, exit_code);
+  std::reverse(args.begin(), args.end());
+  try {
+    app.parse(args);
+  } catch (const CLI::ParseError&) {
+    return 2;
+  }
+  return exit_code;
+}
+
+TEST(CalibIntrinsicsCommand, CameraFilesWrittenAreReadByDetect) {
+  const fs::path out = scratch("detect");
+  std::vector<std::string> args = intrinsicsArgs(views(), out);
+  *std::find(args.begin(), args.end(), "opencv") = "both";
+  args.insert(args.end(), {"-o", (out / "camera.xml").string()});
+  ASSERT_EQ(run(args), 0);
+  for (const char* file : {"camera.xml", "camera.yaml"}) {
+    EXPECT_EQ(runDetect({"detect", views()[0], "--camera", (out / file).string(), "--marker-size", "0.1",
+                         "--altitude", "0.5"}), 0) << file;
+  }
+  EXPECT_NE(runDetect({"detect", views()[0], "--camera", (out / "absent.xml").string(), "--marker-size", "0.1",
+                       "--altitude", "0.5"}), 0);
 }
 
 TEST(CalibExtrinsicsCommand, RecoversTheSyntheticTruthAndWritesIt) {

@@ -9,6 +9,9 @@
 
 #include <vector>
 
+#include "airground/core/result.h"
+#include "airground/perception/camera_model.h"
+
 namespace airground::calib {
 
 struct PinholeCamera {
@@ -25,6 +28,11 @@ struct PinholeCamera {
 
 /// ViSP's model (px, py, u0, v0, kud) expressed in OpenCV's: same projection, k1 = kud.
 PinholeCamera pinholeFromVisp(const vpCameraParameters& cam, cv::Size image_size);
+
+/// The perception library's camera (what camera files hold) for an OpenCV-model camera.
+perception::CameraModel cameraModelFromPinhole(const PinholeCamera& camera);
+/// And back; errors for a Kannala-Brandt camera, which this model cannot express.
+Result<PinholeCamera> pinholeFromCameraModel(const perception::CameraModel& camera);
 
 /// Rodrigues vector and translation of a pose, and back (OpenCV's pose form).
 void poseToRvecTvec(const vpHomogeneousMatrix& cTo, cv::Vec3d& rvec, cv::Vec3d& tvec);
