@@ -28,6 +28,7 @@ struct ExtrinsicsOptions {
   std::string output_path;
   std::string camera_path;
   std::string report_path;
+  std::string truth_path;
   bool force = false;
 };
 
@@ -110,6 +111,16 @@ int runExtrinsics(const ExtrinsicsOptions& o) {
               << (check.agrees ? "" : "  DISAGREES (OpenCV 4.6's Tsai/Horaud/Daniilidis fail on some motion sets, opencv/opencv#24871)")
               << "\n";
   }
+  if (!o.truth_path.empty()) {
+    auto truth = readExtrinsicsFile(o.truth_path);
+    if (!truth) {
+      std::cerr << "calib extrinsics: --truth: " << truth.error().message << "\n";
+      return 2;
+    }
+    std::cout << "against truth: translation error " << std::setprecision(4)
+              << 1000.0 * translationDistance(result->bTc, truth->bTc) << " mm, rotation error "
+              << rotationAngleDeg(result->bTc, truth->bTc) << " deg\n";
+  }
   for (const std::string& problem : result->degeneracies) std::cout << "WARNING degenerate motion: " << problem << "\n";
 
   if (!o.report_path.empty()) {
@@ -157,6 +168,7 @@ void addExtrinsicsCommand(CLI::App& calib, int& exit_code) {
   cmd->add_option("-o,--output", options->output_path, "extrinsics YAML to write")->required();
   cmd->add_option("--camera", options->camera_path, "camera file for image pairs (overrides the pairs file's)");
   cmd->add_option("--report", options->report_path, "JSON report to write");
+  cmd->add_option("--truth", options->truth_path, "extrinsics file of the true BTC (synthetic data): print the errors");
   cmd->add_flag("--force", options->force, "write the file even when the motions are degenerate");
   cmd->callback([options, &exit_code] { exit_code = runExtrinsics(*options); });
 }
