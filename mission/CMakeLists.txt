@@ -37,6 +37,7 @@ target_link_libraries(airground PRIVATE
   airground_datasets_cli
   airground_mission_cli
   airground_control_cli
+  airground_calib_cli
   airground_live_cli
   CLI11::CLI11 airground_warnings)
 set_target_properties(airground PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

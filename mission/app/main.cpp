@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "calib_commands.h"
 #include "dataset_commands.h"
 #include "mission_commands.h"
 #include "control_commands.h"
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
   airground::datasets::addDatasetsCommands(app, *bench, exit_code);
   airground::mission::addMissionCommands(app, *bench, exit_code);
   airground::control::addControlCommands(app, *bench, exit_code);
+  airground::calib::addCalibCommands(app, *bench, exit_code);
   airground::live::addLiveCommands(app, *bench, exit_code);
 
   CLI11_PARSE(app, argc, argv);

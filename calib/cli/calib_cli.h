@@ -1,0 +1,40 @@
+#pragma once
+// Pieces the calib subcommands share: their registration functions, camera files, and
+// terminal progress.
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "airground/calib/calibration_pattern.h"
+#include "airground/calib/intrinsic_calibration.h"
+#include "airground/calib/pinhole_camera.h"
+#include "airground/core/result.h"
+
+namespace airground::calib {
+
+void addIntrinsicsCommand(CLI::App& calib, int& exit_code);
+void addExtrinsicsCommand(CLI::App& calib, int& exit_code);
+void addSynthCommand(CLI::App& calib, int& exit_code);
+
+/// The pattern options every subcommand that sees a target takes.
+struct PatternOptions {
+  std::string pattern = "chessboard";
+  PatternSpec spec;
+  void addTo(CLI::App& command, bool required);
+  Result<PatternSpec> resolve() const;
+};
+
+/// Camera files through the perception library (perception/camera_file.h), which
+/// `airground detect --camera` and the mission read: ViSP camera XML (overwritten, not
+/// appended to) and OpenCV YAML.
+Status writeVispCamera(const std::string& path, const vpCameraParameters& cam, cv::Size size,
+                       const std::string& camera_name);
+Status writeOpenCvCamera(const std::string& path, const PinholeCamera& camera);
+/// Either format; errors name the file.
+Result<PinholeCamera> readCamera(const std::string& path);
+
+/// "\r[k/n] what" on stderr when it is a terminal; nothing otherwise.
+void showProgress(size_t k, size_t n, const std::string& what);
+
+}  // namespace airground::calib
