@@ -1,4 +1,6 @@
 # One test executable per library; each subfolder adds its own.
+# Helpers every test may use (tests/support/*.h).
+include_directories(${CMAKE_CURRENT_SOURCE_DIR}/support)
 add_subdirectory(core)
 add_subdirectory(control)
 add_subdirectory(datasets)

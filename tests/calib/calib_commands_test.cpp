@@ -10,6 +10,7 @@
 
 #include <visp3/core/vpXmlParserCamera.h>
 
+#include "process_temp_dir.h"
 #include "airground/calib/extrinsics_file.h"
 #include "airground/perception/camera_file.h"
 #include "calib_cli.h"
@@ -37,7 +38,7 @@ int run(std::vector<std::string> args) {
 }
 
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "airground_calib_commands" / name;
+  const fs::path dir = airground::test::processTempDir() / "airground_calib_commands" / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -219,7 +220,7 @@ TEST(CalibExtrinsicsCommand, MalformedPoseFileExitsNonZero) {
 }
 
 TEST(CalibExtrinsicsCommand, MissingPoseFileExitsNonZero) {
-  EXPECT_NE(run({"calib", "extrinsics", "--pairs", "/nonexistent/pairs.yaml", "-o", "/tmp/e.yaml"}), 0);
+  EXPECT_NE(run({"calib", "extrinsics", "--pairs", "/nonexistent/pairs.yaml", "-o", (airground::test::processTempDir() / "e.yaml").string()}), 0);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "process_temp_dir.h"
 #include "airground/calib/extrinsics_file.h"
 #include "airground/calib/pose_pairs_file.h"
 
@@ -10,7 +11,7 @@ namespace airground::calib {
 namespace {
 
 std::string tempPath(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "airground_calib_test";
+  const auto dir = airground::test::processTempDir() / "airground_calib_test";
   std::filesystem::create_directories(dir);
   return (dir / name).string();
 }

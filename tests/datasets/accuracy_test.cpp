@@ -11,6 +11,7 @@
 #include <map>
 #include <random>
 
+#include "process_temp_dir.h"
 #include "airground/datasets/dataset_format.h"
 #include "airground/datasets/dataset_loader.h"
 #include "airground/datasets/detection_evaluation.h"
@@ -25,8 +26,7 @@ namespace fs = std::filesystem;
 class PresetEvaluation {
 public:
   PresetEvaluation(Preset preset, std::uint64_t seed, int n, std::vector<std::string> detectors) {
-    std::random_device rd;
-    dir_ = fs::temp_directory_path() / ("airground_accuracy_" + std::to_string(rd()));
+    dir_ = airground::test::uniqueTempDir("accuracy");
     auto gen = SyntheticFrameGenerator::create(presetParams(preset), seed);
     DatasetInfo info;
     info.camera = DatasetCamera{gen->camera(), gen->params().width, gen->params().height};

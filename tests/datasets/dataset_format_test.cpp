@@ -5,6 +5,7 @@
 #include <random>
 #include <string>
 
+#include "process_temp_dir.h"
 #include "airground/datasets/dataset_format.h"
 #include "airground/datasets/dataset_loader.h"
 #include "airground/datasets/synthetic_frames.h"
@@ -17,8 +18,7 @@ namespace fs = std::filesystem;
 class TempDir {
 public:
   TempDir() {
-    std::random_device rd;
-    path_ = fs::temp_directory_path() / ("airground_ds_" + std::to_string(rd()) + std::to_string(rd()));
+    path_ = airground::test::uniqueTempDir("dataset");
     fs::create_directories(path_);
   }
   ~TempDir() { fs::remove_all(path_); }

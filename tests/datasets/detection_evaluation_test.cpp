@@ -4,6 +4,7 @@
 #include <fstream>
 #include <random>
 
+#include "process_temp_dir.h"
 #include "airground/datasets/dataset_format.h"
 #include "airground/datasets/detection_evaluation.h"
 #include "airground/datasets/synthetic_frames.h"
@@ -15,8 +16,7 @@ namespace fs = std::filesystem;
 class TempDataset {
 public:
   explicit TempDataset(int n) {
-    std::random_device rd;
-    dir_ = fs::temp_directory_path() / ("airground_eval_" + std::to_string(rd()));
+    dir_ = airground::test::uniqueTempDir("eval");
     PresetParams p = presetParams(Preset::Clean);
     p.markers_min = 2;
     p.markers_max = 2;
