@@ -77,13 +77,19 @@ void LivePipeline::capture(const std::atomic<bool>& stop) {
       continue;
     }
     if (paced) {
-      // A camera's clock: release each frame one period after the previous one; when
-      // reading fell behind by more than a period, start the schedule again from now.
-      const auto now = Clock::now();
-      if (now > next_release + period) next_release = now;
-      while (!stopping(stop) && Clock::now() < next_release)
-        std::this_thread::sleep_for(std::min<Clock::duration>(next_release - Clock::now(), std::chrono::milliseconds(20)));
+      // A camera's clock: frame n is due at start + n·period. A frame already more than a
+      // period late when read (reading was starved) is one a camera would have overwritten:
+      // it counts as captured and dropped, so frames in match the file's rate.
+      const auto due = next_release;
       next_release += period;
+      if (Clock::now() > due + period) {
+        ++index;
+        stats_.countCaptured();
+        stats_.countDropped();
+        continue;
+      }
+      while (!stopping(stop) && Clock::now() < due)
+        std::this_thread::sleep_for(std::min<Clock::duration>(due - Clock::now(), std::chrono::milliseconds(20)));
       if (stopping(stop)) break;
     }
     Frame frame;

@@ -89,6 +89,24 @@ TEST(LivePipeline, FileReadAsFastAsPossibleLosesNoFrame) {
   EXPECT_EQ(run.indices.back(), 39);
 }
 
+TEST(LivePipeline, RealtimeFileKeepsFrameIndicesEqualToFileFramesWhenDropping) {
+  ScriptedFrameSource source;
+  source.frames = 60;
+  source.live = false;
+  source.fps = 1000.0;  // faster than the handler below
+  LivePipelineParams params = fastParams();
+  params.realtime = true;
+  PipelineRun run;
+  runPipeline(source, params, run, [](const Frame&) -> Result<double> {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    return 0.001;
+  });
+  ASSERT_TRUE(run.status.ok());
+  EXPECT_EQ(run.totals.captured, 60u);
+  EXPECT_EQ(run.totals.processed + run.totals.dropped, 60u);
+  for (std::size_t i = 0; i < run.indices.size(); ++i) EXPECT_EQ(run.first_pixels[i], run.indices[i] % 256);
+}
+
 TEST(LivePipeline, ProcessesFramesInCaptureOrder) {
   ScriptedFrameSource source;
   source.frames = 30;
