@@ -3,7 +3,6 @@
 add_library(airground_live
   src/body_pose_file.cpp
   src/body_pose_source.cpp
-  src/camera_extrinsics_file.cpp
   src/detection_display.cpp
   src/endpoint.cpp
   src/frame_queue.cpp
@@ -35,9 +34,15 @@ add_library(airground_live_cli
 target_include_directories(airground_live_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(airground_live_cli
   PUBLIC airground_live CLI11::CLI11
-  PRIVATE airground_warnings)
+  PRIVATE airground_calib airground_warnings)
 
 # Acceptance tools (docs/live.md): compare live's JSON lines with the test video's truth.
 add_executable(airground_live_match tools/live_match.cpp)
 target_link_libraries(airground_live_match PRIVATE airground_live CLI11::CLI11 airground_warnings)
 set_target_properties(airground_live_match PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+
+# The acceptance video: the dataset renderer over a field of markers, the camera flying.
+add_executable(airground_live_test_video tools/live_test_video.cpp)
+target_link_libraries(airground_live_test_video PRIVATE
+  airground_live airground_datasets airground_calib CLI11::CLI11 airground_warnings)
+set_target_properties(airground_live_test_video PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -17,8 +17,9 @@ void addLiveCommands(CLI::App& app, CLI::App& /*bench*/, int& exit_code) {
   live->add_option("--dict", options->dictionary, "Marker dictionary")->capture_default_str();
   live->add_option("--marker-size", options->marker_size_m, "Marker side in metres (black border included)");
   live->add_option("--detector", options->detector, "robust|opencv|apriltag")->capture_default_str();
-  auto* altitude = live->add_option("--altitude", options->altitude_m, "Camera altitude above the markers, metres (robust detector)");
-  live->add_option("--pose-source", options->pose_source, "Body poses ITB: a pose file or udp://HOST:PORT")->excludes(altitude);
+  live->add_option("--altitude", options->altitude_m,
+                   "Camera altitude above the markers, metres: the robust detector looks for sides a = f·d/z");
+  live->add_option("--pose-source", options->pose_source, "Body poses ITB: a pose file or udp://HOST:PORT");
   live->add_option("--publish", options->publish, "Send the JSON lines to tcp://HOST:PORT or udp://HOST:PORT");
   live->add_option("--record", options->record_dir, "Keep frames and JSON lines in this folder");
   live->add_flag("--display", options->display, "Show the detections in a window when a display exists");

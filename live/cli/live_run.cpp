@@ -2,73 +2,34 @@
 
 #include <chrono>
 #include <filesystem>
-#include <map>
-#include <fstream>
-#include <iterator>
-#include <regex>
 #include <mutex>
 #include <ostream>
 
-#include <visp3/core/vpXmlParserCamera.h>
-
-#include "airground/live/camera_extrinsics_file.h"
+#include "airground/calib/extrinsics_file.h"
 #include "airground/live/detection_display.h"
 #include "airground/live/endpoint.h"
 #include "airground/live/frame_recorder.h"
 #include "airground/live/marker_frame_processor.h"
 #include "airground/live/stream_publisher.h"
-#include "airground/perception/robust_marker_detector.h"
+#include "airground/perception/camera_file.h"
+#include "airground/perception/marker_detector_factory.h"
+#include "airground/perception/marker_pose.h"
 
 namespace airground::live {
 
 namespace {
 
-struct CameraFile {
-  vpCameraParameters cam;
-  unsigned width = 0;
-  unsigned height = 0;
-};
-
-// Until perception's camera-file reader lands: ViSP XML only.
-Result<CameraFile> readCamera(const std::string& path) {
-  if (!std::filesystem::exists(path)) return makeError("camera file '" + path + "': no such file");
-  // ViSP's parser matches a camera by name only: take the first <name>.
-  std::ifstream in(path);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  std::smatch name;
-  if (!std::regex_search(text, name, std::regex("<name>\\s*([^<]*?)\\s*</name>")))
-    return makeError("camera file '" + path + "': no <camera><name> in it");
-  vpXmlParserCamera parser;
-  CameraFile c;
-  try {
-    if (parser.parse(c.cam, path, name[1], vpCameraParameters::perspectiveProjWithDistortion) != vpXmlParserCamera::SEQUENCE_OK &&
-        parser.parse(c.cam, path, name[1], vpCameraParameters::perspectiveProjWithoutDistortion) != vpXmlParserCamera::SEQUENCE_OK)
-      return makeError("camera file '" + path + "': no camera in it");
-  } catch (const std::exception& e) {
-    return makeError("camera file '" + path + "': " + e.what());
-  }
-  c.width = parser.getWidth();
-  c.height = parser.getHeight();
-  return c;
-}
-
-// Until perception's detector factory lands: the robust detector, predefined 4x4 dictionaries.
 Result<std::unique_ptr<perception::MarkerDetector>> makeDetector(const LiveOptions& o,
-                                                                 const std::optional<CameraFile>& camera) {
-  if (o.detector != "robust") return makeError("argument --detector: '" + o.detector + "' is not available in this build");
-  static const std::map<std::string, int> kDictionaries = {
-      {"4X4_50", cv::aruco::DICT_4X4_50}, {"4X4_100", cv::aruco::DICT_4X4_100},
-      {"4X4_250", cv::aruco::DICT_4X4_250}, {"4X4_1000", cv::aruco::DICT_4X4_1000}};
-  const auto dict = kDictionaries.find(o.dictionary);
-  if (dict == kDictionaries.end()) return makeError("argument --dict: unknown dictionary '" + o.dictionary + "'");
-  perception::RobustMarkerDetectorParams p;
-  p.dictionary = cv::aruco::getPredefinedDictionary(dict->second);
-  if (o.marker_size_m > 0.0) p.marker_side_m = o.marker_size_m;
-  if (camera) p.focal_px = camera->cam.get_px();
-  if (o.altitude_m > 0.0) p.altitude_m = o.altitude_m;
-  Result<perception::RobustMarkerDetector> d = perception::RobustMarkerDetector::create(p);
-  if (!d) return d.error();
-  return std::unique_ptr<perception::MarkerDetector>(std::make_unique<perception::RobustMarkerDetector>(std::move(*d)));
+                                                                 const std::optional<perception::CameraModel>& camera) {
+  perception::DetectorChoice choice;
+  choice.detector = o.detector;
+  choice.dictionary = o.dictionary;
+  // a = f·d/z, the expected marker side in pixels (paper, section III.A.3).
+  if (camera && o.marker_size_m > 0.0 && o.altitude_m > 0.0)
+    choice.expected_side_px = camera->intrinsics.get_px() * o.marker_size_m / o.altitude_m;
+  Result<std::unique_ptr<perception::MarkerDetector>> d = perception::makeMarkerDetector(choice);
+  if (!d) return makeError("argument --detector: " + d.error().message);
+  return d;
 }
 
 double secondsSince(std::chrono::steady_clock::time_point t) {
@@ -90,17 +51,19 @@ int runLive(const LiveOptions& o, LiveParts parts, std::ostream& out, std::ostre
   };
 
   // Everything that can be checked before the first frame is, so bad input costs nothing.
-  std::optional<CameraFile> camera;
+  std::optional<perception::CameraModel> camera;
   if (!o.camera_file.empty()) {
-    Result<CameraFile> c = readCamera(o.camera_file);
+    Result<perception::CameraModel> c = perception::readCameraFile(o.camera_file);
     if (!c) return fail(c.error().message);
     camera = *c;
   }
+  if (o.marker_size_m < 0.0) return fail("argument --marker-size: must be positive");
+  if (o.altitude_m < 0.0) return fail("argument --altitude: must be positive");
   std::optional<vpHomogeneousMatrix> bTc;
   if (!o.extrinsics_file.empty()) {
-    Result<vpHomogeneousMatrix> e = readCameraExtrinsics(o.extrinsics_file);
+    Result<calib::CameraExtrinsics> e = calib::readExtrinsicsFile(o.extrinsics_file);
     if (!e) return fail(e.error().message);
-    bTc = *e;
+    bTc = e->bTc;
   }
   std::unique_ptr<BodyPoseSource> poses;
   if (!o.pose_source.empty()) {
@@ -142,10 +105,14 @@ int runLive(const LiveOptions& o, LiveParts parts, std::ostream& out, std::ostre
     }
   }
 
-  MarkerFrameProcessor processor(*parts.detector, {}, poses.get(), bTc);
+  // Poses CTM need the camera and the marker size; without them detections carry corners only.
+  MarkerFrameProcessor::PoseEstimator add_poses;
+  if (camera && o.marker_size_m > 0.0)
+    add_poses = [&](std::vector<perception::MarkerDetection>& d) { perception::addMarkerPoses(d, o.marker_size_m, *camera); };
+  MarkerFrameProcessor processor(*parts.detector, add_poses, poses.get(), bTc);
   const std::string source_name = parts.source->name();
   auto handle = [&](const Frame& frame) -> Result<double> {
-    if (camera && camera->width > 0 &&
+    if (camera && camera->width > 0 && camera->height > 0 &&
         (frame.image.getWidth() != camera->width || frame.image.getHeight() != camera->height))
       return makeError("camera file '" + o.camera_file + "' is calibrated for " + std::to_string(camera->width) +
                        "x" + std::to_string(camera->height) + " but source '" + source_name + "' delivers " +

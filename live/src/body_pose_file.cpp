@@ -4,17 +4,16 @@
 #include <fstream>
 
 #include <Eigen/Geometry>
-#include <visp3/core/vpQuaternionVector.h>
-#include <visp3/core/vpRotationMatrix.h>
+
+#include "airground/perception/frames.h"
 
 namespace airground::live {
 
 namespace {
 
 Eigen::Quaterniond eigenRotation(const vpHomogeneousMatrix& T) {
-  vpQuaternionVector q;
-  T.extract(q);
-  return Eigen::Quaterniond(q.w(), q.x(), q.y(), q.z());
+  const perception::Quaternion q = perception::quaternionOf(T.getRotationMatrix());
+  return Eigen::Quaterniond(q.w, q.x, q.y, q.z);
 }
 
 }  // namespace
@@ -52,11 +51,9 @@ std::optional<vpHomogeneousMatrix> BodyPoseFile::poseAt(double t) {
   const vpTranslationVector ta = a.iTb.getTranslationVector();
   const vpTranslationVector tb = b.iTb.getTranslationVector();
   const Eigen::Quaterniond q = eigenRotation(a.iTb).slerp(w, eigenRotation(b.iTb));
-  vpHomogeneousMatrix iTb;
-  iTb.buildFrom(vpTranslationVector((1 - w) * ta[0] + w * tb[0], (1 - w) * ta[1] + w * tb[1],
-                                    (1 - w) * ta[2] + w * tb[2]),
-                vpQuaternionVector(q.x(), q.y(), q.z(), q.w()));
-  return iTb;
+  return perception::poseOf(vpTranslationVector((1 - w) * ta[0] + w * tb[0], (1 - w) * ta[1] + w * tb[1],
+                                                 (1 - w) * ta[2] + w * tb[2]),
+                            perception::Quaternion{q.w(), q.x(), q.y(), q.z()});
 }
 
 }  // namespace airground::live

@@ -5,10 +5,10 @@
 #include <sstream>
 #include <vector>
 
-#include <visp3/core/vpQuaternionVector.h>
 #include <visp3/core/vpTranslationVector.h>
 
 #include "airground/live/body_pose_file.h"
+#include "airground/perception/frames.h"
 #include "airground/live/endpoint.h"
 #include "airground/live/udp_body_pose_receiver.h"
 
@@ -34,9 +34,8 @@ Result<TimedBodyPose> parseBodyPoseLine(const std::string& line, const std::stri
     return makeError(where + ": quaternion (qw,qx,qy,qz) is not unit (norm " + std::to_string(norm) + ")");
   TimedBodyPose p;
   p.t_s = v[0];
-  // vpQuaternionVector stores (x, y, z, w); the file is Hamilton scalar-first.
-  p.iTb.buildFrom(vpTranslationVector(v[1], v[2], v[3]),
-                  vpQuaternionVector(v[5] / norm, v[6] / norm, v[7] / norm, v[4] / norm));
+  p.iTb = perception::poseOf(vpTranslationVector(v[1], v[2], v[3]),
+                             perception::Quaternion{v[4] / norm, v[5] / norm, v[6] / norm, v[7] / norm});
   return p;
 }
 

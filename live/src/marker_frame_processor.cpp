@@ -1,6 +1,6 @@
 #include "airground/live/marker_frame_processor.h"
 
-#include <visp3/core/vpQuaternionVector.h>
+#include "airground/perception/frames.h"
 
 namespace airground::live {
 
@@ -21,7 +21,7 @@ FrameReport MarkerFrameProcessor::process(const Frame& frame) {
   for (perception::MarkerDetection& d : detections) {
     MarkerReport m;
     if (report.iTb && d.cMo) {
-      m.iTm = *report.iTb * *bTc_ * *d.cMo;  // ITM = ITB · BTC · CTM (DESIGN.md, frames)
+      m.iTm = perception::markerInInertialFrame(*report.iTb, *bTc_, *d.cMo);
       m.fused = fusion_.add(d.id, m.iTm->getTranslationVector());
     }
     m.detection = std::move(d);
@@ -31,10 +31,9 @@ FrameReport MarkerFrameProcessor::process(const Frame& frame) {
 }
 
 nlohmann::json poseJson(const vpHomogeneousMatrix& T) {
-  vpQuaternionVector q;
-  T.extract(q);
+  const perception::Quaternion q = perception::quaternionOf(T.getRotationMatrix());
   const vpTranslationVector t = T.getTranslationVector();
-  return {{"t", {t[0], t[1], t[2]}}, {"q", {q.w(), q.x(), q.y(), q.z()}}};
+  return {{"t", {t[0], t[1], t[2]}}, {"q", {q.w, q.x, q.y, q.z}}};
 }
 
 nlohmann::json toJson(const FrameReport& report, double latency_ms) {

@@ -36,7 +36,8 @@ int main(int argc, char** argv) {
     for (int n = 1; std::getline(in, line); ++n) {
       try {
         nlohmann::json j = nlohmann::json::parse(line);
-        truth[j.at("frame").get<std::int64_t>()] = std::move(j);
+        const auto frame = j.at("frame").get<std::int64_t>();
+        truth[frame] = std::move(j);
       } catch (const nlohmann::json::exception& e) {
         std::fprintf(stderr, "airground_live_match: %s:%d: %s\n", truth_path.c_str(), n, e.what());
         return 1;

@@ -2,8 +2,8 @@
 // back and forth over 16 markers (DICT_4X4_50, 0.2 m) lying on a textured floor, rendered
 // by the dataset renderer, as a lossless FFV1 video (video.avi), with its exact camera
 // (camera.xml, ViSP format, camera name "airground"), its camera poses as body poses
-// (poses.csv, "airground body poses v1", body = camera with identity extrinsics,
-// extrinsics.yaml) and the ground truth of every frame (truth.jsonl: one line per frame,
+// (poses.csv, "airground body poses v1"; the body is the camera: extrinsics.yaml holds the
+// identity) and the ground truth of every frame (truth.jsonl: one line per frame,
 // {"frame", "stamp_s", "markers": [{"id", "corners" [[u,v]×4], "fully_visible", "iTm"}]}).
 //
 // usage: airground_live_test_video DIR [--width 640 --height 480 --fps 30 --seconds 60]
@@ -20,11 +20,13 @@
 #include <visp3/core/vpImageConvert.h>
 #include <visp3/core/vpQuaternionVector.h>
 #include <visp3/core/vpRotationMatrix.h>
-#include <visp3/core/vpXmlParserCamera.h>
+#include <visp3/core/vpRxyzVector.h>
 
+#include "airground/calib/extrinsics_file.h"
 #include "airground/datasets/marker_cells.h"
 #include "airground/datasets/scene_renderer.h"
 #include "airground/live/marker_frame_processor.h"
+#include "airground/perception/camera_file.h"
 
 namespace {
 
@@ -108,13 +110,18 @@ int main(int argc, char** argv) {
   const datasets::SceneRenderer renderer(std::move(*scene));
   const vpCameraParameters cam(spec.focal_px, spec.focal_px, 0.5 * (spec.width - 1), 0.5 * (spec.height - 1));
 
-  vpXmlParserCamera xml;
-  if (xml.save(cam, dir + "/camera.xml", "airground", spec.width, spec.height) != vpXmlParserCamera::SEQUENCE_OK) {
-    std::fprintf(stderr, "airground_live_test_video: cannot write %s/camera.xml\n", dir.c_str());
-    return 1;
+  perception::CameraModel model;
+  model.intrinsics = cam;
+  model.width = spec.width;
+  model.height = spec.height;
+  calib::CameraExtrinsics identity;  // the body is the camera: poses.csv holds ITC
+  for (Status written : {perception::writeVispCameraXml(dir + "/camera.xml", model, "airground"),
+                         calib::writeExtrinsicsFile(dir + "/extrinsics.yaml", identity)}) {
+    if (!written) {
+      std::fprintf(stderr, "airground_live_test_video: %s\n", written.error().message.c_str());
+      return 1;
+    }
   }
-  std::ofstream(dir + "/extrinsics.yaml") << "format: airground-extrinsics\nversion: 1\nbTc:\n"
-                                             "  translation: [0, 0, 0]\n  quaternion: [1, 0, 0, 0]\n";
   cv::VideoWriter video(dir + "/video.avi", cv::CAP_FFMPEG, cv::VideoWriter::fourcc('F', 'F', 'V', '1'), spec.fps,
                         cv::Size(static_cast<int>(spec.width), static_cast<int>(spec.height)), false);
   if (!video.isOpened()) {

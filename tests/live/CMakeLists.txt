@@ -6,5 +6,5 @@ add_executable(test_live
   live_statistics_test.cpp
   stream_publisher_test.cpp
 )
-target_link_libraries(test_live PRIVATE airground_live airground_live_cli GTest::gtest_main airground_warnings)
+target_link_libraries(test_live PRIVATE airground_live airground_live_cli airground_calib GTest::gtest_main airground_warnings)
 gtest_discover_tests(test_live DISCOVERY_MODE PRE_TEST)

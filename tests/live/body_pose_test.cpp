@@ -13,7 +13,6 @@
 #include <visp3/core/vpQuaternionVector.h>
 
 #include "airground/live/body_pose_file.h"
-#include "airground/live/camera_extrinsics_file.h"
 #include "airground/live/udp_body_pose_receiver.h"
 
 namespace airground::live {
@@ -91,24 +90,6 @@ TEST(UdpBodyPoseReceiver, UsesTheNewestPoseFromTheBridge) {
   auto pose = (*receiver)->poseAt(0.0);
   ASSERT_TRUE(pose);
   EXPECT_DOUBLE_EQ((*pose)[0][3], 4.0);
-}
-
-TEST(CameraExtrinsics, ReadsTranslationAndScalarFirstQuaternion) {
-  const std::string path = writeFile("extrinsics.yaml",
-                                     "format: airground-extrinsics\nversion: 1\nbTc:\n"
-                                     "  translation: [0.1, 0, -0.05]\n  quaternion: [0, 0.7071067811865476, -0.7071067811865476, 0]\n");
-  auto bTc = readCameraExtrinsics(path);
-  ASSERT_TRUE(bTc) << bTc.error().message;
-  EXPECT_DOUBLE_EQ((*bTc)[0][3], 0.1);
-  // a downward camera: C's z is −B's z
-  EXPECT_NEAR((*bTc)[2][2], -1.0, 1e-12);
-}
-
-TEST(CameraExtrinsics, MissingFieldIsAnErrorNamingIt) {
-  const std::string path = writeFile("extrinsics_bad.yaml", "bTc:\n  translation: [0, 0]\n");
-  auto bTc = readCameraExtrinsics(path);
-  ASSERT_FALSE(bTc);
-  EXPECT_EQ(bTc.error().message, path + ": field 'bTc.translation': expected a list of 3 numbers");
 }
 
 }  // namespace

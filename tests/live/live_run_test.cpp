@@ -9,6 +9,8 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "airground/calib/extrinsics_file.h"
+#include "airground/perception/frames.h"
 #include "line_receiver.h"
 #include "live_run.h"
 #include "live_test_doubles.h"
@@ -90,7 +92,9 @@ TEST(LiveRun, GroundStationReceivesEveryJsonLineOverTcp) {
 TEST(LiveRun, PlacesMarkersInTheInertialFrameWithPosesAndExtrinsics) {
   const fs::path dir = freshDir("poses");
   std::ofstream(dir / "poses.csv") << "0,1,2,3,1,0,0,0\n1,1,2,3,1,0,0,0\n";
-  std::ofstream(dir / "extrinsics.yaml") << "bTc:\n  translation: [0, 0, 0]\n  quaternion: [0, 0.7071067811865476, -0.7071067811865476, 0]\n";
+  calib::CameraExtrinsics extrinsics;
+  extrinsics.bTc = perception::downwardCameraInBody();
+  ASSERT_TRUE(calib::writeExtrinsicsFile((dir / "extrinsics.yaml").string(), extrinsics));
   auto source = std::make_unique<testing::ScriptedFrameSource>();
   source->frames = 3;
   source->live = false;
