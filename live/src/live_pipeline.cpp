@@ -53,6 +53,7 @@ void LivePipeline::capture(const std::atomic<bool>& stop) {
   const auto period = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(paced ? 1.0 / source_.nominalFps() : 0.0));
   auto next_release = Clock::now();
+  bool schedule_started = false;
   std::int64_t index = 0;
   const auto start = Clock::now();
   while (!stopping(stop)) {
@@ -64,7 +65,7 @@ void LivePipeline::capture(const std::atomic<bool>& stop) {
       stats_.countSourceFailure();
       log_("live: " + read.error().message);
       if (!reopen(stop)) break;
-      next_release = Clock::now();
+      schedule_started = false;
       continue;
     }
     if (!read->has_value()) {  // end of a finite source
@@ -80,6 +81,10 @@ void LivePipeline::capture(const std::atomic<bool>& stop) {
       // A camera's clock: frame n is due at start + n·period. A frame already more than a
       // period late when read (reading was starved) is one a camera would have overwritten:
       // it counts as captured and dropped, so frames in match the file's rate.
+      if (!schedule_started) {  // the clock starts with the first frame, not with open()
+        next_release = Clock::now();
+        schedule_started = true;
+      }
       const auto due = next_release;
       next_release += period;
       if (Clock::now() > due + period) {
