@@ -78,16 +78,16 @@ void LivePipeline::capture(const std::atomic<bool>& stop) {
       continue;
     }
     if (paced) {
-      // A camera's clock: frame n is due at start + n·period. A frame already more than a
-      // period late when read (reading was starved) is one a camera would have overwritten:
-      // it counts as captured and dropped, so frames in match the file's rate.
+      // A camera's clock: frame n is due at start + n·period. When reading fell behind so
+      // far that frame n + 1 is already due, a camera would have overwritten frame n: it
+      // counts as captured and dropped, and the newest due frame is delivered instead.
       if (!schedule_started) {  // the clock starts with the first frame, not with open()
         next_release = Clock::now();
         schedule_started = true;
       }
       const auto due = next_release;
       next_release += period;
-      if (Clock::now() > due + period) {
+      if (Clock::now() >= next_release) {
         ++index;
         stats_.countCaptured();
         stats_.countDropped();

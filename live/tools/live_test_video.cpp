@@ -1,12 +1,12 @@
 // Writes the acceptance video of `airground live` into DIR: a downward camera flying
 // back and forth over 16 markers (DICT_4X4_50, 0.2 m) lying on a textured floor, rendered
-// by the dataset renderer, as a lossless FFV1 video (video.avi), with its exact camera
+// by the dataset renderer, as a lossless video (video.avi, FFV1 or raw Y800), with its exact camera
 // (camera.xml, ViSP format, camera name "airground"), its camera poses as body poses
 // (poses.csv, "airground body poses v1"; the body is the camera: extrinsics.yaml holds the
 // identity) and the ground truth of every frame (truth.jsonl: one line per frame,
 // {"frame", "stamp_s", "markers": [{"id", "corners" [[u,v]×4], "fully_visible", "iTm"}]}).
 //
-// usage: airground_live_test_video DIR [--width 640 --height 480 --fps 30 --seconds 60]
+// usage: airground_live_test_video DIR [--width 640 --height 480 --fps 30 --seconds 60 --codec FFV1|Y800]
 
 #include <cmath>
 #include <cstdio>
@@ -39,6 +39,9 @@ struct VideoSpec {
   double focal_px = 500.0;
   double marker_side_m = 0.2;
   std::uint64_t seed = 7;
+  /// FFV1 (lossless, small) or Y800 (raw grey: 300 kB a frame, but decoding costs next to
+  /// nothing, like a camera's frames; the real-time acceptance run uses it).
+  std::string codec = "FFV1";
 };
 
 /// The camera's flight at time t: sweeps along x, sways in y, yaws and climbs a little, so
@@ -93,6 +96,7 @@ int main(int argc, char** argv) {
   app.add_option("--height", spec.height)->capture_default_str();
   app.add_option("--fps", spec.fps)->capture_default_str();
   app.add_option("--seconds", spec.seconds)->capture_default_str();
+  app.add_option("--codec", spec.codec, "FFV1 or Y800 (both lossless)")->check(CLI::IsMember({"FFV1", "Y800"}))->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   namespace fs = std::filesystem;
@@ -122,10 +126,11 @@ int main(int argc, char** argv) {
       return 1;
     }
   }
-  cv::VideoWriter video(dir + "/video.avi", cv::CAP_FFMPEG, cv::VideoWriter::fourcc('F', 'F', 'V', '1'), spec.fps,
+  const std::string& c = spec.codec;
+  cv::VideoWriter video(dir + "/video.avi", cv::CAP_FFMPEG, cv::VideoWriter::fourcc(c[0], c[1], c[2], c[3]), spec.fps,
                         cv::Size(static_cast<int>(spec.width), static_cast<int>(spec.height)), false);
   if (!video.isOpened()) {
-    std::fprintf(stderr, "airground_live_test_video: cannot write %s/video.avi (FFV1)\n", dir.c_str());
+    std::fprintf(stderr, "airground_live_test_video: cannot write %s/video.avi (%s)\n", dir.c_str(), c.c_str());
     return 1;
   }
   std::ofstream truth(dir + "/truth.jsonl");
