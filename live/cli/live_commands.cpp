@@ -29,6 +29,7 @@ void addLiveCommands(CLI::App& app, CLI::App& /*bench*/, int& exit_code) {
   live->add_option("--queue", options->pipeline.queue_capacity, "Frames waiting for detection (1 or 2)")
       ->check(CLI::Range(1, 2))->capture_default_str();
   live->add_option("--stats-period", options->pipeline.stats_period_s, "Seconds between statistics lines on stderr (0: none)")->capture_default_str();
+  live->add_option("--opencv-threads", options->opencv_threads, "Threads OpenCV may use within one detection")->capture_default_str();
   live->add_option("--max-frames", options->pipeline.max_frames, "Stop after this many frames (0: no limit)");
   live->add_option("--duration", options->pipeline.max_duration_s, "Stop after this many seconds (0: no limit)");
   live->callback([options, &exit_code] {

@@ -5,6 +5,8 @@
 #include <mutex>
 #include <ostream>
 
+#include <opencv2/core/utility.hpp>
+
 #include "airground/calib/extrinsics_file.h"
 #include "airground/live/detection_display.h"
 #include "airground/live/endpoint.h"
@@ -50,6 +52,8 @@ int runLive(const LiveOptions& o, LiveParts parts, std::ostream& out, std::ostre
     return 1;
   };
 
+  if (o.opencv_threads < 1) return fail("argument --opencv-threads: must be at least 1");
+  cv::setNumThreads(o.opencv_threads);
   // Everything that can be checked before the first frame is, so bad input costs nothing.
   std::optional<perception::CameraModel> camera;
   if (!o.camera_file.empty()) {

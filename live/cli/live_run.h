@@ -27,6 +27,10 @@ struct LiveOptions {
   std::string publish;
   std::string record_dir;
   bool display = false;
+  /// Threads OpenCV may use inside one detection. 1 by default: the pipeline already runs
+  /// capture and processing on two threads, and OpenCV's OpenMP workers spin between
+  /// parallel regions, which on a small on-board computer costs more than they save.
+  int opencv_threads = 1;
   FrameSourceParams source_params;
   LivePipelineParams pipeline;
 };
