@@ -17,8 +17,9 @@ void addLiveCommands(CLI::App& app, CLI::App& /*bench*/, int& exit_code) {
   live->add_option("--dict", options->dictionary, "Marker dictionary")->capture_default_str();
   live->add_option("--marker-size", options->marker_size_m, "Marker side in metres (black border included)");
   live->add_option("--detector", options->detector, "robust|opencv|apriltag")->capture_default_str();
-  auto* altitude = live->add_option("--altitude", options->altitude_m, "Camera altitude above the markers, metres (robust detector)");
-  live->add_option("--pose-source", options->pose_source, "Body poses ITB: a pose file or udp://HOST:PORT")->excludes(altitude);
+  live->add_option("--altitude", options->altitude_m,
+                   "Camera altitude above the markers, metres: the robust detector looks for sides a = f·d/z");
+  live->add_option("--pose-source", options->pose_source, "Body poses ITB: a pose file or udp://HOST:PORT");
   live->add_option("--publish", options->publish, "Send the JSON lines to tcp://HOST:PORT or udp://HOST:PORT");
   live->add_option("--record", options->record_dir, "Keep frames and JSON lines in this folder");
   live->add_flag("--display", options->display, "Show the detections in a window when a display exists");
@@ -28,6 +29,7 @@ void addLiveCommands(CLI::App& app, CLI::App& /*bench*/, int& exit_code) {
   live->add_option("--queue", options->pipeline.queue_capacity, "Frames waiting for detection (1 or 2)")
       ->check(CLI::Range(1, 2))->capture_default_str();
   live->add_option("--stats-period", options->pipeline.stats_period_s, "Seconds between statistics lines on stderr (0: none)")->capture_default_str();
+  live->add_option("--opencv-threads", options->opencv_threads, "Threads OpenCV may use within one detection")->capture_default_str();
   live->add_option("--max-frames", options->pipeline.max_frames, "Stop after this many frames (0: no limit)");
   live->add_option("--duration", options->pipeline.max_duration_s, "Stop after this many seconds (0: no limit)");
   live->callback([options, &exit_code] {

@@ -53,6 +53,7 @@ void LivePipeline::capture(const std::atomic<bool>& stop) {
   const auto period = std::chrono::duration_cast<Clock::duration>(
       std::chrono::duration<double>(paced ? 1.0 / source_.nominalFps() : 0.0));
   auto next_release = Clock::now();
+  bool schedule_started = false;
   std::int64_t index = 0;
   const auto start = Clock::now();
   while (!stopping(stop)) {
@@ -64,7 +65,7 @@ void LivePipeline::capture(const std::atomic<bool>& stop) {
       stats_.countSourceFailure();
       log_("live: " + read.error().message);
       if (!reopen(stop)) break;
-      next_release = Clock::now();
+      schedule_started = false;
       continue;
     }
     if (!read->has_value()) {  // end of a finite source
@@ -77,13 +78,23 @@ void LivePipeline::capture(const std::atomic<bool>& stop) {
       continue;
     }
     if (paced) {
-      // A camera's clock: release each frame one period after the previous one; when
-      // reading fell behind by more than a period, start the schedule again from now.
-      const auto now = Clock::now();
-      if (now > next_release + period) next_release = now;
-      while (!stopping(stop) && Clock::now() < next_release)
-        std::this_thread::sleep_for(std::min<Clock::duration>(next_release - Clock::now(), std::chrono::milliseconds(20)));
+      // A camera's clock: frame n is due at start + n·period. When reading fell behind so
+      // far that frame n + 1 is already due, a camera would have overwritten frame n: it
+      // counts as captured and dropped, and the newest due frame is delivered instead.
+      if (!schedule_started) {  // the clock starts with the first frame, not with open()
+        next_release = Clock::now();
+        schedule_started = true;
+      }
+      const auto due = next_release;
       next_release += period;
+      if (Clock::now() >= next_release) {
+        ++index;
+        stats_.countCaptured();
+        stats_.countDropped();
+        continue;
+      }
+      while (!stopping(stop) && Clock::now() < due)
+        std::this_thread::sleep_for(std::min<Clock::duration>(due - Clock::now(), std::chrono::milliseconds(20)));
       if (stopping(stop)) break;
     }
     Frame frame;

@@ -1,12 +1,12 @@
 // Writes the acceptance video of `airground live` into DIR: a downward camera flying
 // back and forth over 16 markers (DICT_4X4_50, 0.2 m) lying on a textured floor, rendered
-// by the dataset renderer, as a lossless FFV1 video (video.avi), with its exact camera
+// by the dataset renderer, as a lossless video (video.avi, FFV1 or raw Y800), with its exact camera
 // (camera.xml, ViSP format, camera name "airground"), its camera poses as body poses
-// (poses.csv, "airground body poses v1", body = camera with identity extrinsics,
-// extrinsics.yaml) and the ground truth of every frame (truth.jsonl: one line per frame,
+// (poses.csv, "airground body poses v1"; the body is the camera: extrinsics.yaml holds the
+// identity) and the ground truth of every frame (truth.jsonl: one line per frame,
 // {"frame", "stamp_s", "markers": [{"id", "corners" [[u,v]×4], "fully_visible", "iTm"}]}).
 //
-// usage: airground_live_test_video DIR [--width 640 --height 480 --fps 30 --seconds 60]
+// usage: airground_live_test_video DIR [--width 640 --height 480 --fps 30 --seconds 60 --codec FFV1|Y800]
 
 #include <cmath>
 #include <cstdio>
@@ -20,11 +20,13 @@
 #include <visp3/core/vpImageConvert.h>
 #include <visp3/core/vpQuaternionVector.h>
 #include <visp3/core/vpRotationMatrix.h>
-#include <visp3/core/vpXmlParserCamera.h>
+#include <visp3/core/vpRxyzVector.h>
 
+#include "airground/calib/extrinsics_file.h"
 #include "airground/datasets/marker_cells.h"
 #include "airground/datasets/scene_renderer.h"
 #include "airground/live/marker_frame_processor.h"
+#include "airground/perception/camera_file.h"
 
 namespace {
 
@@ -37,6 +39,9 @@ struct VideoSpec {
   double focal_px = 500.0;
   double marker_side_m = 0.2;
   std::uint64_t seed = 7;
+  /// FFV1 (lossless, small) or Y800 (raw grey: 300 kB a frame, but decoding costs next to
+  /// nothing, like a camera's frames; the real-time acceptance run uses it).
+  std::string codec = "FFV1";
 };
 
 /// The camera's flight at time t: sweeps along x, sways in y, yaws and climbs a little, so
@@ -91,6 +96,7 @@ int main(int argc, char** argv) {
   app.add_option("--height", spec.height)->capture_default_str();
   app.add_option("--fps", spec.fps)->capture_default_str();
   app.add_option("--seconds", spec.seconds)->capture_default_str();
+  app.add_option("--codec", spec.codec, "FFV1 or Y800 (both lossless)")->check(CLI::IsMember({"FFV1", "Y800"}))->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   namespace fs = std::filesystem;
@@ -108,17 +114,23 @@ int main(int argc, char** argv) {
   const datasets::SceneRenderer renderer(std::move(*scene));
   const vpCameraParameters cam(spec.focal_px, spec.focal_px, 0.5 * (spec.width - 1), 0.5 * (spec.height - 1));
 
-  vpXmlParserCamera xml;
-  if (xml.save(cam, dir + "/camera.xml", "airground", spec.width, spec.height) != vpXmlParserCamera::SEQUENCE_OK) {
-    std::fprintf(stderr, "airground_live_test_video: cannot write %s/camera.xml\n", dir.c_str());
-    return 1;
+  perception::CameraModel model;
+  model.intrinsics = cam;
+  model.width = spec.width;
+  model.height = spec.height;
+  calib::CameraExtrinsics identity;  // the body is the camera: poses.csv holds ITC
+  for (Status written : {perception::writeVispCameraXml(dir + "/camera.xml", model, "airground"),
+                         calib::writeExtrinsicsFile(dir + "/extrinsics.yaml", identity)}) {
+    if (!written) {
+      std::fprintf(stderr, "airground_live_test_video: %s\n", written.error().message.c_str());
+      return 1;
+    }
   }
-  std::ofstream(dir + "/extrinsics.yaml") << "format: airground-extrinsics\nversion: 1\nbTc:\n"
-                                             "  translation: [0, 0, 0]\n  quaternion: [1, 0, 0, 0]\n";
-  cv::VideoWriter video(dir + "/video.avi", cv::CAP_FFMPEG, cv::VideoWriter::fourcc('F', 'F', 'V', '1'), spec.fps,
+  const std::string& c = spec.codec;
+  cv::VideoWriter video(dir + "/video.avi", cv::CAP_FFMPEG, cv::VideoWriter::fourcc(c[0], c[1], c[2], c[3]), spec.fps,
                         cv::Size(static_cast<int>(spec.width), static_cast<int>(spec.height)), false);
   if (!video.isOpened()) {
-    std::fprintf(stderr, "airground_live_test_video: cannot write %s/video.avi (FFV1)\n", dir.c_str());
+    std::fprintf(stderr, "airground_live_test_video: cannot write %s/video.avi (%s)\n", dir.c_str(), c.c_str());
     return 1;
   }
   std::ofstream truth(dir + "/truth.jsonl");
