@@ -74,9 +74,11 @@ TEST(CleanComponentMask, RemovesAThinStrokeTouchingTheSquare) {
   const DarkComponents components = labelDarkComponents(dark);
   ASSERT_EQ(components.count(), 2);
   const ComponentMask mask = cleanComponentMask(components, 1, 11, 5, true);
-  const auto polygons = extractPolygons(mask, 0.08 * 30);
-  ASSERT_EQ(polygons.size(), 1u);
-  EXPECT_TRUE(isMarkerQuad(polygons[0], 0.75 * 30, 1.25 * 30, 0.7));
+  const auto outlines = extractOutlines(mask);
+  ASSERT_EQ(outlines.size(), 1u);
+  const auto quad = approximateQuad(outlines[0], 0.12 * 30, 0.2 * 30, 5);
+  ASSERT_TRUE(quad.has_value());
+  EXPECT_TRUE(isMarkerQuad(*quad, 0.75 * 30, 1.25 * 30, 0.7));
 }
 
 TEST(CleanComponentMask, NeverMergesNeighbouringComponents) {
@@ -86,9 +88,9 @@ TEST(CleanComponentMask, NeverMergesNeighbouringComponents) {
   const DarkComponents components = labelDarkComponents(dark);
   ASSERT_EQ(components.count(), 3);
   const ComponentMask mask = cleanComponentMask(components, 1, 11, 5, true);
-  const auto polygons = extractPolygons(mask, 2.0);
-  ASSERT_EQ(polygons.size(), 1u);
-  EXPECT_LE(cv::boundingRect(polygons[0]).width, 26);
+  const auto outlines = extractOutlines(mask);
+  ASSERT_EQ(outlines.size(), 1u);
+  EXPECT_LE(cv::boundingRect(outlines[0]).width, 26);
 }
 
 TEST(CleanComponentMask, FillsTheWhiteCodeCellsOfAMarker) {
@@ -103,11 +105,27 @@ TEST(CleanComponentMask, FillsTheWhiteCodeCellsOfAMarker) {
   EXPECT_GT(cv::countNonZero(mask.mask), 0.95 * 36 * 36);
 }
 
+TEST(FitQuadToOutline, FollowsTheSquareNotAStrokeLeavingIt) {
+  cv::Mat mask = cv::Mat::zeros(60, 60, CV_8U);
+  const std::vector<cv::Point> square{{30, 5}, {50, 25}, {30, 45}, {10, 25}};
+  cv::fillConvexPoly(mask, square, cv::Scalar(255));
+  cv::line(mask, {40, 15}, {55, 5}, cv::Scalar(255), 4);  // a thick stroke near a corner
+  const auto outlines = extractOutlines(ComponentMask{mask, {0, 0}});
+  ASSERT_EQ(outlines.size(), 1u);
+  const auto quad = fitQuadToOutline(outlines[0], 2.0, 3.0);
+  ASSERT_TRUE(quad.has_value());
+  for (const cv::Point2f& corner : *quad) {
+    double nearest = 1e9;
+    for (const cv::Point& s : square) nearest = std::min(nearest, cv::norm(corner - cv::Point2f(s)));
+    EXPECT_LT(nearest, 1.5);
+  }
+}
+
 TEST(IsMarkerQuad, AcceptsConvexQuadsOfTheExpectedSideOnly) {
-  const std::vector<cv::Point> square{{0, 0}, {30, 0}, {30, 30}, {0, 30}};
-  const std::vector<cv::Point> concave{{0, 0}, {30, 0}, {10, 10}, {0, 30}};
-  const std::vector<cv::Point> thin{{0, 0}, {30, 0}, {30, 8}, {0, 8}};
-  const std::vector<cv::Point> pentagon{{0, 0}, {30, 0}, {35, 15}, {30, 30}, {0, 30}};
+  const std::vector<cv::Point2f> square{{0, 0}, {30, 0}, {30, 30}, {0, 30}};
+  const std::vector<cv::Point2f> concave{{0, 0}, {30, 0}, {10, 10}, {0, 30}};
+  const std::vector<cv::Point2f> thin{{0, 0}, {30, 0}, {30, 8}, {0, 8}};
+  const std::vector<cv::Point2f> pentagon{{0, 0}, {30, 0}, {35, 15}, {30, 30}, {0, 30}};
   EXPECT_TRUE(isMarkerQuad(square, 24, 36, 0.7));
   EXPECT_FALSE(isMarkerQuad(square, 32, 40, 0.7));
   EXPECT_FALSE(isMarkerQuad(concave, 5, 40, 0.0));
@@ -153,11 +171,12 @@ TEST(DetectCandidates, SearchesARangeWhenTheAltitudeIsUnknown) {
   RobustCandidateParams params;
   params.side_px = {12, 120};
   const auto candidates = detectCandidates(grey, params);
+  // Candidate outlines are rough (the opening rounds their corners): within 10%.
   bool small = false, large = false;
   for (const auto& c : candidates) {
     const double side = cv::norm(c.corners[1] - c.corners[0]);
-    small |= std::abs(side - 18) < 3;
-    large |= std::abs(side - 90) < 5;
+    small |= std::abs(side - 18) < 1.8;
+    large |= std::abs(side - 90) < 9;
   }
   EXPECT_TRUE(small);
   EXPECT_TRUE(large);

@@ -13,6 +13,7 @@
 // may run concurrently on different images.
 
 #include <array>
+#include <optional>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -45,32 +46,54 @@ struct RobustCandidateParams {
   /// number of pixels ≥ 3. A few modules: wide enough to see the white margin next to the
   /// one-module black border, small enough to follow illumination changes.
   double threshold_window_modules = 3.0;
-  /// Stage 1. A pixel is dark when it is this many grey levels below its local mean
-  /// (OpenCV's detector uses 7): above the sensor noise, below the marker contrast.
-  double threshold_offset = 7.0;
+  /// Stage 1. A pixel is dark when it is this many grey levels below its local mean.
+  /// OpenCV's detector uses 7; here it is higher because next to a marker's bright margin
+  /// the local mean rises and a mid-grey floor would read dark at 7, joining the floor to
+  /// any stroke that touches the border. Printed black is far below either.
+  double threshold_offset = 20.0;
 
   /// Stage 3. Components with fewer pixels than this fraction of a_min² are dropped. The
   /// black border alone covers 4(b-1)/b² of a² (0.56 for b = 6), so 0.2 is "far below".
   double min_area_fraction = 0.2;
 
-  /// Stage 4. Closing disk diameter in modules (paper: 2a/b): fills the white code cells.
-  double closing_diameter_modules = 2.0;
+  /// Stage 4. Closing disk diameter in modules. The paper closes with 2a/b to fill the
+  /// white code cells; here fill_holes does that exactly, and a closing would also bridge
+  /// the gap between a stroke and the border (or two strokes) into a solid wedge the
+  /// opening cannot remove, so the default is 0 (no closing). Set 2 for the paper's step.
+  double closing_diameter_modules = 0.0;
   /// Stage 4. Opening disk diameter in modules (paper: a/b): removes dark objects thinner
-  /// than one module that touch the marker.
-  double opening_diameter_modules = 1.0;
-  /// Stage 4. Fill the holes of the closed component before the opening, so the opening
-  /// sees a solid square: without it a one-module border next to white code cells (which a
-  /// closing of two modules does not always fill) is as thin as the disk and breaks.
+  /// than the disk that touch the marker. 1.5 rather than 1: the threshold widens a dark
+  /// stroke by its blur, so a 0.8-module stroke reads about one module wide. On the solid
+  /// (hole-filled) square a wider disk only rounds the corners, which stage 5 absorbs.
+  double opening_diameter_modules = 1.5;
+  /// Stage 4. Fill the holes of the component before the opening, so the opening sees a
+  /// solid square: the one-module border next to white code cells is otherwise as thin as
+  /// the disk and breaks.
   bool fill_holes = true;
 
   /// Stage 5. Douglas-Peucker tolerance of the polygon approximation, as a fraction of a
   /// (OpenCV's detector uses 3% of the perimeter, i.e. 0.12a): absorbs the corners the
   /// opening rounds off; the corner refiner measures the true corners afterwards.
   double polygon_epsilon_fraction = 0.12;
+  /// Stage 5. An outline that does not reduce to four vertices at that tolerance is
+  /// approximated again with a tolerance 1.5× larger, up to this fraction of a: what is
+  /// left of a stroke or a corner cut by the opening then no longer counts as a vertex.
+  double polygon_epsilon_max_fraction = 0.2;
+  /// Stage 5. Outline points within this many modules of a side of the robust quad fit
+  /// (fitQuadToOutline) take part in refitting that side.
+  double quad_fit_inlier_modules = 1.0;
 
   /// Stage 6. Relative tolerance t on each side length: sides within [a(1-t), a(1+t)]. It
   /// covers the altitude error, a few degrees of tilt and the spacing of the scales.
   double side_tolerance = 0.25;
+  /// Spacing of the scales when a range is searched: neighbouring scales differ by the
+  /// factor (1+s)/(1-s). Finer than side_tolerance because the morphology is sized by the
+  /// scale: a disk sized for a 30% larger marker eats a small marker's corners.
+  double scale_spacing = 0.1;
+  /// Stage 6. Slack added to both ends of that window, in pixels: contour pixel centres
+  /// sit half a pixel inside each edge and the opening cuts the corners, so an outline's
+  /// sides measure up to about 2 px less than the marker's.
+  double side_slack_px = 2.0;
   /// Stage 6. Smallest accepted ratio of shortest to longest side (rejects thin shapes
   /// when a range of sides is searched).
   double min_side_ratio = 0.7;
@@ -120,24 +143,39 @@ int oddKernelSize(double diameter_px);
 
 /// Stage 4: takes one component alone (other labels in its box are ignored, so components
 /// never merge), in its bounding box grown by a margin that keeps the closing away from
-/// the ROI edge, then closes with a disk of closing_px, optionally fills its holes, and
-/// opens with a disk of opening_px. Diameters are odd kernel sizes (oddKernelSize).
+/// the ROI edge, then closes with a disk of closing_px (none when ≤ 1), optionally fills
+/// its holes, and opens with a disk of opening_px (none when ≤ 1). Diameters are odd kernel sizes (oddKernelSize).
 ComponentMask cleanComponentMask(const DarkComponents& components, int label, int closing_px,
                                  int opening_px, bool fill_holes);
 
-/// Stage 5: outer contours of the mask, each approximated by a polygon (Douglas-Peucker
-/// with tolerance epsilon_px), in image coordinates.
-std::vector<std::vector<cv::Point>> extractPolygons(const ComponentMask& mask,
-                                                    double epsilon_px);
+/// Stage 5: outer contours of the mask, in image coordinates.
+std::vector<std::vector<cv::Point>> extractOutlines(const ComponentMask& mask);
+
+/// Stage 5: the quadrilateral an outline approximates, or nothing. Douglas-Peucker with
+/// tolerance epsilon_px, grown 1.5× at a time up to max_epsilon_px while the polygon has
+/// more than four vertices; an outline that still does not reduce to four (a stroke that
+/// survived the opening, a corner it cut) is fitted by fitQuadToOutline.
+std::optional<std::vector<cv::Point2f>> approximateQuad(const std::vector<cv::Point>& outline,
+                                                        double epsilon_px, double max_epsilon_px,
+                                                        double inlier_px);
+
+/// Stage 5, robust variant: the four vertices of the outline's convex hull (simplified
+/// with epsilon_px) whose quad has the most outline points within inlier_px of its sides
+/// give four sides; each side is refitted to
+/// the outline points within inlier_px of it (Tukey-weighted, so what is left of a stroke
+/// does not pull it) and adjacent sides are intersected.
+std::optional<std::vector<cv::Point2f>> fitQuadToOutline(const std::vector<cv::Point>& outline,
+                                                         double epsilon_px, double inlier_px);
 
 /// Stage 6: true for a convex quadrilateral whose four sides lie in
 /// [min_side_px, max_side_px] and whose shortest/longest side ratio is ≥ min_side_ratio.
-bool isMarkerQuad(const std::vector<cv::Point>& polygon, double min_side_px,
+bool isMarkerQuad(const std::vector<cv::Point2f>& polygon, double min_side_px,
                   double max_side_px, double min_side_ratio);
 
 /// The sides a_k at which the pipeline runs for a range (one scale when the range is a
-/// single value), geometric with ratio (1+t)/(1-t) so the tolerance windows tile the range.
-std::vector<double> candidateScales(const MarkerSideRange& range, double side_tolerance);
+/// single value), geometric with ratio (1+s)/(1-s) so the windows [a_k(1-s), a_k(1+s)]
+/// tile the range.
+std::vector<double> candidateScales(const MarkerSideRange& range, double spacing);
 
 /// The whole pipeline on a grey (CV_8U) image. Returns quads in clockwise image order;
 /// an outline found at several scales is returned once per scale (the decoder's caller

@@ -21,9 +21,10 @@ namespace airground::perception {
 /// Every knob of the corner refiner, with its default.
 struct CornerRefinerParams {
   /// Half-length of the search along each side's normal, as a fraction of the side
-  /// length (0.1 ≈ 0.6 module for b = 6: reaches the edge from the rounded candidate
-  /// without reaching the border's inner edge, whose gradient has the other sign anyway).
-  double search_half_width_fraction = 0.1;
+  /// length (0.2 ≈ 1.2 modules for b = 6): reaches the edge from a candidate outline that
+  /// the threshold and the opening shrank by a pixel or two, and stops before the code's
+  /// first dark-to-bright transition, two modules inside.
+  double search_half_width_fraction = 0.2;
   /// Lower bound of that half-length, in pixels, for small markers.
   double min_search_half_width_px = 1.5;
   /// Spacing of the intensity samples along the normal, in pixels.
