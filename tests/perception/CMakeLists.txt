@@ -15,9 +15,9 @@ add_executable(test_perception
   opencv_aruco_detector_test.cpp
   pose_accuracy_test.cpp
   robust_marker_detector_test.cpp
-  detector_accuracy_test.cpp
+  robust_detector_paper_frames_test.cpp
 )
 target_link_libraries(test_perception PRIVATE
-  airground_perception airground_perception_cli airground_opencv GTest::gtest_main
+  airground_perception airground_perception_cli airground_datasets airground_opencv GTest::gtest_main
   airground_warnings)
 gtest_discover_tests(test_perception DISCOVERY_MODE PRE_TEST)
