@@ -1,6 +1,7 @@
 # One source per line, so branches adding tests merge cleanly.
 add_executable(test_perception
   synthetic_marker_scene.cpp
+  detection_matching.cpp
   apriltag_detector_test.cpp
   camera_file_test.cpp
   candidate_detector_test.cpp
@@ -14,7 +15,9 @@ add_executable(test_perception
   opencv_aruco_detector_test.cpp
   pose_accuracy_test.cpp
   robust_marker_detector_test.cpp
+  robust_detector_paper_frames_test.cpp
 )
 target_link_libraries(test_perception PRIVATE
-  airground_perception airground_perception_cli GTest::gtest_main airground_warnings)
+  airground_perception airground_perception_cli airground_datasets airground_opencv GTest::gtest_main
+  airground_warnings)
 gtest_discover_tests(test_perception DISCOVERY_MODE PRE_TEST)
