@@ -13,18 +13,29 @@ add_library(airground_mission
   src/gcs_node.cpp
   src/mission_summary.cpp
   src/mission_report.cpp
+  src/sim_node.cpp
+  src/uav_node.cpp
+  src/ugv_node.cpp
+  src/mission_runner.cpp
+  src/twin_camera.cpp
 )
 target_include_directories(airground_mission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(airground_mission
-  PUBLIC airground_core Eigen3::Eigen
+  PUBLIC airground_core airground_control Eigen3::Eigen
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json airground_warnings)
 
-# The `airground mission` and `airground bench allocation` subcommands.
+# The `airground mission`, `airground bench mission` and `airground bench allocation`
+# subcommands; the default world is built in, so the program needs no file beside it.
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/worlds/default.yaml AIRGROUND_DEFAULT_WORLD_YAML)
+configure_file(cli/default_world.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/default_world.h @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/worlds/default.yaml)
 add_library(airground_mission_cli
   cli/mission_commands.cpp
+  cli/mission_command.cpp
   cli/allocation_bench.cpp
 )
-target_include_directories(airground_mission_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_include_directories(airground_mission_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli
+  PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(airground_mission_cli
   PUBLIC airground_mission CLI11::CLI11
   PRIVATE nlohmann_json::nlohmann_json benchmark::benchmark airground_warnings)

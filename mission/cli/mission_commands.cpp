@@ -3,10 +3,35 @@
 #include <memory>
 
 #include "allocation_bench.h"
+#include "mission_command.h"
 
 namespace airground::mission {
 
-void addMissionCommands(CLI::App& /*app*/, CLI::App& bench, int& exit_code) {
+void addMissionCommands(CLI::App& app, CLI::App& bench, int& exit_code) {
+  auto mission = std::make_shared<MissionCommandOptions>();
+  CLI::App* run = app.add_subcommand("mission", "The cooperative air-ground mission in the simulated twin");
+  run->add_option("--world", mission->world, "World file (YAML, docs/mission.md); default: the built-in reference world");
+  run->add_option("--out", mission->out, "Folder for summary.json, CSV logs, plots and report.html")->capture_default_str();
+  run->add_option("--planner", mission->planner, "Ground robots' local planner")
+      ->check(CLI::IsMember({"gd-dwa", "dwa"}))->capture_default_str();
+  run->add_option("--allocator", mission->allocator, "Task allocation")
+      ->check(CLI::IsMember({"greedy", "hungarian"}))->capture_default_str();
+  run->add_option("--seed", mission->seed, "Overrides the world's seed")->check(CLI::NonNegativeNumber);
+  run->add_flag("--realtime", mission->realtime, "Pace the simulation to the wall clock");
+  run->add_flag("--quiet", mission->quiet, "No progress line");
+  run->callback([mission, &exit_code] { exit_code = runMissionCommand(*mission); });
+
+  auto missions = std::make_shared<MissionBenchOptions>();
+  CLI::App* many = bench.add_subcommand("mission", "Success rate of the mission over seeded random worlds");
+  many->add_option("--worlds", missions->worlds, "Random worlds to run")->check(CLI::PositiveNumber)->capture_default_str();
+  many->add_option("--first-seed", missions->first_seed, "Seed of the first world")->capture_default_str();
+  many->add_option("--planner", missions->planner, "Local planner")->check(CLI::IsMember({"gd-dwa", "dwa"}))->capture_default_str();
+  many->add_option("--allocator", missions->allocator, "Task allocation")
+      ->check(CLI::IsMember({"greedy", "hungarian"}))->capture_default_str();
+  many->add_option("--out", missions->out, "Folder for the failed runs' reports");
+  many->add_flag("--json", missions->json, "JSON output");
+  many->callback([missions, &exit_code] { exit_code = runMissionBench(*missions); });
+
   auto options = std::make_shared<AllocationBenchOptions>();
   CLI::App* allocation = bench.add_subcommand(
       "allocation", "Greedy Algorithm 1 vs optimal (Hungarian) assignment: total distance and time");

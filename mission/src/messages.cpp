@@ -1,5 +1,7 @@
 #include "airground/mission/messages.h"
 
+#include <cmath>
+
 namespace airground::mission {
 
 const char* phaseName(Phase phase) {
@@ -14,5 +16,11 @@ const char* phaseName(Phase phase) {
   }
   return "unknown";
 }
+
+double yawOf(const Quaternion& q) {
+  return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
+}
+
+Quaternion quaternionFromYaw(double yaw) { return {std::cos(yaw / 2.0), 0.0, 0.0, std::sin(yaw / 2.0)}; }
 
 }  // namespace airground::mission

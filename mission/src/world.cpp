@@ -1,5 +1,7 @@
 #include "airground/mission/world.h"
 
+#include "airground/control/geometry/polygon2d.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -7,17 +9,10 @@
 namespace airground::mission {
 namespace {
 
-double distanceToSegment(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
-  const Eigen::Vector2d ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm();
-}
-
 double signedDistanceToPolygon(const Polygon& polygon, const Eigen::Vector2d& p) {
   double d = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < polygon.size(); ++i)
-    d = std::min(d, distanceToSegment(p, polygon[i], polygon[(i + 1) % polygon.size()]));
+    d = std::min(d, control::distanceToSegment(p, polygon[i], polygon[(i + 1) % polygon.size()]));
   return contains(polygon, p) ? -d : d;
 }
 
@@ -48,16 +43,7 @@ Eigen::Isometry3d downwardCameraPose(double height_below_body) {
   return t;
 }
 
-bool contains(const Polygon& polygon, const Eigen::Vector2d& p) {
-  bool inside = false;  // even-odd rule
-  for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
-    const Eigen::Vector2d& a = polygon[i];
-    const Eigen::Vector2d& b = polygon[j];
-    if ((a.y() > p.y()) != (b.y() > p.y()) && p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x())
-      inside = !inside;
-  }
-  return inside;
-}
+bool contains(const Polygon& polygon, const Eigen::Vector2d& p) { return control::pointInPolygon(polygon, p); }
 
 double signedDistance(const Obstacle& obstacle, const Eigen::Vector2d& p) {
   switch (obstacle.shape) {

@@ -153,4 +153,9 @@ struct MissionPhase {
 /// Lower-case name of a phase, as logs and summary.json write it.
 const char* phaseName(Phase phase);
 
+/// The heading (yaw about I z) of a Hamilton quaternion.
+double yawOf(const Quaternion& q);
+/// The rotation by `yaw` about I z.
+Quaternion quaternionFromYaw(double yaw);
+
 }  // namespace airground::mission

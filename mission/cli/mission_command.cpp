@@ -1,0 +1,135 @@
+#include "mission_command.h"
+
+#include <cstdio>
+
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include "airground/mission/mission_report.h"
+#include "airground/mission/mission_runner.h"
+#include "airground/mission/twin_camera.h"
+#include "airground/mission/world_file.h"
+#include "airground/mission/world_generator.h"
+#include "default_world.h"
+
+namespace airground::mission {
+namespace {
+
+void printProgress(const MissionProgress& p) {
+  std::fprintf(stderr, "\r%7.1f s simulated  %6.1f s wall  %5.1fx  %-11s targets %d  reached %d ", p.simulated_s,
+               p.wall_s, p.wall_s > 0 ? p.simulated_s / p.wall_s : 0.0, phaseName(p.phase), p.targets, p.reached);
+}
+
+void printSummary(const MissionSummary& s, const std::string& out) {
+  std::printf("mission: %s (%s)\n", s.success ? "success" : "FAILED", s.run.end_reason.c_str());
+  std::printf("  markers detected  %d/%zu, mean estimate error %.1f mm (max %.1f)\n", s.markers_detected,
+              s.targets.size(), s.mean_error_mm, s.max_error_mm);
+  for (const auto& t : s.targets)
+    std::printf("    marker %2d  %s  error %6.1f mm  %3u observations  %s\n", t.id, t.detected ? "found  " : "MISSED ",
+                t.error_mm, t.observations, t.reached ? ("reached by " + t.reached_by).c_str() : "not reached");
+  std::printf("  targets reached   %d, collisions %zu, allocation rounds %d\n", s.targets_reached, s.collisions.size(),
+              s.allocation_rounds);
+  std::printf("  UAV tracking RMS  %.1f mm along the coverage, %.1f mm while reaching\n", 1000 * s.coverage_rms_m,
+              1000 * s.reaching_rms_m);
+  std::printf("  phases           ");
+  for (const auto& [name, d] : s.phase_durations_s) std::printf(" %s %.1f s", name.c_str(), d);
+  std::printf("\n  time              %.1f s simulated in %.1f s wall (%.1fx real time)\n", s.run.simulated_s,
+              s.run.wall_s, s.run.wall_s > 0 ? s.run.simulated_s / s.run.wall_s : 0.0);
+  if (!out.empty()) std::printf("  written to        %s/ (summary.json, report.html)\n", out.c_str());
+}
+
+}  // namespace
+
+int runMissionCommand(const MissionCommandOptions& o) {
+  auto world = o.world.empty() ? parseWorld(kDefaultWorldYaml, "default.yaml (built in)") : loadWorldFile(o.world);
+  if (!world) {
+    std::fprintf(stderr, "airground mission: %s\n", world.error().message.c_str());
+    return 2;
+  }
+  if (o.seed >= 0) world->seed = static_cast<std::uint64_t>(o.seed);
+  auto camera = makeTwinCamera(*world);
+  if (!camera) {
+    std::fprintf(stderr, "airground mission: %s\n", camera.error().message.c_str());
+    return 2;
+  }
+  MissionOptions options;
+  options.world_name = o.world.empty() ? "default" : o.world;
+  options.planner = o.planner;
+  options.allocator = o.allocator;
+  options.realtime = o.realtime;
+  // The progress line rewrites itself with \r: only on a terminal, not into a log file.
+  const bool progress = !o.quiet && isatty(fileno(stderr));
+  if (progress) options.progress = printProgress;
+  auto result = runMission(*world, options, std::move(*camera));
+  if (progress) std::fprintf(stderr, "\n");
+  if (!result) {
+    std::fprintf(stderr, "airground mission: %s\n", result.error().message.c_str());
+    return 2;
+  }
+  const Status written = writeMissionReport(o.out, result->record, *world, result->summary);
+  printSummary(result->summary, written ? o.out : "");
+  if (!written) {
+    std::fprintf(stderr, "airground mission: %s\n", written.error().message.c_str());
+    return 2;
+  }
+  return result->summary.success ? 0 : 1;
+}
+
+int runMissionBench(const MissionBenchOptions& o) {
+  int successes = 0;
+  std::vector<std::pair<std::uint64_t, std::string>> failures;
+  double simulated = 0.0, wall = 0.0;
+  for (int k = 0; k < o.worlds; ++k) {
+    const std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(k);
+    const World world = randomWorld(seed);
+    auto camera = makeTwinCamera(world);
+    if (!camera) {
+      failures.emplace_back(seed, camera.error().message);
+      continue;
+    }
+    MissionOptions options;
+    options.world_name = "random:" + std::to_string(seed);
+    options.planner = o.planner;
+    options.allocator = o.allocator;
+    auto result = runMission(world, options, std::move(*camera));
+    if (!result) {
+      std::fprintf(stderr, "airground bench mission: %s\n", result.error().message.c_str());
+      return 2;
+    }
+    const MissionSummary& s = result->summary;
+    simulated += s.run.simulated_s;
+    wall += s.run.wall_s;
+    if (s.success) {
+      ++successes;
+    } else {
+      char why[256];
+      std::snprintf(why, sizeof why, "%s; detected %d/%zu, reached %d, collisions %zu, false %zu", s.run.end_reason.c_str(),
+                    s.markers_detected, s.targets.size(), s.targets_reached, s.collisions.size(), s.false_targets.size());
+      failures.emplace_back(seed, why);
+      if (!o.out.empty()) (void)writeMissionReport(o.out + "/seed_" + std::to_string(seed), result->record, world, s);
+    }
+    if (isatty(fileno(stderr))) std::fprintf(stderr, "\rworld %d/%d: %d succeeded", k + 1, o.worlds, successes);
+  }
+  if (isatty(fileno(stderr))) std::fprintf(stderr, "\n");
+  const double rate = o.worlds ? double(successes) / o.worlds : 0.0;
+  if (o.json) {
+    nlohmann::ordered_json j{{"bench", "mission"}, {"worlds", o.worlds}, {"first_seed", o.first_seed},
+                             {"planner", o.planner}, {"allocator", o.allocator}, {"succeeded", successes},
+                             {"success_rate", rate}, {"simulated_s", simulated}, {"wall_s", wall}};
+    nlohmann::ordered_json f = nlohmann::ordered_json::array();
+    for (const auto& [seed, why] : failures) f.push_back({{"seed", seed}, {"reason", why}});
+    j["failures"] = f;
+    std::printf("%s\n", j.dump().c_str());
+  } else {
+    std::printf("%d/%d random worlds succeeded (%.1f%%), seeds %llu..%llu, planner %s, allocator %s\n", successes,
+                o.worlds, 100.0 * rate, static_cast<unsigned long long>(o.first_seed),
+                static_cast<unsigned long long>(o.first_seed + o.worlds - 1), o.planner.c_str(), o.allocator.c_str());
+    std::printf("%.0f s simulated in %.0f s wall (%.1fx real time)\n", simulated, wall, wall > 0 ? simulated / wall : 0.0);
+    for (const auto& [seed, why] : failures)
+      std::printf("  failed: seed %llu: %s\n", static_cast<unsigned long long>(seed), why.c_str());
+  }
+  return rate >= 0.99 ? 0 : 1;
+}
+
+}  // namespace airground::mission

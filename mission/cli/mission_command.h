@@ -1,0 +1,33 @@
+#pragma once
+// `airground mission`: one cooperative mission in the twin, written to a folder; and
+// `airground bench mission`: the success rate over seeded random worlds.
+
+#include <cstdint>
+#include <string>
+
+namespace airground::mission {
+
+struct MissionCommandOptions {
+  std::string world;       ///< empty: the built-in default world
+  std::string out = "mission_out";
+  std::string planner = "gd-dwa";
+  std::string allocator = "greedy";
+  std::int64_t seed = -1;  ///< ≥ 0 overrides the world's seed
+  bool realtime = false;
+  bool quiet = false;      ///< no progress line
+};
+
+int runMissionCommand(const MissionCommandOptions& options);
+
+struct MissionBenchOptions {
+  int worlds = 200;
+  std::uint64_t first_seed = 1;
+  std::string planner = "gd-dwa";
+  std::string allocator = "greedy";
+  std::string out;  ///< when set, each failed run's folder is written under it
+  bool json = false;
+};
+
+int runMissionBench(const MissionBenchOptions& options);
+
+}  // namespace airground::mission

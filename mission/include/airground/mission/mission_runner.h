@@ -1,0 +1,52 @@
+#pragma once
+// Runs one mission in the twin: builds the nodes of DESIGN.md on one in-process bus
+// (sim, uav, coordinator, one ugv per ground robot, gcs), steps them with the scheduler
+// until the UAV lands, the time limit or a failure, and scores the run. Nothing in here is
+// random but through the world's seed, so the same inputs give the same record.
+
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "airground/core/result.h"
+#include "airground/mission/gcs_node.h"
+#include "airground/mission/marker_locator.h"
+#include "airground/mission/mission_summary.h"
+#include "airground/mission/sim_node.h"
+#include "airground/mission/world.h"
+
+namespace airground::mission {
+
+struct MissionProgress {
+  double simulated_s = 0.0;
+  double wall_s = 0.0;
+  Phase phase = Phase::kIdle;
+  int targets = 0;   ///< found so far
+  int reached = 0;
+};
+
+struct MissionOptions {
+  std::string world_name;            ///< for the summary
+  std::string planner = "gd-dwa";    ///< gd-dwa | dwa
+  std::string allocator = "greedy";  ///< greedy | hungarian
+  bool realtime = false;             ///< pace the simulated clock to the wall clock
+  double progress_period = 1.0;      ///< simulated seconds between progress calls
+  std::function<void(const MissionProgress&)> progress;
+};
+
+struct MissionResult {
+  MissionRecord record;
+  MissionSummary summary;
+};
+
+/// The twin's camera and vision, made from the world (renderer + perception pipeline).
+struct TwinCamera {
+  CameraRenderer renderer;                 ///< empty: no camera frames
+  std::unique_ptr<MarkerLocator> locator;  ///< null: the UAV sees nothing
+};
+
+/// Fails (one line naming the option or the world field) before running when an option
+/// or a parameter is invalid; a run that cannot finish ends with its reason in the summary.
+Result<MissionResult> runMission(const World& world, const MissionOptions& options, TwinCamera camera);
+
+}  // namespace airground::mission

@@ -1,0 +1,97 @@
+#pragma once
+// The UAV's node and the mission's state machine (paper section III):
+//   take_off → coverage (detect and fuse markers while flying the lanes) → to_centroid
+//   (fly over the UGVs' centroid) → reaching (the coordinator allocates; the UAV tracks the
+//   moving centroid) → landing (every target's task ended) → done.
+// It flies with the controller of eq. 5 on its motion-capture pose only, and knows the
+// markers only through its MarkerLocator (its camera, calibration and BTC).
+//
+// Subscribes: uav/pose, uav/camera/image, <ugv>/pose, targets/reached.
+// Publishes:  uav/cmd_actuators, uav/desired_pose, targets/observations, targets/list,
+//             mission/phase.
+
+#include <deque>
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "airground/control/quadrotor/quadrotor_controller.h"
+#include "airground/control/trajectory/waypoint_trajectory.h"
+#include "airground/core/result.h"
+#include "airground/mission/bus.h"
+#include "airground/mission/marker_locator.h"
+#include "airground/mission/node.h"
+#include "airground/mission/world.h"
+
+namespace airground::mission {
+
+struct UavParams {
+  double control_rate = 100.0;     ///< Hz, the controller runs on each motion-capture pose
+  double transit_speed = 0.3;      ///< m/s: take-off, flight to the centroid
+  double landing_speed = 0.2;      ///< m/s
+  double max_acceleration = 0.3;   ///< m/s², of every trajectory
+  double overlap_ratio = 0.1;      ///< share of the footprint neighbouring lanes overlap
+  double arrival_tolerance = 0.08; ///< m: a trajectory is done when this close to its end…
+  double settle_timeout = 5.0;     ///< s: …or this long after its nominal duration
+  double touchdown_altitude = 0.03;  ///< m: landed below this
+  double target_list_rate = 2.0;   ///< Hz, re-publication of the target list
+  unsigned min_observations = 2;   ///< sightings before a marker becomes a target
+  std::size_t pose_history = 32;   ///< motion-capture poses kept to date camera frames
+};
+
+class UavNode final : public Node {
+public:
+  /// `locator` may be null (no camera: no targets are ever found).
+  static Result<std::unique_ptr<UavNode>> create(Bus& bus, const World& world, std::unique_ptr<MarkerLocator> locator,
+                                                 UavParams params = {});
+
+  std::string name() const override { return name_; }
+  std::vector<PeriodicTask> tasks() override;
+
+  Phase phase() const { return phase_; }
+  /// Why the mission ended (empty until done).
+  const std::string& endReason() const { return end_reason_; }
+  /// Ends the mission now (time limit, failure elsewhere): lands no more, says why.
+  void abort(TimeNs now, const std::string& reason);
+
+private:
+  UavNode(Bus& bus, const World& world, std::unique_ptr<MarkerLocator> locator, UavParams params,
+          control::QuadrotorController controller);
+
+  void control(TimeNs now);
+  void processFrame(const CameraFrame& frame);
+  void enter(Phase phase, TimeNs now, const std::string& reason = "");
+  bool startTrajectory(std::vector<Eigen::Vector3d> waypoints, double speed, TimeNs now);
+  bool trajectoryDone(TimeNs now) const;
+  std::optional<Eigen::Vector3d> ugvCentroid(Eigen::Vector3d* velocity = nullptr) const;
+  std::optional<Eigen::Isometry3d> bodyPoseAt(TimeNs t) const;
+  void publishTargets(TimeNs now);
+  bool allTasksEnded() const;
+
+  Bus& bus_;
+  const World& world_;
+  std::string name_;
+  std::unique_ptr<MarkerLocator> locator_;
+  UavParams params_;
+  control::QuadrotorController controller_;
+
+  Phase phase_ = Phase::kIdle;
+  std::string end_reason_;
+  std::deque<RobotPose> poses_;  ///< latest last
+  std::map<std::string, RobotPose> ugv_poses_;
+  std::optional<control::WaypointTrajectory> trajectory_;
+  TimeNs trajectory_start_ = 0;
+  Eigen::Vector3d desired_ = Eigen::Vector3d::Zero();
+  std::map<int, std::vector<LocatedMarker>> sightings_;
+  std::set<int> ended_tasks_;
+  std::size_t published_targets_ = 0;
+};
+
+/// Lanes over the world's area for the UAV's camera at its coverage altitude: the
+/// coverage waypoints (paper section III-A-1), at that altitude.
+Result<std::vector<Eigen::Vector3d>> coverageWaypoints(const World& world, double overlap_ratio);
+
+}  // namespace airground::mission

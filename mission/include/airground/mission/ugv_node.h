@@ -1,0 +1,58 @@
+#pragma once
+// A ground robot's node (one per UGV, on board the robot in the paper): drives to the
+// target of its latest assignment with a local planner (GD-DWA or DWA) on its own LiDAR
+// scan and motion-capture pose, never a map, and reports when the target is reached
+// (within the reach radius) or given up (no progress for a while).
+//
+// Subscribes: <ugv>/pose, <ugv>/scan, <ugv>/assignment.
+// Publishes:  <ugv>/cmd_vel (every planning cycle), targets/reached.
+
+#include <optional>
+#include <string>
+
+#include "airground/control/planners/local_planner.h"
+#include "airground/mission/bus.h"
+#include "airground/mission/node.h"
+
+namespace airground::mission {
+
+struct UgvParams {
+  double planner_rate = 10.0;  ///< Hz; matches the planner's control_period
+  double reach_radius = 0.15;  ///< m: the target counts as reached inside it
+  /// The target is given up when the distance to it has not shrunk by progress_step
+  /// within give_up_after seconds (blocked, or circling a trap).
+  double give_up_after = 60.0;
+  double progress_step = 0.05;  ///< m
+};
+
+class UgvNode final : public Node {
+public:
+  /// `planner` must outlive the node.
+  UgvNode(Bus& bus, std::string robot, const control::LocalPlanner& planner, UgvParams params = {});
+
+  std::string name() const override { return robot_; }
+  std::vector<PeriodicTask> tasks() override;
+
+  /// What the planner said in the last cycle (for logs and tests).
+  control::PlanStatus lastStatus() const { return last_status_; }
+
+private:
+  void plan(TimeNs now);
+  void publishCommand(TimeNs now, double linear, double angular);
+  void endTask(TimeNs now, TaskOutcome outcome);
+
+  Bus& bus_;
+  std::string robot_;
+  const control::LocalPlanner& planner_;
+  UgvParams params_;
+
+  std::optional<RobotPose> pose_;
+  std::optional<control::LidarScan> scan_;
+  Assignment assignment_;
+  std::int32_t finished_target_ = -1;  ///< the task already reported (until a new round)
+  double best_distance_ = 0.0;
+  TimeNs best_distance_at_ = 0;
+  control::PlanStatus last_status_ = control::PlanStatus::kInvalidInput;
+};
+
+}  // namespace airground::mission

@@ -1,0 +1,118 @@
+#include "airground/mission/mission_runner.h"
+
+#include <chrono>
+#include <thread>
+
+#include "airground/control/planners/dwa_planner.h"
+#include "airground/control/planners/gd_dwa_planner.h"
+#include "airground/mission/coordinator_node.h"
+#include "airground/mission/in_process_bus.h"
+#include "airground/mission/scheduler.h"
+#include "airground/mission/uav_node.h"
+#include "airground/mission/ugv_node.h"
+
+namespace airground::mission {
+namespace {
+
+Result<std::unique_ptr<control::LocalPlanner>> makePlanner(const std::string& name, const UgvSpec& g,
+                                                           const MissionSpec& mission) {
+  control::DynamicWindowParams w;
+  w.max_linear_speed = g.max_linear_speed;
+  w.max_angular_speed = g.max_angular_speed;
+  w.max_linear_acceleration = g.max_linear_accel;
+  w.max_angular_acceleration = g.max_angular_accel;
+  w.robot_radius = g.radius;
+  w.control_period = 1.0 / mission.planner_rate;
+  w.goal_tolerance = 0.5 * mission.reach_radius;  // the node decides "reached", not the planner
+  if (name == "gd-dwa") {
+    auto p = control::GdDwaPlanner::create(w);
+    if (!p) return makeError("--planner gd-dwa: " + p.error().message);
+    return std::unique_ptr<control::LocalPlanner>(std::make_unique<control::GdDwaPlanner>(std::move(*p)));
+  }
+  if (name == "dwa") {
+    auto p = control::DwaPlanner::create(w);
+    if (!p) return makeError("--planner dwa: " + p.error().message);
+    return std::unique_ptr<control::LocalPlanner>(std::make_unique<control::DwaPlanner>(std::move(*p)));
+  }
+  return makeError("--planner: unknown planner '" + name + "' (expected gd-dwa or dwa)");
+}
+
+}  // namespace
+
+Result<MissionResult> runMission(const World& world, const MissionOptions& options, TwinCamera camera) {
+  auto allocator = makeTaskAllocator(options.allocator);
+  if (!allocator) return allocator.error();
+  std::vector<std::unique_ptr<control::LocalPlanner>> planners;
+  for (const auto& g : world.ugvs) {
+    auto planner = makePlanner(options.planner, g, world.mission);
+    if (!planner) return planner.error();
+    planners.push_back(std::move(*planner));
+  }
+
+  InProcessBus bus;
+  auto sim = SimNode::create(bus, world, {}, std::move(camera.renderer));
+  if (!sim) return sim.error();
+  auto uav = UavNode::create(bus, world, std::move(camera.locator));
+  if (!uav) return uav.error();
+  std::vector<std::string> ugv_names;
+  for (const auto& g : world.ugvs) ugv_names.push_back(g.name);
+  CoordinatorNode coordinator(bus, ugv_names, std::move(*allocator));
+  std::vector<std::unique_ptr<UgvNode>> ugvs;
+  for (std::size_t i = 0; i < world.ugvs.size(); ++i) {
+    UgvParams p;
+    p.planner_rate = world.mission.planner_rate;
+    p.reach_radius = world.mission.reach_radius;
+    ugvs.push_back(std::make_unique<UgvNode>(bus, world.ugvs[i].name, *planners[i], p));
+  }
+  GcsNode gcs(bus, world);
+
+  // Order of the nodes = order of their tasks at equal instants: the hardware first, then
+  // the robots' software, the ground station last (it logs what the instant produced).
+  Scheduler scheduler(bus);
+  bool ok = scheduler.add(**sim) && scheduler.add(**uav) && scheduler.add(coordinator);
+  for (auto& ugv : ugvs) ok = ok && scheduler.add(*ugv);
+  ok = ok && scheduler.add(gcs);
+  if (!ok) return makeError("world: a node rate is not positive");
+
+  const auto wall_start = std::chrono::steady_clock::now();
+  auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
+  const TimeNs limit = static_cast<TimeNs>(std::llround(world.mission.time_limit * 1e9));
+  const TimeNs chunk = std::max<TimeNs>(1, static_cast<TimeNs>(std::llround(options.progress_period * 1e9)));
+  auto stop = [&] { return (*uav)->phase() == Phase::kDone || (*sim)->failure().has_value(); };
+  TimeNs now = 0;
+  while (!stop() && now < limit) {
+    now = scheduler.runUntil(std::min(limit, now + chunk), stop);
+    if (options.realtime) {
+      const double ahead = toSeconds(now) - wall();
+      if (ahead > 0) std::this_thread::sleep_for(std::chrono::duration<double>(ahead));
+    }
+    if (options.progress) {
+      const auto& record = gcs.record();
+      int reached = 0;
+      for (const auto& e : record.task_ends) reached += e.outcome == TaskOutcome::kReached;
+      options.progress({toSeconds(now), wall(), (*uav)->phase(), static_cast<int>(record.targets.targets.size()), reached});
+    }
+  }
+  if ((*sim)->failure()) (*uav)->abort(now, "simulation failed: " + *(*sim)->failure());
+  if ((*uav)->phase() != Phase::kDone) {
+    char reason[64];
+    std::snprintf(reason, sizeof reason, "time limit %.0f s", world.mission.time_limit);
+    (*uav)->abort(now, reason);
+  }
+  bus.deliverPending();
+
+  RunInfo run;
+  run.world = options.world_name;
+  run.planner = options.planner;
+  run.allocator = options.allocator;
+  run.seed = world.seed;
+  run.end_reason = (*uav)->endReason();
+  run.finished = run.end_reason == "all targets reached";
+  run.simulated_s = toSeconds(now);
+  run.wall_s = wall();
+  MissionResult result{gcs.record(), {}};
+  result.summary = summarizeMission(result.record, world, run);
+  return result;
+}
+
+}  // namespace airground::mission

@@ -1,0 +1,245 @@
+#include "airground/mission/uav_node.h"
+
+#include <cmath>
+
+#include "airground/control/trajectory/polygon_coverage.h"
+
+namespace airground::mission {
+namespace {
+
+Eigen::Vector3d toEigen(const Vector3& v) { return {v.x, v.y, v.z}; }
+Vector3 toMessage(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+Eigen::Quaterniond toEigen(const Quaternion& q) { return Eigen::Quaterniond(q.w, q.x, q.y, q.z).normalized(); }
+
+}  // namespace
+
+Result<std::vector<Eigen::Vector3d>> coverageWaypoints(const World& world, double overlap_ratio) {
+  const double z = world.uav.coverage_altitude;
+  // Lanes along I x with yaw 0: the image's width (C x = −B y) lies across the lanes.
+  const double across = world.uav.lane_spacing / (1.0 - overlap_ratio);
+  const double along = z * world.camera.height / world.camera.py;
+  control::PolygonCoverageParams p;
+  p.direction = 0.0;
+  p.overlap_ratio = overlap_ratio;
+  auto plan = control::polygonCoverage(world.area.boundary, across, along, p);
+  if (!plan) return makeError("world field 'area': " + plan.error().message);
+  return plan->waypoints(z);
+}
+
+Result<std::unique_ptr<UavNode>> UavNode::create(Bus& bus, const World& world, std::unique_ptr<MarkerLocator> locator,
+                                                 UavParams params) {
+  control::QuadrotorParams vehicle;
+  vehicle.mass = world.uav.mass;
+  vehicle.inertia = world.uav.inertia;
+  control::QuadrotorControllerParams gains;
+  gains.max_thrust = world.uav.max_thrust;
+  auto controller = control::QuadrotorController::create(gains, vehicle);
+  if (!controller) return makeError("world field 'uav': " + controller.error().message);
+  return std::unique_ptr<UavNode>(new UavNode(bus, world, std::move(locator), params, *controller));
+}
+
+UavNode::UavNode(Bus& bus, const World& world, std::unique_ptr<MarkerLocator> locator, UavParams params,
+                 control::QuadrotorController controller)
+    : bus_(bus), world_(world), name_(world.uav.name), locator_(std::move(locator)), params_(params),
+      controller_(std::move(controller)) {
+  bus_.subscribe<RobotPose>(topics::pose(name_), [this](const RobotPose& p) {
+    poses_.push_back(p);
+    while (poses_.size() > params_.pose_history) poses_.pop_front();
+  });
+  if (locator_) bus_.subscribe<CameraFrame>(topics::image(name_), [this](const CameraFrame& f) { processFrame(f); });
+  for (const auto& ugv : world_.ugvs)
+    bus_.subscribe<RobotPose>(topics::pose(ugv.name), [this](const RobotPose& p) { ugv_poses_[p.robot] = p; });
+  bus_.subscribe<ReachedEvent>(topics::reached(), [this](const ReachedEvent& e) { ended_tasks_.insert(e.target_id); });
+}
+
+std::vector<PeriodicTask> UavNode::tasks() {
+  return {{name_ + "/control", params_.control_rate, [this](TimeNs now) { control(now); }},
+          {name_ + "/targets", params_.target_list_rate, [this](TimeNs now) {
+             if (phase_ != Phase::kIdle && phase_ != Phase::kDone) publishTargets(now);
+           }}};
+}
+
+void UavNode::enter(Phase phase, TimeNs now, const std::string& reason) {
+  phase_ = phase;
+  if (phase == Phase::kDone) end_reason_ = reason;
+  bus_.publish(topics::missionPhase(), MissionPhase{now, phase, reason});
+}
+
+void UavNode::abort(TimeNs now, const std::string& reason) {
+  if (phase_ != Phase::kDone) enter(Phase::kDone, now, reason);
+}
+
+bool UavNode::startTrajectory(std::vector<Eigen::Vector3d> waypoints, double speed, TimeNs now) {
+  auto t = control::WaypointTrajectory::create(waypoints, {speed, params_.max_acceleration});
+  if (!t) {
+    enter(Phase::kDone, now, "trajectory: " + t.error().message);
+    return false;
+  }
+  trajectory_ = std::move(*t);
+  trajectory_start_ = now;
+  return true;
+}
+
+bool UavNode::trajectoryDone(TimeNs now) const {
+  const double elapsed = toSeconds(now - trajectory_start_);
+  if (elapsed < trajectory_->duration()) return false;
+  const Eigen::Vector3d error = toEigen(poses_.back().position) - trajectory_->waypoints().back();
+  return error.norm() < params_.arrival_tolerance || elapsed > trajectory_->duration() + params_.settle_timeout;
+}
+
+std::optional<Eigen::Vector3d> UavNode::ugvCentroid(Eigen::Vector3d* velocity) const {
+  if (ugv_poses_.empty()) return std::nullopt;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero(), vsum = Eigen::Vector3d::Zero();
+  for (const auto& [robot, p] : ugv_poses_) sum += toEigen(p.position), vsum += toEigen(p.linear_velocity);
+  const double n = static_cast<double>(ugv_poses_.size());
+  if (velocity) *velocity = Eigen::Vector3d(vsum.x() / n, vsum.y() / n, 0.0);
+  return Eigen::Vector3d(sum.x() / n, sum.y() / n, world_.uav.coverage_altitude);
+}
+
+bool UavNode::allTasksEnded() const {
+  for (const auto& [id, sightings] : sightings_)
+    if (sightings.size() >= params_.min_observations && !ended_tasks_.count(id)) return false;
+  return true;
+}
+
+void UavNode::control(TimeNs now) {
+  if (poses_.empty() || phase_ == Phase::kDone) return;
+  const RobotPose& pose = poses_.back();
+  const Eigen::Vector3d position = toEigen(pose.position);
+  control::QuadrotorReference reference;
+  reference.yaw = 0.0;
+
+  switch (phase_) {
+    case Phase::kIdle: {
+      enter(Phase::kTakeOff, now);
+      const Eigen::Vector3d above(position.x(), position.y(), world_.uav.coverage_altitude);
+      if (!startTrajectory({position, above}, params_.transit_speed, now)) return;
+      break;
+    }
+    case Phase::kTakeOff:
+      if (trajectoryDone(now)) {
+        auto lanes = coverageWaypoints(world_, params_.overlap_ratio);
+        if (!lanes) return enter(Phase::kDone, now, lanes.error().message);
+        std::vector<Eigen::Vector3d> waypoints = {trajectory_->waypoints().back()};
+        waypoints.insert(waypoints.end(), lanes->begin(), lanes->end());
+        enter(Phase::kCoverage, now);
+        if (!startTrajectory(waypoints, world_.uav.coverage_speed, now)) return;
+      }
+      break;
+    case Phase::kCoverage:
+      if (trajectoryDone(now)) {
+        publishTargets(now);
+        const auto centroid = ugvCentroid();
+        if (!centroid) return enter(Phase::kDone, now, "no ground robot heard from");
+        enter(Phase::kToCentroid, now);
+        if (!startTrajectory({trajectory_->waypoints().back(), *centroid}, params_.transit_speed, now)) return;
+      }
+      break;
+    case Phase::kToCentroid:
+      if (trajectoryDone(now)) {
+        if (published_targets_ == 0) {  // nothing to reach: land
+          enter(Phase::kLanding, now);
+          const Eigen::Vector3d ground(position.x(), position.y(), 0.0);
+          if (!startTrajectory({trajectory_->waypoints().back(), ground}, params_.landing_speed, now)) return;
+        } else {
+          enter(Phase::kReaching, now);
+          trajectory_.reset();
+        }
+      }
+      break;
+    case Phase::kReaching:
+      if (allTasksEnded()) {
+        enter(Phase::kLanding, now);
+        const Eigen::Vector3d ground(desired_.x(), desired_.y(), 0.0);
+        if (!startTrajectory({desired_, ground}, params_.landing_speed, now)) return;
+      }
+      break;
+    case Phase::kLanding:
+      if (toSeconds(now - trajectory_start_) >= trajectory_->duration() && position.z() < params_.touchdown_altitude) {
+        std::size_t given_up = 0;
+        for (const auto& [id, s] : sightings_) given_up += s.size() >= params_.min_observations && !ended_tasks_.count(id);
+        bus_.publish(topics::actuatorCommand(name_), ActuatorCommand{now, name_, 0.0, {}});
+        const std::string reason = published_targets_ == 0 ? "no targets found"
+                                   : given_up == 0  ? "all targets reached"
+                                                    : std::to_string(given_up) + " of " + std::to_string(published_targets_) +
+                                                          " targets given up";
+        return enter(Phase::kDone, now, reason);
+      }
+      break;
+    case Phase::kDone: return;
+  }
+
+  if (phase_ == Phase::kReaching) {
+    // Paper III-B-2: the UAV flies over the moving centroid of the ground robots.
+    Eigen::Vector3d velocity;
+    reference.position = ugvCentroid(&velocity).value_or(desired_);
+    reference.velocity = velocity;
+  } else if (trajectory_) {
+    const auto sample = trajectory_->sample(toSeconds(now - trajectory_start_));
+    reference.position = sample.position;
+    reference.velocity = sample.velocity;
+  }
+  desired_ = reference.position;
+
+  control::QuadrotorState state;
+  state.position = position;
+  state.velocity = toEigen(pose.linear_velocity);
+  state.attitude = toEigen(pose.orientation);
+  state.angular_velocity = toEigen(pose.angular_velocity);
+  auto command = controller_.compute(state, reference);
+  if (!command) return enter(Phase::kDone, now, "controller: " + command.error().message);
+  bus_.publish(topics::actuatorCommand(name_),
+               ActuatorCommand{now, name_, command->input.thrust, toMessage(command->input.torque)});
+  RobotPose desired{now, name_, toMessage(reference.position), quaternionFromYaw(reference.yaw),
+                    toMessage(reference.velocity), {}};
+  bus_.publish(topics::desiredPose(name_), desired);
+}
+
+std::optional<Eigen::Isometry3d> UavNode::bodyPoseAt(TimeNs t) const {
+  // Linear interpolation (slerp for the attitude) between the poses around t.
+  for (std::size_t i = poses_.size(); i-- > 1;) {
+    const RobotPose& a = poses_[i - 1];
+    const RobotPose& b = poses_[i];
+    if (a.stamp_ns <= t && t <= b.stamp_ns) {
+      const double s = b.stamp_ns > a.stamp_ns ? double(t - a.stamp_ns) / double(b.stamp_ns - a.stamp_ns) : 0.0;
+      Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+      pose.translation() = (1.0 - s) * toEigen(a.position) + s * toEigen(b.position);
+      pose.linear() = toEigen(a.orientation).slerp(s, toEigen(b.orientation)).toRotationMatrix();
+      return pose;
+    }
+  }
+  if (poses_.empty() || t < poses_.front().stamp_ns) return std::nullopt;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();  // newer than the newest: hold it
+  pose.translation() = toEigen(poses_.back().position);
+  pose.linear() = toEigen(poses_.back().orientation).toRotationMatrix();
+  return pose;
+}
+
+void UavNode::processFrame(const CameraFrame& frame) {
+  // Detect while airborne: before take-off the camera sees the floor under the landing pad.
+  if (phase_ == Phase::kIdle || phase_ == Phase::kTakeOff || phase_ == Phase::kDone) return;
+  const auto i_T_b = bodyPoseAt(frame.stamp_ns);
+  if (!i_T_b) return;
+  for (const LocatedMarker& m : locator_->locate(frame, *i_T_b)) {
+    sightings_[m.id].push_back(m);
+    bus_.publish(topics::targetObservations(),
+                 TargetObservation{frame.stamp_ns, name_, m.id, toMessage(m.position), m.reprojection_error_px});
+  }
+}
+
+void UavNode::publishTargets(TimeNs now) {
+  TargetList list;
+  list.stamp_ns = now;
+  for (const auto& [id, sightings] : sightings_) {
+    if (sightings.size() < params_.min_observations) continue;
+    // The paper's estimate (section IV): the mean of the position estimations.
+    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+    for (const auto& s : sightings) mean += s.position;
+    mean /= static_cast<double>(sightings.size());
+    list.targets.push_back({id, toMessage(mean), static_cast<std::uint32_t>(sightings.size())});
+  }
+  published_targets_ = list.targets.size();
+  bus_.publish(topics::targetList(), std::move(list));
+}
+
+}  // namespace airground::mission
