@@ -18,10 +18,12 @@ add_library(airground_mission
   src/ugv_node.cpp
   src/mission_runner.cpp
   src/twin_camera.cpp
+  src/twin_scene.cpp
+  src/camera_marker_locator.cpp
 )
 target_include_directories(airground_mission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(airground_mission
-  PUBLIC airground_core airground_control Eigen3::Eigen
+  PUBLIC airground_core airground_control airground_perception airground_datasets Eigen3::Eigen
   PRIVATE yaml-cpp nlohmann_json::nlohmann_json airground_warnings)
 
 # The `airground mission`, `airground bench mission` and `airground bench allocation`

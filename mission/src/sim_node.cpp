@@ -161,7 +161,7 @@ void SimNode::publishCameraFrame(TimeNs now) {
   CameraFrame frame;
   frame.stamp_ns = now;
   frame.robot = world_.uav.name;
-  camera_(i_T_b * world_.camera.body_T_camera, now, frame);
+  camera_(i_T_b * world_.camera.body_T_camera, uav_.velocity, frames_++, frame);
   bus_.publish(topics::image(world_.uav.name), std::move(frame));
 }
 

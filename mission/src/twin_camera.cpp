@@ -1,11 +1,41 @@
 #include "airground/mission/twin_camera.h"
 
+#include <cstring>
+
+#include "airground/datasets/scene_renderer.h"
+#include "airground/mission/camera_marker_locator.h"
+#include "airground/mission/twin_scene.h"
+
 namespace airground::mission {
 
-Result<TwinCamera> makeTwinCamera(const World& /*world*/) {
-  // The renderer (datasets) and the pose/fusion stages (perception) plug in here when they
-  // land; until then the UAV flies without camera frames and finds no targets.
-  return TwinCamera{};
+Result<TwinCamera> makeTwinCamera(const World& world) {
+  auto scene = twinScene(world);
+  if (!scene) return scene.error();
+  // Shared: the renderer is built once (the floor texture) and the std::function is copyable.
+  auto renderer = std::make_shared<datasets::SceneRenderer>(std::move(*scene));
+  const vpCameraParameters cam = cameraParameters(world.camera);
+  const CameraSpec spec = world.camera;
+  const std::uint64_t seed = world.seed;
+  TwinCamera camera;
+  camera.renderer = [renderer, cam, spec, seed](const Eigen::Isometry3d& i_T_c, const Eigen::Vector3d& velocity,
+                                               std::uint64_t index, CameraFrame& frame) {
+    datasets::Optics optics;
+    optics.blur_sigma_px = 0.5;  // the AR.Drone's small lens is not perfectly sharp
+    optics.noise_sigma = 2.0;
+    optics.seed = seed * 1000003u + index;
+    optics.velocity_i = cv::Vec3d(velocity.x(), velocity.y(), velocity.z());
+    optics.exposure_s = spec.exposure;
+    const auto rendered = renderer->render(toVisp(i_T_c), cam, static_cast<unsigned>(spec.width),
+                                           static_cast<unsigned>(spec.height), optics);
+    frame.width = rendered.image.getWidth();
+    frame.height = rendered.image.getHeight();
+    frame.step = frame.width;
+    frame.data.assign(rendered.image.bitmap, rendered.image.bitmap + std::size_t(frame.width) * frame.height);
+  };
+  auto locator = CameraMarkerLocator::create(world);
+  if (!locator) return locator.error();
+  camera.locator = std::move(*locator);
+  return camera;
 }
 
 }  // namespace airground::mission

@@ -97,7 +97,7 @@ std::optional<Eigen::Vector3d> UavNode::ugvCentroid(Eigen::Vector3d* velocity) c
 }
 
 bool UavNode::allTasksEnded() const {
-  for (const auto& [id, sightings] : sightings_)
+  for (const auto& [id, sightings] : fusion_.observations())
     if (sightings.size() >= params_.min_observations && !ended_tasks_.count(id)) return false;
   return true;
 }
@@ -157,7 +157,8 @@ void UavNode::control(TimeNs now) {
     case Phase::kLanding:
       if (toSeconds(now - trajectory_start_) >= trajectory_->duration() && position.z() < params_.touchdown_altitude) {
         std::size_t given_up = 0;
-        for (const auto& [id, s] : sightings_) given_up += s.size() >= params_.min_observations && !ended_tasks_.count(id);
+        for (const auto& [id, s] : fusion_.observations())
+          given_up += s.size() >= params_.min_observations && !ended_tasks_.count(id);
         bus_.publish(topics::actuatorCommand(name_), ActuatorCommand{now, name_, 0.0, {}});
         const std::string reason = published_targets_ == 0 ? "no targets found"
                                    : given_up == 0  ? "all targets reached"
@@ -216,12 +217,12 @@ std::optional<Eigen::Isometry3d> UavNode::bodyPoseAt(TimeNs t) const {
 }
 
 void UavNode::processFrame(const CameraFrame& frame) {
-  // Detect while airborne: before take-off the camera sees the floor under the landing pad.
-  if (phase_ == Phase::kIdle || phase_ == Phase::kTakeOff || phase_ == Phase::kDone) return;
+  // Detect at the coverage altitude, for which the detector's a = f·d/z is set.
+  if (phase_ != Phase::kCoverage && phase_ != Phase::kToCentroid && phase_ != Phase::kReaching) return;
   const auto i_T_b = bodyPoseAt(frame.stamp_ns);
   if (!i_T_b) return;
   for (const LocatedMarker& m : locator_->locate(frame, *i_T_b)) {
-    sightings_[m.id].push_back(m);
+    fusion_.add(m.id, {m.position, m.distance_to_image_centre_px, m.reprojection_error_px});
     bus_.publish(topics::targetObservations(),
                  TargetObservation{frame.stamp_ns, name_, m.id, toMessage(m.position), m.reprojection_error_px});
   }
@@ -230,13 +231,9 @@ void UavNode::processFrame(const CameraFrame& frame) {
 void UavNode::publishTargets(TimeNs now) {
   TargetList list;
   list.stamp_ns = now;
-  for (const auto& [id, sightings] : sightings_) {
-    if (sightings.size() < params_.min_observations) continue;
-    // The paper's estimate (section IV): the mean of the position estimations.
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (const auto& s : sightings) mean += s.position;
-    mean /= static_cast<double>(sightings.size());
-    list.targets.push_back({id, toMessage(mean), static_cast<std::uint32_t>(sightings.size())});
+  for (const auto& [id, estimate] : params_.robust_fusion ? fusion_.robustEstimates() : fusion_.meanEstimates()) {
+    if (estimate.observations < static_cast<int>(params_.min_observations)) continue;
+    list.targets.push_back({id, toMessage(estimate.position), static_cast<std::uint32_t>(estimate.observations)});
   }
   published_targets_ = list.targets.size();
   bus_.publish(topics::targetList(), std::move(list));

@@ -313,6 +313,8 @@ Status validateWorld(const World& w, const std::string& source) {
     if (auto [it, fresh] = seen_ids.emplace(m.id, i); !fresh)
       return fail(f + ".id", "repeats id " + std::to_string(m.id) + " of markers[" + std::to_string(it->second) + "]");
     if (!positive(m.size)) return fail(f + ".size", "must be positive");
+    if (m.size != w.markers.front().size)  // the detector's a = f·d/z has one d
+      return fail(f + ".size", "differs from markers[0].size: the UAV's detector expects one marker size");
     if (m.margin < 0.0) return fail(f + ".margin", "must not be negative");
     if (m.strokes < 0) return fail(f + ".strokes", "must not be negative");
     const double half = m.size / 2.0 + m.margin;

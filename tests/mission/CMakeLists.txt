@@ -7,6 +7,7 @@ add_executable(test_mission
   coordinator_node_test.cpp
   gcs_report_test.cpp
   mission_runner_test.cpp
+  twin_camera_test.cpp
 )
 target_link_libraries(test_mission PRIVATE airground_mission GTest::gtest_main airground_warnings)
 target_compile_definitions(test_mission PRIVATE AIRGROUND_WORLDS_DIR="${PROJECT_SOURCE_DIR}/mission/worlds")

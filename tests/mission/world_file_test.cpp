@@ -141,6 +141,11 @@ TEST(WorldFile, RefusesAnIdOutsideTheDictionary) {
   EXPECT_NE(e.find("'markers[1].id': 50 is not in DICT_4X4_50"), std::string::npos) << e;
 }
 
+TEST(WorldFile, RefusesMarkersOfDifferentSizes) {
+  const std::string e = errorOf(replaced(kMinimalWorld, "position: [3.0, 2.0], size: 0.1", "position: [3.0, 2.0], size: 0.2"));
+  EXPECT_NE(e.find("'markers[1].size': differs from markers[0].size"), std::string::npos) << e;
+}
+
 TEST(WorldFile, RefusesAnUnknownObstacleShape) {
   const std::string e = errorOf(kMinimalWorld + "obstacles:\n  - {shape: cone, center: [2, 2]}\n");
   EXPECT_NE(e.find("'obstacles[0].shape' must be circle, box or polygon, got 'cone'"), std::string::npos) << e;

@@ -30,9 +30,11 @@ struct SimParams {
   double angular_velocity_noise = 0.005;  ///< rad/s, std of the rate the robots' IMUs give
 };
 
-/// Renders the UAV's camera at pose ITC (camera in I) and time t into `frame` (width,
-/// height, step and data). The twin's renderer plugs in here.
-using CameraRenderer = std::function<void(const Eigen::Isometry3d& i_T_c, TimeNs t, CameraFrame& frame)>;
+/// Renders the UAV's camera at pose ITC (camera in I), moving at `velocity` (I, m/s, for
+/// motion blur), into `frame` (width, height, step and data); `index` numbers the frames.
+/// The twin's renderer plugs in here.
+using CameraRenderer = std::function<void(const Eigen::Isometry3d& i_T_c, const Eigen::Vector3d& velocity,
+                                          std::uint64_t index, CameraFrame& frame)>;
 
 class SimNode final : public Node {
 public:
@@ -76,6 +78,7 @@ private:
   control::ObstacleField obstacles_;  ///< the world's; the other robots are added per scan
   std::mt19937_64 rng_;
   std::optional<std::string> failure_;
+  std::uint64_t frames_ = 0;
 };
 
 /// The world's obstacles as the scan simulator's field.

@@ -25,6 +25,7 @@
 #include "airground/mission/marker_locator.h"
 #include "airground/mission/node.h"
 #include "airground/mission/world.h"
+#include "airground/perception/marker_fusion.h"
 
 namespace airground::mission {
 
@@ -39,6 +40,9 @@ struct UavParams {
   double touchdown_altitude = 0.03;  ///< m: landed below this
   double target_list_rate = 2.0;   ///< Hz, re-publication of the target list
   unsigned min_observations = 2;   ///< sightings before a marker becomes a target
+  /// false: the paper's estimate, the mean of the sightings (section IV); true: the robust
+  /// fusion (Huber, outliers rejected, off-centre sightings down-weighted).
+  bool robust_fusion = false;
   std::size_t pose_history = 32;   ///< motion-capture poses kept to date camera frames
 };
 
@@ -85,7 +89,7 @@ private:
   std::optional<control::WaypointTrajectory> trajectory_;
   TimeNs trajectory_start_ = 0;
   Eigen::Vector3d desired_ = Eigen::Vector3d::Zero();
-  std::map<int, std::vector<LocatedMarker>> sightings_;
+  perception::MarkerFusion fusion_;
   std::set<int> ended_tasks_;
   std::size_t published_targets_ = 0;
 };

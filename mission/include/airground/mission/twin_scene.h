@@ -1,0 +1,22 @@
+#pragma once
+// The world as the renderer draws it: the textured floor over the area, the printed
+// markers (code, white margin, black strokes across it as in the paper's Fig. 6), a few
+// dark blobs on the floor, and the obstacles as prisms. Seeded by the world's seed.
+
+#include "airground/core/result.h"
+#include "airground/datasets/scene.h"
+#include "airground/mission/world.h"
+
+namespace airground::mission {
+
+struct TwinSceneParams {
+  double texel_m = 0.0015;         ///< floor texture resolution (a pixel sees ~3 mm at 1 m)
+  double floor_border = 0.6;       ///< textured floor beyond the area, m
+  double blobs_per_m2 = 4.0;       ///< dark distractors on the floor
+  double stroke_thickness_modules = 0.5;  ///< below a/b: the robust detector's premise
+};
+
+/// Fails naming the marker whose id the dictionary does not hold.
+Result<datasets::Scene> twinScene(const World& world, const TwinSceneParams& params = {});
+
+}  // namespace airground::mission

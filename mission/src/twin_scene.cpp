@@ -1,0 +1,97 @@
+#include "airground/mission/twin_scene.h"
+
+#include <cmath>
+#include <random>
+
+#include "airground/datasets/marker_cells.h"
+
+namespace airground::mission {
+namespace {
+
+// A wavy stroke along one side of the margin, in the marker frame (metres).
+datasets::MarginStroke marginStroke(const MarkerSpec& m, double module, double thickness, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const int side = static_cast<int>(unit(rng) * 4.0) % 4;
+  const double inner = m.size / 2.0, outer = m.size / 2.0 + m.margin;
+  const double offset = inner + (0.3 + 0.4 * unit(rng)) * (outer - inner);  // inside the margin band
+  const double start = -outer + unit(rng) * 0.5 * outer, length = (0.6 + 0.6 * unit(rng)) * outer;
+  const double wave = 0.25 * (outer - inner), phase = unit(rng) * 6.28;
+  datasets::MarginStroke stroke;
+  stroke.thickness_m = thickness * module;
+  for (int k = 0; k <= 24; ++k) {
+    const double s = start + length * k / 24.0;
+    const double across = std::clamp(offset + wave * std::sin(phase + 12.0 * s / outer), inner + stroke.thickness_m,
+                                     outer - stroke.thickness_m / 2.0);
+    const cv::Point2d p = side == 0 ? cv::Point2d(s, across) : side == 1 ? cv::Point2d(s, -across)
+                        : side == 2 ? cv::Point2d(across, s) : cv::Point2d(-across, s);
+    stroke.points.push_back(p);
+  }
+  return stroke;
+}
+
+}  // namespace
+
+Result<datasets::Scene> twinScene(const World& world, const TwinSceneParams& params) {
+  std::mt19937_64 rng(world.seed ^ 0x5CE4Eull);
+  datasets::Scene scene;
+  Eigen::Vector2d lo = world.area.boundary.front(), hi = lo;
+  for (const auto& p : world.area.boundary) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  scene.floor.x_min = lo.x() - params.floor_border;
+  scene.floor.y_min = lo.y() - params.floor_border;
+  scene.floor.x_max = hi.x() + params.floor_border;
+  scene.floor.y_max = hi.y() + params.floor_border;
+  scene.floor.texel_m = params.texel_m;
+  scene.floor.seed = world.seed;
+
+  for (std::size_t i = 0; i < world.markers.size(); ++i) {
+    const MarkerSpec& m = world.markers[i];
+    auto cells = datasets::arucoMarkerCells(world.marker_dictionary, m.id);
+    if (!cells) return makeError("world field 'markers[" + std::to_string(i) + "].id': " + cells.error().message);
+    datasets::SceneMarker marker;
+    marker.id = m.id;
+    marker.dictionary = world.marker_dictionary;
+    marker.cells = *cells;
+    marker.side_m = m.size;
+    marker.margin_modules = m.margin / marker.moduleM();
+    marker.x = m.position.x();
+    marker.y = m.position.y();
+    marker.yaw = m.yaw;
+    for (int k = 0; k < m.strokes; ++k)
+      marker.strokes.push_back(marginStroke(m, marker.moduleM(), params.stroke_thickness_modules, rng));
+    scene.markers.push_back(std::move(marker));
+  }
+
+  // Dark blobs on the bare floor, off the markers' paper.
+  std::uniform_real_distribution<double> ux(lo.x(), hi.x()), uy(lo.y(), hi.y()), r(0.006, 0.03), a(0.0, M_PI);
+  const int blobs = static_cast<int>(params.blobs_per_m2 * (hi - lo).prod());
+  for (int k = 0; k < blobs; ++k) {
+    datasets::DistractorBlob b;
+    b.x = ux(rng);
+    b.y = uy(rng);
+    b.radius_a = r(rng);
+    b.radius_b = 0.5 * b.radius_a;
+    b.angle = a(rng);
+    bool on_paper = false;
+    for (const auto& m : world.markers)
+      on_paper = on_paper || (m.position - Eigen::Vector2d(b.x, b.y)).norm() < m.size / 2.0 + m.margin + b.radius_a + 0.05;
+    if (!on_paper) scene.blobs.push_back(b);
+  }
+
+  for (const auto& o : world.obstacles) {
+    datasets::Obstacle prism;
+    Polygon p = outline(o);
+    double area2 = 0.0;  // the renderer wants counter-clockwise footprints
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      const auto& u = p[k];
+      const auto& v = p[(k + 1) % p.size()];
+      area2 += u.x() * v.y() - v.x() * u.y();
+    }
+    if (area2 < 0.0) std::reverse(p.begin(), p.end());
+    for (const auto& v : p) prism.footprint.emplace_back(v.x(), v.y());
+    prism.z_top = o.height;
+    scene.obstacles.push_back(prism);
+  }
+  return scene;
+}
+
+}  // namespace airground::mission

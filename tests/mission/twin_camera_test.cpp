@@ -1,0 +1,80 @@
+#include "airground/mission/twin_camera.h"
+
+#include <algorithm>
+
+#include <gtest/gtest.h>
+
+#include "airground/mission/camera_marker_locator.h"
+#include "airground/mission/twin_scene.h"
+#include "airground/mission/world_file.h"
+
+namespace airground::mission {
+namespace {
+
+World defaultWorld() {
+  auto world = loadWorldFile(std::string(AIRGROUND_WORLDS_DIR) + "/default.yaml");
+  EXPECT_TRUE(world.ok()) << world.error().message;
+  return *world;
+}
+
+Eigen::Isometry3d hoverOver(const Eigen::Vector2d& xy, double altitude) {
+  Eigen::Isometry3d i_T_b = Eigen::Isometry3d::Identity();
+  i_T_b.translation() = Eigen::Vector3d(xy.x(), xy.y(), altitude);
+  return i_T_b;
+}
+
+TEST(TwinScene, DrawsEveryMarkerWithItsMarginAndStrokes) {
+  const World world = defaultWorld();
+  auto scene = twinScene(world);
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  ASSERT_EQ(scene->markers.size(), world.markers.size());
+  for (std::size_t i = 0; i < world.markers.size(); ++i) {
+    EXPECT_EQ(scene->markers[i].id, world.markers[i].id);
+    EXPECT_NEAR(scene->markers[i].paperHalfSideM(), world.markers[i].size / 2 + world.markers[i].margin, 1e-12);
+    EXPECT_EQ(static_cast<int>(scene->markers[i].strokes.size()), world.markers[i].strokes);
+  }
+  EXPECT_EQ(scene->obstacles.size(), world.obstacles.size());
+}
+
+TEST(TwinCamera, LocatesAMarkerSeenFromTheCoverageAltitudeWithinACentimetre) {
+  const World world = defaultWorld();
+  auto camera = makeTwinCamera(world);
+  ASSERT_TRUE(camera.ok()) << camera.error().message;
+  for (const auto& marker : world.markers) {
+    const Eigen::Isometry3d i_T_b = hoverOver(marker.position + Eigen::Vector2d(0.1, -0.05), world.uav.coverage_altitude);
+    CameraFrame frame;
+    camera->renderer(i_T_b * world.camera.body_T_camera, Eigen::Vector3d::Zero(), 0, frame);
+    ASSERT_EQ(frame.width, 320u);
+    const auto located = camera->locator->locate(frame, i_T_b);  // a neighbour may be in view too
+    const auto it = std::find_if(located.begin(), located.end(), [&](const LocatedMarker& m) { return m.id == marker.id; });
+    ASSERT_NE(it, located.end()) << "marker " << marker.id;
+    EXPECT_LT((it->position - Eigen::Vector3d(marker.position.x(), marker.position.y(), 0.0)).norm(), 0.01)
+        << "marker " << marker.id;
+    for (const auto& m : located)  // every marker seen is a real one
+      EXPECT_TRUE(std::any_of(world.markers.begin(), world.markers.end(), [&](const MarkerSpec& w) { return w.id == m.id; }));
+  }
+}
+
+TEST(TwinCamera, SeesNoMarkerOverBareFloor) {
+  const World world = defaultWorld();
+  auto camera = makeTwinCamera(world);
+  ASSERT_TRUE(camera.ok());
+  const Eigen::Isometry3d i_T_b = hoverOver({0.4, 0.3}, world.uav.coverage_altitude);
+  CameraFrame frame;
+  camera->renderer(i_T_b * world.camera.body_T_camera, Eigen::Vector3d::Zero(), 0, frame);
+  EXPECT_TRUE(camera->locator->locate(frame, i_T_b).empty());
+}
+
+TEST(TwinCamera, RendersTheSameFrameTwice) {
+  const World world = defaultWorld();
+  auto camera = makeTwinCamera(world);
+  ASSERT_TRUE(camera.ok());
+  const Eigen::Isometry3d i_T_c = hoverOver({2.0, 1.5}, 1.0) * world.camera.body_T_camera;
+  CameraFrame a, b;
+  camera->renderer(i_T_c, Eigen::Vector3d(0.3, 0, 0), 7, a);
+  camera->renderer(i_T_c, Eigen::Vector3d(0.3, 0, 0), 7, b);
+  EXPECT_EQ(a.data, b.data);
+}
+
+}  // namespace
+}  // namespace airground::mission
