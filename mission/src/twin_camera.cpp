@@ -1,5 +1,6 @@
 #include "airground/mission/twin_camera.h"
 
+#include <algorithm>
 #include <cstring>
 
 #include "airground/datasets/scene_renderer.h"
@@ -23,8 +24,13 @@ Result<TwinCamera> makeTwinCamera(const World& world) {
     optics.blur_sigma_px = 0.5;  // the AR.Drone's small lens is not perfectly sharp
     optics.noise_sigma = 2.0;
     optics.seed = seed * 1000003u + index;
-    optics.velocity_i = cv::Vec3d(velocity.x(), velocity.y(), velocity.z());
-    optics.exposure_s = spec.exposure;
+    // Motion blur only when the image moves by half a pixel or more during the exposure
+    // (rendering it costs one more pass per sample; the coverage flight blurs ~0.4 px).
+    const double height = std::max(0.1, i_T_c.translation().z());
+    if (velocity.norm() * spec.exposure * spec.px / height >= 0.5) {
+      optics.velocity_i = cv::Vec3d(velocity.x(), velocity.y(), velocity.z());
+      optics.exposure_s = spec.exposure;
+    }
     const auto rendered = renderer->render(toVisp(i_T_c), cam, static_cast<unsigned>(spec.width),
                                            static_cast<unsigned>(spec.height), optics);
     frame.width = rendered.image.getWidth();

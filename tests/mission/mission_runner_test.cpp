@@ -29,37 +29,21 @@ MissionResult run(const World& world, const std::string& allocator = "greedy") {
   return std::move(*result);
 }
 
-// The reference experiment, run once for the whole suite (about 40 s of one core).
-class DefaultMission : public ::testing::Test {
-protected:
-  static void SetUpTestSuite() { result_ = new MissionResult(run(defaultWorld())); }
-  static void TearDownTestSuite() { delete result_; }
-  static const MissionSummary& summary() { return result_->summary; }
-  static MissionResult* result_;
-};
-MissionResult* DefaultMission::result_ = nullptr;
-
-TEST_F(DefaultMission, FindsEveryMarker) {
-  EXPECT_EQ(summary().markers_detected, 5);
-  EXPECT_TRUE(summary().false_targets.empty());
-}
-
-TEST_F(DefaultMission, EstimatesTheMarkersWithinTwentyMillimetresOnAverage) {
-  EXPECT_LE(summary().mean_error_mm, 20.0);
-}
-
-TEST_F(DefaultMission, ReachesEveryTargetWithoutCollision) {
-  EXPECT_EQ(summary().targets_reached, 5);
-  EXPECT_TRUE(summary().collisions.empty());
-  EXPECT_EQ(summary().run.end_reason, "all targets reached");
-  EXPECT_TRUE(summary().success);
-}
-
-TEST_F(DefaultMission, TracksTheCoverageWithinFiveCentimetres) { EXPECT_LT(summary().coverage_rms_m, 0.05); }
-
-TEST_F(DefaultMission, LandsTheUavAtTheEnd) {
-  ASSERT_FALSE(result_->record.uav.empty());
-  EXPECT_LT(result_->record.uav.back().position.z(), 0.05);
+// The reference experiment against issue 5's acceptance figures, in one test: ctest runs
+// each test in its own process, and one mission costs about 25 s of one core.
+TEST(MissionRunner, MeetsTheAcceptanceFiguresOnTheDefaultWorld) {
+  const MissionResult r = run(defaultWorld());
+  const MissionSummary& s = r.summary;
+  EXPECT_EQ(s.markers_detected, 5);
+  EXPECT_TRUE(s.false_targets.empty());
+  EXPECT_LE(s.mean_error_mm, 20.0);
+  EXPECT_EQ(s.targets_reached, 5);
+  EXPECT_TRUE(s.collisions.empty());
+  EXPECT_LT(s.coverage_rms_m, 0.05);
+  EXPECT_EQ(s.run.end_reason, "all targets reached");
+  EXPECT_TRUE(s.success);
+  ASSERT_FALSE(r.record.uav.empty());
+  EXPECT_LT(r.record.uav.back().position.z(), 0.05);  // landed
 }
 
 TEST(MissionRunner, GivesTheSameSummaryForTheSameSeed) {
