@@ -49,7 +49,10 @@ UavNode::UavNode(Bus& bus, const World& world, std::unique_ptr<MarkerLocator> lo
   if (locator_) bus_.subscribe<CameraFrame>(topics::image(name_), [this](const CameraFrame& f) { processFrame(f); });
   for (const auto& ugv : world_.ugvs)
     bus_.subscribe<RobotPose>(topics::pose(ugv.name), [this](const RobotPose& p) { ugv_poses_[p.robot] = p; });
-  bus_.subscribe<ReachedEvent>(topics::reached(), [this](const ReachedEvent& e) { ended_tasks_.insert(e.target_id); });
+  bus_.subscribe<ReachedEvent>(topics::reached(), [this](const ReachedEvent& e) {
+    ended_tasks_.insert(e.target_id);
+    if (e.outcome == TaskOutcome::kGaveUp) given_up_.insert(e.target_id);
+  });
 }
 
 std::vector<PeriodicTask> UavNode::tasks() {
@@ -156,9 +159,7 @@ void UavNode::control(TimeNs now) {
       break;
     case Phase::kLanding:
       if (toSeconds(now - trajectory_start_) >= trajectory_->duration() && position.z() < params_.touchdown_altitude) {
-        std::size_t given_up = 0;
-        for (const auto& [id, s] : fusion_.observations())
-          given_up += s.size() >= params_.min_observations && !ended_tasks_.count(id);
+        const std::size_t given_up = given_up_.size();
         bus_.publish(topics::actuatorCommand(name_), ActuatorCommand{now, name_, 0.0, {}});
         const std::string reason = published_targets_ == 0 ? "no targets found"
                                    : given_up == 0  ? "all targets reached"
