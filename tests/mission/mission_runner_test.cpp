@@ -1,0 +1,75 @@
+#include "airground/mission/mission_runner.h"
+
+#include <gtest/gtest.h>
+
+#include "airground/mission/twin_camera.h"
+#include "airground/mission/world_file.h"
+
+namespace airground::mission {
+namespace {
+
+World defaultWorld() {
+  auto world = loadWorldFile(std::string(AIRGROUND_WORLDS_DIR) + "/default.yaml");
+  EXPECT_TRUE(world.ok()) << world.error().message;
+  return *world;
+}
+
+std::string summaryWithoutTiming(const MissionResult& r) {
+  std::string json = summaryJson(r.summary, r.record);
+  return json.substr(0, json.find("\"timing\""));  // the wall clock is the only varying part
+}
+
+MissionResult run(const World& world, const std::string& allocator = "greedy") {
+  auto camera = makeTwinCamera(world);
+  EXPECT_TRUE(camera.ok());
+  MissionOptions options;
+  options.allocator = allocator;
+  auto result = runMission(world, options, std::move(*camera));
+  EXPECT_TRUE(result.ok()) << result.error().message;
+  return std::move(*result);
+}
+
+// The reference experiment against issue 5's acceptance figures, in one test: ctest runs
+// each test in its own process, and one mission costs about 25 s of one core.
+TEST(MissionRunner, MeetsTheAcceptanceFiguresOnTheDefaultWorld) {
+  const MissionResult r = run(defaultWorld());
+  const MissionSummary& s = r.summary;
+  EXPECT_EQ(s.markers_detected, 5);
+  EXPECT_TRUE(s.false_targets.empty());
+  EXPECT_LE(s.mean_error_mm, 20.0);
+  EXPECT_EQ(s.targets_reached, 5);
+  EXPECT_TRUE(s.collisions.empty());
+  EXPECT_LT(s.coverage_rms_m, 0.05);
+  EXPECT_EQ(s.run.end_reason, "all targets reached");
+  EXPECT_TRUE(s.success);
+  ASSERT_FALSE(r.record.uav.empty());
+  EXPECT_LT(r.record.uav.back().position.z(), 0.05);  // landed
+}
+
+TEST(MissionRunner, GivesTheSameSummaryForTheSameSeed) {
+  World world = defaultWorld();
+  world.mission.time_limit = 30.0;  // take-off and a third of the coverage, camera included
+  const MissionResult a = run(world);
+  EXPECT_GT(a.record.observations.size(), 0u);
+  EXPECT_EQ(summaryWithoutTiming(a), summaryWithoutTiming(run(world)));
+}
+
+TEST(MissionRunner, StopsAtTheTimeLimitWithThatReason) {
+  World world = defaultWorld();
+  world.mission.time_limit = 5.0;
+  const MissionResult r = run(world);
+  EXPECT_EQ(r.summary.run.end_reason, "time limit 5 s");
+  EXPECT_FALSE(r.summary.success);
+  EXPECT_NEAR(r.summary.run.simulated_s, 5.0, 1e-9);
+}
+
+TEST(MissionRunner, RefusesAnUnknownPlannerNamingTheOption) {
+  MissionOptions options;
+  options.planner = "astar";
+  auto result = runMission(defaultWorld(), options, TwinCamera{});
+  ASSERT_FALSE(result.ok());
+  EXPECT_NE(result.error().message.find("--planner"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace airground::mission
