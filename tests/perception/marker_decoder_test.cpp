@@ -91,7 +91,9 @@ TEST(DecodeMarker, CorrectsBitErrorsUpToTheDictionaryCapacity) {
     const int r = k % 6, c = (2 * k + 1) % 6;
     paintCell(canvas, side_cells, r, c, bits.at<unsigned char>(r, c) ? 20 : 220);
   }
-  const auto marker = decodeMarker(canvas, corners, *dict);
+  MarkerDecoderParams full_capacity;
+  full_capacity.error_correction_rate = 1.0;
+  const auto marker = decodeMarker(canvas, corners, *dict, full_capacity);
   ASSERT_TRUE(marker.has_value());
   EXPECT_EQ(marker->id, 42);
   EXPECT_EQ(marker->bit_errors, dict->maxCorrectionBits);

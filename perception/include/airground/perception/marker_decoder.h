@@ -28,7 +28,10 @@ struct MarkerDecoderParams {
   /// stricter against false positives on textured ground).
   double max_border_error_rate = 0.2;
   /// Fraction of the dictionary's maxCorrectionBits corrected (1: its full capacity).
-  double error_correction_rate = 1.0;
+  /// OpenCV's default, 0.6: at full capacity a small (module < 2 px) marker whose margin
+  /// strokes blur into the code reads as a neighbouring id; 0.6 corrects nothing in
+  /// 4X4_50 (capacity 1) and rounds larger capacities down to 60%.
+  double error_correction_rate = 0.6;
   /// Smallest difference between the mean of bright and dark cells, in grey levels: a
   /// candidate without that contrast holds no code.
   double min_cell_contrast = 20.0;
