@@ -162,17 +162,18 @@ TEST_F(SeededScenes, GenerationIsDeterministicAndSolvable) {
   }
 }
 
-TEST_F(SeededScenes, GdDwaNeedsFourTimesFewerEvaluationsWithoutCollisions) {
+TEST_F(SeededScenes, GdDwaNeedsFourTimesFewerEvaluationsWithoutCollisionsOrLostSuccesses) {
   const DwaPlanner dwa = *DwaPlanner::create();
   const GdDwaPlanner gd = *GdDwaPlanner::create();
   double dwa_evals = 0, gd_evals = 0;
   std::size_t dwa_cycles = 0, gd_cycles = 0;
-  int gd_successes = 0;
+  int dwa_successes = 0, gd_successes = 0;
   for (const PlannerScene& scene : *scenes_) {
     const EpisodeResult a = runPlannerEpisode(dwa, scene);
     const EpisodeResult b = runPlannerEpisode(gd, scene);
     EXPECT_FALSE(a.collision);
     EXPECT_FALSE(b.collision);
+    dwa_successes += a.success;
     gd_successes += b.success;
     for (std::size_t e : a.cycle_evaluations) dwa_evals += e;
     for (std::size_t e : b.cycle_evaluations) gd_evals += e;
@@ -182,6 +183,7 @@ TEST_F(SeededScenes, GdDwaNeedsFourTimesFewerEvaluationsWithoutCollisions) {
   ASSERT_GT(dwa_cycles, 0u);
   ASSERT_GT(gd_cycles, 0u);
   EXPECT_GT(gd_successes, 0);
+  EXPECT_GE(gd_successes, dwa_successes);  // issue 4: a success rate no lower than DWA's
   EXPECT_GE((dwa_evals / dwa_cycles) / (gd_evals / gd_cycles), 4.0);
 }
 
