@@ -181,6 +181,7 @@ Result<Dataset> readAirgroundDataset(const std::string& dir) {
                      std::to_string(kDatasetFormatVersion) + ")");
   d.info.version = version;
   if (const YAML::Node c = y["camera"]) {
+    if (!c.IsMap()) return makeError(at(file, c) + ": field 'camera' must be a map");
     DatasetCamera cam;
     double v[6] = {0, 0, 0, 0, 0, 0};
     const char* keys[] = {"px", "py", "u0", "v0"};
@@ -211,6 +212,7 @@ Result<Dataset> readAirgroundDataset(const std::string& dir) {
     d.info.camera = cam;
   }
   const YAML::Node markers = y["markers"];
+  if (markers && !markers.IsMap()) return makeError(at(file, markers) + ": field 'markers' must be a map");
   if (!markers || !markers["dictionary"])
     return makeError(file + ": field 'markers.dictionary' is missing");
   d.info.dictionary = markers["dictionary"].as<std::string>("");
@@ -220,8 +222,11 @@ Result<Dataset> readAirgroundDataset(const std::string& dir) {
   auto side = yamlNumber(markers, "side_m", file, "markers.");
   if (!side) return side.error();
   d.info.marker_side_m = *side;
-  if (const YAML::Node m = y["made_by"])
-    for (const auto& kv : m) d.info.made_by.emplace_back(kv.first.as<std::string>(), kv.second.as<std::string>(""));
+  if (const YAML::Node m = y["made_by"]) {
+    if (!m.IsMap()) return makeError(at(file, m) + ": field 'made_by' must be a map");
+    for (const auto& kv : m)
+      d.info.made_by.emplace_back(kv.first.as<std::string>(""), kv.second.as<std::string>(""));
+  }
 
   const std::string truth_file = (fs::path(dir) / kGroundTruthFile).string();
   std::ifstream in(truth_file);

@@ -168,6 +168,16 @@ TEST(DatasetFormat, UnknownDictionaryIsAnErrorNamingFileAndLine) {
   EXPECT_NE(d.error().message.find("unknown dictionary '9X9_3'"), std::string::npos) << d.error().message;
 }
 
+TEST(DatasetFormat, ASectionThatIsNotAMapIsAnErrorNamingTheField) {
+  TempDir tmp;
+  writeDataset(tmp.str("d"), 1);
+  replaceInFile(tmp.str("d/dataset.yaml"), "markers:\n  dictionary:", "markers: 3\nold_markers:\n  dictionary:");
+  auto d = readAirgroundDataset(tmp.str("d"));
+  ASSERT_FALSE(d.ok());
+  EXPECT_NE(d.error().message.find("dataset.yaml:12: field 'markers' must be a map"), std::string::npos)
+      << d.error().message;
+}
+
 TEST(DatasetFormat, UnknownDictionaryInAGroundTruthLineSkipsThatFrame) {
   TempDir tmp;
   writeDataset(tmp.str("d"), 2);
