@@ -21,7 +21,7 @@ add_library(airground_live
 )
 target_include_directories(airground_live PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(airground_live
-  PUBLIC airground_perception airground_core airground_visp airground_opencv Eigen3::Eigen
+  PUBLIC airground_perception airground_datasets airground_core airground_visp airground_opencv Eigen3::Eigen
          nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE yaml-cpp airground_warnings)
 

@@ -42,6 +42,8 @@ void addDatasetsCommands(CLI::App& app, CLI::App& bench, int& exit_code) {
       ->capture_default_str();
   eval->add_option("--out", eval_options->out, "Report folder: CSV, Markdown, PNG+SVG plots");
   eval->add_flag("--json", eval_options->json, "Print JSON instead of the table");
+  eval->add_option("--dict", eval_options->dictionary,
+                   "Marker dictionary (default: the dataset's; needed for a folder of images)");
   eval->add_flag("--unknown-altitude", eval_options->unknown_altitude,
                  "Do not give the robust detector the expected marker side from the altitude");
   eval->add_flag("!--no-progress", eval_options->progress, "No progress bar");

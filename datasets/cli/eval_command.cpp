@@ -21,6 +21,7 @@ int runEval(const EvalOptions& o) {
     return 2;
   }
   params.known_altitude = !o.unknown_altitude;
+  params.dictionary = o.dictionary;
   auto dataset = loadDataset(o.dataset);
   if (!dataset) {
     std::fprintf(stderr, "airground dataset eval: %s\n", dataset.error().message.c_str());

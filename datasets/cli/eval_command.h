@@ -13,6 +13,7 @@ struct EvalOptions {
   std::string out;  ///< report folder; empty: none
   bool json = false;
   bool unknown_altitude = false;
+  std::string dictionary;  ///< --dict; empty: the dataset's
   bool progress = true;
 };
 

@@ -78,7 +78,7 @@ std::string stat3(const Statistic& s, int digits = 3) {
 /// Rows of the overall comparison: (label, value per detector).
 std::vector<std::pair<std::string, std::vector<std::string>>> overallRows(const EvaluationResult& result) {
   std::vector<std::pair<std::string, std::vector<std::string>>> rows = {
-      {"markers in view", {}}, {"recall", {}}, {"precision", {}}, {"wrong ids", {}},
+      {"frames", {}}, {"detections per frame", {}}, {"markers in view", {}}, {"recall", {}}, {"precision", {}}, {"wrong ids", {}},
       {"corner RMS px (mean/median/p95)", {}}, {"translation error mm (mean/median/p95)", {}},
       {"translation error % of distance", {}}, {"rotation error deg", {}},
       {"fused position error mm (mean fusion)", {}}, {"fused position error mm (robust fusion)", {}},
@@ -88,8 +88,9 @@ std::vector<std::pair<std::string, std::vector<std::string>>> overallRows(const 
     const DetectorOverall o = overall(result, d);
     const DetectorSummary& s = o.summary;
     std::vector<std::string> v = {
-        std::to_string(s.markers), has ? pct(s.recall) : "n/a", has ? pct(o.precision) : "n/a",
-        has ? std::to_string(s.wrong_ids) : "n/a", stat3(s.corner_rms_px), stat3(s.translation_error_mm, 1),
+        std::to_string(o.frames), o.frames ? num(static_cast<double>(o.detections_all_frames) / o.frames, 2) : "n/a",
+        std::to_string(s.markers), has && s.markers ? pct(s.recall) : "n/a",
+        has && o.detections ? pct(o.precision) : "n/a", has && s.markers ? std::to_string(s.wrong_ids) : "n/a", stat3(s.corner_rms_px), stat3(s.translation_error_mm, 1),
         stat3(s.translation_error_pct, 2), stat3(s.rotation_error_deg, 2), stat3(o.fused_mean_error_mm, 1),
         stat3(o.fused_robust_error_mm, 1),
         o.latency_ms.n ? num(o.latency_ms.median, 2) + " / " + num(o.latency_ms.p95, 2) : "n/a"};
@@ -120,6 +121,8 @@ json evaluationJson(const EvaluationResult& result, const EvaluationParams& para
     json dj;
     dj["ran"] = ran(result, d);
     dj["overall"] = summaryJson(o.summary);
+    dj["overall"]["frames"] = o.frames;
+    dj["overall"]["detections_all_frames"] = o.detections_all_frames;
     dj["overall"]["detections"] = o.detections;
     dj["overall"]["false_detections"] = o.false_detections;
     dj["overall"]["precision"] = o.precision;
@@ -255,17 +258,22 @@ Status writeEvaluationReport(const std::string& dir, const EvaluationResult& res
   }
   {
     std::ofstream f(file("frames.csv"));
-    f << "detector,frame,detect_ms,detections\n";
-    for (const FrameRecord& r : result.frames)
-      f << r.detector << "," << r.frame << "," << r.detect_ms << "," << r.detections << "\n";
+    f << "detector,frame,detect_ms,detections,has_truth,ids\n";
+    for (const FrameRecord& r : result.frames) {
+      std::string ids;
+      for (int id : r.ids) ids += (ids.empty() ? "" : ";") + std::to_string(id);
+      f << r.detector << "," << r.frame << "," << r.detect_ms << "," << r.detections << "," << r.has_truth << ","
+        << ids << "\n";
+    }
   }
   std::ofstream(file("report.md")) << evaluationMarkdown(result, params);
   std::ofstream(file("report.json")) << evaluationJson(result, params).dump(2) << "\n";
 
   // Plot data: recall per distance band, and sorted errors (empirical CDFs) per detector.
+  // Plotted: detectors that ran on frames with ground truth (a recording has none).
   std::vector<std::string> ran_detectors;
   for (const std::string& d : result.detectors)
-    if (ran(result, d)) ran_detectors.push_back(d);
+    if (ran(result, d) && !select(result, d).empty()) ran_detectors.push_back(d);
   {
     std::ofstream f(file("recall_vs_distance.dat"));
     f << "# distance_m";

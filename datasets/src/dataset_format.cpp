@@ -13,6 +13,7 @@
 
 #include "airground/perception/apriltag_detector.h"
 #include "airground/perception/marker_dictionary.h"
+#include "airground/datasets/dataset_loader.h"
 #include "airground/datasets/truth_json.h"
 
 namespace airground::datasets {
@@ -78,7 +79,7 @@ Status writeDatasetYaml(const std::string& path, const DatasetInfo& info, std::s
   out << YAML::EndMap;
   out << YAML::Key << "frames" << YAML::Value << frames;
   out << YAML::Key << "images" << YAML::Value << kImagesFolder;
-  out << YAML::Key << "ground_truth" << YAML::Value << kGroundTruthFile;
+  out << YAML::Key << "ground_truth" << YAML::Value << (info.has_ground_truth ? kGroundTruthFile : "none");
   out << YAML::EndMap;
   std::ofstream f(path);
   f << "# airground dataset (docs/datasets.md)\n" << out.c_str() << "\n";
@@ -228,6 +229,14 @@ Result<Dataset> readAirgroundDataset(const std::string& dir) {
       d.info.made_by.emplace_back(kv.first.as<std::string>(""), kv.second.as<std::string>(""));
   }
 
+  if (y["ground_truth"] && y["ground_truth"].as<std::string>("") == "none") {
+    // A recording: its images, in name order, without ground truth.
+    d.info.has_ground_truth = false;
+    auto images = listImages((fs::path(dir) / kImagesFolder).string());
+    if (!images) return images.error();
+    for (std::string& image : *images) d.frames.push_back({std::move(image), std::nullopt});
+    return d;
+  }
   const std::string truth_file = (fs::path(dir) / kGroundTruthFile).string();
   std::ifstream in(truth_file);
   if (!in) return makeError(truth_file + ": missing or unreadable");

@@ -120,14 +120,23 @@ Result<Dataset> readImageFolder(const std::string& dir) {
   Dataset d;
   d.root = dir;
   d.info.layout = "images";
+  d.info.has_ground_truth = false;
+  auto images = listImages(dir);
+  if (!images) return images.error();
+  for (std::string& i : *images) d.frames.push_back({std::move(i), std::nullopt});
+  return d;
+}
+
+Result<std::vector<std::string>> listImages(const std::string& dir) {
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) return makeError(dir + ": not a folder");
   std::vector<std::string> images;
   for (const auto& e : fs::directory_iterator(dir, ec))
     if (e.is_regular_file() && isImageFile(e.path())) images.push_back(e.path().string());
   if (ec) return makeError(dir + ": cannot list (" + ec.message() + ")");
   std::sort(images.begin(), images.end());
   if (images.empty()) return makeError(dir + ": no images (png, jpg, pgm, ppm, bmp, tif)");
-  for (const std::string& i : images) d.frames.push_back({i, std::nullopt});
-  return d;
+  return images;
 }
 
 Result<Dataset> loadDataset(const std::string& dir) {

@@ -82,12 +82,19 @@ Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const Evaluat
     if (std::find(std::begin(perception::kDetectorNames), std::end(perception::kDetectorNames), d) ==
         std::end(perception::kDetectorNames))
       return makeError("--detector: unknown detector '" + d + "' (expected robust, opencv or apriltag)");
-  if (!dataset.info.camera)
-    return makeError(dataset.root + ": no camera (a folder of images has no ground truth to evaluate against)");
-  perception::CameraModel camera;
-  camera.intrinsics = dataset.info.camera->intrinsics;
-  camera.width = dataset.info.camera->width;
-  camera.height = dataset.info.camera->height;
+  // Without a camera (a folder of images) there are detections and latency, but no poses.
+  std::optional<perception::CameraModel> camera;
+  if (dataset.info.camera) {
+    camera.emplace();
+    camera->intrinsics = dataset.info.camera->intrinsics;
+    camera->width = dataset.info.camera->width;
+    camera->height = dataset.info.camera->height;
+  }
+  const std::string dataset_dictionary = params.dictionary.empty() ? dataset.info.dictionary : params.dictionary;
+  if (dataset_dictionary.empty())
+    return makeError("--dict: " + dataset.root + " does not say which marker dictionary it holds; give one");
+  if (!isKnownDictionary(dataset_dictionary))
+    return makeError("--dict: unknown dictionary '" + dataset_dictionary + "'");
 
   // Detectors by (name, dictionary); the robust one with a known altitude is made per frame.
   std::map<std::pair<std::string, std::string>, std::unique_ptr<perception::MarkerDetector>> cache;
@@ -106,10 +113,6 @@ Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const Evaluat
   std::size_t done = 0;
   for (std::size_t f = 0; f < dataset.frames.size(); ++f) {
     const DatasetFrame& frame = dataset.frames[f];
-    if (!frame.truth) {
-      result.skipped.push_back(frame.image + ": no ground truth");
-      continue;
-    }
     cv::Mat grey = cv::imread(frame.image, cv::IMREAD_GRAYSCALE);
     if (grey.empty()) {
       result.skipped.push_back(frame.image + ": unreadable image");
@@ -117,9 +120,12 @@ Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const Evaluat
     }
     vpImage<unsigned char> I;
     vpImageConvert::convert(grey, I);
-    const FrameTruth& truth = *frame.truth;
-    std::string dictionary = dataset.info.dictionary;
-    if (!truth.markers.empty() && !truth.markers.front().dictionary.empty())
+    // A frame without ground truth is evaluated against an empty truth, but its
+    // detections count as neither right nor false (FrameRecord::has_truth).
+    static const FrameTruth kNoTruth;
+    const FrameTruth& truth = frame.truth ? *frame.truth : kNoTruth;
+    std::string dictionary = dataset_dictionary;
+    if (params.dictionary.empty() && !truth.markers.empty() && !truth.markers.front().dictionary.empty())
       dictionary = truth.markers.front().dictionary;
 
     for (const std::string& name : params.detectors) {
@@ -139,9 +145,9 @@ Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const Evaluat
         perception::DetectorChoice choice;
         choice.detector = name;
         choice.dictionary = *dict;
-        const double altitude = frameAltitude(truth);
-        if (name == "robust" && params.known_altitude && altitude > 0.0) {
-          choice.expected_side_px = camera.intrinsics.get_px() * dataset.info.marker_side_m / altitude;
+        const double altitude = frame.truth ? frameAltitude(truth) : 0.0;
+        if (name == "robust" && camera && params.known_altitude && altitude > 0.0) {
+          choice.expected_side_px = camera->intrinsics.get_px() * dataset.info.marker_side_m / altitude;
           auto made = perception::makeMarkerDetector(choice);
           if (!made) return makeError(name + ": " + made.error().message);
           per_frame = std::move(*made);
@@ -157,7 +163,10 @@ Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const Evaluat
         }
       }
       std::vector<MarkerDetection> detections;
-      FrameRecord fr{name, f, 0.0, 0};
+      FrameRecord fr;
+      fr.detector = name;
+      fr.frame = f;
+      fr.has_truth = frame.truth.has_value();
       if (detector) {
         const auto t0 = std::chrono::steady_clock::now();
         detector->detect(I);
@@ -165,7 +174,9 @@ Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const Evaluat
         detections = detector->detections();
       }
       fr.detections = static_cast<int>(detections.size());
+      for (const MarkerDetection& d : detections) fr.ids.push_back(d.id);
       if (detector) result.frames.push_back(fr);
+      if (!frame.truth) continue;
 
       // Match: each detection to the true marker whose centroid is nearest (within the
       // fraction of its side), preferring one with the same id.
@@ -207,7 +218,8 @@ Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const Evaluat
         if (hit) {
           r.detected = true;
           r.corner_rms_px = cornerRms(hit->corners, m.corners);
-          auto pose = perception::estimateMarkerPose(hit->corners, m.side_m, camera);
+          auto pose = camera ? perception::estimateMarkerPose(hit->corners, m.side_m, *camera)
+                             : Result<perception::MarkerPose>(makeError("no camera"));
           if (pose) {
             r.has_pose = true;
             const vpTranslationVector e = pose->cMo.getTranslationVector() - m.cTm.getTranslationVector();
@@ -221,7 +233,7 @@ Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const Evaluat
               perception::MarkerObservation o;
               o.position = Eigen::Vector3d(iTm[0][3], iTm[1][3], iTm[2][3]);
               const cv::Point2d c = centroid(hit->corners);
-              o.distance_to_image_centre_px = std::hypot(c.x - camera.intrinsics.get_u0(), c.y - camera.intrinsics.get_v0());
+              o.distance_to_image_centre_px = std::hypot(c.x - camera->intrinsics.get_u0(), c.y - camera->intrinsics.get_v0());
               o.reprojection_error_px = pose->reprojection_error_px;
               auto& entry = sightings[name][key];
               entry.first = p;
@@ -305,7 +317,9 @@ DetectorOverall overall(const EvaluationResult& result, const std::string& detec
   for (const FrameRecord& f : result.frames)
     if (f.detector == detector) {
       ms.push_back(f.detect_ms);
-      o.detections += f.detections;
+      ++o.frames;
+      o.detections_all_frames += f.detections;
+      if (f.has_truth) o.detections += f.detections;
     }
   for (const FalseDetection& f : result.false_detections) o.false_detections += f.detector == detector;
   o.precision = o.detections ? 1.0 - static_cast<double>(o.false_detections + o.summary.wrong_ids) / o.detections : 0.0;
@@ -330,7 +344,8 @@ bool inPerturbationGroup(const MarkerRecord& r, const std::string& group) {
 std::vector<std::string> perturbationGroups(const EvaluationResult& result) {
   std::set<std::string> seen;
   for (const MarkerRecord& r : result.markers) seen.insert(r.perturbations.begin(), r.perturbations.end());
-  std::vector<std::string> groups{"clean"};
+  std::vector<std::string> groups;
+  if (!result.markers.empty()) groups.push_back("clean");  // no records, no breakdown
   groups.insert(groups.end(), seen.begin(), seen.end());
   return groups;
 }

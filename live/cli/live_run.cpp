@@ -96,7 +96,13 @@ int runLive(const LiveOptions& o, LiveParts parts, std::ostream& out, std::ostre
   }
   std::unique_ptr<FrameRecorder> recorder;
   if (!o.record_dir.empty()) {
-    Result<std::unique_ptr<FrameRecorder>> r = FrameRecorder::create(o.record_dir);
+    datasets::DatasetInfo info;
+    if (camera && camera->width > 0 && camera->height > 0)
+      info.camera = datasets::DatasetCamera{camera->intrinsics, camera->width, camera->height};
+    info.dictionary = o.dictionary;
+    info.marker_side_m = o.marker_size_m;
+    info.made_by = {{"tool", "airground live"}, {"source", o.source}, {"detector", o.detector}};
+    Result<std::unique_ptr<FrameRecorder>> r = FrameRecorder::create(o.record_dir, std::move(info));
     if (!r) return fail(r.error().message);
     recorder = std::move(*r);
   }
@@ -135,7 +141,7 @@ int runLive(const LiveOptions& o, LiveParts parts, std::ostream& out, std::ostre
 
   LivePipeline pipeline(*parts.source, handle, log, o.pipeline);
   const Status ran = pipeline.run(stop);
-  if (recorder) recorder->flush();
+  const Status recorded = recorder ? recorder->finish() : okStatus();
   if (publisher) publisher->flush();
   if (pipeline.started()) log(describe(pipeline.totals()));
   if (publisher)
@@ -144,7 +150,7 @@ int runLive(const LiveOptions& o, LiveParts parts, std::ostream& out, std::ostre
   if (recorder) {
     log("airground live: recorded " + std::to_string(recorder->recorded()) + " frames in '" + o.record_dir + "', " +
         std::to_string(recorder->dropped()) + " dropped");
-    if (!recorder->error().empty()) return fail(recorder->error());
+    if (!recorded) return fail(recorded.error().message);
   }
   if (!ran) return fail(ran.error().message);
   return 0;

@@ -6,28 +6,42 @@
 #include <opencv2/imgcodecs.hpp>
 #include <visp3/core/vpImageConvert.h>
 
+#include "airground/datasets/dataset_format.h"
+
 namespace airground::live {
 namespace fs = std::filesystem;
 
-Result<std::unique_ptr<FrameRecorder>> FrameRecorder::create(const std::string& dir,
+Result<std::unique_ptr<FrameRecorder>> FrameRecorder::create(const std::string& dir, datasets::DatasetInfo info,
                                                              const FrameRecorderParams& params) {
   std::error_code ec;
-  if (fs::exists(fs::path(dir) / "detections.jsonl", ec))
-    return makeError("argument --record: '" + dir + "' already holds a recording");
-  fs::create_directories(fs::path(dir) / "images", ec);
+  if (fs::exists(fs::path(dir) / "detections.jsonl", ec) || fs::exists(fs::path(dir) / datasets::kDatasetYaml, ec))
+    return makeError("argument --record: '" + dir + "' already holds a recording or a dataset");
+  fs::create_directories(fs::path(dir) / datasets::kImagesFolder, ec);
   if (ec) return makeError("argument --record: cannot create '" + dir + "': " + ec.message());
-  std::unique_ptr<FrameRecorder> r(new FrameRecorder(dir, params));
+  info.has_ground_truth = false;
+  const Status yaml = datasets::writeDatasetYaml((fs::path(dir) / datasets::kDatasetYaml).string(), info, 0);
+  if (!yaml) return makeError("argument --record: " + yaml.error().message);
+  std::unique_ptr<FrameRecorder> r(new FrameRecorder(dir, std::move(info), params));
   if (!r->jsonl_) return makeError("argument --record: cannot write '" + dir + "/detections.jsonl'");
   return r;
 }
 
-FrameRecorder::FrameRecorder(std::string dir, FrameRecorderParams params)
-    : dir_(std::move(dir)), params_(params), jsonl_(fs::path(dir_) / "detections.jsonl") {
+FrameRecorder::FrameRecorder(std::string dir, datasets::DatasetInfo info, FrameRecorderParams params)
+    : dir_(std::move(dir)), info_(std::move(info)), params_(params), jsonl_(fs::path(dir_) / "detections.jsonl") {
   thread_ = std::thread([this] { write(); });
 }
 
-FrameRecorder::~FrameRecorder() {
+Status FrameRecorder::finish() {
   flush();
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (!error_.empty()) return makeError(error_);
+  const Status yaml = datasets::writeDatasetYaml((fs::path(dir_) / datasets::kDatasetYaml).string(), info_, recorded_);
+  if (!yaml) error_ = "--record: " + yaml.error().message;
+  return yaml;
+}
+
+FrameRecorder::~FrameRecorder() {
+  (void)finish();
   {
     std::lock_guard<std::mutex> lock(mutex_);
     stopping_ = true;
@@ -47,6 +61,8 @@ bool FrameRecorder::record(std::int64_t frame, const vpImage<unsigned char>& ima
     std::lock_guard<std::mutex> lock(mutex_);
     if (items_.size() >= params_.max_queued_frames) {
       ++dropped_;
+      items_.push_back(Item{frame, vpImage<unsigned char>(), line});  // the line is kept
+      changed_.notify_all();
       return false;
     }
     items_.push_back(Item{frame, image, line});
@@ -85,16 +101,25 @@ void FrameRecorder::write() {
     items_.pop_front();
     busy_ = true;
     lock.unlock();
-    vpImageConvert::convert(item.image, grey);
+    const bool with_image = item.image.getSize() > 0;
     const std::string path = (fs::path(dir_) / imageName(item.frame)).string();
-    bool ok = cv::imwrite(path, grey);
+    bool ok = true;
+    if (with_image) {
+      vpImageConvert::convert(item.image, grey);
+      try {
+        ok = cv::imwrite(path, grey);
+      } catch (const cv::Exception&) {
+        ok = false;
+      }
+    }
     jsonl_ << item.line << '\n';
     jsonl_.flush();
-    ok = ok && static_cast<bool>(jsonl_);
+    const bool line_ok = static_cast<bool>(jsonl_);
     lock.lock();
     busy_ = false;
-    if (ok) ++recorded_;
-    else if (error_.empty()) error_ = "--record: cannot write '" + path + "'";
+    if (ok && line_ok && with_image) ++recorded_;
+    if (!ok && error_.empty()) error_ = "--record: cannot write '" + path + "'";
+    if (!line_ok && error_.empty()) error_ = "--record: cannot write '" + dir_ + "/detections.jsonl'";
     changed_.notify_all();
   }
 }

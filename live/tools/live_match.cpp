@@ -44,22 +44,19 @@ int main(int argc, char** argv) {
       }
     }
   }
+  if (truth.empty()) {
+    std::fprintf(stderr, "airground_live_match: %s: no frames\n", truth_path.c_str());
+    return 1;
+  }
   std::size_t frames = 0, visible = 0, found = 0, detections = 0, correct = 0, with_position = 0;
   std::vector<double> corner_err, position_err;
-  std::ifstream in(live_path);
-  std::string line;
-  for (int n = 1; std::getline(in, line); ++n) {
-    nlohmann::json j;
-    try {
-      j = nlohmann::json::parse(line);
-    } catch (const nlohmann::json::exception& e) {
-      std::fprintf(stderr, "airground_live_match: %s:%d: %s\n", live_path.c_str(), n, e.what());
-      return 1;
-    }
+  // One line of live against the truth of its frame; throws nlohmann::json::exception on a
+  // field that is missing or of the wrong type (reported with the line number below).
+  auto match = [&](const nlohmann::json& j) {
     // A looped video counts frames on; the truth repeats with the video.
     const std::int64_t frame = j.at("frame").get<std::int64_t>() % static_cast<std::int64_t>(truth.size());
     const auto t = truth.find(frame);
-    if (t == truth.end()) continue;
+    if (t == truth.end()) return;
     ++frames;
     std::map<int, const nlohmann::json*> in_view, fully;
     for (const auto& m : t->second.at("markers")) {
@@ -75,8 +72,8 @@ int main(int argc, char** argv) {
       double sum_sq = 0.0;
       std::vector<double> errs;
       for (int c = 0; c < 4; ++c) {
-        const double du = d["corners"][c][0].get<double>() - (*m->second)["corners"][c][0].get<double>();
-        const double dv = d["corners"][c][1].get<double>() - (*m->second)["corners"][c][1].get<double>();
+        const double du = d.at("corners").at(c).at(0).get<double>() - m->second->at("corners").at(c).at(0).get<double>();
+        const double dv = d.at("corners").at(c).at(1).get<double>() - m->second->at("corners").at(c).at(1).get<double>();
         errs.push_back(std::hypot(du, dv));
         sum_sq += du * du + dv * dv;
       }
@@ -88,11 +85,21 @@ int main(int argc, char** argv) {
         ++with_position;
         double sq = 0.0;
         for (int a = 0; a < 3; ++a) {
-          const double e = d["iTm"]["t"][a].get<double>() - (*m->second)["iTm"]["t"][a].get<double>();
+          const double e = d.at("iTm").at("t").at(a).get<double>() - m->second->at("iTm").at("t").at(a).get<double>();
           sq += e * e;
         }
         position_err.push_back(std::sqrt(sq));
       }
+    }
+  };
+  std::ifstream in(live_path);
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    try {
+      match(nlohmann::json::parse(line));
+    } catch (const nlohmann::json::exception& e) {
+      std::fprintf(stderr, "airground_live_match: %s:%d: %s\n", live_path.c_str(), n, e.what());
+      return 1;
     }
   }
   using airground::live::sampleQuantile;

@@ -3,8 +3,10 @@ add_executable(test_datasets
   synthetic_frames_test.cpp
   dataset_format_test.cpp
   detection_evaluation_test.cpp
+  eval_report_test.cpp
 )
-target_link_libraries(test_datasets PRIVATE airground_datasets GTest::gtest_main airground_warnings)
+target_link_libraries(test_datasets PRIVATE airground_datasets airground_datasets_cli GTest::gtest_main
+                      airground_warnings)
 gtest_discover_tests(test_datasets DISCOVERY_MODE PRE_TEST)
 
 # The accuracy suite (fixed-seed synthetic datasets and ViSP's AprilTag images): its own

@@ -1,11 +1,13 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <random>
 
 #include "process_temp_dir.h"
 #include "airground/datasets/dataset_format.h"
+#include "airground/datasets/dataset_loader.h"
 #include "airground/datasets/detection_evaluation.h"
 #include "airground/datasets/synthetic_frames.h"
 
@@ -96,12 +98,76 @@ TEST(DetectionEvaluation, AprilTagOnAnArucoDatasetIsNotedNotRun) {
   EXPECT_EQ(overall(*r, "apriltag").summary.markers, 0u);
 }
 
-TEST(DetectionEvaluation, DatasetWithoutCameraIsAnError) {
-  Dataset d;
-  d.root = "somewhere";
-  auto r = evaluateDetectors(d, EvaluationParams{});
+TEST(DetectionEvaluation, FolderOfImagesGivesDetectionsAndLatencyOnly) {
+  TempDataset t(3);
+  auto truth = readAirgroundDataset(t.path());
+  ASSERT_TRUE(truth.ok());
+  auto folder = readImageFolder(t.path("images"));
+  ASSERT_TRUE(folder.ok()) << folder.error().message;
+  EvaluationParams p;
+  p.detectors = {"robust", "opencv"};
+  p.dictionary = "4X4_50";
+  auto r = evaluateDetectors(*folder, p);
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  for (const std::string& name : p.detectors) {
+    const DetectorOverall o = overall(*r, name);
+    EXPECT_EQ(o.frames, 3u) << name;
+    EXPECT_EQ(o.summary.markers, 0u) << name;  // nothing to compare with
+    EXPECT_EQ(o.detections, 0u) << name;       // none counted as right or false
+    EXPECT_EQ(o.latency_ms.n, 3u) << name;
+  }
+  // The robust detector (a range of sides: no altitude) reads the ids the truth has.
+  std::size_t f = 0;
+  for (const FrameRecord& fr : r->frames) {
+    if (fr.detector != "robust") continue;
+    std::vector<int> expected;
+    for (const MarkerTruth& m : truth->frames[f].truth->markers) expected.push_back(m.id);
+    std::vector<int> got = fr.ids;
+    std::sort(expected.begin(), expected.end());
+    std::sort(got.begin(), got.end());
+    EXPECT_EQ(got, expected) << "frame " << f;
+    EXPECT_FALSE(fr.has_truth);
+    ++f;
+  }
+  EXPECT_EQ(f, 3u);
+}
+
+TEST(DetectionEvaluation, FolderOfImagesWithoutDictionaryIsAnError) {
+  TempDataset t(1);
+  auto folder = readImageFolder(t.path("images"));
+  ASSERT_TRUE(folder.ok());
+  EvaluationParams p;
+  p.detectors = {"opencv"};
+  auto r = evaluateDetectors(*folder, p);
   ASSERT_FALSE(r.ok());
-  EXPECT_NE(r.error().message.find("no camera"), std::string::npos);
+  EXPECT_NE(r.error().message.find("--dict"), std::string::npos) << r.error().message;
+  p.dictionary = "5X5_7000";
+  r = evaluateDetectors(*folder, p);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("unknown dictionary '5X5_7000'"), std::string::npos) << r.error().message;
+}
+
+TEST(DatasetFormat, RecordingWithoutGroundTruthReadsItsImagesInNameOrder) {
+  TempDataset t(3);
+  const fs::path dir = airground::test::uniqueTempDir("recording");
+  fs::create_directories(dir / kImagesFolder);
+  for (const char* name : {"000007.png", "000002.png", "000005.png"})
+    fs::copy_file(t.path("images/000000.png"), dir / kImagesFolder / name);
+  DatasetInfo info;
+  info.dictionary = "4X4_50";
+  info.marker_side_m = 0.1;
+  info.has_ground_truth = false;
+  info.made_by = {{"tool", "airground live"}};
+  ASSERT_TRUE(writeDatasetYaml((dir / kDatasetYaml).string(), info, 3).ok());
+  auto d = readAirgroundDataset(dir.string());
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  EXPECT_FALSE(d->info.has_ground_truth);
+  EXPECT_FALSE(d->info.camera.has_value());
+  ASSERT_EQ(d->frames.size(), 3u);
+  EXPECT_EQ(fs::path(d->frames[0].image).filename(), "000002.png");
+  EXPECT_EQ(fs::path(d->frames[2].image).filename(), "000007.png");
+  for (const DatasetFrame& f : d->frames) EXPECT_FALSE(f.truth.has_value());
+  fs::remove_all(dir);
 }
 
 TEST(Statistic, MedianAndP95InterpolateOrderStatistics) {

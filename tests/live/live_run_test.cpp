@@ -10,6 +10,8 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "airground/calib/extrinsics_file.h"
+#include "airground/datasets/dataset_format.h"
+#include "process_temp_dir.h"
 #include "airground/perception/frames.h"
 #include "line_receiver.h"
 #include "live_run.h"
@@ -46,12 +48,7 @@ std::vector<std::string> lines(const std::string& text) {
   return v;
 }
 
-fs::path freshDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("airground_live_run_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path freshDir(const std::string& name) { return airground::test::uniqueTempDir("live_run_" + name); }
 
 TEST(LiveRun, WritesOneJsonLinePerProcessedFrame) {
   auto source = std::make_unique<testing::ScriptedFrameSource>();
@@ -134,6 +131,38 @@ TEST(LiveRun, RecordKeepsFramesAndJsonLines) {
   const cv::Mat last = cv::imread((dir / "rec" / "images" / "000003.png").string(), cv::IMREAD_GRAYSCALE);
   ASSERT_FALSE(last.empty());
   EXPECT_EQ(last.at<unsigned char>(0, 0), 3);
+}
+
+TEST(LiveRun, RecordingIsADatasetThatDatasetEvalReads) {
+  const fs::path dir = freshDir("record_dataset");
+  auto source = std::make_unique<testing::ScriptedFrameSource>();
+  source->frames = 4;
+  source->live = false;
+  LiveOptions options;
+  options.record_dir = (dir / "rec").string();
+  options.dictionary = "5X5_100";
+  options.marker_size_m = 0.15;
+  ASSERT_EQ(run(options, std::move(source)).exit_code, 0);
+  auto d = datasets::readAirgroundDataset((dir / "rec").string());
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  EXPECT_FALSE(d->info.has_ground_truth);
+  EXPECT_EQ(d->info.dictionary, "5X5_100");
+  EXPECT_DOUBLE_EQ(d->info.marker_side_m, 0.15);
+  ASSERT_EQ(d->frames.size(), 4u);
+  EXPECT_EQ(fs::path(d->frames[3].image).filename(), "000003.png");
+  EXPECT_FALSE(d->frames[0].truth.has_value());
+}
+
+TEST(LiveRun, RecordRefusesAFolderThatHoldsADataset) {
+  const fs::path dir = freshDir("record_taken");
+  std::ofstream(dir / "dataset.yaml") << "format: airground-dataset\n";
+  LiveOptions options;
+  options.source = (dir / "img_%04d.png").string();
+  options.record_dir = dir.string();
+  const Outcome o = run(options, std::make_unique<testing::ScriptedFrameSource>());
+  EXPECT_NE(o.exit_code, 0);
+  EXPECT_NE(o.err.find("argument --record: '" + dir.string() + "' already holds a recording or a dataset"),
+            std::string::npos) << o.err;
 }
 
 TEST(LiveRun, DeviceThatDoesNotExistIsAClearErrorAndNonZeroExit) {

@@ -30,6 +30,10 @@ struct DatasetInfo {
   double marker_side_m = 0.0;           ///< nominal side (each marker's truth has its own)
   /// How it was made: tool, preset, seed, frames, renderer (free-form key/value pairs).
   std::vector<std::pair<std::string, std::string>> made_by;
+  /// False for a recording without ground truth (`airground live --record`): dataset.yaml
+  /// says `ground_truth: none` and the frames are the images/ folder, evaluated for
+  /// detections and latency only.
+  bool has_ground_truth = true;
 };
 
 struct DatasetFrame {

@@ -10,6 +10,7 @@
 //  - a plain folder of images (png, jpg, pgm, …), sorted by name, without ground truth.
 
 #include <string>
+#include <vector>
 
 #include "airground/core/result.h"
 #include "airground/datasets/dataset.h"
@@ -18,6 +19,9 @@ namespace airground::datasets {
 
 Result<Dataset> readVispAprilTagBenchmark(const std::string& dir);
 Result<Dataset> readImageFolder(const std::string& dir);
+
+/// The image files (png, jpg, pgm, …) directly in dir, sorted by name; fails when there are none.
+Result<std::vector<std::string>> listImages(const std::string& dir);
 
 /// Picks the layout from the folder's content: dataset.yaml → airground, cMo_0.txt → ViSP
 /// benchmark, otherwise a folder of images.

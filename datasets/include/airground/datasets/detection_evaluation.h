@@ -22,6 +22,9 @@ struct EvaluationParams {
   /// Give the robust detector the expected marker side a = f·d/z from the camera altitude
   /// (the paper's setting: the UAV knows its altitude); otherwise it searches a range.
   bool known_altitude = true;
+  /// The markers' dictionary, for every detector; empty: the dataset's (a folder of images
+  /// names none, so it needs one).
+  std::string dictionary;
   /// A detection lies on a true marker when their corner centroids are closer than this
   /// fraction of the true marker's side in pixels.
   double match_fraction_of_side = 0.5;
@@ -57,6 +60,8 @@ struct FrameRecord {
   std::size_t frame = 0;
   double detect_ms = 0.0;
   int detections = 0;
+  std::vector<int> ids;    ///< the ids it decoded
+  bool has_truth = false;  ///< false: detections only (a folder of images, a recording)
 };
 
 /// The fused inertial position of one physical marker (same id, same true position) over
@@ -83,8 +88,9 @@ struct EvaluationResult {
 /// Per-frame progress callback (frames done, frames total).
 using EvaluationProgress = std::function<void(std::size_t, std::size_t)>;
 
-/// Fails on an unknown detector name or a dataset without ground truth; frames whose image
-/// cannot be read are skipped (EvaluationResult::skipped) and the others evaluated.
+/// Fails on an unknown detector name or dictionary; frames whose image cannot be read are
+/// skipped (EvaluationResult::skipped) and the others evaluated. Frames without ground
+/// truth give detections and latency only; without a camera, no poses.
 Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const EvaluationParams& params,
                                            const EvaluationProgress& progress = {});
 
@@ -105,6 +111,9 @@ DetectorSummary summarize(const std::vector<const MarkerRecord*>& records);
 /// The overall figures of one detector, with precision and latency.
 struct DetectorOverall {
   DetectorSummary summary;
+  std::size_t frames = 0;                 ///< frames it ran on, with or without ground truth
+  std::size_t detections_all_frames = 0;  ///< detections in all of them
+  /// Detections in frames with ground truth, and those that lie on no true marker.
   std::size_t detections = 0, false_detections = 0;
   double precision = 0.0;
   Statistic latency_ms;
