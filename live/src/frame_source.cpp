@@ -1,12 +1,24 @@
 #include "airground/live/frame_source.h"
 
+#include <cstring>
 #include <filesystem>
+
+#include <opencv2/imgproc.hpp>
 
 #include "airground/live/image_sequence_source.h"
 #include "airground/live/v4l2_frame_source.h"
 #include "airground/live/video_file_source.h"
 
 namespace airground::live {
+
+void toGreyImage(const cv::Mat& frame, vpImage<unsigned char>& grey) {
+  cv::Mat g;
+  if (frame.channels() == 3) cv::cvtColor(frame, g, cv::COLOR_BGR2GRAY);
+  else if (frame.channels() == 4) cv::cvtColor(frame, g, cv::COLOR_BGRA2GRAY);
+  else g = frame;
+  grey.resize(static_cast<unsigned>(g.rows), static_cast<unsigned>(g.cols));
+  for (int r = 0; r < g.rows; ++r) std::memcpy(grey[r], g.ptr<unsigned char>(r), static_cast<std::size_t>(g.cols));
+}
 
 Result<std::unique_ptr<FrameSource>> makeFrameSource(const std::string& source,
                                                      const FrameSourceParams& params) {

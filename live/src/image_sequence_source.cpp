@@ -7,7 +7,6 @@
 #include <regex>
 
 #include <opencv2/imgcodecs.hpp>
-#include <visp3/core/vpImageConvert.h>
 
 namespace airground::live {
 namespace fs = std::filesystem;
@@ -76,7 +75,7 @@ Result<std::optional<SourceFrame>> ImageSequenceSource::read() {
   SourceFrame frame;
   frame.stamp_s = fps_ > 0.0 ? static_cast<double>(next_) / fps_ : 0.0;
   ++next_;
-  vpImageConvert::convert(grey, frame.image);
+  toGreyImage(grey, frame.image);
   return std::optional<SourceFrame>(std::move(frame));
 }
 

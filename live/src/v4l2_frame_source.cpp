@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cstdlib>
 
-#include <visp3/core/vpImageConvert.h>
 
 namespace airground::live {
 
@@ -34,7 +33,7 @@ Result<std::optional<SourceFrame>> V4l2FrameSource::read() {
     return makeError("source '" + device_ + "': no frame (camera disconnected or stalled)");
   SourceFrame frame;
   frame.stamp_s = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
-  vpImageConvert::convert(bgr_, frame.image);
+  toGreyImage(bgr_, frame.image);
   return std::optional<SourceFrame>(std::move(frame));
 }
 

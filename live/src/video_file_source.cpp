@@ -1,6 +1,5 @@
 #include "airground/live/video_file_source.h"
 
-#include <visp3/core/vpImageConvert.h>
 
 namespace airground::live {
 
@@ -23,7 +22,7 @@ Result<std::optional<SourceFrame>> VideoFileSource::read() {
   frame.stamp_s = fps_ > 0.0 ? static_cast<double>(next_frame_) / fps_
                              : capture_.get(cv::CAP_PROP_POS_MSEC) * 1e-3;
   ++next_frame_;
-  vpImageConvert::convert(bgr_, frame.image);
+  toGreyImage(bgr_, frame.image);
   return std::optional<SourceFrame>(std::move(frame));
 }
 

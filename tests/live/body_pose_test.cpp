@@ -12,6 +12,7 @@
 
 #include <visp3/core/vpQuaternionVector.h>
 
+#include "process_temp_dir.h"
 #include "airground/live/body_pose_file.h"
 #include "airground/live/udp_body_pose_receiver.h"
 
@@ -20,7 +21,7 @@ namespace {
 namespace fs = std::filesystem;
 
 std::string writeFile(const std::string& name, const std::string& text) {
-  const fs::path p = fs::temp_directory_path() / ("airground_live_test_" + name);
+  const fs::path p = airground::test::processTempDir() / ("live_" + name);
   std::ofstream(p) << text;
   return p.string();
 }

@@ -5,20 +5,17 @@
 #include <string>
 
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
 #include "airground/live/frame_source.h"
+#include "process_temp_dir.h"
 
 namespace airground::live {
 namespace {
 namespace fs = std::filesystem;
 
-fs::path freshDir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("airground_live_test_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path freshDir(const std::string& name) { return airground::test::uniqueTempDir("live_source_" + name); }
 
 cv::Mat frameWithValue(int value) { return cv::Mat(48, 64, CV_8UC1, cv::Scalar(value)); }
 
@@ -111,6 +108,35 @@ TEST(VideoFileSource, AFileThatIsNotAVideoIsAnErrorNamingIt) {
   Status opened = (*source)->open();
   ASSERT_FALSE(opened);
   EXPECT_EQ(opened.error().message, "source '" + path + "': not a video file FFmpeg can decode");
+}
+
+TEST(FrameSource, ColourFramesBecomeTheGreyOpenCvComputes) {
+  cv::Mat bgr(7, 9, CV_8UC3);
+  cv::randu(bgr, cv::Scalar::all(0), cv::Scalar::all(256));
+  cv::Mat expected;
+  cv::cvtColor(bgr, expected, cv::COLOR_BGR2GRAY);
+  vpImage<unsigned char> grey;
+  toGreyImage(bgr, grey);
+  ASSERT_EQ(grey.getRows(), 7u);
+  ASSERT_EQ(grey.getCols(), 9u);
+  for (int r = 0; r < 7; ++r)
+    for (int c = 0; c < 9; ++c) EXPECT_EQ(grey[r][c], expected.at<unsigned char>(r, c)) << r << "," << c;
+  cv::Mat bgra;
+  cv::cvtColor(bgr, bgra, cv::COLOR_BGR2BGRA);
+  toGreyImage(bgra, grey);
+  EXPECT_EQ(grey[3][4], expected.at<unsigned char>(3, 4));
+}
+
+TEST(FrameSource, GreyFramesAreCopiedAsTheyAre) {
+  cv::Mat g(5, 6, CV_8UC1);
+  cv::randu(g, cv::Scalar::all(0), cv::Scalar::all(256));
+  const cv::Mat roi = g(cv::Rect(1, 1, 4, 3));  // not continuous in memory
+  vpImage<unsigned char> grey;
+  toGreyImage(roi, grey);
+  ASSERT_EQ(grey.getRows(), 3u);
+  ASSERT_EQ(grey.getCols(), 4u);
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 4; ++c) EXPECT_EQ(grey[r][c], roi.at<unsigned char>(r, c));
 }
 
 TEST(FrameSource, AMissingFileIsAnError) {

@@ -15,6 +15,7 @@
 #include <optional>
 #include <string>
 
+#include <opencv2/core/mat.hpp>
 #include <visp3/core/vpImage.h>
 
 #include "airground/core/result.h"
@@ -56,6 +57,12 @@ struct FrameSourceParams {
   /// Seconds a V4L2 camera may stay silent before read() reports it stalled.
   int device_stall_timeout_s = 2;
 };
+
+/// Converts a frame as OpenCV delivers it (BGR, BGRA or grey, 8 bits) to the grey image the
+/// detectors take, on the calling thread with OpenCV (one thread in `airground live`).
+/// Not vpImageConvert: its BGR-to-grey runs an OpenMP team whose idle workers spin, which
+/// took 47% of the CPU of a live run in a profile and doubled the latency's tail.
+void toGreyImage(const cv::Mat& frame, vpImage<unsigned char>& grey);
 
 /// Makes the source SOURCE names: "/dev/videoN" (V4L2), a folder or a printf pattern such
 /// as "img_%04d.png" (image sequence), anything else a video file. Checks that the thing
