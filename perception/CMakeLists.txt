@@ -3,6 +3,7 @@ add_library(airground_perception
   src/camera_file.cpp
   src/camera_model.cpp
   src/frames.cpp
+  src/image_file.cpp
   src/marker_detector.cpp
   src/candidate_detector.cpp
   src/corner_refiner.cpp

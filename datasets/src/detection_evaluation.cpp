@@ -8,12 +8,12 @@
 #include <set>
 #include <tuple>
 
-#include <opencv2/imgcodecs.hpp>
-#include <visp3/core/vpImageConvert.h>
+#include <opencv2/core.hpp>
 #include <visp3/core/vpThetaUVector.h>
 
 #include "airground/datasets/dataset_format.h"
 #include "airground/perception/apriltag_detector.h"
+#include "airground/perception/image_file.h"
 #include "airground/perception/marker_detector_factory.h"
 #include "airground/perception/marker_dictionary.h"
 #include "airground/perception/marker_fusion.h"
@@ -113,13 +113,12 @@ Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const Evaluat
   std::size_t done = 0;
   for (std::size_t f = 0; f < dataset.frames.size(); ++f) {
     const DatasetFrame& frame = dataset.frames[f];
-    cv::Mat grey = cv::imread(frame.image, cv::IMREAD_GRAYSCALE);
-    if (grey.empty()) {
-      result.skipped.push_back(frame.image + ": unreadable image");
+    const Result<vpImage<unsigned char>> image = perception::readGreyImage(frame.image);
+    if (!image) {
+      result.skipped.push_back(image.error().message);
       continue;
     }
-    vpImage<unsigned char> I;
-    vpImageConvert::convert(grey, I);
+    const vpImage<unsigned char>& I = *image;
     // A frame without ground truth is evaluated against an empty truth, but its
     // detections count as neither right nor false (FrameRecord::has_truth).
     static const FrameTruth kNoTruth;

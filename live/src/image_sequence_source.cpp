@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <regex>
 
-#include <opencv2/imgcodecs.hpp>
+#include "airground/perception/image_file.h"
 
 namespace airground::live {
 namespace fs = std::filesystem;
@@ -67,15 +67,16 @@ Result<std::optional<SourceFrame>> ImageSequenceSource::read() {
     if (next_ >= files_.size()) return std::optional<SourceFrame>();
     path = files_[next_];
   }
-  cv::Mat grey = cv::imread(path, cv::IMREAD_GRAYSCALE);
-  if (grey.empty()) {
+  // Not muted: the statistics thread may be writing to stderr meanwhile.
+  Result<vpImage<unsigned char>> grey = perception::readGreyImage(path, /*quiet_decoder=*/false);
+  if (!grey) {
     ++next_;  // a re-open goes on with the next image
-    return makeError("source '" + spec_ + "': cannot read image '" + path + "'");
+    return makeError("source '" + spec_ + "': " + grey.error().message);
   }
   SourceFrame frame;
   frame.stamp_s = fps_ > 0.0 ? static_cast<double>(next_) / fps_ : 0.0;
   ++next_;
-  toGreyImage(grey, frame.image);
+  frame.image = std::move(*grey);
   return std::optional<SourceFrame>(std::move(frame));
 }
 

@@ -1,65 +1,17 @@
 #include "detect_command.h"
 
-#include <fcntl.h>
-#include <unistd.h>
-
 #include <chrono>
-#include <fstream>
 #include <memory>
 
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 
 #include "airground/perception/camera_file.h"
+#include "airground/perception/image_file.h"
 #include "airground/perception/marker_detector_factory.h"
 #include "airground/perception/marker_pose.h"
 
 namespace airground::perception {
 namespace {
-
-// libpng prints its own diagnostics ("libpng error: Read Error") on stderr while OpenCV
-// decodes a corrupt PNG; our error is the one line, so fd 2 is muted for the decode.
-class MutedStderr {
-public:
-  MutedStderr() : saved_(::dup(STDERR_FILENO)) {
-    const int null = ::open("/dev/null", O_WRONLY);
-    if (null >= 0) {
-      ::dup2(null, STDERR_FILENO);
-      ::close(null);
-    }
-  }
-  ~MutedStderr() {
-    if (saved_ >= 0) {
-      ::dup2(saved_, STDERR_FILENO);
-      ::close(saved_);
-    }
-  }
-  MutedStderr(const MutedStderr&) = delete;
-  MutedStderr& operator=(const MutedStderr&) = delete;
-
-private:
-  int saved_;
-};
-
-// Reads a grey image; errors name the file and say what is wrong with it.
-Result<vpImage<unsigned char>> readGreyImage(const std::string& path) {
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) return makeError(path + ": cannot open image (missing or unreadable)");
-  if (in.tellg() == 0) return makeError(path + ": empty image file");
-  in.close();
-  cv::Mat mat;
-  try {
-    const MutedStderr mute;
-    mat = cv::imread(path, cv::IMREAD_GRAYSCALE);
-  } catch (const cv::Exception&) {
-    mat.release();
-  }
-  if (mat.empty()) return makeError(path + ": not a readable image (corrupt or unknown format)");
-  vpImage<unsigned char> I(static_cast<unsigned>(mat.rows), static_cast<unsigned>(mat.cols));
-  for (int r = 0; r < mat.rows; ++r)
-    std::copy(mat.ptr<unsigned char>(r), mat.ptr<unsigned char>(r) + mat.cols, I[r]);
-  return I;
-}
 
 nlohmann::json detectionJson(const MarkerDetection& d) {
   nlohmann::json j;

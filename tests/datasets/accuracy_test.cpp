@@ -12,6 +12,7 @@
 #include <random>
 
 #include "process_temp_dir.h"
+#include "visp_images.h"
 #include "airground/datasets/dataset_format.h"
 #include "airground/datasets/dataset_loader.h"
 #include "airground/datasets/detection_evaluation.h"
@@ -120,8 +121,8 @@ TEST(AccuracyStress, NoDetectorReadsAWrongId) {
 }
 
 TEST(AccuracyViSPBenchmark, AprilTagPosesMeetViSPsTolerances) {
-  const std::string dir = "/usr/share/visp-images-data/ViSP-images/AprilTag/benchmark/640x480";
-  if (!fs::exists(dir)) GTEST_SKIP() << "visp-images-data is not installed";
+  const std::string dir = airground::test::vispImagesPath("AprilTag/benchmark/640x480");
+  AIRGROUND_REQUIRE_VISP_IMAGES(dir);
   auto d = loadDataset(dir);
   ASSERT_TRUE(d.ok()) << d.error().message;
   EvaluationParams p;
@@ -149,8 +150,8 @@ TEST(AccuracyViSPBenchmark, AprilTagPosesMeetViSPsTolerances) {
 }
 
 TEST(AccuracyViSPBenchmark, AprilTagCornersWithinViSPsHalfPixel) {
-  const std::string dir = "/usr/share/visp-images-data/ViSP-images/AprilTag/benchmark/640x480";
-  if (!fs::exists(dir)) GTEST_SKIP() << "visp-images-data is not installed";
+  const std::string dir = airground::test::vispImagesPath("AprilTag/benchmark/640x480");
+  AIRGROUND_REQUIRE_VISP_IMAGES(dir);
   auto d = loadDataset(dir);
   ASSERT_TRUE(d.ok());
   EvaluationParams p;

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "process_temp_dir.h"
+#include "visp_images.h"
 #include "airground/datasets/dataset_format.h"
 #include "airground/datasets/dataset_loader.h"
 #include "airground/datasets/synthetic_frames.h"
@@ -191,8 +192,8 @@ TEST(DatasetFormat, UnknownDictionaryInAGroundTruthLineSkipsThatFrame) {
 }
 
 TEST(DatasetLoader, ReadsTheViSPAprilTagBenchmark) {
-  const std::string dir = "/usr/share/visp-images-data/ViSP-images/AprilTag/benchmark/640x480";
-  if (!fs::exists(dir)) GTEST_SKIP() << "visp-images-data is not installed";
+  const std::string dir = airground::test::vispImagesPath("AprilTag/benchmark/640x480");
+  AIRGROUND_REQUIRE_VISP_IMAGES(dir);
   auto d = loadDataset(dir);
   ASSERT_TRUE(d.ok()) << d.error().message;
   EXPECT_EQ(d->info.layout, "visp-apriltag-benchmark");

@@ -71,7 +71,7 @@ TEST(DetectionEvaluation, UnreadableImageIsSkippedAndTheRestEvaluated) {
   auto r = evaluateDetectors(*d, p);
   ASSERT_TRUE(r.ok());
   ASSERT_EQ(r->skipped.size(), 1u);
-  EXPECT_NE(r->skipped[0].find("000001.png: unreadable image"), std::string::npos) << r->skipped[0];
+  EXPECT_NE(r->skipped[0].find("000001.png: not a readable image"), std::string::npos) << r->skipped[0];
   EXPECT_EQ(overall(*r, "opencv").latency_ms.n, 2u);
 }
 

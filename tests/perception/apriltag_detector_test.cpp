@@ -19,19 +19,13 @@
 #include <visp3/io/vpImageIo.h>
 
 #include "airground/perception/marker_pose.h"
+#include "visp_images.h"
 
 namespace airground::perception {
 namespace {
 
-std::string dataPath(const std::string& relative) {
-  const std::string root = vpIoTools::getViSPImagesDataPath();
-  if (root.empty()) return {};
-  const std::string path = vpIoTools::createFilePath(root, relative);
-  return vpIoTools::checkFilename(path) ? path : std::string();
-}
-
-#define REQUIRE_VISP_DATA(path)                                                   \
-  if ((path).empty()) GTEST_SKIP() << "visp-images-data is not installed";
+using airground::test::vispImagesPath;
+#define REQUIRE_VISP_DATA(path) AIRGROUND_REQUIRE_VISP_IMAGES(path)
 
 // ViSP's order is ours reversed (BL, BR, TR, TL).
 const vpImagePoint& vispCorner(const MarkerDetection& d, size_t k) { return d.corners[3 - k]; }
@@ -46,14 +40,14 @@ TEST(AprilTagFamily, AcceptsViSPAndOpenCvSpellings) {
 }
 
 TEST(AprilTagMarkerDetector, RealImageMatchesViSPsRegressionGroundTruth) {
-  const std::string image_path = dataPath("AprilTag/AprilTag.pgm");
+  const std::string image_path = vispImagesPath("AprilTag/AprilTag.pgm");
   REQUIRE_VISP_DATA(image_path);
   vpImage<unsigned char> I;
   vpImageIo::read(I, image_path);
 
   std::map<int, std::array<vpImagePoint, 4>> corners_truth;
   {
-    std::ifstream file(dataPath("AprilTag/ground_truth_detection.txt"));
+    std::ifstream file(vispImagesPath("AprilTag/ground_truth_detection.txt"));
     std::string message;
     double v[4], u[4];
     while (file >> message >> v[0] >> u[0] >> v[1] >> u[1] >> v[2] >> u[2] >> v[3] >> u[3]) {
@@ -63,7 +57,7 @@ TEST(AprilTagMarkerDetector, RealImageMatchesViSPsRegressionGroundTruth) {
   }
   std::map<int, vpPoseVector> poses_truth;
   {
-    std::ifstream file(dataPath("AprilTag/ground_truth_pose.txt"));
+    std::ifstream file(vispImagesPath("AprilTag/ground_truth_pose.txt"));
     std::string message;
     double p[6];
     while (file >> message >> p[0] >> p[1] >> p[2] >> p[3] >> p[4] >> p[5]) {
@@ -106,19 +100,19 @@ class AprilTagBenchmark : public ::testing::TestWithParam<BenchmarkFamily> {};
 TEST_P(AprilTagBenchmark, RenderedTagsMeetViSPsPoseAndCornerTolerances) {
   const BenchmarkFamily& f = GetParam();
   const std::string dir = "AprilTag/benchmark/640x480/";
-  const std::string image_path = dataPath(dir + f.file_stem + "_640x480.png");
+  const std::string image_path = vispImagesPath(dir + f.file_stem + "_640x480.png");
   REQUIRE_VISP_DATA(image_path);
   vpImage<unsigned char> I;
   vpImageIo::read(I, image_path);
 
   std::map<int, vpHomogeneousMatrix> poses_truth;
   for (int id = 0; id < 5; ++id) {
-    std::ifstream file(dataPath(dir + "cMo_" + std::to_string(id) + ".txt"));
+    std::ifstream file(vispImagesPath(dir + "cMo_" + std::to_string(id) + ".txt"));
     poses_truth[id].load(file);
   }
   std::map<int, std::array<vpImagePoint, 4>> corners_truth;
   {
-    std::ifstream file(dataPath(dir + "corners_" + f.file_stem + ".txt"));
+    std::ifstream file(vispImagesPath(dir + "corners_" + f.file_stem + ".txt"));
     int id = 0;
     double x[4], y[4];
     while (file >> id >> x[0] >> y[0] >> x[1] >> y[1] >> x[2] >> y[2] >> x[3] >> y[3]) {
