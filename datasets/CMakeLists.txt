@@ -3,6 +3,7 @@
 add_library(airground_datasets
   src/scene.cpp
   src/floor_texture.cpp
+  src/floor_pass.cpp
   src/scene_renderer.cpp
   src/marker_cells.cpp
   src/synthetic_frames.cpp

@@ -244,19 +244,46 @@ FloorTexture::FloorTexture(const Scene& scene) {
     }
   }
 
-  cv::Mat level0;
-  tex.convertTo(level0, CV_8U);  // rounds and saturates
-  levels_.push_back(level0);
+  std::vector<cv::Mat> levels;
+  levels.emplace_back();
+  tex.convertTo(levels.back(), CV_8U);  // rounds and saturates
   for (int l = 1; l < n_levels; ++l) {
     cv::Mat down;
-    cv::resize(levels_.back(), down, cv::Size(levels_.back().cols / 2, levels_.back().rows / 2),
+    cv::resize(levels.back(), down, cv::Size(levels.back().cols / 2, levels.back().rows / 2),
                0, 0, cv::INTER_AREA);
-    levels_.push_back(down);
+    levels.push_back(down);
   }
-  for (std::size_t l = 0; l < levels_.size(); ++l)
-    view_.push_back({levels_[l].ptr<unsigned char>(), static_cast<int>(levels_[l].step[0]),
-                     levels_[l].cols, levels_[l].rows, 1.0f / static_cast<float>(1 << l)});
-  top_level_ = static_cast<float>(levels_.size() - 1);
+  // Pair rows one cache line longer than their texels: the levels' widths are multiples of
+  // a power of two, and rows a power of two apart would share the same few cache sets.
+  auto pairStep = [](const cv::Mat& L) { return 2 * L.cols + 64; };
+  std::size_t total = 0, pair_total = 0;
+  for (const cv::Mat& l : levels) {
+    total += l.total();
+    pair_total += static_cast<std::size_t>(pairStep(l)) * l.rows;
+  }
+  storage_.resize(total);
+  pair_storage_.assign(pair_total, 0);
+  std::size_t offset = 0, pair_offset = 0;
+  for (std::size_t l = 0; l < levels.size(); ++l) {
+    const cv::Mat& L = levels[l];
+    const int pair_step = pairStep(L);
+    unsigned char* data = storage_.data() + offset;
+    unsigned char* pairs = pair_storage_.data() + pair_offset;
+    L.copyTo(cv::Mat(L.rows, L.cols, CV_8U, data));
+    for (int r = 0; r + 1 < L.rows; ++r) {
+      const unsigned char* a = L.ptr<unsigned char>(r);
+      const unsigned char* b = L.ptr<unsigned char>(r + 1);
+      unsigned char* p = pairs + std::size_t(r) * pair_step;
+      for (int c = 0; c < L.cols; ++c) {
+        p[2 * c] = a[c];
+        p[2 * c + 1] = b[c];
+      }
+    }
+    view_.push_back({data, L.cols, L.cols, L.rows, 1.0f / static_cast<float>(1 << l), pairs, pair_step});
+    offset += L.total();
+    pair_offset += static_cast<std::size_t>(pair_step) * L.rows;
+  }
+  top_level_ = static_cast<float>(view_.size() - 1);
 }
 
 float FloorTexture::shadowFactor(double x, double y) const {

@@ -30,6 +30,11 @@ inline float fastLog2(float x) {
 class FloorTexture {
 public:
   explicit FloorTexture(const Scene& scene);
+  // The level views point into storage_: movable (a vector keeps its buffer), not copyable.
+  FloorTexture(const FloorTexture&) = delete;
+  FloorTexture& operator=(const FloorTexture&) = delete;
+  FloorTexture(FloorTexture&&) = default;
+  FloorTexture& operator=(FloorTexture&&) = default;
 
   /// Grey at floor point (x, y) of I, filtered over about footprint_m metres; level_bias is
   /// added to the mip level (see RenderParams::mip_bias).
@@ -67,12 +72,21 @@ public:
   double originY() const { return y0_; }
   double texelM() const { return texel_; }
 
-private:
+  /// One mip level: rows×cols grey texels, row-major with `step` bytes per row. Also as row
+  /// pairs, for one 32-bit load per bilinear tap: byte 2c of pair row r is texel (r, c) and
+  /// byte 2c + 1 texel (r + 1, c); rows − 1 pair rows, pair_step ≥ 2·cols bytes apart.
   struct Level {
     const unsigned char* data;
     int step, cols, rows;
     float scale;  // level texels per level-0 texel
+    const unsigned char* pairs;
+    int pair_step;
   };
+  const Level& level(int l) const { return view_[l]; }
+  float topLevel() const { return top_level_; }
+  float outsideGrey() const { return outside_; }
+
+private:
 
   float bilinear(int level, float tx, float ty) const {
     const Level& L = view_[level];
@@ -92,7 +106,8 @@ private:
   }
   float bilinearAtBorder(const Level& L, int c, int r, float fu, float fv) const;
 
-  std::vector<cv::Mat> levels_;  // CV_8U, level 0 at texel_ metres per texel
+  std::vector<unsigned char> storage_;  // every level, level 0 (texel_ m per texel) first
+  std::vector<unsigned char> pair_storage_;  // the same as row pairs
   std::vector<Level> view_;
   float top_level_ = 0.0f;
   cv::Mat shadow_;               // CV_32F shadow factor on a coarse grid, empty if none

@@ -10,6 +10,8 @@
 #include <visp3/core/vpThetaUVector.h>
 #include <visp3/core/vpTranslationVector.h>
 
+#include "camera_rays.h"
+#include "floor_pass.h"
 #include "floor_texture.h"
 
 namespace airground::datasets {
@@ -51,42 +53,6 @@ void pixelToRay(const vpCameraParameters& cam, double u, double v, double& x, do
 
 namespace {
 
-/// The rays of every pixel of one camera, computed once.
-struct CameraRays {
-  double px = 0, py = 0, u0 = 0, v0 = 0, kud = 0;
-  int model = -1;
-  unsigned width = 0, height = 0;
-  std::vector<float> x, y;    // undistorted normalised coordinates per pixel
-  std::vector<float> jx, jy;  // |dx/du|, |dy/dv|: the pixel's size in normalised units
-
-  bool matches(const vpCameraParameters& cam, unsigned w, unsigned h) const {
-    return w == width && h == height && cam.get_px() == px && cam.get_py() == py &&
-           cam.get_u0() == u0 && cam.get_v0() == v0 && cam.get_kud() == kud &&
-           static_cast<int>(cam.get_projModel()) == model;
-  }
-
-  CameraRays(const vpCameraParameters& cam, unsigned w, unsigned h)
-      : px(cam.get_px()), py(cam.get_py()), u0(cam.get_u0()), v0(cam.get_v0()),
-        kud(cam.get_kud()), model(static_cast<int>(cam.get_projModel())), width(w), height(h) {
-    x.resize(w * h);
-    y.resize(w * h);
-    jx.resize(w * h);
-    jy.resize(w * h);
-    for (unsigned r = 0; r < h; ++r)
-      for (unsigned c = 0; c < w; ++c) {
-        double xx, yy, xr, yr, xd, yd;
-        pixelToRay(cam, c, r, xx, yy);
-        pixelToRay(cam, c + 0.5, r, xr, yr);
-        pixelToRay(cam, c, r + 0.5, xd, yd);
-        const std::size_t i = r * w + c;
-        x[i] = static_cast<float>(xx);
-        y[i] = static_cast<float>(yy);
-        jx[i] = static_cast<float>(2.0 * std::hypot(xr - xx, yr - yy));
-        jy[i] = static_cast<float>(2.0 * std::hypot(xd - xx, yd - yy));
-      }
-  }
-};
-
 struct Plane {
   cv::Vec3d n;  // outward normal
   double c;     // inside: n·p ≤ c
@@ -97,6 +63,10 @@ struct Prism {
   std::vector<Plane> planes;  // [0] top, [1] bottom, then the sides
   std::vector<cv::Point3d> vertices;
   std::vector<float> shade;   // grey of the face of each plane
+  double z_bottom = 0.0, z_top = 0.0;
+  cv::Point2d centre;         // of the footprint's vertices (inside it: it is convex)
+  double inner_radius = 0.0;  // the footprint holds the disc of this radius about centre
+  double outer_radius = 0.0;  // and lies in the disc of this one
 };
 
 Prism makePrism(const Obstacle& o, const Light& light) {
@@ -122,6 +92,13 @@ Prism makePrism(const Obstacle& o, const Light& light) {
     p.vertices.emplace_back(a.x, a.y, o.z_bottom);
     p.vertices.emplace_back(a.x, a.y, o.z_top);
   }
+  p.z_bottom = o.z_bottom;
+  p.z_top = o.z_top;
+  for (const cv::Point2d& v : o.footprint) p.centre += v / static_cast<double>(n);
+  p.inner_radius = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 2; i < p.planes.size(); ++i)
+    p.inner_radius = std::min(p.inner_radius, p.planes[i].c - p.planes[i].n.dot(cv::Vec3d(p.centre.x, p.centre.y, 0.0)));
+  for (const cv::Point2d& v : o.footprint) p.outer_radius = std::max(p.outer_radius, cv::norm(v - p.centre));
   return p;
 }
 
@@ -147,6 +124,82 @@ double intersect(const Prism& p, const cv::Vec3d& o, const cv::Vec3d& d, int& fa
     if (t_in > t_out) return std::numeric_limits<double>::infinity();
   }
   return face < 0 ? std::numeric_limits<double>::infinity() : t_in;
+}
+
+/// intersect() with two exact shortcuts first: a ray that misses the prism's bounding
+/// cylinder misses it, and a ray from above that crosses the top inside the footprint's
+/// inscribed disc enters through the top face.
+double hit(const Prism& p, const cv::Vec3d& o, const cv::Vec3d& d, int& face) {
+  if (std::abs(d[2]) < 1e-12) return intersect(p, o, d, face);
+  const double ta = (p.z_bottom - o[2]) / d[2], tb = (p.z_top - o[2]) / d[2];
+  const double t_hi = std::max(ta, tb), t_lo = std::max(0.0, std::min(ta, tb));
+  if (t_hi < 0.0) {
+    face = -1;
+    return std::numeric_limits<double>::infinity();  // the prism's heights are behind
+  }
+  // The ray between the two heights, on the floor plane, against the bounding disc.
+  const cv::Point2d a(o[0] + t_lo * d[0] - p.centre.x, o[1] + t_lo * d[1] - p.centre.y);
+  const cv::Point2d b(o[0] + t_hi * d[0] - p.centre.x, o[1] + t_hi * d[1] - p.centre.y);
+  const cv::Point2d ab = b - a;
+  const double len2 = ab.dot(ab);
+  const double s = len2 > 0.0 ? std::clamp(-a.dot(ab) / len2, 0.0, 1.0) : 0.0;
+  const cv::Point2d closest = a + s * ab;
+  const double margin = 1e-9;
+  if (closest.dot(closest) > (p.outer_radius + margin) * (p.outer_radius + margin)) {
+    face = -1;
+    return std::numeric_limits<double>::infinity();
+  }
+  if (o[2] > p.z_top && d[2] < 0.0) {
+    const cv::Point2d top(o[0] + tb * d[0] - p.centre.x, o[1] + tb * d[1] - p.centre.y);
+    const double r = p.inner_radius - margin;
+    if (r > 0.0 && top.dot(top) < r * r) {
+      face = 0;
+      return tb;
+    }
+  }
+  return intersect(p, o, d, face);
+}
+
+/// Pixels [u_min, u_max] × [v_min, v_max] of the image (inclusive).
+struct PixelBox {
+  int u_min, v_min, u_max, v_max;
+  bool empty() const { return u_min > u_max || v_min > v_max; }
+  bool contains(int u, int v) const { return u >= u_min && u <= u_max && v >= v_min && v <= v_max; }
+};
+
+/// The image box of the part of a prism in front of the camera (iRc^T = Rt, centre C): the
+/// projections of that part's vertices (the prism's vertices in front of the near plane and
+/// its edges' crossings of it), grown for the lens distortion, clipped to the image.
+PixelBox imageBox(const Prism& p, const cv::Matx33d& Rt, const cv::Vec3d& C, const CameraRays& rays) {
+  constexpr double kNear = 1e-3;  // metres in front of the camera
+  const int w = static_cast<int>(rays.width), h = static_cast<int>(rays.height);
+  std::vector<cv::Vec3d> pc;
+  for (const cv::Point3d& X : p.vertices) pc.push_back(Rt * (cv::Vec3d(X.x, X.y, X.z) - C));
+  double u_min = std::numeric_limits<double>::infinity(), v_min = u_min, u_max = -u_min, v_max = -u_min;
+  auto add = [&](const cv::Vec3d& q) {
+    const double u = rays.u0 + rays.px * q[0] / q[2], v = rays.v0 + rays.py * q[1] / q[2];
+    u_min = std::min(u_min, u), u_max = std::max(u_max, u);
+    v_min = std::min(v_min, v), v_max = std::max(v_max, v);
+  };
+  auto edge = [&](const cv::Vec3d& a, const cv::Vec3d& b) {
+    if ((a[2] - kNear) * (b[2] - kNear) < 0.0) add(a + (b - a) * ((kNear - a[2]) / (b[2] - a[2])));
+  };
+  // vertices holds (bottom, top) per footprint corner: vertical edges, bottom and top rings.
+  const std::size_t n = pc.size() / 2;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t next = (k + 1) % n;
+    for (std::size_t level = 0; level < 2; ++level) {
+      if (pc[2 * k + level][2] >= kNear) add(pc[2 * k + level]);
+      edge(pc[2 * k + level], pc[2 * next + level]);
+    }
+    edge(pc[2 * k], pc[2 * k + 1]);
+  }
+  if (!(u_min <= u_max)) return {0, 0, -1, -1};  // wholly behind the camera
+  // Distortion bends the box: grow it with the largest radial displacement.
+  const double pad = 2.0 + std::ceil(std::abs(rays.kud) * (w + h));
+  auto clip = [](double value, int hi) { return static_cast<int>(std::clamp(value, -1.0, static_cast<double>(hi))); };
+  return {std::max(0, clip(std::floor(u_min - pad), w)), std::max(0, clip(std::floor(v_min - pad), h)),
+          std::min(w - 1, clip(std::ceil(u_max + pad), w)), std::min(h - 1, clip(std::ceil(v_max + pad), h))};
 }
 
 struct Pose {
@@ -190,11 +243,16 @@ struct SceneRenderer::Impl {
   RenderParams params;
   FloorTexture texture;
   std::vector<Prism> prisms;
+  std::vector<double> marker_cos, marker_sin;  // of each marker's yaw
   mutable std::mutex rays_mutex;
   mutable std::shared_ptr<const CameraRays> rays;
 
   Impl(Scene s, RenderParams p) : scene(std::move(s)), params(p), texture(scene) {
     for (const Obstacle& o : scene.obstacles) prisms.push_back(makePrism(o, scene.light));
+    for (const SceneMarker& m : scene.markers) {
+      marker_cos.push_back(std::cos(m.yaw));
+      marker_sin.push_back(std::sin(m.yaw));
+    }
   }
 
   std::shared_ptr<const CameraRays> raysFor(const vpCameraParameters& cam, unsigned w,
@@ -224,133 +282,39 @@ void SceneRenderer::Impl::renderPose(const Pose& pose, const CameraRays& rays, d
   const unsigned w = rays.width, h = rays.height;
   const cv::Matx33d& R = pose.R;
   const cv::Vec3d& C = pose.C;
-  const double u0 = rays.u0, v0 = rays.v0;
-  const float outside = static_cast<float>(scene.floor.outside_grey);
-  const float bias = static_cast<float>(params.mip_bias);
-  const double inv_texel = 1.0 / texture.texelM();
   if (C[2] <= 0.0) {
-    acc.setTo(outside);  // below the floor: nothing to see
+    acc.setTo(texture.outsideGrey());  // below the floor: nothing to see
     return;
   }
-  // Per-frame constants in float: texture coordinates are relative to the camera centre,
-  // in texels, so float keeps ~1e-4 texel precision over the view.
-  const float r00 = static_cast<float>(R(0, 0)), r01 = static_cast<float>(R(0, 1)), r02 = static_cast<float>(R(0, 2));
-  const float r10 = static_cast<float>(R(1, 0)), r11 = static_cast<float>(R(1, 1)), r12 = static_cast<float>(R(1, 2));
-  const float r20 = static_cast<float>(R(2, 0)), r21 = static_cast<float>(R(2, 1)), r22 = static_cast<float>(R(2, 2));
-  const double cx = (C[0] - texture.originX()) * inv_texel, cy = (C[1] - texture.originY()) * inv_texel;
-  const float h_texels = static_cast<float>(C[2] * inv_texel);  // height above the floor
-  const float cxf = static_cast<float>(cx), cyf = static_cast<float>(cy);
-  const int ss = std::max(1, params.supersampling);
-  const float inv_ss = 1.0f / static_cast<float>(ss), inv_ss2 = inv_ss * inv_ss;
-  // The mip level varies slowly across the image: compute it every kLevelStep pixels of a
-  // row (from the ray–plane Jacobian) and interpolate between.
-  constexpr unsigned kLevelStep = 8;
-  std::vector<float> knots(w / kLevelStep + 2);
-  const float sub_level = -fastLog2(static_cast<float>(ss));  // each sub-sample: 1/ss footprint
-  for (unsigned r = 0; r < h; ++r) {
-    float* out = acc.ptr<float>(r);
-    const float* xs = rays.x.data() + r * w;
-    const float* ys = rays.y.data() + r * w;
-    const float* jxs = rays.jx.data() + r * w;
-    const float* jys = rays.jy.data() + r * w;
-    auto levelAt = [&](unsigned c) {
-      const float x = xs[c], y = ys[c];
-      const float dx = r00 * x + r01 * y + r02, dy = r10 * x + r11 * y + r12;
-      const float dz = r20 * x + r21 * y + r22;
-      if (dz >= -1e-6f) return 0.0f;
-      const float inv_dz = 1.0f / dz;
-      const float ti = -h_texels * inv_dz;  // ray length to the floor, in texels
-      // Derivatives of the floor point along the ray's x and y, times the pixel's size in
-      // normalised coordinates: the pixel's footprint on the floor.
-      const float kx = r20 * inv_dz, ky = r21 * inv_dz;
-      const float ax = r00 - kx * dx, ay = r10 - kx * dy, az = r20 - kx * dz;
-      const float bx = r01 - ky * dx, by = r11 - ky * dy, bz = r21 - ky * dz;
-      const float sa = ti * jxs[c], sb = ti * jys[c];
-      const float fa = sa * sa * (ax * ax + ay * ay + az * az);
-      const float fb = sb * sb * (bx * bx + by * by + bz * bz);
-      return texture.levelFor(std::max(fa, fb), bias);
-    };
-    for (unsigned k = 0; k < knots.size(); ++k) knots[k] = levelAt(std::min(k * kLevelStep, w - 1));
-    for (unsigned c = 0; c < w; ++c) {
-      const float x = xs[c], y = ys[c];
-      // Ray direction in I and its intersection with the floor z = 0.
-      const float dx = r00 * x + r01 * y + r02;
-      const float dy = r10 * x + r11 * y + r12;
-      const float dz = r20 * x + r21 * y + r22;
-      if (dz >= -1e-6f) {
-        out[c] = outside;  // the ray misses the floor
-        continue;
-      }
-      const float ti = -h_texels / dz;
-      const unsigned k = c / kLevelStep;
-      const float f = static_cast<float>(c - k * kLevelStep) / static_cast<float>(kLevelStep);
-      const float level = knots[k] + (knots[k + 1] - knots[k]) * f;
-      const float tx = cxf + ti * dx, ty = cyf + ti * dy;
-      if (ss == 1) {
-        out[c] = texture.sampleAtLevel(tx, ty, level);
-        continue;
-      }
-      // n×n sub-pixel samples, each filtered over its own (n× smaller) footprint; the
-      // sub-pixel offsets follow the local ray Jacobian (neighbouring rays).
-      const unsigned cr = c + 1 < w ? c + 1 : c - 1;
-      const float sgn = c + 1 < w ? 1.0f : -1.0f;
-      const unsigned rr = r + 1 < h ? r + 1 : r - 1;
-      const float sgv = r + 1 < h ? 1.0f : -1.0f;
-      const float* xs2 = rays.x.data() + rr * w;
-      const float* ys2 = rays.y.data() + rr * w;
-      const float xu = (xs[cr] - x) * sgn, yu = (ys[cr] - y) * sgn;
-      const float xv = (xs2[c] - x) * sgv, yv = (ys2[c] - y) * sgv;
-      float sum = 0.0f;
-      for (int i = 0; i < ss; ++i)
-        for (int j = 0; j < ss; ++j) {
-          const float ou = (static_cast<float>(j) + 0.5f) * inv_ss - 0.5f;
-          const float ov = (static_cast<float>(i) + 0.5f) * inv_ss - 0.5f;
-          const float sx = x + ou * xu + ov * xv, sy = y + ou * yu + ov * yv;
-          const float sdx = r00 * sx + r01 * sy + r02, sdy = r10 * sx + r11 * sy + r12;
-          const float sdz = r20 * sx + r21 * sy + r22;
-          const float st = -h_texels / sdz;
-          sum += texture.sampleAtLevel(cxf + st * sdx, cyf + st * sdy, level + sub_level);
-        }
-      out[c] = sum * inv_ss2;
-    }
-  }
+  const FloorPass floor(texture, rays, R, C, params.supersampling, static_cast<float>(params.mip_bias));
+  floor.render(acc, params.vectorised);
   if (prisms.empty()) return;
 
-  // Obstacles: ray-cast n×n rays per pixel inside each prism's image bounding box.
+  // Obstacles: ray-cast n×n rays per pixel inside the image box of each prism in view,
+  // against the prisms whose box holds the pixel.
   const cv::Matx33d Rt = R.t();
-  int u_min = static_cast<int>(w), u_max = -1, v_min = static_cast<int>(h), v_max = -1;
-  for (const Prism& p : prisms) {
-    bool behind = false;
-    for (const cv::Point3d& X : p.vertices) {
-      const cv::Vec3d pc = Rt * (cv::Vec3d(X.x, X.y, X.z) - C);
-      if (pc[2] < 1e-3) {
-        behind = true;
-        break;
-      }
-      const double u = u0 + rays.px * pc[0] / pc[2], v = v0 + rays.py * pc[1] / pc[2];
-      u_min = std::min(u_min, static_cast<int>(std::floor(u)));
-      u_max = std::max(u_max, static_cast<int>(std::ceil(u)));
-      v_min = std::min(v_min, static_cast<int>(std::floor(v)));
-      v_max = std::max(v_max, static_cast<int>(std::ceil(v)));
-    }
-    if (behind) {
-      u_min = v_min = 0;
-      u_max = static_cast<int>(w) - 1;
-      v_max = static_cast<int>(h) - 1;
-      break;
-    }
+  std::vector<std::size_t> in_view;
+  std::vector<PixelBox> boxes;
+  PixelBox all{static_cast<int>(w), static_cast<int>(h), -1, -1};
+  for (std::size_t k = 0; k < prisms.size(); ++k) {
+    const PixelBox box = imageBox(prisms[k], Rt, C, rays);
+    if (box.empty()) continue;
+    in_view.push_back(k);
+    boxes.push_back(box);
+    all = {std::min(all.u_min, box.u_min), std::min(all.v_min, box.v_min),
+           std::max(all.u_max, box.u_max), std::max(all.v_max, box.v_max)};
   }
-  // Distortion bends the box: grow it with the largest radial displacement.
-  const int pad = 2 + static_cast<int>(std::ceil(std::abs(rays.kud) * (w + h)));
-  u_min = std::max(0, u_min - pad);
-  v_min = std::max(0, v_min - pad);
-  u_max = std::min(static_cast<int>(w) - 1, u_max + pad);
-  v_max = std::min(static_cast<int>(h) - 1, v_max + pad);
+  if (in_view.empty()) return;
+  std::vector<const Prism*> here;  // the prisms whose box holds the current pixel
   const int ss_obstacle = std::max(1, params.obstacle_supersampling);
-  for (int r = v_min; r <= v_max; ++r) {
+  for (int r = all.v_min; r <= all.v_max; ++r) {
     float* out = acc.ptr<float>(r);
-    for (int c = u_min; c <= u_max; ++c) {
-      const std::size_t i = r * w + c;
+    for (int c = all.u_min; c <= all.u_max; ++c) {
+      here.clear();
+      for (std::size_t k = 0; k < in_view.size(); ++k)
+        if (boxes[k].contains(c, r)) here.push_back(&prisms[in_view[k]]);
+      if (here.empty()) continue;
+      const std::size_t i = static_cast<std::size_t>(r) * w + c;
       // Neighbour rays give the sub-pixel ray offsets (locally linear camera model).
       const std::size_t ir = c + 1 < static_cast<int>(w) ? i + 1 : i - 1;
       const std::size_t id = r + 1 < static_cast<int>(h) ? i + w : i - w;
@@ -367,12 +331,12 @@ void SceneRenderer::Impl::renderPose(const Pose& pose, const CameraRays& rays, d
           const cv::Vec3d d = R * dc;
           double best = std::numeric_limits<double>::infinity();
           float shade = 0.0f;
-          for (const Prism& p : prisms) {
+          for (const Prism* p : here) {
             int face;
-            const double t = intersect(p, C, d, face);
+            const double t = hit(*p, C, d, face);
             if (t < best) {
               best = t;
-              shade = p.shade[face];
+              shade = p->shade[face];
             }
           }
           if (std::isfinite(best)) {
@@ -390,8 +354,9 @@ void SceneRenderer::Impl::renderPose(const Pose& pose, const CameraRays& rays, d
         for (std::size_t m = 0; m < scene.markers.size(); ++m) {
           const SceneMarker& mk = scene.markers[m];
           const double ex = X - mk.x, ey = Y - mk.y;
-          const double xm = std::cos(mk.yaw) * ex + std::sin(mk.yaw) * ey;
-          const double ym = -std::sin(mk.yaw) * ex + std::cos(mk.yaw) * ey;
+          const double cs = marker_cos[m], sn = marker_sin[m];
+          const double xm = cs * ex + sn * ey;
+          const double ym = -sn * ex + cs * ey;
           if (std::abs(xm) <= 0.5 * mk.side_m && std::abs(ym) <= 0.5 * mk.side_m)
             occluded_px[m] += weight * hits / n;
         }
@@ -490,6 +455,8 @@ SceneRenderer::SceneRenderer(SceneRenderer&&) noexcept = default;
 SceneRenderer& SceneRenderer::operator=(SceneRenderer&&) noexcept = default;
 
 const Scene& SceneRenderer::scene() const { return impl_->scene; }
+
+bool SceneRenderer::vectorisedFloorAvailable() { return FloorPass::vectorisedAvailable(); }
 
 FrameTruth SceneRenderer::truth(const vpHomogeneousMatrix& iTc, const vpCameraParameters& cam,
                                 unsigned width, unsigned height, const Optics& optics) const {

@@ -191,6 +191,40 @@ TEST(SceneRenderer, RenderingIsDeterministicForASeed) {
   EXPECT_FALSE(sameImage(a.image, c.image));
 }
 
+TEST(SceneRenderer, VectorisedFloorPassRendersTheReferenceImage) {
+  if (!SceneRenderer::vectorisedFloorAvailable()) GTEST_SKIP() << "this CPU has no AVX2";
+  int frames = 0;
+  for (Preset preset : {Preset::Paper, Preset::Stress}) {
+    auto gen = SyntheticFrameGenerator::create(presetParams(preset), 19);
+    ASSERT_TRUE(gen.ok());
+    for (std::uint64_t k = 0; k < 4; ++k) {
+      const SyntheticFrame f = gen->frame(k);
+      for (int supersampling : {1, 2}) {
+        RenderParams reference = f.render_params, vectorised = f.render_params;
+        reference.supersampling = vectorised.supersampling = supersampling;
+        reference.vectorised = false;
+        vectorised.vectorised = true;
+        const RenderedFrame a = SceneRenderer(f.scene, reference).render(f.iTc, f.cam, f.width, f.height, f.optics);
+        const RenderedFrame b = SceneRenderer(f.scene, vectorised).render(f.iTc, f.cam, f.width, f.height, f.optics);
+        ASSERT_EQ(a.image.getSize(), b.image.getSize());
+        // The same float operations in the same order: equal up to a rounding at the 8-bit
+        // quantisation, in a few pixels at most.
+        int differing = 0, worst = 0;
+        for (unsigned i = 0; i < a.image.getSize(); ++i) {
+          const int d = std::abs(static_cast<int>(a.image.bitmap[i]) - static_cast<int>(b.image.bitmap[i]));
+          differing += d != 0;
+          worst = std::max(worst, d);
+        }
+        EXPECT_LE(worst, 1) << presetName(preset) << " frame " << k << " ss " << supersampling;
+        EXPECT_LE(differing, static_cast<int>(a.image.getSize() / 1000))
+            << presetName(preset) << " frame " << k << " ss " << supersampling;
+        ++frames;
+      }
+    }
+  }
+  EXPECT_EQ(frames, 16);
+}
+
 TEST(SceneRenderer, NoiseHasTheRequestedStandardDeviation) {
   Scene s = oneMarkerScene();
   s.markers.clear();

@@ -57,6 +57,9 @@ struct RenderParams {
   /// fast path (the simulated camera); 2 gives edges within a few hundredths of a pixel of
   /// the projection also on oblique views (datasets).
   int supersampling = 1;
+  /// The floor pass's AVX2 path on CPUs that have it; false: the scalar reference (the same
+  /// image, within rounding).
+  bool vectorised = true;
   int max_motion_samples = 24;     ///< cap on the poses averaged for motion blur
   double motion_samples_per_px = 2.0;  ///< poses per pixel of image motion
   int obstacle_supersampling = 2;  ///< n×n rays per pixel on obstacles
@@ -91,6 +94,9 @@ public:
                    unsigned width, unsigned height, const Optics& optics = {}) const;
 
   const Scene& scene() const;
+
+  /// Whether this CPU runs the floor pass's vectorised (AVX2) path (RenderParams::vectorised).
+  static bool vectorisedFloorAvailable();
 
 private:
   struct Impl;

@@ -1,0 +1,245 @@
+#include "floor_pass.h"
+
+#include <algorithm>
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define AIRGROUND_FLOOR_AVX2 1
+#include <immintrin.h>
+#endif
+
+namespace airground::datasets {
+
+FloorPass::FloorPass(const FloorTexture& texture, const CameraRays& rays, const cv::Matx33d& R,
+                     const cv::Vec3d& C, int supersampling, float mip_bias)
+    : texture_(texture), rays_(rays) {
+  // Per-pose constants in float: texture coordinates are relative to the camera centre, in
+  // texels, so float keeps ~1e-4 texel precision over the view.
+  r00_ = static_cast<float>(R(0, 0)), r01_ = static_cast<float>(R(0, 1)), r02_ = static_cast<float>(R(0, 2));
+  r10_ = static_cast<float>(R(1, 0)), r11_ = static_cast<float>(R(1, 1)), r12_ = static_cast<float>(R(1, 2));
+  r20_ = static_cast<float>(R(2, 0)), r21_ = static_cast<float>(R(2, 1)), r22_ = static_cast<float>(R(2, 2));
+  const double inv_texel = 1.0 / texture.texelM();
+  cx_ = static_cast<float>((C[0] - texture.originX()) * inv_texel);
+  cy_ = static_cast<float>((C[1] - texture.originY()) * inv_texel);
+  h_texels_ = static_cast<float>(C[2] * inv_texel);
+  ss_ = std::max(1, supersampling);
+  inv_ss_ = 1.0f / static_cast<float>(ss_);
+  inv_ss2_ = inv_ss_ * inv_ss_;
+  sub_level_ = -fastLog2(static_cast<float>(ss_));  // each sub-sample: 1/ss footprint
+  bias_ = mip_bias;
+  outside_ = texture.outsideGrey();
+  const FloorTexture::Level& finest = texture.level(0);  // the vector taps index it with int32
+  indexable_ = static_cast<double>(finest.pair_step) * finest.rows < 2147483647.0;
+}
+
+float FloorPass::levelAt(unsigned r, unsigned c) const {
+  const std::size_t i = static_cast<std::size_t>(r) * rays_.width + c;
+  const float x = rays_.x[i], y = rays_.y[i];
+  const float dx = r00_ * x + r01_ * y + r02_, dy = r10_ * x + r11_ * y + r12_;
+  const float dz = r20_ * x + r21_ * y + r22_;
+  if (dz >= -1e-6f) return 0.0f;
+  const float inv_dz = 1.0f / dz;
+  const float ti = -h_texels_ * inv_dz;  // ray length to the floor, in texels
+  // Derivatives of the floor point along the ray's x and y, times the pixel's size in
+  // normalised coordinates: the pixel's footprint on the floor.
+  const float kx = r20_ * inv_dz, ky = r21_ * inv_dz;
+  const float ax = r00_ - kx * dx, ay = r10_ - kx * dy, az = r20_ - kx * dz;
+  const float bx = r01_ - ky * dx, by = r11_ - ky * dy, bz = r21_ - ky * dz;
+  const float sa = ti * rays_.jx[i], sb = ti * rays_.jy[i];
+  const float fa = sa * sa * (ax * ax + ay * ay + az * az);
+  const float fb = sb * sb * (bx * bx + by * by + bz * bz);
+  return texture_.levelFor(std::max(fa, fb), bias_);
+}
+
+float FloorPass::pixel(const Row& row, unsigned c) const {
+  const float x = row.x[c], y = row.y[c];
+  // Ray direction in I and its intersection with the floor z = 0.
+  const float dx = r00_ * x + r01_ * y + r02_;
+  const float dy = r10_ * x + r11_ * y + r12_;
+  const float dz = r20_ * x + r21_ * y + r22_;
+  if (dz >= -1e-6f) return outside_;  // the ray misses the floor
+  const unsigned k = c / kLevelStep;
+  const float f = static_cast<float>(c - k * kLevelStep) / static_cast<float>(kLevelStep);
+  const float level = row.knots[k] + (row.knots[k + 1] - row.knots[k]) * f;
+  if (ss_ == 1) {
+    const float ti = -h_texels_ / dz;
+    return texture_.sampleAtLevel(cx_ + ti * dx, cy_ + ti * dy, level);
+  }
+  // n×n sub-pixel samples, each filtered over its own (n× smaller) footprint; the sub-pixel
+  // offsets follow the local ray Jacobian (neighbouring rays).
+  const float xu = row.xu[c], yu = row.yu[c], xv = row.xv[c], yv = row.yv[c];
+  float sum = 0.0f;
+  for (int i = 0; i < ss_; ++i)
+    for (int j = 0; j < ss_; ++j) {
+      const float ou = (static_cast<float>(j) + 0.5f) * inv_ss_ - 0.5f;
+      const float ov = (static_cast<float>(i) + 0.5f) * inv_ss_ - 0.5f;
+      const float sx = x + ou * xu + ov * xv, sy = y + ou * yu + ov * yv;
+      const float sdx = r00_ * sx + r01_ * sy + r02_, sdy = r10_ * sx + r11_ * sy + r12_;
+      const float sdz = r20_ * sx + r21_ * sy + r22_;
+      const float st = -h_texels_ / sdz;
+      sum += texture_.sampleAtLevel(cx_ + st * sdx, cy_ + st * sdy, level + sub_level_);
+    }
+  return sum * inv_ss2_;
+}
+
+void FloorPass::render(cv::Mat& out, bool vectorised) const {
+  const unsigned w = rays_.width, h = rays_.height;
+  const bool vector = vectorised && indexable_ && vectorisedAvailable();
+  const std::size_t n_knots = w / kLevelStep + 2;
+  std::vector<float> knots(n_knots * kBlockRows);
+  Row rows[kBlockRows];
+  for (unsigned r0 = 0; r0 < h; r0 += kBlockRows) {
+    const unsigned n = std::min(kBlockRows, h - r0);
+    for (unsigned k = 0; k < n; ++k) {
+      const unsigned r = r0 + k;
+      float* row_knots = knots.data() + k * n_knots;
+      for (unsigned j = 0; j < n_knots; ++j) row_knots[j] = levelAt(r, std::min(j * kLevelStep, w - 1));
+      const std::size_t i = static_cast<std::size_t>(r) * w;
+      rows[k] = {rays_.x.data() + i,  rays_.y.data() + i,  rays_.xu.data() + i, rays_.yu.data() + i,
+                 rays_.xv.data() + i, rays_.yv.data() + i, row_knots};
+    }
+    unsigned c = 0;
+    if (vector)
+      for (; c + kLevelStep <= w; c += kLevelStep)
+        for (unsigned k = 0; k < n; ++k) {
+          float* o = out.ptr<float>(static_cast<int>(r0 + k)) + c;
+          if (!pixels8(rows[k], c, o))
+            for (unsigned j = 0; j < kLevelStep; ++j) o[j] = pixel(rows[k], c + j);
+        }
+    for (unsigned k = 0; k < n; ++k) {
+      float* o = out.ptr<float>(static_cast<int>(r0 + k));
+      for (unsigned j = c; j < w; ++j) o[j] = pixel(rows[k], j);
+    }
+  }
+}
+
+#ifdef AIRGROUND_FLOOR_AVX2
+
+bool FloorPass::vectorisedAvailable() {
+  return __builtin_cpu_supports("avx2");
+}
+
+namespace {
+
+// Lambdas do not inherit a function's target: the vector helpers are functions.
+#define AIRGROUND_AVX2 __attribute__((target("avx2")))
+
+AIRGROUND_AVX2 inline __m256 set(float a) { return _mm256_set1_ps(a); }
+
+/// (a·x + b·y) + c, in that order (the scalar code's rounding).
+AIRGROUND_AVX2 inline __m256 madd3(float a, __m256 x, float b, __m256 y, float c) {
+  return _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(set(a), x), _mm256_mul_ps(set(b), y)), set(c));
+}
+
+/// The byte at bit `shift` of each 32-bit word, as a float.
+AIRGROUND_AVX2 inline __m256 byteAt(__m256i word, int shift) {
+  return _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(word, shift), _mm256_set1_epi32(0xFF)));
+}
+
+/// Bilinear taps of one mip level at 8 points (level-0 texel coordinates); false when a tap
+/// falls outside the level (FloorTexture::bilinear's border case).
+AIRGROUND_AVX2 inline bool bilinear8(const FloorTexture::Level& L, __m256 tx,
+                                                      __m256 ty, __m256& value) {
+  const __m256 scale = _mm256_set1_ps(L.scale), half = _mm256_set1_ps(0.5f);
+  const __m256 u = _mm256_sub_ps(_mm256_mul_ps(tx, scale), half);
+  const __m256 v = _mm256_sub_ps(_mm256_mul_ps(ty, scale), half);
+  const __m256 uf = _mm256_floor_ps(u), vf = _mm256_floor_ps(v);
+  const __m256i c = _mm256_cvttps_epi32(uf), r = _mm256_cvttps_epi32(vf);  // NaN, huge: INT_MIN
+  // 0 ≤ c ≤ cols − 2 and 0 ≤ r ≤ rows − 2, as (unsigned) c < cols − 1.
+  const __m256i flip = _mm256_set1_epi32(INT32_MIN);
+  const __m256i c_out = _mm256_cmpgt_epi32(_mm256_xor_si256(c, flip),
+                                           _mm256_set1_epi32((L.cols - 2) ^ INT32_MIN));
+  const __m256i r_out = _mm256_cmpgt_epi32(_mm256_xor_si256(r, flip),
+                                           _mm256_set1_epi32((L.rows - 2) ^ INT32_MIN));
+  if (!_mm256_testz_si256(_mm256_or_si256(c_out, r_out), _mm256_or_si256(c_out, r_out)))
+    return false;
+  const __m256 fu = _mm256_sub_ps(u, uf), fv = _mm256_sub_ps(v, vf);
+  // One 32-bit load per tap from the row pairs: texels (r, c), (r + 1, c), (r, c + 1), (r + 1, c + 1).
+  const __m256i index = _mm256_add_epi32(_mm256_mullo_epi32(r, _mm256_set1_epi32(L.pair_step)),
+                                         _mm256_add_epi32(c, c));
+  const __m256i taps = _mm256_i32gather_epi32(reinterpret_cast<const int*>(L.pairs), index, 1);
+  const __m256 a0 = byteAt(taps, 0), b0 = byteAt(taps, 8), a1 = byteAt(taps, 16), b1 = byteAt(taps, 24);
+  // As the scalar tap: a0 + (a1 − a0)·fu, each difference of two integers exact in float.
+  const __m256 upper = _mm256_add_ps(a0, _mm256_mul_ps(_mm256_sub_ps(a1, a0), fu));
+  const __m256 lower = _mm256_add_ps(b0, _mm256_mul_ps(_mm256_sub_ps(b1, b0), fu));
+  value = _mm256_add_ps(upper, _mm256_mul_ps(_mm256_sub_ps(lower, upper), fv));
+  return true;
+}
+
+/// FloorTexture::sampleAtLevel at 8 points whose levels share one integer part.
+AIRGROUND_AVX2 inline bool trilinear8(const FloorTexture& texture, __m256 tx,
+                                                       __m256 ty, __m256 level, __m256& value) {
+  const float top = texture.topLevel();
+  level = _mm256_min_ps(_mm256_max_ps(level, _mm256_setzero_ps()), _mm256_set1_ps(top));
+  const __m256i l0 = _mm256_cvttps_epi32(level);
+  const int first = _mm256_extract_epi32(l0, 0);
+  if (_mm256_movemask_epi8(_mm256_cmpeq_epi32(l0, _mm256_set1_epi32(first))) != -1) return false;
+  __m256 v0;
+  if (!bilinear8(texture.level(first), tx, ty, v0)) return false;
+  const __m256 f = _mm256_sub_ps(level, _mm256_cvtepi32_ps(l0));
+  if (static_cast<float>(first) >= top ||
+      _mm256_movemask_ps(_mm256_cmp_ps(f, _mm256_setzero_ps(), _CMP_GT_OQ)) == 0) {
+    value = v0;
+    return true;
+  }
+  __m256 v1;
+  if (!bilinear8(texture.level(first + 1), tx, ty, v1)) return false;
+  value = _mm256_add_ps(v0, _mm256_mul_ps(_mm256_sub_ps(v1, v0), f));  // f = 0: exactly v0
+  return true;
+}
+
+}  // namespace
+
+AIRGROUND_AVX2 bool FloorPass::pixels8(const Row& row, unsigned c0,
+                                                        float* out) const {
+  const __m256 x = _mm256_loadu_ps(row.x + c0), y = _mm256_loadu_ps(row.y + c0);
+  const __m256 dx = madd3(r00_, x, r01_, y, r02_);
+  const __m256 dy = madd3(r10_, x, r11_, y, r12_);
+  const __m256 dz = madd3(r20_, x, r21_, y, r22_);
+  if (_mm256_movemask_ps(_mm256_cmp_ps(dz, set(-1e-6f), _CMP_GE_OQ)) != 0) return false;
+  // c0 is a multiple of kLevelStep: the group shares one pair of level knots.
+  const unsigned k = c0 / kLevelStep;
+  const __m256 lane = _mm256_setr_ps(0.0f, 1.0f, 2.0f, 3.0f, 4.0f, 5.0f, 6.0f, 7.0f);
+  const __m256 f = _mm256_div_ps(lane, set(static_cast<float>(kLevelStep)));
+  const __m256 level =
+      _mm256_add_ps(set(row.knots[k]), _mm256_mul_ps(set(row.knots[k + 1] - row.knots[k]), f));
+  const __m256 minus_h = set(-h_texels_);
+  __m256 value;
+  if (ss_ == 1) {
+    const __m256 ti = _mm256_div_ps(minus_h, dz);
+    if (!trilinear8(texture_, _mm256_add_ps(set(cx_), _mm256_mul_ps(ti, dx)),
+                    _mm256_add_ps(set(cy_), _mm256_mul_ps(ti, dy)), level, value))
+      return false;
+    _mm256_storeu_ps(out, value);
+    return true;
+  }
+  const __m256 xu = _mm256_loadu_ps(row.xu + c0), yu = _mm256_loadu_ps(row.yu + c0);
+  const __m256 xv = _mm256_loadu_ps(row.xv + c0), yv = _mm256_loadu_ps(row.yv + c0);
+  const __m256 sub_level = _mm256_add_ps(level, set(sub_level_));
+  __m256 sum = _mm256_setzero_ps();
+  for (int i = 0; i < ss_; ++i)
+    for (int j = 0; j < ss_; ++j) {
+      const float ou = (static_cast<float>(j) + 0.5f) * inv_ss_ - 0.5f;
+      const float ov = (static_cast<float>(i) + 0.5f) * inv_ss_ - 0.5f;
+      const __m256 sx = _mm256_add_ps(_mm256_add_ps(x, _mm256_mul_ps(set(ou), xu)), _mm256_mul_ps(set(ov), xv));
+      const __m256 sy = _mm256_add_ps(_mm256_add_ps(y, _mm256_mul_ps(set(ou), yu)), _mm256_mul_ps(set(ov), yv));
+      const __m256 sdx = madd3(r00_, sx, r01_, sy, r02_);
+      const __m256 sdy = madd3(r10_, sx, r11_, sy, r12_);
+      const __m256 sdz = madd3(r20_, sx, r21_, sy, r22_);
+      const __m256 st = _mm256_div_ps(minus_h, sdz);
+      if (!trilinear8(texture_, _mm256_add_ps(set(cx_), _mm256_mul_ps(st, sdx)),
+                      _mm256_add_ps(set(cy_), _mm256_mul_ps(st, sdy)), sub_level, value))
+        return false;
+      sum = _mm256_add_ps(sum, value);
+    }
+  _mm256_storeu_ps(out, _mm256_mul_ps(sum, set(inv_ss2_)));
+  return true;
+}
+
+#else  // no vectorised path on this architecture: pixel() renders every group
+
+bool FloorPass::vectorisedAvailable() { return false; }
+bool FloorPass::pixels8(const Row&, unsigned, float*) const { return false; }
+
+#endif
+
+}  // namespace airground::datasets
