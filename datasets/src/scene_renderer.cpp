@@ -131,12 +131,20 @@ double intersect(const Prism& p, const cv::Vec3d& o, const cv::Vec3d& d, int& fa
 /// inscribed disc enters through the top face.
 double hit(const Prism& p, const cv::Vec3d& o, const cv::Vec3d& d, int& face) {
   if (std::abs(d[2]) < 1e-12) return intersect(p, o, d, face);
-  const double ta = (p.z_bottom - o[2]) / d[2], tb = (p.z_top - o[2]) / d[2];
-  const double t_hi = std::max(ta, tb), t_lo = std::max(0.0, std::min(ta, tb));
-  if (t_hi < 0.0) {
-    face = -1;
-    return std::numeric_limits<double>::infinity();  // the prism's heights are behind
+  constexpr double kMargin = 1e-9;  // metres: keeps the shortcuts off the boundaries
+  const double tb = (p.z_top - o[2]) / d[2];  // intersect()'s t on the top plane
+  if (o[2] > p.z_top && d[2] < 0.0) {
+    const cv::Point2d top(o[0] + tb * d[0] - p.centre.x, o[1] + tb * d[1] - p.centre.y);
+    const double r = p.inner_radius - kMargin;
+    if (r > 0.0 && top.dot(top) < r * r) {
+      face = 0;
+      return tb;
+    }
   }
+  const double ta = (p.z_bottom - o[2]) / d[2];
+  const double t_hi = std::max(ta, tb), t_lo = std::max(0.0, std::min(ta, tb));
+  face = -1;
+  if (t_hi < 0.0) return std::numeric_limits<double>::infinity();  // the heights are behind
   // The ray between the two heights, on the floor plane, against the bounding disc.
   const cv::Point2d a(o[0] + t_lo * d[0] - p.centre.x, o[1] + t_lo * d[1] - p.centre.y);
   const cv::Point2d b(o[0] + t_hi * d[0] - p.centre.x, o[1] + t_hi * d[1] - p.centre.y);
@@ -144,20 +152,29 @@ double hit(const Prism& p, const cv::Vec3d& o, const cv::Vec3d& d, int& face) {
   const double len2 = ab.dot(ab);
   const double s = len2 > 0.0 ? std::clamp(-a.dot(ab) / len2, 0.0, 1.0) : 0.0;
   const cv::Point2d closest = a + s * ab;
-  const double margin = 1e-9;
-  if (closest.dot(closest) > (p.outer_radius + margin) * (p.outer_radius + margin)) {
-    face = -1;
-    return std::numeric_limits<double>::infinity();
-  }
-  if (o[2] > p.z_top && d[2] < 0.0) {
-    const cv::Point2d top(o[0] + tb * d[0] - p.centre.x, o[1] + tb * d[1] - p.centre.y);
-    const double r = p.inner_radius - margin;
-    if (r > 0.0 && top.dot(top) < r * r) {
-      face = 0;
-      return tb;
-    }
-  }
+  const double r = p.outer_radius + kMargin;
+  if (closest.dot(closest) > r * r) return std::numeric_limits<double>::infinity();
   return intersect(p, o, d, face);
+}
+
+/// Whether every sub-ray of a pixel (ray (x, y) in C, offsets up to `reach` pixels along its
+/// steps (xu, yu) and (xv, yv)) crosses the top of prism p inside its inscribed disc, p
+/// being the only prism there and the camera above it: then each of them hits the top face
+/// (hit()'s shortcut). The sub-rays' spread on the top is bounded to first order, doubled.
+bool seesOnlyTop(const Prism& p, std::size_t prisms_here, const cv::Matx33d& R, const cv::Vec3d& C,
+                 double x, double y, double xu, double yu, double xv, double yv, double reach) {
+  if (prisms_here != 1 || C[2] <= p.z_top) return false;
+  const cv::Vec3d d = R * cv::Vec3d(x, y, 1.0);
+  if (d[2] > -1e-12) return false;
+  const double t = (p.z_top - C[2]) / d[2];
+  const cv::Point2d q(C[0] + t * d[0] - p.centre.x, C[1] + t * d[1] - p.centre.y);
+  // A change e of the ray direction moves its top point by t·(e − (e_z/d_z)·d).
+  auto spread = [&](double ex, double ey) {
+    const cv::Vec3d e = R * cv::Vec3d(ex, ey, 0.0);
+    return t * (cv::norm(e) + std::abs(e[2] / d[2]) * cv::norm(d));
+  };
+  const double r = p.inner_radius - 2.0 * reach * (spread(xu, yu) + spread(xv, yv)) - 1e-9;
+  return r > 0.0 && q.dot(q) < r * r;
 }
 
 /// Pixels [u_min, u_max] × [v_min, v_max] of the image (inclusive).
@@ -244,6 +261,12 @@ struct SceneRenderer::Impl {
   FloorTexture texture;
   std::vector<Prism> prisms;
   std::vector<double> marker_cos, marker_sin;  // of each marker's yaw
+  /// Per-frame buffers, kept between frames (no allocation per frame).
+  struct Workspace {
+    cv::Mat acc, one, noise;  // CV_32F radiance, one exposure pose, noise
+  };
+  mutable std::mutex workspace_mutex;
+  mutable Workspace workspace;
   mutable std::mutex rays_mutex;
   mutable std::shared_ptr<const CameraRays> rays;
 
@@ -324,26 +347,32 @@ void SceneRenderer::Impl::renderPose(const Pose& pose, const CameraRays& rays, d
       const double dxv = (rays.x[id] - rays.x[i]) * sd, dyv = (rays.y[id] - rays.y[i]) * sd;
       double shade_sum = 0.0;
       int hits = 0;
-      for (int a = 0; a < ss_obstacle; ++a)
-        for (int b = 0; b < ss_obstacle; ++b) {
-          const double ou = (b + 0.5) / ss_obstacle - 0.5, ov = (a + 0.5) / ss_obstacle - 0.5;
-          const cv::Vec3d dc(rays.x[i] + ou * dxu + ov * dxv, rays.y[i] + ou * dyu + ov * dyv, 1.0);
-          const cv::Vec3d d = R * dc;
-          double best = std::numeric_limits<double>::infinity();
-          float shade = 0.0f;
-          for (const Prism* p : here) {
-            int face;
-            const double t = hit(*p, C, d, face);
-            if (t < best) {
-              best = t;
-              shade = p->shade[face];
+      if (seesOnlyTop(*here.front(), here.size(), R, C, rays.x[i], rays.y[i], dxu, dyu, dxv, dyv,
+                      0.5 * (ss_obstacle - 1.0) / ss_obstacle)) {
+        hits = ss_obstacle * ss_obstacle;  // what casting its rays gives, without casting them
+        shade_sum = hits * static_cast<double>(here.front()->shade[0]);
+      } else {
+        for (int a = 0; a < ss_obstacle; ++a)
+          for (int b = 0; b < ss_obstacle; ++b) {
+            const double ou = (b + 0.5) / ss_obstacle - 0.5, ov = (a + 0.5) / ss_obstacle - 0.5;
+            const cv::Vec3d dc(rays.x[i] + ou * dxu + ov * dxv, rays.y[i] + ou * dyu + ov * dyv, 1.0);
+            const cv::Vec3d d = R * dc;
+            double best = std::numeric_limits<double>::infinity();
+            float shade = 0.0f;
+            for (const Prism* p : here) {
+              int face;
+              const double t = hit(*p, C, d, face);
+              if (t < best) {
+                best = t;
+                shade = p->shade[face];
+              }
+            }
+            if (std::isfinite(best)) {
+              ++hits;
+              shade_sum += shade;
             }
           }
-          if (std::isfinite(best)) {
-            ++hits;
-            shade_sum += shade;
-          }
-        }
+      }
       if (!hits) continue;
       const double n = ss_obstacle * ss_obstacle;
       // Occlusion truth: the floor point behind this pixel's centre, in each marker's square.
@@ -476,7 +505,12 @@ void SceneRenderer::render(const vpHomogeneousMatrix& iTc, const vpCameraParamet
   const auto rays = impl_->raysFor(cam, width, height);
   std::vector<std::size_t> scene_index;
   truth = impl_->groundTruth(iTc, cam, width, height, optics, &scene_index);
-  cv::Mat acc(static_cast<int>(height), static_cast<int>(width), CV_32F);
+  // The renderer's buffers unless another thread renders with them now (then this call's own).
+  std::unique_lock<std::mutex> lock(impl_->workspace_mutex, std::try_to_lock);
+  Impl::Workspace own;
+  Impl::Workspace& ws = lock.owns_lock() ? impl_->workspace : own;
+  ws.acc.create(static_cast<int>(height), static_cast<int>(width), CV_32F);
+  cv::Mat& acc = ws.acc;
   std::vector<double> occluded_px(impl_->scene.markers.size(), 0.0);
 
   // Motion blur: the exposure as an average of poses spread evenly over it.
@@ -488,7 +522,8 @@ void SceneRenderer::render(const vpHomogeneousMatrix& iTc, const vpCameraParamet
   if (n == 1) {
     impl_->renderPose(toPose(iTc), *rays, 1.0, acc, occluded_px);
   } else {
-    cv::Mat one(acc.size(), CV_32F);
+    cv::Mat& one = ws.one;
+    one.create(acc.size(), CV_32F);
     acc.setTo(0.0f);
     for (int k = 0; k < n; ++k) {
       const double tau = ((k + 0.5) / n - 0.5) * optics.exposure_s;
@@ -529,7 +564,8 @@ void SceneRenderer::render(const vpHomogeneousMatrix& iTc, const vpCameraParamet
     cv::GaussianBlur(acc, acc, cv::Size(0, 0), optics.blur_sigma_px, optics.blur_sigma_px,
                      cv::BORDER_REFLECT);
   if (optics.noise_sigma > 0.0) {
-    cv::Mat noise(acc.size(), CV_32F);
+    cv::Mat& noise = ws.noise;
+    noise.create(acc.size(), CV_32F);
     cv::RNG rng(optics.seed ? optics.seed : 0x9E3779B97F4A7C15ULL);  // explicit, seeded
     rng.fill(noise, cv::RNG::NORMAL, 0.0, optics.noise_sigma);
     acc += noise;

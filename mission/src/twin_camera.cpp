@@ -12,13 +12,16 @@ namespace airground::mission {
 Result<TwinCamera> makeTwinCamera(const World& world) {
   auto scene = twinScene(world);
   if (!scene) return scene.error();
-  // Shared: the renderer is built once (the floor texture) and the std::function is copyable.
+  // Shared: the renderer is built once (the floor texture) and the std::function is copyable;
+  // so are the image and truth it renders into (no allocation per frame).
   auto renderer = std::make_shared<datasets::SceneRenderer>(std::move(*scene));
+  auto image = std::make_shared<vpImage<unsigned char>>();
+  auto truth = std::make_shared<datasets::FrameTruth>();
   const vpCameraParameters cam = cameraParameters(world.camera);
   const CameraSpec spec = world.camera;
   const std::uint64_t seed = world.seed;
   TwinCamera camera;
-  camera.renderer = [renderer, cam, spec, seed](const Eigen::Isometry3d& i_T_c, const Eigen::Vector3d& velocity,
+  camera.renderer = [renderer, image, truth, cam, spec, seed](const Eigen::Isometry3d& i_T_c, const Eigen::Vector3d& velocity,
                                                std::uint64_t index, CameraFrame& frame) {
     datasets::Optics optics;
     optics.blur_sigma_px = 0.5;  // the AR.Drone's small lens is not perfectly sharp
@@ -31,12 +34,12 @@ Result<TwinCamera> makeTwinCamera(const World& world) {
       optics.velocity_i = cv::Vec3d(velocity.x(), velocity.y(), velocity.z());
       optics.exposure_s = spec.exposure;
     }
-    const auto rendered = renderer->render(toVisp(i_T_c), cam, static_cast<unsigned>(spec.width),
-                                           static_cast<unsigned>(spec.height), optics);
-    frame.width = rendered.image.getWidth();
-    frame.height = rendered.image.getHeight();
+    renderer->render(toVisp(i_T_c), cam, static_cast<unsigned>(spec.width), static_cast<unsigned>(spec.height),
+                     optics, *image, *truth);
+    frame.width = image->getWidth();
+    frame.height = image->getHeight();
     frame.step = frame.width;
-    frame.data.assign(rendered.image.bitmap, rendered.image.bitmap + std::size_t(frame.width) * frame.height);
+    frame.data.assign(image->bitmap, image->bitmap + std::size_t(frame.width) * frame.height);
   };
   auto locator = CameraMarkerLocator::create(world);
   if (!locator) return locator.error();
