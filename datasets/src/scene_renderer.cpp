@@ -126,17 +126,26 @@ double intersect(const Prism& p, const cv::Vec3d& o, const cv::Vec3d& d, int& fa
   return face < 0 ? std::numeric_limits<double>::infinity() : t_in;
 }
 
-/// intersect() with two exact shortcuts first: a ray that misses the prism's bounding
-/// cylinder misses it, and a ray from above that crosses the top inside the footprint's
-/// inscribed disc enters through the top face.
+/// How far the point (x, y) lies inside the prism's footprint (negative: outside).
+double insideBy(const Prism& p, double x, double y) {
+  double inside = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 2; i < p.planes.size(); ++i)
+    inside = std::min(inside, p.planes[i].c - (p.planes[i].n[0] * x + p.planes[i].n[1] * y));
+  return inside;
+}
+
+/// intersect() with two exact shortcuts first: a ray from above that crosses the top inside
+/// the footprint enters through the top face, and a ray that misses the prism's bounding
+/// cylinder misses it.
 double hit(const Prism& p, const cv::Vec3d& o, const cv::Vec3d& d, int& face) {
   if (std::abs(d[2]) < 1e-12) return intersect(p, o, d, face);
   constexpr double kMargin = 1e-9;  // metres: keeps the shortcuts off the boundaries
   const double tb = (p.z_top - o[2]) / d[2];  // intersect()'s t on the top plane
   if (o[2] > p.z_top && d[2] < 0.0) {
-    const cv::Point2d top(o[0] + tb * d[0] - p.centre.x, o[1] + tb * d[1] - p.centre.y);
+    const double x = o[0] + tb * d[0], y = o[1] + tb * d[1];
+    const cv::Point2d top(x - p.centre.x, y - p.centre.y);
     const double r = p.inner_radius - kMargin;
-    if (r > 0.0 && top.dot(top) < r * r) {
+    if ((r > 0.0 && top.dot(top) < r * r) || insideBy(p, x, y) > kMargin) {
       face = 0;
       return tb;
     }
@@ -158,23 +167,25 @@ double hit(const Prism& p, const cv::Vec3d& o, const cv::Vec3d& d, int& face) {
 }
 
 /// Whether every sub-ray of a pixel (ray (x, y) in C, offsets up to `reach` pixels along its
-/// steps (xu, yu) and (xv, yv)) crosses the top of prism p inside its inscribed disc, p
-/// being the only prism there and the camera above it: then each of them hits the top face
-/// (hit()'s shortcut). The sub-rays' spread on the top is bounded to first order, doubled.
+/// steps (xu, yu) and (xv, yv)) crosses the top of prism p inside its footprint, p being the
+/// only prism there and the camera above it: then each of them hits the top face (hit()'s
+/// shortcut). The sub-rays' spread on the top is bounded to first order, doubled.
 bool seesOnlyTop(const Prism& p, std::size_t prisms_here, const cv::Matx33d& R, const cv::Vec3d& C,
                  double x, double y, double xu, double yu, double xv, double yv, double reach) {
   if (prisms_here != 1 || C[2] <= p.z_top) return false;
   const cv::Vec3d d = R * cv::Vec3d(x, y, 1.0);
   if (d[2] > -1e-12) return false;
   const double t = (p.z_top - C[2]) / d[2];
-  const cv::Point2d q(C[0] + t * d[0] - p.centre.x, C[1] + t * d[1] - p.centre.y);
+  const double qx = C[0] + t * d[0], qy = C[1] + t * d[1];
   // A change e of the ray direction moves its top point by t·(e − (e_z/d_z)·d).
   auto spread = [&](double ex, double ey) {
     const cv::Vec3d e = R * cv::Vec3d(ex, ey, 0.0);
     return t * (cv::norm(e) + std::abs(e[2] / d[2]) * cv::norm(d));
   };
-  const double r = p.inner_radius - 2.0 * reach * (spread(xu, yu) + spread(xv, yv)) - 1e-9;
-  return r > 0.0 && q.dot(q) < r * r;
+  const double margin = 2.0 * reach * (spread(xu, yu) + spread(xv, yv)) + 1e-9;
+  const cv::Point2d q(qx - p.centre.x, qy - p.centre.y);
+  const double r = p.inner_radius - margin;
+  return (r > 0.0 && q.dot(q) < r * r) || insideBy(p, qx, qy) > margin;
 }
 
 /// Pixels [u_min, u_max] × [v_min, v_max] of the image (inclusive).
