@@ -10,7 +10,10 @@
 namespace airground::mission {
 
 struct TwinSceneParams {
-  double texel_m = 0.0015;         ///< floor texture resolution (a pixel sees ~3 mm at 1 m)
+  /// Floor texture resolution. A pixel sees ~3.1 mm at the 1 m coverage altitude: 2.5 mm
+  /// texels keep the texture finer than the pixels while the renderer samples it at mip
+  /// level 0 only (one bilinear tap per pixel instead of a blend of two levels).
+  double texel_m = 0.0025;
   double floor_border = 0.6;       ///< textured floor beyond the area, m
   double blobs_per_m2 = 4.0;       ///< dark distractors on the floor
   double stroke_thickness_modules = 0.5;  ///< below a/b: the robust detector's premise
