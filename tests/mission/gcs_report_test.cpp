@@ -10,6 +10,7 @@
 #include "airground/mission/mission_summary.h"
 #include "airground/mission/scheduler.h"
 #include "airground/mission/world_generator.h"
+#include "process_temp_dir.h"
 
 namespace airground::mission {
 namespace {
@@ -113,8 +114,7 @@ TEST_F(GcsTest, WritesSummaryLogsPlotsAndAReportThatNeedsNoNetwork) {
                    bus.publish(topics::truePose(world.ugvs[0].name), poseAt(world.ugvs[0].name, 0.5, 0.2 * s, 0.0, t));
                  }});
   scheduler.runUntil(2 * kNanosecondsPerSecond);
-  const auto dir = std::filesystem::temp_directory_path() / "airground_gcs_report_test";
-  std::filesystem::remove_all(dir);
+  const auto dir = airground::test::uniqueTempDir("gcs_report");
   RunInfo run;
   run.world = "random:3";
   run.simulated_s = 2.0;
@@ -134,13 +134,11 @@ TEST_F(GcsTest, WritesSummaryLogsPlotsAndAReportThatNeedsNoNetwork) {
   std::string header;
   std::getline(csv, header);
   EXPECT_EQ(header.rfind("t,", 0), 0u);
-  std::filesystem::remove_all(dir);
 }
 
 TEST_F(GcsTest, KeepsSummaryAndLogsWhenThePlottingToolFails) {
   GcsNode gcs(bus, world);
-  const auto dir = std::filesystem::temp_directory_path() / "airground_gcs_report_fail_test";
-  std::filesystem::remove_all(dir);
+  const auto dir = airground::test::uniqueTempDir("gcs_report_no_gnuplot");
   ReportParams params;
   params.gnuplot = "/nonexistent/gnuplot";
   const Status written = writeMissionReport(dir.string(), gcs.record(), world, summarizeMission(gcs.record(), world, {}), params);
@@ -149,7 +147,6 @@ TEST_F(GcsTest, KeepsSummaryAndLogsWhenThePlottingToolFails) {
   EXPECT_TRUE(std::filesystem::exists(dir / "summary.json"));
   EXPECT_TRUE(std::filesystem::exists(dir / "uav.csv"));
   EXPECT_TRUE(std::filesystem::exists(dir / "report.html"));
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
