@@ -6,6 +6,7 @@ add_library(airground_mission
   src/task_allocator.cpp
   src/greedy_allocator.cpp
   src/hungarian_allocator.cpp
+  src/visp_conversions.cpp
   src/world.cpp
   src/world_file.cpp
   src/world_generator.cpp

@@ -109,9 +109,16 @@ int runMissionBench(const MissionBenchOptions& o) {
       failures.emplace_back(seed, why);
       if (!o.out.empty()) (void)writeMissionReport(o.out + "/seed_" + std::to_string(seed), result->record, world, s);
     }
-    if (isatty(fileno(stderr))) std::fprintf(stderr, "\rworld %d/%d: %d succeeded", k + 1, o.worlds, successes);
+    if (!o.json) {  // one line per world as it ends: a long run interrupted still tells what it found
+      std::printf("world %d/%d seed %llu: %s (%s), %.0f s simulated in %.0f s wall\n", k + 1, o.worlds,
+                  static_cast<unsigned long long>(seed), s.success ? "success" : "FAILED", s.run.end_reason.c_str(),
+                  s.run.simulated_s, s.run.wall_s);
+      std::fflush(stdout);
+    } else if (isatty(fileno(stderr))) {
+      std::fprintf(stderr, "\rworld %d/%d: %d succeeded", k + 1, o.worlds, successes);
+    }
   }
-  if (isatty(fileno(stderr))) std::fprintf(stderr, "\n");
+  if (o.json && isatty(fileno(stderr))) std::fprintf(stderr, "\n");
   const double rate = o.worlds ? double(successes) / o.worlds : 0.0;
   if (o.json) {
     nlohmann::ordered_json j{{"bench", "mission"}, {"worlds", o.worlds}, {"first_seed", o.first_seed},

@@ -1,30 +1,14 @@
 #include "airground/mission/camera_marker_locator.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "airground/perception/frames.h"
 #include "airground/perception/marker_dictionary.h"
-#include "airground/perception/robust_marker_detector.h"
 
 namespace airground::mission {
-
-vpHomogeneousMatrix toVisp(const Eigen::Isometry3d& t) {
-  vpHomogeneousMatrix m;
-  for (unsigned r = 0; r < 3; ++r) {
-    for (unsigned c = 0; c < 3; ++c) m[r][c] = t.linear()(r, c);
-    m[r][3] = t.translation()(r);
-  }
-  return m;
-}
-
-Eigen::Isometry3d toEigen(const vpHomogeneousMatrix& m) {
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) t.linear()(r, c) = m[static_cast<unsigned>(r)][static_cast<unsigned>(c)];
-    t.translation()(r) = m[static_cast<unsigned>(r)][3];
-  }
-  return t;
-}
 
 vpCameraParameters cameraParameters(const CameraSpec& c) {
   vpCameraParameters cam;
@@ -33,14 +17,18 @@ vpCameraParameters cameraParameters(const CameraSpec& c) {
   return cam;
 }
 
-Result<std::unique_ptr<CameraMarkerLocator>> CameraMarkerLocator::create(const World& world) {
+Result<std::unique_ptr<CameraMarkerLocator>> CameraMarkerLocator::create(const World& world,
+                                                                         CameraMarkerLocatorParams params) {
   auto dictionary = perception::predefinedDictionary(world.marker_dictionary);
   if (!dictionary) return makeError("world field 'marker_dictionary': " + dictionary.error().message);
+  if (!(params.min_altitude_m > 0.0) || !(params.altitude_update_fraction >= 0.0))
+    return makeError("camera marker locator: min_altitude_m must be > 0 and altitude_update_fraction >= 0");
   perception::RobustMarkerDetectorParams p;
   p.dictionary = *dictionary;
   p.marker_side_m = world.markers.front().size;
   p.focal_px = 0.5 * (world.camera.px + world.camera.py);
-  // z of the paper's a = f·d/z is the camera's height over the floor while covering.
+  // Checked at the camera's height over the floor while covering; from then on z of the
+  // paper's a = f·d/z is the height measured at each frame (locate()).
   p.altitude_m = world.uav.coverage_altitude + world.camera.body_T_camera.translation().z();
   auto detector = perception::RobustMarkerDetector::create(p);
   if (!detector) return makeError("world field 'camera': " + detector.error().message);
@@ -48,15 +36,34 @@ Result<std::unique_ptr<CameraMarkerLocator>> CameraMarkerLocator::create(const W
   camera.intrinsics = cameraParameters(world.camera);
   camera.width = static_cast<unsigned>(world.camera.width);
   camera.height = static_cast<unsigned>(world.camera.height);
-  auto owned = std::make_unique<perception::RobustMarkerDetector>(std::move(*detector));
-  owned->setPoseEstimation(camera, p.marker_side_m);
   return std::unique_ptr<CameraMarkerLocator>(
-      new CameraMarkerLocator(std::move(owned), camera, world.camera.body_T_camera));
+      new CameraMarkerLocator(std::move(p), world.markers.front().margin / world.markers.front().size, camera,
+                              world.camera.body_T_camera, params));
 }
 
-CameraMarkerLocator::CameraMarkerLocator(std::unique_ptr<perception::MarkerDetector> detector,
-                                         perception::CameraModel camera, const Eigen::Isometry3d& b_T_c)
-    : detector_(std::move(detector)), camera_(std::move(camera)), b_T_c_(toVisp(b_T_c)) {}
+CameraMarkerLocator::CameraMarkerLocator(perception::RobustMarkerDetectorParams detector_params,
+                                         double margin_over_side, perception::CameraModel camera,
+                                         const Eigen::Isometry3d& b_T_c, CameraMarkerLocatorParams params)
+    : detector_params_(std::move(detector_params)), margin_over_side_(margin_over_side), camera_(std::move(camera)),
+      b_T_c_(toVisp(b_T_c)), params_(params) {
+  setDetectorAltitude(*detector_params_.altitude_m);
+}
+
+void CameraMarkerLocator::setDetectorAltitude(double altitude_m) {
+  detector_params_.altitude_m = altitude_m;
+  detector_ = std::make_unique<perception::RobustMarkerDetector>(detector_params_);  // stores parameters only
+  detector_->setPoseEstimation(camera_, detector_params_.marker_side_m);
+}
+
+bool CameraMarkerLocator::marginInsideImage(const perception::MarkerDetection& d) const {
+  double side = 0.0, border = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < 4; ++k) {
+    const vpImagePoint& c = d.corners[k];
+    side += vpImagePoint::distance(c, d.corners[(k + 1) % 4]) / 4.0;
+    border = std::min({border, c.get_u(), c.get_v(), camera_.width - 1.0 - c.get_u(), camera_.height - 1.0 - c.get_v()});
+  }
+  return border >= params_.margin_inside_image * margin_over_side_ * side;
+}
 
 std::vector<LocatedMarker> CameraMarkerLocator::locate(const CameraFrame& frame, const Eigen::Isometry3d& i_T_b) {
   std::vector<LocatedMarker> located;
@@ -64,10 +71,15 @@ std::vector<LocatedMarker> CameraMarkerLocator::locate(const CameraFrame& frame,
   image_.resize(frame.height, frame.width);
   for (std::uint32_t r = 0; r < frame.height; ++r)
     std::memcpy(image_[r], frame.data.data() + std::size_t(r) * frame.step, frame.width);
+  // a = f·d/z with z the camera's height over the floor (where the markers lie), measured.
+  const double altitude = (i_T_b * toEigen(b_T_c_)).translation().z();
+  if (altitude < params_.min_altitude_m) return located;
+  if (std::abs(altitude - *detector_params_.altitude_m) > params_.altitude_update_fraction * *detector_params_.altitude_m)
+    setDetectorAltitude(altitude);
   detector_->detect(image_);
   const vpHomogeneousMatrix i_T_b_visp = toVisp(i_T_b);
   for (const auto& d : detector_->detections()) {
-    if (!d.cMo) continue;
+    if (!d.cMo || !marginInsideImage(d)) continue;
     const vpHomogeneousMatrix i_T_m = perception::markerInInertialFrame(i_T_b_visp, b_T_c_, *d.cMo);
     LocatedMarker m;
     m.id = d.id;

@@ -17,6 +17,15 @@ const char* phaseName(Phase phase) {
   return "unknown";
 }
 
+const char* outcomeName(TaskOutcome outcome) {
+  switch (outcome) {
+    case TaskOutcome::kReached: return "reached";
+    case TaskOutcome::kGaveUp: return "gave_up";
+    case TaskOutcome::kAbandoned: return "abandoned";
+  }
+  return "unknown";
+}
+
 double yawOf(const Quaternion& q) {
   return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
 }

@@ -68,9 +68,10 @@ Status writeLogs(const fs::path& dir, const MissionRecord& r, const World& world
     results.push_back(f.close());
   }
   {
-    CsvFile f(dir / "assignments.csv", "t,round,robot,target_id,goal_x,goal_y");
+    CsvFile f(dir / "assignments.csv", "t,round,robot,target_id,goal_x,goal_y,park");
     for (const auto& a : r.assignments)
-      f.row("%.4f,%u,%s,%d,%.5f,%.5f", toSeconds(a.stamp_ns), a.round, a.robot.c_str(), a.target_id, a.goal.x, a.goal.y);
+      f.row("%.4f,%u,%s,%d,%.5f,%.5f,%d", toSeconds(a.stamp_ns), a.round, a.robot.c_str(), a.target_id, a.goal.x,
+            a.goal.y, a.park ? 1 : 0);
     results.push_back(f.close());
   }
   {
@@ -78,8 +79,7 @@ Status writeLogs(const fs::path& dir, const MissionRecord& r, const World& world
     for (const auto& p : r.phases) f.row("%.4f,phase,,%s%s%s", toSeconds(p.stamp_ns), phaseName(p.phase),
                                          p.end_reason.empty() ? "" : ": ", p.end_reason.c_str());
     for (const auto& e : r.task_ends)
-      f.row("%.4f,%s,%s,target %d", toSeconds(e.stamp_ns), e.outcome == TaskOutcome::kReached ? "reached" : "gave_up",
-            e.robot.c_str(), e.target_id);
+      f.row("%.4f,%s,%s,target %d", toSeconds(e.stamp_ns), outcomeName(e.outcome), e.robot.c_str(), e.target_id);
     for (const auto& c : r.collisions) f.row("%.4f,collision,%s,%s", c.t, c.robot.c_str(), c.with.c_str());
     results.push_back(f.close());
   }

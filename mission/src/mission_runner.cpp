@@ -56,13 +56,13 @@ Result<MissionResult> runMission(const World& world, const MissionOptions& optio
   if (!uav) return uav.error();
   std::vector<std::string> ugv_names;
   for (const auto& g : world.ugvs) ugv_names.push_back(g.name);
-  CoordinatorNode coordinator(bus, ugv_names, std::move(*allocator));
+  CoordinatorNode coordinator(bus, ugv_names, std::move(*allocator), world.area.boundary);
   std::vector<std::unique_ptr<UgvNode>> ugvs;
   for (std::size_t i = 0; i < world.ugvs.size(); ++i) {
     UgvParams p;
     p.planner_rate = world.mission.planner_rate;
     p.reach_radius = world.mission.reach_radius;
-    ugvs.push_back(std::make_unique<UgvNode>(bus, world.ugvs[i].name, *planners[i], p));
+    ugvs.push_back(std::make_unique<UgvNode>(bus, world.ugvs[i].name, *planners[i], world.area.boundary, p));
   }
   GcsNode gcs(bus, world);
 
@@ -95,8 +95,14 @@ Result<MissionResult> runMission(const World& world, const MissionOptions& optio
   }
   if ((*sim)->failure()) (*uav)->abort(now, "simulation failed: " + *(*sim)->failure());
   if ((*uav)->phase() != Phase::kDone) {
-    char reason[64];
-    std::snprintf(reason, sizeof reason, "time limit %.0f s", world.mission.time_limit);
+    // Whatever a robot is still trying, the time limit ends the mission, saying where it was.
+    bus.deliverPending();
+    const auto& record = gcs.record();
+    int reached = 0;
+    for (const auto& e : record.task_ends) reached += e.outcome == TaskOutcome::kReached;
+    char reason[160];
+    std::snprintf(reason, sizeof reason, "time limit %.0f s (in phase %s, %zu targets found, %d reached)",
+                  world.mission.time_limit, phaseName((*uav)->phase()), record.targets.targets.size(), reached);
     (*uav)->abort(now, reason);
   }
   bus.deliverPending();

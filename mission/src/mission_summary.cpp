@@ -120,7 +120,8 @@ std::string summaryJson(const MissionSummary& s, const MissionRecord& record) {
   j["collisions"] = {{"count", s.collisions.size()}, {"events", collisions}};
   ordered_json rounds = ordered_json::array();
   for (const auto& a : record.assignments)
-    rounds.push_back({{"t", m(toSeconds(a.stamp_ns))}, {"round", a.round}, {"robot", a.robot}, {"target", a.target_id}});
+    rounds.push_back({{"t", m(toSeconds(a.stamp_ns))}, {"round", a.round}, {"robot", a.robot}, {"target", a.target_id},
+                      {"park", a.park}});
   j["allocation"] = {{"rounds", s.allocation_rounds}, {"assignments", rounds}};
   j["simulated_s"] = m(s.run.simulated_s);
   // The only part that changes from run to run with the same inputs.

@@ -50,8 +50,11 @@ UavNode::UavNode(Bus& bus, const World& world, std::unique_ptr<MarkerLocator> lo
   for (const auto& ugv : world_.ugvs)
     bus_.subscribe<RobotPose>(topics::pose(ugv.name), [this](const RobotPose& p) { ugv_poses_[p.robot] = p; });
   bus_.subscribe<ReachedEvent>(topics::reached(), [this](const ReachedEvent& e) {
+    // A robot giving up ends nothing: the coordinator gives the target to another robot,
+    // and abandons it only when none is left.
+    if (e.outcome == TaskOutcome::kGaveUp) return;
     ended_tasks_.insert(e.target_id);
-    if (e.outcome == TaskOutcome::kGaveUp) given_up_.insert(e.target_id);
+    if (e.outcome == TaskOutcome::kAbandoned) given_up_.insert(e.target_id);
   });
 }
 
@@ -218,7 +221,7 @@ std::optional<Eigen::Isometry3d> UavNode::bodyPoseAt(TimeNs t) const {
 }
 
 void UavNode::processFrame(const CameraFrame& frame) {
-  // Detect at the coverage altitude, for which the detector's a = f·d/z is set.
+  // Search from the coverage on (the locator sets a = f·d/z from the measured height).
   if (phase_ != Phase::kCoverage && phase_ != Phase::kToCentroid && phase_ != Phase::kReaching) return;
   const auto i_T_b = bodyPoseAt(frame.stamp_ns);
   if (!i_T_b) return;

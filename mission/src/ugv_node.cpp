@@ -4,9 +4,28 @@
 #include <limits>
 
 namespace airground::mission {
+namespace {
 
-UgvNode::UgvNode(Bus& bus, std::string robot, const control::LocalPlanner& planner, UgvParams params)
-    : bus_(bus), robot_(std::move(robot)), planner_(planner), params_(params) {
+// Distance along the ray from `origin` in direction `u` (unit) to the nearest crossing of
+// the polygon's edges; +∞ when it crosses none.
+double rayToPolygon(const Polygon& polygon, const Eigen::Vector2d& origin, const Eigen::Vector2d& u) {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const Eigen::Vector2d a = polygon[i], e = polygon[(i + 1) % polygon.size()] - a;
+    const double denominator = u.x() * e.y() - u.y() * e.x();
+    if (std::abs(denominator) < 1e-12) continue;  // parallel
+    const Eigen::Vector2d w = a - origin;
+    const double t = (w.x() * e.y() - w.y() * e.x()) / denominator;  // along the ray
+    const double s = (w.x() * u.y() - w.y() * u.x()) / denominator;  // along the edge
+    if (t > 0.0 && s >= 0.0 && s <= 1.0) nearest = std::min(nearest, t);
+  }
+  return nearest;
+}
+
+}  // namespace
+
+UgvNode::UgvNode(Bus& bus, std::string robot, const control::LocalPlanner& planner, Polygon area, UgvParams params)
+    : bus_(bus), robot_(std::move(robot)), planner_(planner), area_(std::move(area)), params_(params) {
   bus_.subscribe<RobotPose>(topics::pose(robot_), [this](const RobotPose& p) { pose_ = p; });
   bus_.subscribe<LidarScan>(topics::scan(robot_), [this](const LidarScan& s) {
     control::LidarScan scan;
@@ -19,12 +38,15 @@ UgvNode::UgvNode(Bus& bus, std::string robot, const control::LocalPlanner& plann
   });
   bus_.subscribe<Assignment>(topics::assignment(robot_), [this](const Assignment& a) {
     if (a.round < assignment_.round) return;  // stale
-    const bool new_task = a.target_id != assignment_.target_id || a.round != assignment_.round;
-    if (a.target_id != assignment_.target_id) {
+    const bool new_round = a.round != assignment_.round;
+    const bool new_goal = a.target_id != assignment_.target_id || a.park != assignment_.park ||
+                          (a.park && new_round);
+    if (new_goal) {  // progress is measured towards one goal
       best_distance_ = std::numeric_limits<double>::infinity();
       best_distance_at_ = a.stamp_ns;
     }
-    if (new_task && a.target_id != finished_target_) finished_target_ = -1;
+    if ((new_round || a.target_id != assignment_.target_id) && a.target_id != finished_target_) finished_target_ = -1;
+    if (new_round) parked_ = false;
     assignment_ = a;
   });
 }
@@ -42,29 +64,47 @@ void UgvNode::endTask(TimeNs now, TaskOutcome outcome) {
   bus_.publish(topics::reached(), ReachedEvent{now, robot_, assignment_.target_id, outcome, pose_->position});
 }
 
+bool UgvNode::madeProgress(TimeNs now, double distance) {
+  if (distance < best_distance_ - params_.progress_step) {
+    best_distance_ = distance;
+    best_distance_at_ = now;
+  }
+  return toSeconds(now - best_distance_at_) <= params_.give_up_after;
+}
+
 void UgvNode::plan(TimeNs now) {
   const bool has_task = assignment_.target_id >= 0 && assignment_.target_id != finished_target_;
-  if (!has_task || !pose_ || !scan_) {
+  const bool parking = assignment_.target_id < 0 && assignment_.park && !parked_;
+  if (!(has_task || parking) || !pose_ || !scan_) {
     publishCommand(now, 0.0, 0.0);
     return;
   }
   const Eigen::Vector2d position(pose_->position.x, pose_->position.y);
   const Eigen::Vector2d goal(assignment_.goal.x, assignment_.goal.y);
   const double distance = (goal - position).norm();
+  if (parking) {
+    // Out of the others' way: stop at the spot, or where the way to it ends (blocked).
+    if (distance <= params_.reach_radius || !madeProgress(now, distance)) {
+      parked_ = true;
+      publishCommand(now, 0.0, 0.0);
+      return;
+    }
+    return drive(now, position, goal);
+  }
   if (distance <= params_.reach_radius) {
     publishCommand(now, 0.0, 0.0);
     endTask(now, TaskOutcome::kReached);
     return;
   }
-  if (distance < best_distance_ - params_.progress_step) {
-    best_distance_ = distance;
-    best_distance_at_ = now;
-  } else if (toSeconds(now - best_distance_at_) > params_.give_up_after) {
+  if (!madeProgress(now, distance)) {
     publishCommand(now, 0.0, 0.0);
     endTask(now, TaskOutcome::kGaveUp);
     return;
   }
+  drive(now, position, goal);
+}
 
+void UgvNode::drive(TimeNs now, const Eigen::Vector2d& position, const Eigen::Vector2d& goal) {
   control::PlannerInput input;
   input.pose.position = position;
   input.pose.heading = yawOf(pose_->orientation);
@@ -74,6 +114,17 @@ void UgvNode::plan(TimeNs now) {
   input.velocity.angular = pose_->angular_velocity.z;
   input.goal = goal;
   input.scan = &*scan_;
+  control::LidarScan walled;
+  if (params_.border_is_wall && area_.size() >= 3) {
+    walled = *scan_;
+    for (std::size_t i = 0; i < walled.size(); ++i) {
+      const double angle = input.pose.heading + walled.angle(i);
+      const double wall = rayToPolygon(area_, position, Eigen::Vector2d(std::cos(angle), std::sin(angle)));
+      if (wall >= walled.range_min && wall <= walled.range_max && !(walled.isValidReturn(i) && walled.ranges[i] <= wall))
+        walled.ranges[i] = wall;
+    }
+    input.scan = &walled;
+  }
   const control::PlanResult result = planner_.computeVelocity(input);
   last_status_ = result.status;
   publishCommand(now, result.command.linear, result.command.angular);

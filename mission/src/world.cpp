@@ -1,6 +1,8 @@
 #include "airground/mission/world.h"
 
 #include "airground/control/geometry/polygon2d.h"
+#include "airground/mission/visp_conversions.h"
+#include "airground/perception/frames.h"
 
 #include <algorithm>
 #include <cmath>
@@ -32,15 +34,7 @@ Eigen::Matrix3d rotationFromRpy(const Eigen::Vector3d& rpy) {
 }
 
 Eigen::Isometry3d downwardCameraPose(double height_below_body) {
-  Eigen::Matrix3d r;
-  // Columns are C's axes in B: x_C = −y_B (right), y_C = −x_B (image down = backwards), z_C = −z_B.
-  r << 0, -1, 0,
-      -1, 0, 0,
-       0, 0, -1;
-  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
-  t.linear() = r;
-  t.translation() = Eigen::Vector3d(0.0, 0.0, -height_below_body);
-  return t;
+  return toEigen(perception::downwardCameraInBody(vpTranslationVector(0.0, 0.0, -height_below_body)));
 }
 
 bool contains(const Polygon& polygon, const Eigen::Vector2d& p) { return control::pointInPolygon(polygon, p); }

@@ -1,6 +1,8 @@
 #include "airground/mission/coordinator_node.h"
 
+#include <algorithm>
 #include <map>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -85,11 +87,61 @@ TEST_F(CoordinatorTest, StopsEveryRobotWhenAllTargetsAreDone) {
   phase(Phase::kReaching);
   reached("ugv0", 9);
   reached("ugv1", 4, TaskOutcome::kGaveUp);
+  reached("ugv0", 4, TaskOutcome::kGaveUp);
   bus.deliverPending();
   EXPECT_EQ(latest["ugv0"].target_id, -1);
   EXPECT_EQ(latest["ugv1"].target_id, -1);
   EXPECT_EQ(coordinator.reachedTargets(), (std::set<int>{9}));
   EXPECT_EQ(coordinator.abandonedTargets(), (std::set<int>{4}));
+}
+
+TEST_F(CoordinatorTest, GivesATargetOneRobotGaveUpToAnotherAndAbandonsItWhenAllHave) {
+  std::vector<ReachedEvent> abandoned;
+  bus.subscribe<ReachedEvent>(topics::reached(), [&](const ReachedEvent& e) {
+    if (e.outcome == TaskOutcome::kAbandoned) abandoned.push_back(e);
+  });
+  CoordinatorNode coordinator(bus, {"ugv0", "ugv1"}, std::make_unique<GreedyAllocator>());
+  pose("ugv0", 0, 0);
+  pose("ugv1", 0, 3);
+  targets({{4, {1, 3, 0}}, {9, {1, 0, 0}}});
+  phase(Phase::kReaching);
+  reached("ugv0", 9, TaskOutcome::kGaveUp);
+  bus.deliverPending();
+  EXPECT_EQ(latest["ugv0"].target_id, -1);  // not 9 again
+  EXPECT_EQ(latest["ugv1"].target_id, 4);
+  EXPECT_TRUE(coordinator.abandonedTargets().empty());
+  reached("ugv1", 4);
+  bus.deliverPending();
+  EXPECT_EQ(latest["ugv1"].target_id, 9);  // the other robot tries it
+  reached("ugv1", 9, TaskOutcome::kGaveUp);
+  bus.deliverPending();
+  EXPECT_EQ(coordinator.abandonedTargets(), (std::set<int>{9}));
+  ASSERT_EQ(abandoned.size(), 1u);
+  EXPECT_EQ(abandoned[0].target_id, 9);
+  EXPECT_EQ(latest["ugv1"].target_id, -1);
+}
+
+TEST_F(CoordinatorTest, ParksAnIdleRobotThatStandsNearAnOpenTargetInsideTheArea) {
+  const Polygon area = {{0, -1}, {3, -1}, {3, 1}, {0, 1}};
+  CoordinatorParams params;
+  CoordinatorNode coordinator(bus, {"ugv0", "ugv1"}, std::make_unique<GreedyAllocator>(), area, params);
+  pose("ugv0", 0.2, 0);
+  pose("ugv1", 1.4, 0.3);
+  targets({{9, {1, 0, 0}}, {4, {1.4, 0, 0}}});
+  phase(Phase::kReaching);
+  bus.deliverPending();
+  pose("ugv0", 1, 0);  // ugv0 reached 9, 0.4 m from target 4, which ugv1 is nearer to
+  reached("ugv0", 9);
+  bus.deliverPending();
+  EXPECT_EQ(latest["ugv1"].target_id, 4);
+  const Assignment& a = latest["ugv0"];
+  EXPECT_EQ(a.target_id, -1);
+  ASSERT_TRUE(a.park);
+  const Eigen::Vector2d spot(a.goal.x, a.goal.y);
+  EXPECT_GE((spot - Eigen::Vector2d(1.4, 0)).norm(), params.park_clearance);
+  EXPECT_TRUE(contains(area, spot));
+  EXPECT_GE(std::min({spot.x(), 3 - spot.x(), spot.y() + 1, 1 - spot.y()}), params.park_border_margin);
+  EXPECT_LE((spot - Eigen::Vector2d(1, 0)).norm(), 1.0);  // a near spot, not across the area
 }
 
 TEST_F(CoordinatorTest, IgnoresARepeatedReachedEvent) {
@@ -112,6 +164,7 @@ TEST_F(CoordinatorTest, LeavesTheExtraRobotIdleWhenTargetsAreFewer) {
   phase(Phase::kReaching);
   bus.deliverPending();
   EXPECT_EQ(latest["ugv0"].target_id, -1);
+  EXPECT_FALSE(latest["ugv0"].park);  // 2.7 m from the target: in nobody's way
   EXPECT_EQ(latest["ugv1"].target_id, 4);
 }
 

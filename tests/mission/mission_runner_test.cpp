@@ -58,7 +58,7 @@ TEST(MissionRunner, StopsAtTheTimeLimitWithThatReason) {
   World world = defaultWorld();
   world.mission.time_limit = 5.0;
   const MissionResult r = run(world);
-  EXPECT_EQ(r.summary.run.end_reason, "time limit 5 s");
+  EXPECT_EQ(r.summary.run.end_reason, "time limit 5 s (in phase coverage, 0 targets found, 0 reached)");
   EXPECT_FALSE(r.summary.success);
   EXPECT_NEAR(r.summary.run.simulated_s, 5.0, 1e-9);
 }

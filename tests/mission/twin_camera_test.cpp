@@ -55,6 +55,23 @@ TEST(TwinCamera, LocatesAMarkerSeenFromTheCoverageAltitudeWithinACentimetre) {
   }
 }
 
+// The detector's a = f·d/z follows the measured height: at 1.6× the coverage altitude a
+// marker is 0.6× the side expected while covering, outside the detector's side tolerance.
+TEST(TwinCamera, LocatesAMarkerSeenFromAboveTheCoverageAltitude) {
+  const World world = defaultWorld();
+  auto camera = makeTwinCamera(world);
+  ASSERT_TRUE(camera.ok()) << camera.error().message;
+  const MarkerSpec& marker = world.markers.front();
+  const double altitude = 1.6 * world.uav.coverage_altitude;
+  const Eigen::Isometry3d i_T_b = hoverOver(marker.position + Eigen::Vector2d(0.05, 0.05), altitude);
+  CameraFrame frame;
+  camera->renderer(i_T_b * world.camera.body_T_camera, Eigen::Vector3d::Zero(), 0, frame);
+  const auto located = camera->locator->locate(frame, i_T_b);
+  const auto it = std::find_if(located.begin(), located.end(), [&](const LocatedMarker& m) { return m.id == marker.id; });
+  ASSERT_NE(it, located.end());
+  EXPECT_LT((it->position - Eigen::Vector3d(marker.position.x(), marker.position.y(), 0.0)).norm(), 0.02);
+}
+
 TEST(TwinCamera, SeesNoMarkerOverBareFloor) {
   const World world = defaultWorld();
   auto camera = makeTwinCamera(world);

@@ -5,30 +5,56 @@
 // robot's task ends (reached or given up) and whenever new targets arrive. Each round it
 // publishes one Assignment per robot (target −1: no task) on <robot>/assignment.
 //
+// Two rules beyond the paper keep the ground robots from standing in each other's way:
+// - a robot left without a task that stands within `park_clearance` of a target still
+//   open is sent to park at the nearest spot inside the area clear of every open target
+//   (and, when possible, off the straight ways of the busy robots to their goals);
+// - a robot that gives a target up is not given that target again; the target stays open
+//   for the others and is abandoned (a kAbandoned event) only once every robot gave it up.
+//
 // Subscribes: targets/list, <ugv>/pose, targets/reached, mission/phase.
 // Publishes:  <ugv>/assignment (on every round, and the current round again at
-//             `republish_rate` so a robot that missed one catches up over a lossy bus).
+//             `republish_rate` so a robot that missed one catches up over a lossy bus),
+//             targets/reached (kAbandoned only).
 
 #include <map>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "airground/mission/bus.h"
 #include "airground/mission/node.h"
 #include "airground/mission/task_allocator.h"
+#include "airground/mission/world.h"
 
 namespace airground::mission {
 
 struct CoordinatorParams {
   double republish_rate = 1.0;  ///< Hz
+  /// An idle robot closer than this to an open target parks away from it (m): the reach
+  /// radius (0.15) plus two TurtleBot footprints (2 × 0.105) and the planner's margin.
+  double park_clearance = 0.5;
+  /// Least distance from a parking spot to the area's border (m).
+  double park_border_margin = 0.25;
+  /// Least distance between two parking spots of one round (m).
+  double park_spacing = 0.4;
+  /// Preferred least distance from a parking spot to a busy robot's straight way (m).
+  double park_corridor = 0.3;
+  /// How much farther than the nearest allowed spot a spot off those ways may be (m).
+  double park_detour = 0.5;
+  double park_search_step = 0.1;    ///< m, rings of candidate spots around the robot…
+  double park_search_radius = 3.0;  ///< …out to this distance
+  int park_search_directions = 16;  ///< candidates per ring
 };
 
 class CoordinatorNode final : public Node {
 public:
+  /// `area` bounds the parking spots (empty: unbounded).
   CoordinatorNode(Bus& bus, std::vector<std::string> ugvs, std::unique_ptr<TaskAllocator> allocator,
-                  CoordinatorParams params = {});
+                  Polygon area = {}, CoordinatorParams params = {});
 
   std::string name() const override { return "coordinator"; }
   std::vector<PeriodicTask> tasks() override;
@@ -42,16 +68,23 @@ public:
 private:
   void allocate(TimeNs now);
   void publishCurrent(TimeNs now);
+  void onTaskEnd(const ReachedEvent& e);
+  /// Where `robot`, idle at `at`, should wait; nullopt: where it is.
+  std::optional<Eigen::Vector2d> parkingSpot(const Eigen::Vector2d& at, const std::vector<Eigen::Vector2d>& open,
+                                             const std::vector<std::pair<Eigen::Vector2d, Eigen::Vector2d>>& ways,
+                                             const std::vector<Eigen::Vector2d>& taken) const;
 
   Bus& bus_;
   std::vector<std::string> ugvs_;
   std::unique_ptr<TaskAllocator> allocator_;
+  Polygon area_;
   CoordinatorParams params_;
 
   bool reaching_ = false;
   std::map<int, Vector3> targets_;  ///< known targets by marker id (ordered: deterministic D)
   std::map<std::string, Vector3> positions_;
   std::set<int> reached_, abandoned_;
+  std::set<std::pair<std::string, int>> gave_up_;  ///< (robot, target) pairs that failed
   std::map<std::string, Assignment> current_;
   std::uint32_t round_ = 0;
 };

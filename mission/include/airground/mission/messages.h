@@ -108,22 +108,27 @@ struct TargetList {
 };
 
 /// The task given to one ground robot by one allocation round. target_id = -1 means
-/// "no task: stop". `round` increases with every allocation so a robot can ignore stale ones.
+/// "no task": stop where you are, or with `park`, drive to `goal` and stop there (out of
+/// the way of the targets still open). `round` increases with every allocation so a robot
+/// can ignore stale ones.
 struct Assignment {
   TimeNs stamp_ns = 0;
   std::uint32_t round = 0;
   std::string robot;
   std::int32_t target_id = -1;
   Vector3 goal;
+  bool park = false;
 };
 
 /// How a ground robot's task ended.
 enum class TaskOutcome : std::uint8_t {
   kReached = 0,  ///< within the reach radius of the target
-  kGaveUp,       ///< no progress for too long: the target is taken as unreachable
+  kGaveUp,       ///< this robot made no progress for too long (another may try)
+  kAbandoned,    ///< from the coordinator: every robot gave the target up; it ends unreached
 };
 
 /// A ground robot's task ended: normally it came within the reach radius of its target.
+/// The coordinator publishes kAbandoned (robot "coordinator") when no robot is left to try.
 struct ReachedEvent {
   TimeNs stamp_ns = 0;
   std::string robot;
@@ -152,6 +157,9 @@ struct MissionPhase {
 
 /// Lower-case name of a phase, as logs and summary.json write it.
 const char* phaseName(Phase phase);
+
+/// Lower-case name of a task outcome (reached, gave_up, abandoned), as events.csv writes it.
+const char* outcomeName(TaskOutcome outcome);
 
 /// The heading (yaw about I z) of a Hamilton quaternion.
 double yawOf(const Quaternion& q);

@@ -90,8 +90,8 @@ private:
   TimeNs trajectory_start_ = 0;
   Eigen::Vector3d desired_ = Eigen::Vector3d::Zero();
   perception::MarkerFusion fusion_;
-  std::set<int> ended_tasks_;  ///< reached or given up
-  std::set<int> given_up_;
+  std::set<int> ended_tasks_;  ///< reached or abandoned
+  std::set<int> given_up_;     ///< abandoned
   std::size_t published_targets_ = 0;
 };
 

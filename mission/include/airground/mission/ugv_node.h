@@ -2,7 +2,9 @@
 // A ground robot's node (one per UGV, on board the robot in the paper): drives to the
 // target of its latest assignment with a local planner (GD-DWA or DWA) on its own LiDAR
 // scan and motion-capture pose, never a map, and reports when the target is reached
-// (within the reach radius) or given up (no progress for a while).
+// (within the reach radius) or given up (no progress for a while). Told to park, it drives
+// to the parking spot and stops there (or where its way there is blocked). The border of
+// the search area counts as a wall.
 //
 // Subscribes: <ugv>/pose, <ugv>/scan, <ugv>/assignment.
 // Publishes:  <ugv>/cmd_vel (every planning cycle), targets/reached.
@@ -13,6 +15,7 @@
 #include "airground/control/planners/local_planner.h"
 #include "airground/mission/bus.h"
 #include "airground/mission/node.h"
+#include "airground/mission/world.h"
 
 namespace airground::mission {
 
@@ -20,15 +23,18 @@ struct UgvParams {
   double planner_rate = 10.0;  ///< Hz; matches the planner's control_period
   double reach_radius = 0.15;  ///< m: the target counts as reached inside it
   /// The target is given up when the distance to it has not shrunk by progress_step
-  /// within give_up_after seconds (blocked, or circling a trap).
+  /// within give_up_after seconds (blocked, or circling a trap); parking ends the same way.
   double give_up_after = 60.0;
   double progress_step = 0.05;  ///< m
+  /// The search area's border is a wall for the planner: the beams that cross it end there,
+  /// so a robot rounding an obstacle or another robot never drives out of the area.
+  bool border_is_wall = true;
 };
 
 class UgvNode final : public Node {
 public:
-  /// `planner` must outlive the node.
-  UgvNode(Bus& bus, std::string robot, const control::LocalPlanner& planner, UgvParams params = {});
+  /// `planner` must outlive the node; `area` is the search area (empty: unbounded).
+  UgvNode(Bus& bus, std::string robot, const control::LocalPlanner& planner, Polygon area = {}, UgvParams params = {});
 
   std::string name() const override { return robot_; }
   std::vector<PeriodicTask> tasks() override;
@@ -38,18 +44,24 @@ public:
 
 private:
   void plan(TimeNs now);
+  void drive(TimeNs now, const Eigen::Vector2d& position, const Eigen::Vector2d& goal);
+  /// Updates the best distance to the goal; false once it has not shrunk by progress_step
+  /// within give_up_after.
+  bool madeProgress(TimeNs now, double distance);
   void publishCommand(TimeNs now, double linear, double angular);
   void endTask(TimeNs now, TaskOutcome outcome);
 
   Bus& bus_;
   std::string robot_;
   const control::LocalPlanner& planner_;
+  Polygon area_;
   UgvParams params_;
 
   std::optional<RobotPose> pose_;
   std::optional<control::LidarScan> scan_;
   Assignment assignment_;
   std::int32_t finished_target_ = -1;  ///< the task already reported (until a new round)
+  bool parked_ = false;                ///< the parking of this round is over
   double best_distance_ = 0.0;
   TimeNs best_distance_at_ = 0;
   control::PlanStatus last_status_ = control::PlanStatus::kInvalidInput;
