@@ -70,6 +70,34 @@ TEST(TwinCamera, LocatesAMarkerSeenFromAboveTheCoverageAltitude) {
   const auto it = std::find_if(located.begin(), located.end(), [&](const LocatedMarker& m) { return m.id == marker.id; });
   ASSERT_NE(it, located.end());
   EXPECT_LT((it->position - Eigen::Vector3d(marker.position.x(), marker.position.y(), 0.0)).norm(), 0.02);
+  // The premise: with a kept at the coverage altitude the same frame shows nothing.
+  CameraMarkerLocatorParams fixed;
+  fixed.altitude_update_fraction = 1e9;
+  auto fixed_locator = CameraMarkerLocator::create(world, fixed);
+  ASSERT_TRUE(fixed_locator.ok());
+  EXPECT_TRUE((*fixed_locator)->locate(frame, i_T_b).empty());
+}
+
+// Seen at the side of the image with the border across its white margin, a marker is
+// dropped: its corners there come out shrunk and its position too far along the ray.
+TEST(TwinCamera, DropsAMarkerWhoseMarginTheImageBorderCuts) {
+  const World world = defaultWorld();
+  auto camera = makeTwinCamera(world);
+  ASSERT_TRUE(camera.ok()) << camera.error().message;
+  const MarkerSpec& marker = world.markers.front();
+  // 0.41 m to the side at 0.95 m: the black square ends ~4 px from the image border, inside
+  // the 8 px of its margin.
+  const Eigen::Isometry3d i_T_b = hoverOver(marker.position + Eigen::Vector2d(0.0, 0.41), world.uav.coverage_altitude);
+  CameraFrame frame;
+  camera->renderer(i_T_b * world.camera.body_T_camera, Eigen::Vector3d::Zero(), 0, frame);
+  EXPECT_TRUE(camera->locator->locate(frame, i_T_b).empty());
+  CameraMarkerLocatorParams keep_all;  // the premise: the detector does find it
+  keep_all.margin_inside_image = 0.0;
+  auto locator = CameraMarkerLocator::create(world, keep_all);
+  ASSERT_TRUE(locator.ok());
+  const auto located = (*locator)->locate(frame, i_T_b);
+  ASSERT_EQ(located.size(), 1u);
+  EXPECT_EQ(located[0].id, marker.id);
 }
 
 TEST(TwinCamera, SeesNoMarkerOverBareFloor) {
