@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iomanip>
 #include <map>
+#include <optional>
 #include <memory>
 #include <random>
 #include <string>
@@ -104,14 +105,24 @@ private:
 int runBenchDetect(const BenchDetectOptions& options, std::ostream& out, std::ostream& err) {
   const std::vector<BenchFrame> frames = {composeFrame(320, 240, options.seed),
                                           composeFrame(640, 480, options.seed + 1)};
-  const std::vector<std::string> detectors = {"robust", "opencv"};
+  // The robust detector in both of its modes: the altitude known (a = f·d/z, the paper's
+  // setting and what the mission and `live --altitude` use) and unknown (the default
+  // range of sides, searched at several scales).
+  struct Variant {
+    std::string name;      ///< benchmark name part
+    std::string detector;  ///< makeMarkerDetector name
+    bool known_side;
+  };
+  const std::vector<Variant> variants = {{"robust-known-a", "robust", true},
+                                         {"robust-range", "robust", false},
+                                         {"opencv", "opencv", false}};
   std::vector<std::unique_ptr<MarkerDetector>> owned;
   for (const BenchFrame& frame : frames) {
-    for (const std::string& name : detectors) {
+    for (const Variant& variant : variants) {
       DetectorChoice choice;
-      choice.detector = name;
+      choice.detector = variant.detector;
       choice.dictionary = "4X4_50";
-      choice.expected_side_px = frame.marker_side_px;
+      if (variant.known_side) choice.expected_side_px = frame.marker_side_px;
       auto made = makeMarkerDetector(choice);
       if (!made) {
         err << "airground bench detect: " << made.error().message << "\n";
@@ -120,7 +131,7 @@ int runBenchDetect(const BenchDetectOptions& options, std::ostream& out, std::os
       MarkerDetector* detector = made->get();
       owned.push_back(std::move(*made));
       const vpImage<unsigned char>* image = &frame.image;
-      benchmark::RegisterBenchmark(("detect/" + name + "/" + frame.name).c_str(),
+      benchmark::RegisterBenchmark(("detect/" + variant.name + "/" + frame.name).c_str(),
                                    [detector, image](benchmark::State& state) {
                                      for (auto _ : state) detector->detect(*image);
                                      state.counters["markers"] = static_cast<double>(
@@ -140,23 +151,35 @@ int runBenchDetect(const BenchDetectOptions& options, std::ostream& out, std::os
   cv::setNumThreads(opencv_threads);
 
   const auto& ms = reporter.milliseconds();
-  out << "\nCPU time per frame, one thread\n"
-      << "frame      robust_ms  opencv_ms  robust/opencv\n";
+  auto cpuMs = [&ms](const std::string& variant, const BenchFrame& frame) -> std::optional<double> {
+    const auto it = ms.find("detect/" + variant + "/" + frame.name);
+    if (it == ms.end()) return std::nullopt;
+    return it->second;
+  };
+  auto cell = [&out](std::optional<double> value, int width) {
+    out << std::setw(width);
+    if (value) out << *value; else out << "n/a";
+  };
+  out << "\nCPU time per frame (ms), one thread; ratio = robust / opencv\n"
+      << "frame      opencv  robust-known-a  ratio  robust-range  ratio\n";
   int status = 0;
   for (const BenchFrame& frame : frames) {
-    const auto robust = ms.find("detect/robust/" + frame.name);
-    const auto opencv = ms.find("detect/opencv/" + frame.name);
+    const std::optional<double> opencv = cpuMs("opencv", frame);
+    const std::optional<double> known = cpuMs("robust-known-a", frame);
+    const std::optional<double> range = cpuMs("robust-range", frame);
+    auto ratio = [&opencv](std::optional<double> robust) -> std::optional<double> {
+      if (!robust || !opencv) return std::nullopt;
+      return *robust / *opencv;
+    };
     out << std::left << std::setw(10) << frame.name << std::right << std::fixed
         << std::setprecision(3);
-    out << std::setw(11);
-    if (robust != ms.end()) out << robust->second; else out << "n/a";
-    out << std::setw(11);
-    if (opencv != ms.end()) out << opencv->second; else out << "n/a";
-    out << std::setw(15);
-    if (robust != ms.end() && opencv != ms.end()) out << robust->second / opencv->second;
-    else out << "n/a";
+    cell(opencv, 7);
+    cell(known, 16);
+    cell(ratio(known), 7);
+    cell(range, 14);
+    cell(ratio(range), 7);
     out << "\n";
-    if (robust == ms.end() || opencv == ms.end()) status = 1;
+    if (!opencv || !known || !range) status = 1;
   }
   return status;
 }
@@ -164,7 +187,7 @@ int runBenchDetect(const BenchDetectOptions& options, std::ostream& out, std::os
 void addBenchDetectCommand(CLI::App& bench, int& exit_code) {
   auto options = std::make_shared<BenchDetectOptions>();
   CLI::App* cmd = bench.add_subcommand(
-      "detect", "Time robust and opencv detectors on 320x240 and 640x480 frames (one thread)");
+      "detect", "Time the robust detector (altitude known, and a range of sides) against opencv on 320x240 and 640x480 frames (one thread)");
   cmd->add_option("--min-time", options->min_time_s, "Minimum seconds per benchmark")
       ->capture_default_str();
   cmd->add_option("--seed", options->seed, "Seed of the composed frames")->capture_default_str();

@@ -1,7 +1,9 @@
 #pragma once
-// `airground bench detect`: Google Benchmark, one thread, times the robust detector and
-// OpenCV's baseline on the same 320×240 and 640×480 frames in one run, then prints both
-// CPU times and the ratio robust/opencv per frame size (below 1: robust is faster).
+// `airground bench detect`: Google Benchmark, one thread (cv::setNumThreads(1)), times the
+// robust detector with the altitude known (one side a) and unknown (the default range of
+// sides) and OpenCV's baseline (cv::aruco::detectMarkers at its default parameters) on the
+// same 320×240 and 640×480 frames in one run, then prints the CPU times and the ratios
+// robust/opencv per frame size (below 1: robust is faster).
 
 #include <cstdint>
 #include <ostream>

@@ -11,6 +11,8 @@ namespace airground::perception {
 
 namespace {
 
+constexpr double kHuberC = 1.345;  // Huber's constant (95% efficiency), in pixels
+
 double median(std::vector<double> values) {
   const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
   std::nth_element(values.begin(), mid, values.end());
@@ -59,16 +61,20 @@ std::vector<cv::Point2d> sideEdgePoints(const cv::Mat& grey, const cv::Point2d& 
   const int reach = std::max(1, static_cast<int>(std::lround(params.centroid_half_width_px / h)));
 
   const double t0 = params.end_margin_fraction;
-  const int n = std::max(2, static_cast<int>(length * (1.0 - 2.0 * t0) / params.point_spacing_px));
+  const int n = std::clamp(static_cast<int>(length * (1.0 - 2.0 * t0) / params.point_spacing_px), 2,
+                           std::max(2, params.max_points_per_side - 1));
   for (int i = 0; i <= n; ++i) {
     const double t = t0 + (1.0 - 2.0 * t0) * i / n;
     const cv::Point2d base = from + t * (to - from);
-    bool inside = true;
-    for (int k = 0; k < static_cast<int>(profile.size()) && inside; ++k) {
-      const cv::Point2d p = base + ((k - half - 1) * h) * outward_normal;
-      inside = sampleBilinear(grey, p.x, p.y, profile[k]);
+    // The profile is a segment: inside the image when both its ends are.
+    const cv::Point2d first = base + ((-half - 1) * h) * outward_normal;
+    const cv::Point2d step = h * outward_normal;
+    const cv::Point2d last = first + static_cast<double>(profile.size() - 1) * step;
+    if (!insidePixelCentres(grey, first) || !insidePixelCentres(grey, last)) continue;
+    for (size_t k = 0; k < profile.size(); ++k) {
+      const cv::Point2d p = first + static_cast<double>(k) * step;
+      profile[k] = sampleBilinearInside(grey, p.x, p.y);
     }
-    if (!inside) continue;
     // Forward differences: gradient[k] is the slope between samples k and k+1, at offset
     // (k - half - 0.5)·h.
     int best = -1;
@@ -102,18 +108,30 @@ std::optional<Line2> fitLineRobust(const std::vector<cv::Point2d>& points,
                                    const CornerRefinerParams& params) {
   const size_t min_points = static_cast<size_t>(std::max(2, params.min_points_per_side));
   if (points.size() < min_points) return std::nullopt;
-  std::vector<cv::Point2f> points_f(points.begin(), points.end());
-  cv::Vec4f huber;
-  cv::fitLine(points_f, huber, cv::DIST_HUBER, 0.0, 0.01, 0.01);
-  Line2 line{{huber[2], huber[3]}, {huber[0], huber[1]}};
-
   std::vector<double> residuals(points.size());
-  std::vector<double> weights(points.size());
-  for (int iteration = 0; iteration < params.robust_iterations; ++iteration) {
-    const cv::Point2d normal(-line.direction.y, line.direction.x);
+  std::vector<double> weights(points.size(), 1.0);
+  auto computeResiduals = [&](const Line2& l) {
+    const cv::Point2d normal(-l.direction.y, l.direction.x);
+    for (size_t i = 0; i < points.size(); ++i) residuals[i] = std::abs((points[i] - l.point).dot(normal));
+  };
+  // Start: total least squares reweighted with Huber weights (c = 1.345 px, as
+  // cv::fitLine's DIST_HUBER), from the unweighted fit: robust enough for the Tukey
+  // iterations below, deterministic, and without cv::fitLine's 20 random restarts.
+  std::optional<Line2> start = fitLineWeighted(points, weights);
+  if (!start) return std::nullopt;
+  Line2 line = *start;
+  for (int iteration = 0; iteration < params.huber_iterations; ++iteration) {
+    computeResiduals(line);
     for (size_t i = 0; i < points.size(); ++i) {
-      residuals[i] = std::abs((points[i] - line.point).dot(normal));
+      weights[i] = residuals[i] <= kHuberC ? 1.0 : kHuberC / residuals[i];
     }
+    start = fitLineWeighted(points, weights);
+    if (!start) return std::nullopt;
+    line = *start;
+  }
+
+  for (int iteration = 0; iteration < params.robust_iterations; ++iteration) {
+    computeResiduals(line);
     // Robust scale: MAD of the residuals (1.4826 makes it σ for Gaussian noise).
     const double sigma = std::max(params.min_residual_sigma_px, 1.4826 * median(residuals));
     const double c = params.tukey_c * sigma;
@@ -163,8 +181,18 @@ std::optional<std::array<cv::Point2f, 4>> refineMarkerCorners(
       const cv::Point2d dir = (to - from) / cv::norm(to - from);
       // Clockwise in the image (y down): the outward normal is the direction turned left.
       const cv::Point2d outward(dir.y, -dir.x);
-      const std::optional<Line2> line =
-          fitLineRobust(sideEdgePoints(grey, from, to, outward, half_width, params), params);
+      // Passes before the last only place the next one's search window: up to half the
+      // points, keeping twice the minimum a side needs.
+      CornerRefinerParams pass_params = params;
+      if (pass + 1 < params.passes) {
+        const double usable = cv::norm(to - from) * (1.0 - 2.0 * params.end_margin_fraction);
+        pass_params.point_spacing_px = std::clamp(usable / (2.0 * params.min_points_per_side),
+                                                  params.point_spacing_px, 2.0 * params.point_spacing_px);
+        pass_params.max_points_per_side = std::max(2 * params.min_points_per_side,
+                                                   params.max_points_per_side / 2);
+      }
+      const std::optional<Line2> line = fitLineRobust(
+          sideEdgePoints(grey, from, to, outward, half_width, pass_params), pass_params);
       if (!line) return std::nullopt;
       lines[i] = *line;
     }

@@ -54,6 +54,12 @@ cv::Point2f centre(const std::array<cv::Point2f, 4>& corners) {
   return 0.25f * (corners[0] + corners[1] + corners[2] + corners[3]);
 }
 
+double meanSide(const std::array<cv::Point2f, 4>& corners) {
+  double perimeter = 0.0;
+  for (int i = 0; i < 4; ++i) perimeter += cv::norm(corners[(i + 1) % 4] - corners[i]);
+  return perimeter / 4.0;
+}
+
 }  // namespace
 
 std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& grey) const {
@@ -62,14 +68,26 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
     double side_px;
   };
   std::vector<Found> found;
+  // Outlines already read (centre, side): the same outline found at another scale is not
+  // refined and decoded again.
+  std::vector<std::pair<cv::Point2f, double>> read;
   for (const MarkerCandidate& candidate : detectCandidates(grey, candidate_params_)) {
+    const cv::Point2f c = centre(candidate.corners);
+    const double side = meanSide(candidate.corners);
+    const bool seen = std::any_of(read.begin(), read.end(), [&](const auto& r) {
+      return cv::norm(c - r.first) < params_.same_outline_fraction * std::min(side, r.second) &&
+             std::abs(side - r.second) < params_.same_outline_fraction * std::min(side, r.second);
+    });
+    if (seen) continue;
     // Refine before decoding: the refined outline samples the cells better than the
     // candidate's, whose corners the opening rounded off.
     const std::optional<std::array<cv::Point2f, 4>> refined =
         refineMarkerCorners(grey, candidate.corners, params_.refiner);
     const std::optional<DecodedMarker> marker = decodeMarker(
         grey, refined ? *refined : candidate.corners, *params_.dictionary, params_.decoder);
-    if (marker) found.push_back({*marker, candidate.side_px});
+    if (!marker) continue;
+    found.push_back({*marker, candidate.side_px});
+    read.emplace_back(c, side);
   }
 
   // One marker may come out twice (two scales, or an outline found twice): keep the read

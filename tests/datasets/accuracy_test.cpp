@@ -69,7 +69,7 @@ TEST(AccuracyPaper, SuiteHasMarkersOfBothKinds) {
 }
 
 // The perception issue's figure (≥ 98%). Disabled while the robust detector misses it on
-// these frames: measured 1.8% (OpenCV 5.5%) on 55 stroked markers of a 40-frame paper set;
+// these frames with the altitude known: measured 80/83 = 96.4% (docs/perception-detector.md);
 // enable it when the detector meets it.
 TEST(AccuracyPaper, DISABLED_RobustFindsMarkersWithStrokes) {
   EXPECT_GE(summarize(select(paper(), "robust", withStrokes)).recall, 0.98);

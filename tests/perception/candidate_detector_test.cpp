@@ -18,6 +18,10 @@ void drawMarkerAt(cv::Mat& image, int id, int side, cv::Point top_left) {
   marker.copyTo(image(cv::Rect(top_left, cv::Size(side, side))));
 }
 
+constexpr double kFillAnyHole = 1e9;
+// Holes of a 36 px marker (6 px modules) that fit its code area at any rotation.
+constexpr double kCodeAreaHoles = (4 * 1.4142 + 1.0) * 6;
+
 RobustCandidateParams paramsForSide(double a) {
   RobustCandidateParams params;
   params.side_px = {a, a};
@@ -73,7 +77,7 @@ TEST(CleanComponentMask, RemovesAThinStrokeTouchingTheSquare) {
   cv::line(dark, {35, 20}, {60, 2}, cv::Scalar(255), 2);  // 2 px stroke, module = 5 px
   const DarkComponents components = labelDarkComponents(dark);
   ASSERT_EQ(components.count(), 2);
-  const ComponentMask mask = cleanComponentMask(components, 1, 11, 5, true);
+  const ComponentMask mask = cleanComponentMask(components, 1, 11, 5, kFillAnyHole);
   const auto outlines = extractOutlines(mask);
   ASSERT_EQ(outlines.size(), 1u);
   const auto quad = approximateQuad(outlines[0], 0.12 * 30, 0.2 * 30, 5);
@@ -87,7 +91,7 @@ TEST(CleanComponentMask, NeverMergesNeighbouringComponents) {
   cv::rectangle(dark, cv::Rect(38, 10, 25, 25), cv::Scalar(255), cv::FILLED);  // 3 px gap
   const DarkComponents components = labelDarkComponents(dark);
   ASSERT_EQ(components.count(), 3);
-  const ComponentMask mask = cleanComponentMask(components, 1, 11, 5, true);
+  const ComponentMask mask = cleanComponentMask(components, 1, 11, 5, kFillAnyHole);
   const auto outlines = extractOutlines(mask);
   ASSERT_EQ(outlines.size(), 1u);
   EXPECT_LE(cv::boundingRect(outlines[0]).width, 26);
@@ -101,7 +105,7 @@ TEST(CleanComponentMask, FillsTheWhiteCodeCellsOfAMarker) {
   for (int l = 1; l < components.count(); ++l)
     if (components.box(l).width >= 36) marker = l;
   ASSERT_GT(marker, 0);
-  const ComponentMask mask = cleanComponentMask(components, marker, 13, 7, true);
+  const ComponentMask mask = cleanComponentMask(components, marker, 13, 7, kCodeAreaHoles);
   EXPECT_GT(cv::countNonZero(mask.mask), 0.95 * 36 * 36);
 }
 

@@ -67,9 +67,8 @@ TEST_F(RobustDetectorOnPaperFrames, FindsAtLeast99PercentOfCleanMarkers) {
   EXPECT_GE(score_.cleanRecall(), 0.99);
 }
 
-// Issue 2 asks for 98%; measured 147/152 = 96.7% on these frames when written (see
-// docs/perception-detector.md): disabled until the pipeline reaches it.
-TEST_F(RobustDetectorOnPaperFrames, DISABLED_FindsAtLeast98PercentOfMarkersWithStrokes) {
+// Issue 2 asks for 98%.
+TEST_F(RobustDetectorOnPaperFrames, FindsAtLeast98PercentOfMarkersWithStrokes) {
   ASSERT_GE(score_.perturbed_markers, 100);
   EXPECT_GE(score_.perturbedRecall(), 0.98);
 }

@@ -5,8 +5,12 @@
 // margin, the case where the classic ArUco pipeline (Garrido-Jurado et al. 2014) fails.
 //
 //   grey ─► thresholdDarkAdaptive ─► labelDarkComponents ─► selectComponentsOfMarkerSize
-//        ─► (per component, in its own ROI) cleanComponentMask ─► extractPolygons
-//        ─► isMarkerQuad ─► MarkerCandidate
+//        ─► (per component, in its own ROI) cleanComponentMask ─► extractOutlines
+//        ─► approximateQuad ─► isMarkerQuad ─► MarkerCandidate
+//
+// What does not depend on the scale a runs once per image (threshold, labelling) or once
+// per component (isolating it, finding its holes); only hole filling, the opening and
+// what follows run per scale.
 //
 // Each stage is a public function so it can be tested and timed alone; detectCandidates()
 // chains them. All functions are free of globals and allocate their own buffers, so they
@@ -70,6 +74,17 @@ struct RobustCandidateParams {
   /// solid square: the one-module border next to white code cells is otherwise as thin as
   /// the disk and breaks.
   bool fill_holes = true;
+  /// Stage 4. Only holes whose bounding box is at most ((b-2)·√2 + this) modules wide and
+  /// high are filled: the code cells at any rotation, not the white margin. The threshold
+  /// can read the floor just outside a bright margin as a dark ring; a stroke joining that
+  /// ring to the border would otherwise turn margin and marker into one solid blob.
+  double fill_hole_slack_modules = 1.0;
+
+  /// Stages 4-5 shortcut: a component whose hole-filled outline already is a marker-sized
+  /// quad (at the scale its perimeter suggests) is taken as it is, without the per-scale
+  /// opening, which would return the same quad with rounded corners. Strokes and blobs
+  /// make the outline something else, and the component then goes through every scale.
+  bool take_clean_quads_directly = true;
 
   /// Stage 5. Douglas-Peucker tolerance of the polygon approximation, as a fraction of a
   /// (OpenCV's detector uses 3% of the perimeter, i.e. 0.12a): absorbs the corners the
@@ -114,7 +129,8 @@ struct MarkerCandidate {
 cv::Mat thresholdDarkAdaptive(const cv::Mat& grey, int window_px, double offset);
 
 /// Stage 2 output: the labelled image and, per label, its bounding box and area
-/// (cv::connectedComponentsWithStats, 8-connectivity; label 0 is the background).
+/// (8-connectivity, label 0 the background; the statistics of cv::connectedComponentsWithStats
+/// for labels ≥ 1, zero for the background).
 struct DarkComponents {
   cv::Mat labels;  ///< CV_32S
   cv::Mat stats;   ///< CV_32S, rows = number of labels, columns cv::CC_STAT_*
@@ -141,36 +157,67 @@ struct ComponentMask {
 /// structuring element is centred on its anchor and the result is not shifted.
 int oddKernelSize(double diameter_px);
 
-/// Stage 4: takes one component alone (other labels in its box are ignored, so components
-/// never merge), in its bounding box grown by a margin that keeps the closing away from
-/// the ROI edge, then closes with a disk of closing_px (none when ≤ 1), optionally fills
-/// its holes, and opens with a disk of opening_px (none when ≤ 1). Diameters are odd kernel sizes (oddKernelSize).
+/// Stage 4: one component alone (other labels in its box are ignored, so components never
+/// merge), in its bounding box grown by margin_px on each side (background).
+ComponentMask isolateComponent(const DarkComponents& components, int label, int margin_px);
+
+/// Stage 4: the holes of a mask (background regions enclosed by it), as the contours of
+/// cv::findContours(RETR_CCOMP) that have a parent, with the larger side of each hole's
+/// bounding box in pixels.
+struct MaskHoles {
+  std::vector<std::vector<cv::Point>> outer;  ///< the outer outlines, found on the way
+  std::vector<std::vector<cv::Point>> contours;
+  std::vector<int> extent_px;
+};
+MaskHoles findHoles(const cv::Mat& mask);
+
+/// Stage 4: sets the mask inside every hole whose extent is at most max_extent_px.
+void fillHoles(cv::Mat& mask, const MaskHoles& holes, double max_extent_px);
+
+/// Stage 4: isolateComponent with a margin that keeps the closing away from the ROI edge,
+/// then a closing with a disk of closing_px (none when ≤ 1), filling of the holes no
+/// larger than max_hole_extent_px (none when ≤ 0), and an opening with a disk of
+/// opening_px (none when ≤ 1). Diameters are odd kernel sizes (oddKernelSize).
 ComponentMask cleanComponentMask(const DarkComponents& components, int label, int closing_px,
-                                 int opening_px, bool fill_holes);
+                                 int opening_px, double max_hole_extent_px);
 
 /// Stage 5: outer contours of the mask, in image coordinates.
 std::vector<std::vector<cv::Point>> extractOutlines(const ComponentMask& mask);
 
+/// Stage 6's acceptance window: sides in [min_side_px, max_side_px], shortest/longest
+/// side ≥ min_side_ratio.
+struct QuadSideWindow {
+  double min_side_px = 0.0;
+  double max_side_px = 1e9;
+  double min_side_ratio = 0.0;
+};
+
 /// Stage 5: the quadrilateral an outline approximates, or nothing. Douglas-Peucker with
 /// tolerance epsilon_px, grown 1.5× at a time up to max_epsilon_px while the polygon has
 /// more than four vertices; an outline that still does not reduce to four (a stroke that
-/// survived the opening, a corner it cut) is fitted by fitQuadToOutline.
+/// survived the opening, a corner it cut), or whose quad is not marker-sized, is fitted
+/// by fitQuadToOutline.
 std::optional<std::vector<cv::Point2f>> approximateQuad(const std::vector<cv::Point>& outline,
                                                         double epsilon_px, double max_epsilon_px,
-                                                        double inlier_px);
+                                                        double inlier_px,
+                                                        const QuadSideWindow& window = {});
 
-/// Stage 5, robust variant: the four vertices of the outline's convex hull (simplified
-/// with epsilon_px) whose quad has the most outline points within inlier_px of its sides
-/// give four sides; each side is refitted to
-/// the outline points within inlier_px of it (Tukey-weighted, so what is left of a stroke
-/// does not pull it) and adjacent sides are intersected.
+/// Stage 5, robust variant: among the vertices of the outline's Douglas-Peucker polygon
+/// (tolerance epsilon_px) and of its convex hull, the four that form a convex quad inside
+/// the side window with the most outline points within inlier_px of its sides give four
+/// sides (a dark blob or a stroke fused to the marker adds vertices and may hide a corner
+/// inside the hull, never one of the polygon's); each side is refitted to the outline
+/// points within inlier_px of it (Tukey-weighted, so what is left of a stroke does not
+/// pull it) and adjacent sides are intersected.
 std::optional<std::vector<cv::Point2f>> fitQuadToOutline(const std::vector<cv::Point>& outline,
-                                                         double epsilon_px, double inlier_px);
+                                                         double epsilon_px, double inlier_px,
+                                                         const QuadSideWindow& window = {});
 
 /// Stage 6: true for a convex quadrilateral whose four sides lie in
 /// [min_side_px, max_side_px] and whose shortest/longest side ratio is ≥ min_side_ratio.
 bool isMarkerQuad(const std::vector<cv::Point2f>& polygon, double min_side_px,
                   double max_side_px, double min_side_ratio);
+bool isMarkerQuad(const std::vector<cv::Point2f>& polygon, const QuadSideWindow& window);
 
 /// The sides a_k at which the pipeline runs for a range (one scale when the range is a
 /// single value), geometric with ratio (1+s)/(1-s) so the windows [a_k(1-s), a_k(1+s)]

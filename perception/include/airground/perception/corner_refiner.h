@@ -35,8 +35,11 @@ struct CornerRefinerParams {
   /// Part of each side left out at both ends, as a fraction of its length: near the
   /// corners the two edges' blurs mix.
   double end_margin_fraction = 0.12;
-  /// Spacing of the edge points along a side, in pixels.
+  /// Spacing of the edge points along a side, in pixels…
   double point_spacing_px = 1.0;
+  /// …but no more than this many points per side: beyond a few dozen, more points cost
+  /// time (on large markers) and no longer improve the line.
+  int max_points_per_side = 24;
   /// Smallest accepted gradient maximum, in grey levels per pixel.
   double min_gradient = 4.0;
   /// Fewest edge points (after outlier rejection) a side needs.
@@ -45,9 +48,12 @@ struct CornerRefinerParams {
   double tukey_c = 4.685;
   /// Floor on the robust standard deviation of the residuals, in pixels.
   double min_residual_sigma_px = 0.05;
-  /// Re-weighting iterations of the robust line fit.
+  /// Huber re-weighting iterations that start the robust line fit (from least squares).
+  int huber_iterations = 3;
+  /// Tukey re-weighting iterations of the robust line fit.
   int robust_iterations = 5;
-  /// Measurement passes: the second searches again around the refined lines.
+  /// Measurement passes: the second searches again around the refined lines. Passes
+  /// before the last take every other point (they only place the next search window).
   int passes = 2;
   /// Refinement is refused when a corner would move farther than this fraction of the
   /// mean side length (the lines locked onto something else).

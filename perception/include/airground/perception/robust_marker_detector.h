@@ -46,6 +46,10 @@ struct RobustMarkerDetectorParams {
   RobustCandidateParams candidates;
   MarkerDecoderParams decoder;
   CornerRefinerParams refiner;
+  /// A candidate whose centre and mean side are both within this fraction of the side of
+  /// an outline already decoded is that outline found at another scale: it is skipped
+  /// (refining and decoding it again would cost as much and read the same marker).
+  double same_outline_fraction = 0.1;
   /// Two detections of one id whose centres are closer than this fraction of their side
   /// are one marker (its outline found at two scales): the one with fewer bit errors stays.
   double duplicate_distance_fraction = 0.5;
