@@ -14,21 +14,24 @@
 namespace airground::datasets {
 namespace {
 
-/// A paper-preset frame (fixed seed) and its renderer, built once per benchmark.
-struct PaperFixture {
+/// A preset frame (fixed seed) and its renderer, built once per benchmark: the preset's own
+/// RenderParams (what `dataset generate` renders) changed by `adjust`.
+struct PresetFixture {
   SyntheticFrame frame;
   SceneRenderer renderer;
-  explicit PaperFixture(Preset preset, int supersampling)
+  template <typename Adjust>
+  PresetFixture(Preset preset, Adjust adjust)
       : frame(SyntheticFrameGenerator::create(presetParams(preset), 7)->frame(3)),
         renderer(frame.scene, [&] {
-          RenderParams p;
-          p.supersampling = supersampling;
+          RenderParams p = frame.render_params;
+          adjust(p);
           return p;
         }()) {}
 };
 
-void renderFrames(benchmark::State& state, Preset preset, int supersampling) {
-  const PaperFixture fx(preset, supersampling);
+template <typename Adjust>
+void renderFrames(benchmark::State& state, Preset preset, Adjust adjust) {
+  const PresetFixture fx(preset, adjust);
   vpImage<unsigned char> image;
   FrameTruth truth;
   for (auto _ : state) {
@@ -39,19 +42,28 @@ void renderFrames(benchmark::State& state, Preset preset, int supersampling) {
   state.counters["px"] = static_cast<double>(fx.frame.width) * fx.frame.height;
 }
 
-/// The simulated UAV camera: one ray per pixel, with the paper optics (blur, noise).
-void BM_RenderPaper320x240(benchmark::State& state) { renderFrames(state, Preset::Paper, 1); }
-/// Dataset quality: 2×2 rays per pixel.
-void BM_RenderPaper320x240Supersampled(benchmark::State& state) {
-  renderFrames(state, Preset::Paper, 2);
+/// The dataset frame: the paper preset as generated (2×2 rays per pixel, blur, noise).
+void BM_RenderPaper320x240(benchmark::State& state) {
+  renderFrames(state, Preset::Paper, [](RenderParams&) {});
 }
-/// Stress preset: distortion, shadows, occluders, motion blur (several poses per frame).
-void BM_RenderStress320x240(benchmark::State& state) { renderFrames(state, Preset::Stress, 1); }
+/// The same with the scalar floor pass (the reference the vectorised one must match).
+void BM_RenderPaper320x240Scalar(benchmark::State& state) {
+  renderFrames(state, Preset::Paper, [](RenderParams& p) { p.vectorised = false; });
+}
+/// One ray per pixel (the simulated UAV camera's sampling; its mip filter still
+/// anti-aliases the floor texture, obstacles stay 2×2).
+void BM_RenderPaper320x240OneRay(benchmark::State& state) {
+  renderFrames(state, Preset::Paper, [](RenderParams& p) { p.supersampling = 1; });
+}
+/// Stress preset as generated: distortion, shadows, occluders, motion blur (several poses).
+void BM_RenderStress320x240(benchmark::State& state) {
+  renderFrames(state, Preset::Stress, [](RenderParams&) {});
+}
 
 /// Baseline: ViSP's vpImageSimulator projecting one textured square (the floor's texture at
 /// level 0) into the same 320×240 camera, bilinear interpolation.
 void BM_VispImageSimulator320x240(benchmark::State& state) {
-  const PaperFixture fx(Preset::Paper, 1);
+  const PresetFixture fx(Preset::Paper, [](RenderParams&) {});
   vpImage<unsigned char> texture(1024, 1024);
   for (unsigned r = 0; r < texture.getHeight(); ++r)
     for (unsigned c = 0; c < texture.getWidth(); ++c)
@@ -91,7 +103,9 @@ private:
 int runRenderBenchmarks(const std::vector<std::string>& extra_args) {
   benchmark::RegisterBenchmark("render/paper_320x240", BM_RenderPaper320x240)
       ->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("render/paper_320x240_supersampled", BM_RenderPaper320x240Supersampled)
+  benchmark::RegisterBenchmark("render/paper_320x240_scalar", BM_RenderPaper320x240Scalar)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("render/paper_320x240_one_ray", BM_RenderPaper320x240OneRay)
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("render/stress_320x240", BM_RenderStress320x240)
       ->Unit(benchmark::kMillisecond);

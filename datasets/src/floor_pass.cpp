@@ -84,31 +84,19 @@ float FloorPass::pixel(const Row& row, unsigned c) const {
 void FloorPass::render(cv::Mat& out, bool vectorised) const {
   const unsigned w = rays_.width, h = rays_.height;
   const bool vector = vectorised && indexable_ && vectorisedAvailable();
-  const std::size_t n_knots = w / kLevelStep + 2;
-  std::vector<float> knots(n_knots * kBlockRows);
-  Row rows[kBlockRows];
-  for (unsigned r0 = 0; r0 < h; r0 += kBlockRows) {
-    const unsigned n = std::min(kBlockRows, h - r0);
-    for (unsigned k = 0; k < n; ++k) {
-      const unsigned r = r0 + k;
-      float* row_knots = knots.data() + k * n_knots;
-      for (unsigned j = 0; j < n_knots; ++j) row_knots[j] = levelAt(r, std::min(j * kLevelStep, w - 1));
-      const std::size_t i = static_cast<std::size_t>(r) * w;
-      rows[k] = {rays_.x.data() + i,  rays_.y.data() + i,  rays_.xu.data() + i, rays_.yu.data() + i,
-                 rays_.xv.data() + i, rays_.yv.data() + i, row_knots};
-    }
+  std::vector<float> knots(w / kLevelStep + 2);
+  for (unsigned r = 0; r < h; ++r) {
+    for (unsigned j = 0; j < knots.size(); ++j) knots[j] = levelAt(r, std::min(j * kLevelStep, w - 1));
+    const std::size_t i = static_cast<std::size_t>(r) * w;
+    const Row row{rays_.x.data() + i,  rays_.y.data() + i,  rays_.xu.data() + i, rays_.yu.data() + i,
+                  rays_.xv.data() + i, rays_.yv.data() + i, knots.data()};
+    float* o = out.ptr<float>(static_cast<int>(r));
     unsigned c = 0;
     if (vector)
       for (; c + kLevelStep <= w; c += kLevelStep)
-        for (unsigned k = 0; k < n; ++k) {
-          float* o = out.ptr<float>(static_cast<int>(r0 + k)) + c;
-          if (!pixels8(rows[k], c, o))
-            for (unsigned j = 0; j < kLevelStep; ++j) o[j] = pixel(rows[k], c + j);
-        }
-    for (unsigned k = 0; k < n; ++k) {
-      float* o = out.ptr<float>(static_cast<int>(r0 + k));
-      for (unsigned j = c; j < w; ++j) o[j] = pixel(rows[k], j);
-    }
+        if (!pixels8(row, c, o + c))
+          for (unsigned j = c; j < c + kLevelStep; ++j) o[j] = pixel(row, j);
+    for (; c < w; ++c) o[c] = pixel(row, c);
   }
 }
 

@@ -38,10 +38,6 @@ public:
   static bool vectorisedAvailable();
 
 private:
-  /// Rows are rendered in blocks of kBlockRows, each block 8 columns at a time: the texels
-  /// that 8 × kBlockRows pixels see stay in the L1 cache between their taps.
-  static constexpr unsigned kBlockRows = 8;
-
   struct Row {
     const float *x, *y;    // the rays of the row's pixels
     const float *xu, *yu;  // their steps along u and v (CameraRays)
