@@ -203,7 +203,7 @@ std::vector<int> quadVertexCandidates(const std::vector<cv::Point>& outline, dou
 std::optional<std::vector<cv::Point2f>> fitQuadToOutline(const std::vector<cv::Point>& outline,
                                                          double epsilon_px, double inlier_px,
                                                          const QuadSideWindow& window) {
-  constexpr size_t kMaxVertices = 12;  // beyond that the outline is no square
+  constexpr size_t kMaxVertices = 16;  // beyond that the outline is no square
   const std::vector<int> vertex = quadVertexCandidates(outline, epsilon_px);
   const size_t n = vertex.size();
   if (n < 4 || n > kMaxVertices) return std::nullopt;
@@ -220,7 +220,7 @@ std::optional<std::vector<cv::Point2f>> fitQuadToOutline(const std::vector<cv::P
   std::vector<double> length(n * n);
   for (size_t i = 0; i < n; ++i)
     for (size_t j = 0; j < n; ++j) length[i * n + j] = cv::norm(outline[vertex[i]] - outline[vertex[j]]);
-  // isMarkerQuad on the precomputed lengths, for the hundreds of quads of 12 vertices.
+  // isMarkerQuad on the precomputed lengths, for the up to 1820 quads of 16 vertices.
   auto markerSized = [&](const std::array<size_t, 4>& q) {
     double shortest = 1e30, longest = 0.0;
     int turns = 0;
@@ -238,12 +238,20 @@ std::optional<std::vector<cv::Point2f>> fitQuadToOutline(const std::vector<cv::P
   std::array<cv::Point, 4> best{};
   int best_support = -1;
   std::vector<cv::Point2f> quad(4);
+  // A side outside the window rules out every quad that has it: test sides as the loops
+  // add them.
+  auto sideFits = [&](size_t a, size_t b) {
+    const double d = length[a * n + b];
+    return d >= window.min_side_px && d <= window.max_side_px;
+  };
   for (size_t i = 0; i < n; ++i)
-    for (size_t j = i + 1; j < n; ++j)
-      for (size_t k = j + 1; k < n; ++k)
+    for (size_t j = i + 1; j < n; ++j) {
+      if (!sideFits(i, j)) continue;
+      for (size_t k = j + 1; k < n; ++k) {
+        if (!sideFits(j, k)) continue;
         for (size_t l = k + 1; l < n; ++l) {
           const std::array<size_t, 4> q{i, j, k, l};
-          if (!markerSized(q)) continue;
+          if (!sideFits(k, l) || !sideFits(l, i) || !markerSized(q)) continue;
           const PointSet& s0 = nearSide(i, j);
           const PointSet& s1 = nearSide(j, k);
           const PointSet& s2 = nearSide(k, l);
@@ -257,6 +265,8 @@ std::optional<std::vector<cv::Point2f>> fitQuadToOutline(const std::vector<cv::P
             for (int c = 0; c < 4; ++c) best[c] = outline[vertex[q[c]]];
           }
         }
+      }
+    }
   if (best_support < 0) return std::nullopt;
 
   CornerRefinerParams fit;  // the refiner's robust line fit, on outline points

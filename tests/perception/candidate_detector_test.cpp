@@ -109,6 +109,43 @@ TEST(CleanComponentMask, FillsTheWhiteCodeCellsOfAMarker) {
   EXPECT_GT(cv::countNonZero(mask.mask), 0.95 * 36 * 36);
 }
 
+TEST(CleanComponentMask, DoesNotFillAMarginEnclosedByARingJoinedToTheBorder) {
+  // A solid 30 px square (module 5 px), a thin dark ring 1.5 modules outside it (the floor
+  // the threshold reads dark next to a bright margin) and a thin stroke joining the two.
+  cv::Mat dark = cv::Mat::zeros(90, 90, CV_8U);
+  cv::rectangle(dark, cv::Rect(30, 30, 30, 30), cv::Scalar(255), cv::FILLED);
+  cv::rectangle(dark, cv::Rect(22, 22, 46, 46), cv::Scalar(255), 2);
+  cv::line(dark, {23, 45}, {30, 45}, cv::Scalar(255), 2);
+  const DarkComponents components = labelDarkComponents(dark);
+  ASSERT_EQ(components.count(), 2);  // one component: square, stroke and ring
+  const double code_area_holes = (4 * 1.4142 + 1.0) * 5;
+  const ComponentMask mask = cleanComponentMask(components, 1, 1, 9, code_area_holes);
+  const auto outlines = extractOutlines(mask);
+  ASSERT_EQ(outlines.size(), 1u);
+  const cv::Rect box = cv::boundingRect(outlines[0]);
+  EXPECT_NEAR(box.width, 30, 2);  // the square alone: ring and stroke opened away
+  EXPECT_NEAR(box.height, 30, 2);
+}
+
+TEST(FitQuadToOutline, FindsTheSquareBesideABlobFusedToIt) {
+  // A blob fused to one side through a neck: its hull hides the square's corner there.
+  cv::Mat mask = cv::Mat::zeros(90, 90, CV_8U);
+  const std::vector<cv::Point> square{{10, 10}, {40, 10}, {40, 40}, {10, 40}};
+  cv::fillConvexPoly(mask, square, cv::Scalar(255));
+  cv::rectangle(mask, cv::Rect(38, 28, 14, 8), cv::Scalar(255), cv::FILLED);  // neck
+  cv::circle(mask, {60, 38}, 9, cv::Scalar(255), cv::FILLED);                // blob
+  const auto outlines = extractOutlines(ComponentMask{mask, {0, 0}});
+  ASSERT_EQ(outlines.size(), 1u);
+  const QuadSideWindow window{0.75 * 30 - 2, 1.25 * 30 + 2, 0.7};
+  const auto quad = fitQuadToOutline(outlines[0], 0.12 * 30, 5.0, window);
+  ASSERT_TRUE(quad.has_value());
+  for (const cv::Point2f& corner : *quad) {
+    double nearest = 1e9;
+    for (const cv::Point& s : square) nearest = std::min(nearest, cv::norm(corner - cv::Point2f(s)));
+    EXPECT_LT(nearest, 1.5);
+  }
+}
+
 TEST(FitQuadToOutline, FollowsTheSquareNotAStrokeLeavingIt) {
   cv::Mat mask = cv::Mat::zeros(60, 60, CV_8U);
   const std::vector<cv::Point> square{{30, 5}, {50, 25}, {30, 45}, {10, 25}};
