@@ -1,6 +1,7 @@
 #include "airground/mission/mission_runner.h"
 
 #include <chrono>
+#include <ctime>
 #include <thread>
 
 #include "airground/control/planners/dwa_planner.h"
@@ -75,6 +76,7 @@ Result<MissionResult> runMission(const World& world, const MissionOptions& optio
   if (!ok) return makeError("world: a node rate is not positive");
 
   const auto wall_start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();  // the speed on one core, whatever else runs
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
   const TimeNs limit = static_cast<TimeNs>(std::llround(world.mission.time_limit * 1e9));
   const TimeNs chunk = std::max<TimeNs>(1, static_cast<TimeNs>(std::llround(options.progress_period * 1e9)));
@@ -116,6 +118,7 @@ Result<MissionResult> runMission(const World& world, const MissionOptions& optio
   run.finished = run.end_reason == "all targets reached";
   run.simulated_s = toSeconds(now);
   run.wall_s = wall();
+  run.cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   MissionResult result{gcs.record(), {}};
   result.summary = summarizeMission(result.record, world, run);
   return result;

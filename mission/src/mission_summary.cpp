@@ -126,7 +126,9 @@ std::string summaryJson(const MissionSummary& s, const MissionRecord& record) {
   j["simulated_s"] = m(s.run.simulated_s);
   // The only part that changes from run to run with the same inputs.
   j["timing"] = {{"wall_s", rounded(s.run.wall_s, 1e-3)},
-                 {"simulated_over_wall", s.run.wall_s > 0 ? rounded(s.run.simulated_s / s.run.wall_s, 0.01) : 0.0}};
+                 {"simulated_over_wall", s.run.wall_s > 0 ? rounded(s.run.simulated_s / s.run.wall_s, 0.01) : 0.0},
+                 {"cpu_s", rounded(s.run.cpu_s, 1e-3)},
+                 {"simulated_over_cpu", s.run.cpu_s > 0 ? rounded(s.run.simulated_s / s.run.cpu_s, 0.01) : 0.0}};
   return j.dump(2) + "\n";
 }
 

@@ -22,6 +22,7 @@ struct RunInfo {
   bool finished = false;        ///< ended because every target's task ended
   double simulated_s = 0.0;
   double wall_s = 0.0;
+  double cpu_s = 0.0;     ///< CPU time of the process during the run (all its threads)
 };
 
 struct TargetScore {
