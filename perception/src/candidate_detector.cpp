@@ -515,7 +515,20 @@ std::vector<MarkerCandidate> detectCandidates(const cv::Mat& grey,
       }
     }
   }
+  candidates.erase(std::remove_if(candidates.begin(), candidates.end(),
+                                  [&](const MarkerCandidate& c) {
+                                    return !insideImageBorder(c.corners, grey.size(), params.min_border_distance_px);
+                                  }),
+                   candidates.end());
   return candidates;
+}
+
+bool insideImageBorder(const std::array<cv::Point2f, 4>& quad, cv::Size size, double distance_px) {
+  for (const cv::Point2f& p : quad)
+    if (p.x < distance_px || p.y < distance_px || p.x > size.width - 1 - distance_px ||
+        p.y > size.height - 1 - distance_px)
+      return false;
+  return true;
 }
 
 }  // namespace airground::perception

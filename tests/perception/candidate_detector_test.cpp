@@ -198,6 +198,26 @@ TEST(DetectCandidates, FindsAMarkerOutlineInClockwiseOrder) {
   EXPECT_NEAR(box.width, 30, 3);
 }
 
+TEST(DetectCandidates, DropsAMarkerTheImageBorderCuts) {
+  // Cut: the black square runs 6 px past the left border, its outline follows the border.
+  cv::Mat canvas(120, 172, CV_8U, cv::Scalar(180));
+  drawMarkerAt(canvas, 7, 30, {6, 40});
+  const cv::Mat cut = canvas(cv::Rect(12, 0, 160, 120)).clone();
+  EXPECT_TRUE(detectCandidates(cut, paramsForSide(30)).empty());
+  // Inside, with the margin the corner refiner needs: kept.
+  cv::Mat inside(120, 160, CV_8U, cv::Scalar(180));
+  drawMarkerAt(inside, 7, 30, {8, 40});
+  EXPECT_EQ(detectCandidates(inside, paramsForSide(30)).size(), 1u);
+}
+
+TEST(InsideImageBorder, NeedsEveryCornerAtTheDistanceFromEachBorder) {
+  const cv::Size size(100, 80);
+  EXPECT_TRUE(insideImageBorder({{{3, 3}, {96, 3}, {96, 76}, {3, 76}}}, size, 3.0));
+  EXPECT_FALSE(insideImageBorder({{{2.9f, 10}, {50, 10}, {50, 50}, {10, 50}}}, size, 3.0));
+  EXPECT_FALSE(insideImageBorder({{{10, 10}, {96.1f, 10}, {50, 50}, {10, 50}}}, size, 3.0));
+  EXPECT_FALSE(insideImageBorder({{{10, 10}, {50, 10}, {50, 76.1f}, {10, 50}}}, size, 3.0));
+}
+
 TEST(DetectCandidates, IgnoresSquaresOfAnotherSize) {
   cv::Mat grey(120, 160, CV_8U, cv::Scalar(180));
   drawMarkerAt(grey, 7, 30, {60, 40});

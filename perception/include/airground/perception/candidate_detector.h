@@ -112,7 +112,14 @@ struct RobustCandidateParams {
   /// Stage 6. Smallest accepted ratio of shortest to longest side (rejects thin shapes
   /// when a range of sides is searched).
   double min_side_ratio = 0.7;
+  /// Stage 6. Quads with a corner closer than this to the image border are dropped (as
+  /// OpenCV's minDistanceToBorder, 3 px): a marker the border cuts has an outline that
+  /// follows the border, not its edges, and its corners and pose would be wrong.
+  double min_border_distance_px = 3.0;
 };
+
+/// Whether every corner of quad is at least distance_px inside an image of size.
+bool insideImageBorder(const std::array<cv::Point2f, 4>& quad, cv::Size size, double distance_px);
 
 /// A convex quadrilateral that may be a marker.
 struct MarkerCandidate {
