@@ -2,6 +2,7 @@
 // Pieces the calib subcommands share: their registration functions, camera files, and
 // terminal progress.
 
+#include <functional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -33,6 +34,10 @@ Status writeVispCamera(const std::string& path, const vpCameraParameters& cam, c
 Status writeOpenCvCamera(const std::string& path, const PinholeCamera& camera);
 /// Either format; errors name the file.
 Result<PinholeCamera> readCamera(const std::string& path);
+
+/// Runs a subcommand; an exception that escapes it (a library failing on input it should
+/// have refused) becomes a one-line error on stderr and exit status 1, never an abort.
+int runGuarded(const std::string& command, const std::function<int()>& run);
 
 /// "\r[k/n] what" on stderr when it is a terminal; nothing otherwise.
 void showProgress(size_t k, size_t n, const std::string& what);

@@ -1,5 +1,6 @@
 #include "calib_commands.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -71,6 +72,19 @@ Result<PinholeCamera> readCamera(const std::string& path) {
   auto camera = pinholeFromCameraModel(*model);
   if (!camera) return makeError(path + ": " + camera.error().message);
   return camera;
+}
+
+int runGuarded(const std::string& command, const std::function<int()>& run) {
+  try {
+    return run();
+  } catch (const std::exception& e) {
+    std::string message = e.what();  // OpenCV's messages span lines: keep the error on one
+    std::replace(message.begin(), message.end(), '\n', ' ');
+    std::cerr << command << ": " << message << "\n";
+  } catch (...) {
+    std::cerr << command << ": unexpected error\n";
+  }
+  return 1;
 }
 
 void showProgress(size_t k, size_t n, const std::string& what) {

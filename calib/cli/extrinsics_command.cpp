@@ -40,11 +40,17 @@ Result<vpHomogeneousMatrix> targetPoseFromImage(const std::string& image, const 
   const PatternObservation observation = detectPattern(grey, target);
   if (!observation.found) return makeError(image + ": " + observation.reason);
   cv::Vec3d rvec, tvec;
-  if (!cv::solvePnP(observation.object_points, observation.image_points, camera.K, camera.distortion, rvec, tvec,
-                    false, cv::SOLVEPNP_IPPE)) {
-    return makeError(image + ": the target's pose could not be estimated");
+  try {
+    if (!cv::solvePnP(observation.object_points, observation.image_points, camera.K, camera.distortion, rvec, tvec,
+                      false, cv::SOLVEPNP_IPPE)) {
+      return makeError(image + ": the target's pose could not be estimated");
+    }
+    cv::solvePnPRefineLM(observation.object_points, observation.image_points, camera.K, camera.distortion, rvec,
+                         tvec);
+  } catch (const cv::Exception& e) {
+    // Degenerate input (collinear points, a singular camera matrix) makes OpenCV throw.
+    return makeError(image + ": the target's pose could not be estimated (" + e.err + ")");
   }
-  cv::solvePnPRefineLM(observation.object_points, observation.image_points, camera.K, camera.distortion, rvec, tvec);
   return poseFromRvecTvec(rvec, tvec);
 }
 
@@ -140,7 +146,12 @@ int runExtrinsics(const ExtrinsicsOptions& o) {
       for (unsigned c = 0; c < 4; ++c) m.push_back(result->bTc[r][c]);
     }
     j["BTC_matrix"] = m;
-    std::ofstream(o.report_path) << j.dump(2) << "\n";
+    std::ofstream out(o.report_path);
+    out << j.dump(2) << "\n";
+    if (!out) {
+      std::cerr << "calib extrinsics: --report: " << o.report_path << ": cannot write\n";
+      return 1;
+    }
   }
   if (!result->degeneracies.empty() && !o.force) {
     std::cerr << "calib extrinsics: the motions do not determine BTC; " << o.output_path
@@ -170,7 +181,9 @@ void addExtrinsicsCommand(CLI::App& calib, int& exit_code) {
   cmd->add_option("--report", options->report_path, "JSON report to write");
   cmd->add_option("--truth", options->truth_path, "extrinsics file of the true BTC (synthetic data): print the errors");
   cmd->add_flag("--force", options->force, "write the file even when the motions are degenerate");
-  cmd->callback([options, &exit_code] { exit_code = runExtrinsics(*options); });
+  cmd->callback([options, &exit_code] {
+    exit_code = runGuarded("calib extrinsics", [&] { return runExtrinsics(*options); });
+  });
 }
 
 }  // namespace airground::calib

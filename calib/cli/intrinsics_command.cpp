@@ -129,7 +129,14 @@ int runIntrinsics(const IntrinsicsOptions& o) {
     }
     truth = *t;
   }
-  if (!o.annotate_dir.empty()) std::filesystem::create_directories(o.annotate_dir);
+  if (!o.annotate_dir.empty()) {
+    std::error_code error;
+    std::filesystem::create_directories(o.annotate_dir, error);
+    if (error) {
+      std::cerr << "calib intrinsics: --annotate: " << o.annotate_dir << ": " << error.message() << "\n";
+      return 2;
+    }
+  }
 
   std::vector<DetectedImage> detected;
   std::vector<CalibrationView> views;
@@ -151,8 +158,15 @@ int runIntrinsics(const IntrinsicsOptions& o) {
       d.reason = observation.reason;
       d.points = observation.image_points.size();
       if (!o.annotate_dir.empty()) {
-        cv::imwrite((std::filesystem::path(o.annotate_dir) / std::filesystem::path(path).filename()).string(),
-                    annotatePattern(grey, *spec, observation));
+        const std::string annotated =
+            (std::filesystem::path(o.annotate_dir) / std::filesystem::path(path).filename()).string();
+        bool written = false;
+        try {
+          written = cv::imwrite(annotated, annotatePattern(grey, *spec, observation));
+        } catch (const cv::Exception&) {
+          written = false;  // e.g. an extension OpenCV cannot encode
+        }
+        if (!written) std::cerr << "calib intrinsics: --annotate: " << annotated << ": cannot write\n";
       }
       if (observation.found) views.push_back({path, std::move(observation)});
     }
@@ -226,7 +240,9 @@ void addIntrinsicsCommand(CLI::App& calib, int& exit_code) {
   cmd->add_option("--annotate", options->annotate_dir, "folder for images with the detected pattern drawn");
   cmd->add_option("--report", options->report_path, "JSON report to write");
   cmd->add_option("--truth", options->truth_path, "camera file of the true camera (synthetic data): print the errors");
-  cmd->callback([options, &exit_code] { exit_code = runIntrinsics(*options); });
+  cmd->callback([options, &exit_code] {
+    exit_code = runGuarded("calib intrinsics", [&] { return runIntrinsics(*options); });
+  });
 }
 
 }  // namespace airground::calib

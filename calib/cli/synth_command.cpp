@@ -1,13 +1,16 @@
-// `airground calib synth intrinsics | extrinsics`: calibration data with known truth.
+// `airground calib synth intrinsics | extrinsics`: calibration data with known truth,
+// rendered through the dataset renderer (airground/calib/chessboard_scene.h).
 
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <random>
 
 #include <opencv2/imgcodecs.hpp>
 
+#include "airground/calib/chessboard_scene.h"
 #include "airground/calib/extrinsics_file.h"
 #include "airground/calib/pose_pairs_file.h"
 #include "airground/calib/synthetic_calibration.h"
@@ -40,15 +43,15 @@ std::string numbered(const std::string& stem, size_t i) {
   return buffer;
 }
 
-bool prepare(const SynthOptions& o, PatternSpec& spec, TargetRenderParams& render) {
+bool prepare(const SynthOptions& o, PatternSpec& spec, datasets::Optics& optics) {
   auto resolved = o.pattern.resolve();
   if (!resolved) {
     std::cerr << "calib synth: " << resolved.error().message << "\n";
     return false;
   }
   spec = *resolved;
-  render.pixel_noise_std = o.pixel_noise;
-  render.blur_sigma_px = o.blur;
+  optics.noise_sigma = o.pixel_noise;
+  optics.blur_sigma_px = o.blur;
   std::error_code error;
   std::filesystem::create_directories(o.out_dir, error);
   if (error) {
@@ -60,7 +63,7 @@ bool prepare(const SynthOptions& o, PatternSpec& spec, TargetRenderParams& rende
 
 int runSynthIntrinsics(const SynthOptions& o) {
   SyntheticIntrinsicsParams params;
-  if (!prepare(o, params.pattern, params.render)) return 2;
+  if (!prepare(o, params.pattern, params.optics)) return 2;
   params.views = o.views;
   params.corner_noise_px = o.corner_noise;
   std::mt19937_64 rng(o.seed);
@@ -88,8 +91,8 @@ int runSynthIntrinsics(const SynthOptions& o) {
 int runSynthExtrinsics(const SynthOptions& o) {
   SyntheticPosePairsParams params;
   PatternSpec spec;
-  TargetRenderParams render;
-  if (!prepare(o, spec, render)) return 2;
+  datasets::Optics optics;
+  if (!prepare(o, spec, optics)) return 2;
   auto motion = parseSyntheticMotion(o.motion);
   if (!motion) {
     std::cerr << "calib synth: " << motion.error().message << "\n";
@@ -104,25 +107,43 @@ int runSynthExtrinsics(const SynthOptions& o) {
 
   const std::filesystem::path dir(o.out_dir);
   PosePairsFile file;
-  std::unique_ptr<CalibrationTargetRenderer> renderer;
+  const PinholeCamera camera = referenceSyntheticCamera();
+  std::optional<ChessboardScene> scene;
   if (o.images) {
-    const PinholeCamera camera = referenceSyntheticCamera();
+    // The target lies on the floor of a dataset scene where the pairs put it (ITO).
+    auto created = ChessboardScene::create(spec, params.iTo);
+    if (!created) {
+      std::cerr << "calib synth: " << created.error().message << "\n";
+      return 2;
+    }
+    scene = std::move(*created);
     file.camera = "camera_truth.yaml";
     file.target = spec;
     if (Status s = writeOpenCvCamera((dir / file.camera).string(), camera); !s) {
       std::cerr << "calib synth: " << s.error().message << "\n";
       return 1;
     }
-    renderer = std::make_unique<CalibrationTargetRenderer>(spec, camera, render);
-    std::filesystem::create_directories(dir / "images");
+    std::error_code error;
+    std::filesystem::create_directories(dir / "images", error);
+    if (error) {
+      std::cerr << "calib synth: " << (dir / "images").string() << ": " << error.message() << "\n";
+      return 1;
+    }
   }
+  const vpCameraParameters cam = renderableCamera(camera).value();
   for (size_t i = 0; i < synthetic.size(); ++i) {
     PosePairEntry entry{"pair " + std::to_string(i), synthetic[i].iTb, synthetic[i].cTo, ""};
-    if (renderer) {
+    if (scene) {
       // The image shows the true pose; the tool's pose estimate carries the image noise.
       entry.cTo.reset();
       entry.image = (std::filesystem::path("images") / numbered("pair", i)).string();
-      cv::imwrite((dir / entry.image).string(), renderer->render(synthetic[i].cTo_true, {}, rng));
+      datasets::Optics view_optics = optics;
+      view_optics.seed = rng();
+      if (!cv::imwrite((dir / entry.image).string(),
+                       scene->render(synthetic[i].cTo_true, cam, camera.image_size, view_optics))) {
+        std::cerr << "calib synth: " << (dir / entry.image).string() << ": cannot write\n";
+        return 1;
+      }
     }
     file.pairs.push_back(entry);
   }
@@ -162,7 +183,9 @@ void addSynthCommand(CLI::App& calib, int& exit_code) {
   intrinsics->add_option("--views", options->views, "number of views")->capture_default_str();
   intrinsics->add_option("--corner-noise", options->corner_noise, "sigma per axis of each point's offset, pixels")
       ->capture_default_str();
-  intrinsics->callback([options, &exit_code] { exit_code = runSynthIntrinsics(*options); });
+  intrinsics->callback([options, &exit_code] {
+    exit_code = runGuarded("calib synth", [&] { return runSynthIntrinsics(*options); });
+  });
 
   extrinsics->add_option("--pairs", options->pairs, "number of pose pairs")->capture_default_str();
   extrinsics->add_option("--translation-noise", options->translation_noise, "sigma per axis on ITB and CTO, metres")
@@ -171,7 +194,9 @@ void addSynthCommand(CLI::App& calib, int& exit_code) {
       ->capture_default_str();
   extrinsics->add_option("--motion", options->motion, "general | translation | yaw")->capture_default_str();
   extrinsics->add_flag("--images", options->images, "render images of the target instead of giving CTO");
-  extrinsics->callback([options, &exit_code] { exit_code = runSynthExtrinsics(*options); });
+  extrinsics->callback([options, &exit_code] {
+    exit_code = runGuarded("calib synth", [&] { return runSynthExtrinsics(*options); });
+  });
 }
 
 }  // namespace airground::calib

@@ -183,10 +183,7 @@ Result<IntrinsicCalibration> calibrateVisp(const std::vector<CalibrationView>& v
         vpImagePoint ip(view.observation.image_points[k].y, view.observation.image_points[k].x);
         calibration.addPoint(P.x, P.y, P.z, ip);
       }
-      // One view alone gives the initial pose (the camera estimated from it is discarded).
-      vpHomogeneousMatrix cTo;
-      vpCameraParameters single = cam;
-      calibration.computeCalibration(vpCalibration::CALIB_VIRTUAL_VS, cTo, single, false);
+      // computeCalibrationMulti estimates each view's initial pose itself (vpPose) from cam.
       table.push_back(calibration);
     }
     double visp_error = 0.0;

@@ -4,6 +4,7 @@
 
 #include <visp3/core/vpMath.h>
 #include <visp3/core/vpRxyzVector.h>
+#include <visp3/core/vpThetaUVector.h>
 
 namespace airground::calib {
 
@@ -15,9 +16,85 @@ PinholeCamera referenceSyntheticCamera() {
   return camera;
 }
 
+namespace {
+
+/// True when the whole board outline (its edges sampled, as distortion bends them) is in
+/// front of the camera and inside the image by margin_px.
+bool boardInImage(const std::vector<cv::Point3f>& outline, const PinholeCamera& camera,
+                  const vpHomogeneousMatrix& cTo, double margin_px) {
+  for (const cv::Point3f& p : outline) {
+    const vpColVector pc = cTo * vpColVector(std::vector<double>{p.x, p.y, p.z, 1.0});
+    if (pc[2] <= 1e-3) return false;
+  }
+  const double W = camera.image_size.width, H = camera.image_size.height;
+  for (const cv::Point2d& px : camera.project(outline, cTo)) {
+    if (px.x < margin_px || px.y < margin_px || px.x > W - 1 - margin_px || px.y > H - 1 - margin_px) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::vector<vpHomogeneousMatrix> sampleTargetPoses(const PatternSpec& spec, const PinholeCamera& camera, int n,
+                                                   std::mt19937_64& rng, const TargetPoseSamplingParams& params) {
+  const cv::Rect2d e = patternExtent(spec);
+  std::vector<cv::Point3f> outline;
+  constexpr int kSteps = 8;
+  for (int i = 0; i <= kSteps; ++i) {
+    const double a = static_cast<double>(i) / kSteps;
+    const auto x = static_cast<float>(e.x + a * e.width), y = static_cast<float>(e.y + a * e.height);
+    outline.insert(outline.end(), {{x, static_cast<float>(e.y), 0.f},
+                                   {x, static_cast<float>(e.y + e.height), 0.f},
+                                   {static_cast<float>(e.x), y, 0.f},
+                                   {static_cast<float>(e.x + e.width), y, 0.f}});
+  }
+  const vpColVector centre(std::vector<double>{e.x + 0.5 * e.width, e.y + 0.5 * e.height, 0.0});
+  const double W = camera.image_size.width, H = camera.image_size.height;
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
+
+  std::vector<vpHomogeneousMatrix> poses;
+  for (int v = 0; v < n; ++v) {
+    bool placed = false;
+    for (int attempt = 0; attempt < params.max_attempts && !placed; ++attempt) {
+      const double phi = uniform(0.0, 2.0 * M_PI);
+      const double tilt = vpMath::rad(uniform(0.0, params.max_tilt_deg));
+      const double roll = vpMath::rad(uniform(-params.max_roll_deg, params.max_roll_deg));
+      const vpRotationMatrix R = vpRotationMatrix(vpThetaUVector(0, 0, roll)) *
+                                 vpRotationMatrix(vpThetaUVector(tilt * std::cos(phi), tilt * std::sin(phi), 0));
+      const double u = (0.5 + params.centre_spread * (unit(rng) - 0.5)) * (W - 1);
+      const double w = (0.5 + params.centre_spread * (unit(rng) - 0.5)) * (H - 1);
+      const vpColVector ray(std::vector<double>{(u - camera.K(0, 2)) / camera.K(0, 0),
+                                                (w - camera.K(1, 2)) / camera.K(1, 1), 1.0});
+      auto at = [&](double z) {
+        const vpColVector t = z * ray - static_cast<vpMatrix>(R) * centre;
+        return vpHomogeneousMatrix(vpTranslationVector(t[0], t[1], t[2]), R);
+      };
+      // The nearest distance at which the board fits, by bisection (it fits from there on).
+      double far = 20.0 * camera.K(0, 0) * e.width / W, near = 0.0;
+      if (!boardInImage(outline, camera, at(far), params.margin_px)) continue;
+      for (int it = 0; it < 40; ++it) {
+        const double mid = 0.5 * (near + far);
+        (boardInImage(outline, camera, at(mid), params.margin_px) ? far : near) = mid;
+      }
+      const vpHomogeneousMatrix cTo = at(far * uniform(params.min_distance_factor, params.max_distance_factor));
+      if (!boardInImage(outline, camera, cTo, params.margin_px)) continue;
+      poses.push_back(cTo);
+      placed = true;
+    }
+    if (!placed) break;
+  }
+  return poses;
+}
+
 Result<SyntheticIntrinsics> makeSyntheticIntrinsics(const SyntheticIntrinsicsParams& params,
                                                     std::mt19937_64& rng) {
-  if (Status valid = validatePattern(params.pattern); !valid) return valid.error();
+  auto camera = renderableCamera(params.camera);
+  if (!camera) return camera.error();
+  // The board on the floor at I's origin; the camera is placed by cTo.
+  const vpHomogeneousMatrix iTo(vpTranslationVector(0.0, 0.0, 0.0), vpRotationMatrix{1, 0, 0, 0, -1, 0, 0, 0, -1});
+  auto scene = ChessboardScene::create(params.pattern, iTo, params.scene);
+  if (!scene) return scene.error();
   SyntheticIntrinsics set;
   set.camera = params.camera;
   set.pattern = params.pattern;
@@ -26,17 +103,18 @@ Result<SyntheticIntrinsics> makeSyntheticIntrinsics(const SyntheticIntrinsicsPar
     return makeError("synthetic views: could only place " + std::to_string(set.cTo.size()) + " of " +
                      std::to_string(params.views) + " target poses inside the image");
   }
-  const CalibrationTargetRenderer renderer(params.pattern, params.camera, params.render);
-  const std::vector<cv::Point3f> points = patternPoints(params.pattern);
+  const size_t points = patternPoints(params.pattern).size();
   std::normal_distribution<double> noise(0.0, params.corner_noise_px);
   for (const vpHomogeneousMatrix& cTo : set.cTo) {
     std::vector<cv::Point2d> offsets;
     if (params.corner_noise_px > 0.0) {
-      for (size_t k = 0; k < points.size(); ++k) offsets.emplace_back(noise(rng), noise(rng));
+      for (size_t k = 0; k < points; ++k) offsets.emplace_back(noise(rng), noise(rng));
     }
-    std::vector<cv::Point2d> drawn = params.camera.project(points, cTo);
+    std::vector<cv::Point2d> drawn = scene->project(cTo, *camera);
     for (size_t k = 0; k < offsets.size(); ++k) drawn[k] += offsets[k];
-    set.images.push_back(renderer.render(cTo, offsets, rng));
+    datasets::Optics optics = params.optics;
+    optics.seed = rng();
+    set.images.push_back(scene->render(cTo, *camera, params.camera.image_size, optics, offsets));
     set.points_px.push_back(std::move(drawn));
   }
   return set;
@@ -76,14 +154,25 @@ std::vector<SyntheticPosePair> makeSyntheticPosePairs(const SyntheticPosePairsPa
   const vpHomogeneousMatrix cTb = params.bTc.inverse();
   const double tilt = vpMath::rad(params.max_tilt_deg);
   std::vector<SyntheticPosePair> pairs;
+  // General motion follows Tsai & Lenz (1989): the error of BTC falls with the angle of the
+  // relative rotations and with the angle between their axes. Pair i tilts the body by
+  // [min_tilt, max_tilt] towards a direction that turns by about 360°/n from pair to pair
+  // (so that any two pairs tilt about different axes), and yaws alternately left and right
+  // by [max_yaw / 2, max_yaw]: every relative motion is a large rotation, and the axes of
+  // the relative motions span all three directions.
+  const double phase = uniform(0.0, 2.0 * M_PI);
   for (int i = 0; i < params.pairs; ++i) {
     double roll = 0.0, pitch = 0.0, yaw = 0.0;
     switch (params.motion) {
-      case SyntheticMotion::general:
-        roll = uniform(-tilt, tilt);
-        pitch = uniform(-tilt, tilt);
-        yaw = uniform(-vpMath::rad(params.max_yaw_deg), vpMath::rad(params.max_yaw_deg));
+      case SyntheticMotion::general: {
+        const double step = 2.0 * M_PI / std::max(1, params.pairs);
+        const double direction = phase + i * step + uniform(-0.25, 0.25) * step;
+        const double magnitude = uniform(vpMath::rad(params.min_tilt_deg), tilt);
+        roll = magnitude * std::cos(direction);
+        pitch = magnitude * std::sin(direction);
+        yaw = (i % 2 == 0 ? 1.0 : -1.0) * uniform(0.5, 1.0) * vpMath::rad(params.max_yaw_deg);
         break;
+      }
       case SyntheticMotion::pure_translation: break;
       case SyntheticMotion::yaw_only:
         yaw = uniform(-vpMath::rad(params.max_yaw_deg), vpMath::rad(params.max_yaw_deg));

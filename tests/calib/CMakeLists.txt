@@ -1,5 +1,7 @@
 add_executable(test_calib
+  calibration_target_renderer.cpp
   pattern_detector_test.cpp
+  chessboard_scene_test.cpp
   intrinsic_calibration_test.cpp
   hand_eye_calibration_test.cpp
   calibration_files_test.cpp

@@ -59,7 +59,7 @@ const std::vector<std::string>& views() {
 std::vector<std::string> intrinsicsArgs(const std::vector<std::string>& images, const fs::path& out) {
   std::vector<std::string> args{"calib", "intrinsics"};
   args.insert(args.end(), images.begin(), images.end());
-  for (const char* a : {"--pattern", "chessboard", "--cols", "11", "--rows", "8", "--square", "0.025", "--model", "opencv"}) {
+  for (const char* a : {"--pattern", "chessboard", "--cols", "22", "--rows", "17", "--square", "0.011", "--model", "opencv"}) {
     args.emplace_back(a);
   }
   args.insert(args.end(), {"--yaml", (out / "camera.yaml").string(), "--report", (out / "report.json").string()});
@@ -75,7 +75,7 @@ TEST(CalibIntrinsicsCommand, ListsAnImageWithoutThePatternWithItsReasonAndSkipsI
   ASSERT_EQ(run(intrinsicsArgs(images, out)), 0);
   std::ifstream report(out / "report.json");
   const std::string text((std::istreambuf_iterator<char>(report)), std::istreambuf_iterator<char>());
-  EXPECT_NE(text.find("no chessboard of 11x8 inner corners found"), std::string::npos);
+  EXPECT_NE(text.find("no chessboard of 22x17 inner corners found"), std::string::npos);
   EXPECT_TRUE(fs::exists(out / "camera.yaml"));
 }
 
@@ -91,6 +91,28 @@ TEST(CalibIntrinsicsCommand, MissingImageExitsNonZero) {
   std::vector<std::string> images = views();
   images.push_back((out / "no_such_image.png").string());
   EXPECT_NE(run(intrinsicsArgs(images, out)), 0);
+}
+
+TEST(CalibIntrinsicsCommand, AnnotateFolderThatCannotBeCreatedExitsNonZero) {
+  const fs::path out = scratch("bad_annotate");
+  std::ofstream(out / "a_file") << "not a folder";
+  std::vector<std::string> args = intrinsicsArgs(views(), out);
+  args.insert(args.end(), {"--annotate", (out / "a_file" / "annotated").string()});
+  EXPECT_NE(run(args), 0);
+  EXPECT_FALSE(fs::exists(out / "camera.yaml"));
+}
+
+TEST(CalibExtrinsicsCommand, ImagePairWithoutTheTargetIsSkippedWithItsReason) {
+  const fs::path out = scratch("extrinsics_skipped");
+  ASSERT_EQ(run({"calib", "synth", "extrinsics", "--out", out.string(), "--pairs", "6", "--seed", "4", "--images",
+                 "--cols", "9", "--rows", "6", "--square", "0.03"}), 0);
+  cv::imwrite((out / "images" / "pair_02.png").string(), cv::Mat(480, 640, CV_8UC1, cv::Scalar(128)));
+  ASSERT_EQ(run({"calib", "extrinsics", "--pairs", (out / "pairs.yaml").string(), "-o", (out / "extrinsics.yaml").string(),
+                 "--report", (out / "report.json").string()}), 0);
+  std::ifstream report(out / "report.json");
+  const std::string text((std::istreambuf_iterator<char>(report)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("pair 2: "), std::string::npos) << text;
+  EXPECT_NE(text.find("no chessboard of 9x6 inner corners found"), std::string::npos) << text;
 }
 
 TEST(CalibIntrinsicsCommand, UnknownPatternExitsNonZero) {

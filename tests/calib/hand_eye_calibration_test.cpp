@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "airground/calib/hand_eye_calibration.h"
@@ -17,35 +18,39 @@ std::vector<HandEyePair> pairsOf(const std::vector<SyntheticPosePair>& synthetic
   return pairs;
 }
 
-TEST(HandEyeCalibration, RecoversBtcFromNoiselessPairs) {
+/// The sets: 10 pairs of general (well-conditioned) motion, one set per seed; the
+/// bounds hold for each seed, not on average.
+class HandEyeAccuracy : public ::testing::TestWithParam<std::uint64_t> {};
+
+TEST_P(HandEyeAccuracy, NoiselessPairsGiveBtcWithinATenthOfAMillimetreAndAHundredthOfADegree) {
   SyntheticPosePairsParams params;
-  std::mt19937_64 rng(11);
+  std::mt19937_64 rng(GetParam());
   const auto result = calibrateHandEye(pairsOf(makeSyntheticPosePairs(params, rng)));
   ASSERT_TRUE(result.ok()) << result.error().message;
-  EXPECT_LT(translationDistance(result->bTc, params.bTc), 1e-4);
-  EXPECT_LT(rotationAngleDeg(result->bTc, params.bTc), 0.01);
+  std::printf("seed %llu noiseless: BTC error %.6f mm, %.6f deg\n", static_cast<unsigned long long>(GetParam()),
+              1000.0 * translationDistance(result->bTc, params.bTc), rotationAngleDeg(result->bTc, params.bTc));
+  EXPECT_LE(translationDistance(result->bTc, params.bTc), 1e-4);
+  EXPECT_LE(rotationAngleDeg(result->bTc, params.bTc), 0.01);
   EXPECT_TRUE(result->degeneracies.empty());
   EXPECT_LT(result->rms_translation_m, 1e-6);
 }
 
-TEST(HandEyeCalibration, RmsErrorOverNoisySetsWithinThreeMillimetresAndThreeTenthsOfADegree) {
-  // 1 mm / 0.1° per axis on both ITB and CTO. One set of 10 pairs is a random draw, so
-  // the bound is checked on the RMS error over 20 sets.
+TEST_P(HandEyeAccuracy, NoisyPairsGiveBtcWithinThreeMillimetresAndThreeTenthsOfADegree) {
+  // 1 mm / 0.1° per axis on both ITB and CTO.
   SyntheticPosePairsParams params;
   params.translation_noise_m = 0.001;
   params.rotation_noise_deg = 0.1;
-  std::mt19937_64 rng(12);
-  double sum_t = 0.0, sum_r = 0.0;
-  constexpr int sets = 20;
-  for (int s = 0; s < sets; ++s) {
-    const auto result = calibrateHandEye(pairsOf(makeSyntheticPosePairs(params, rng)));
-    ASSERT_TRUE(result.ok()) << result.error().message;
-    sum_t += std::pow(translationDistance(result->bTc, params.bTc), 2);
-    sum_r += std::pow(rotationAngleDeg(result->bTc, params.bTc), 2);
-  }
-  EXPECT_LT(std::sqrt(sum_t / sets), 0.003);
-  EXPECT_LT(std::sqrt(sum_r / sets), 0.3);
+  std::mt19937_64 rng(GetParam());
+  const auto result = calibrateHandEye(pairsOf(makeSyntheticPosePairs(params, rng)));
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  std::printf("seed %llu 1 mm / 0.1 deg: BTC error %.3f mm, %.4f deg\n", static_cast<unsigned long long>(GetParam()),
+              1000.0 * translationDistance(result->bTc, params.bTc), rotationAngleDeg(result->bTc, params.bTc));
+  EXPECT_LE(translationDistance(result->bTc, params.bTc), 0.003);
+  EXPECT_LE(rotationAngleDeg(result->bTc, params.bTc), 0.3);
+  EXPECT_TRUE(result->degeneracies.empty());
 }
+
+INSTANTIATE_TEST_SUITE_P(FiveSeeds, HandEyeAccuracy, ::testing::Values(1u, 2u, 3u, 4u, 5u));
 
 TEST(HandEyeCalibration, OpenCvParkAgreesWithVispOnNoiselessPairs) {
   // Park is the OpenCV 4.6 method without the known failures (see HandEyeParams).

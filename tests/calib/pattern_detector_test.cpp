@@ -3,8 +3,10 @@
 #include <cmath>
 #include <random>
 
-#include "airground/calib/calibration_target_renderer.h"
 #include "airground/calib/pattern_detector.h"
+#include "airground/calib/synthetic_calibration.h"
+#include "calibration_target_renderer.h"
+#include "point_rms.h"
 
 namespace airground::calib {
 namespace {
@@ -15,15 +17,6 @@ PinholeCamera testCamera() {
   camera.distortion = {-0.12, 0, 0, 0, 0};
   camera.image_size = {640, 480};
   return camera;
-}
-
-double rmsError(const std::vector<cv::Point2f>& found, const std::vector<cv::Point2d>& truth) {
-  double sum = 0.0;
-  for (size_t k = 0; k < found.size(); ++k) {
-    const cv::Point2d e = cv::Point2d(found[k]) - truth[k];
-    sum += e.dot(e);
-  }
-  return std::sqrt(sum / static_cast<double>(found.size()));
 }
 
 class PatternDetection : public ::testing::TestWithParam<PatternKind> {};
@@ -39,19 +32,18 @@ TEST_P(PatternDetection, FindsRenderedPatternPointsWithinATenthOfAPixelRms) {
   // Moderate views: under strong tilt, circle-blob centroids drift from the projected
   // centres (perspective bias of circle grids), which is not a detector fault.
   TargetPoseSamplingParams moderate;
-  moderate.min_fill = 0.35;
-  moderate.max_fill = 0.75;
-  moderate.min_tilt_deg = 10.0;
-  moderate.max_tilt_deg = 45.0;
+  moderate.max_tilt_deg = 25.0;
+  moderate.min_distance_factor = 1.3;
+  moderate.max_distance_factor = 2.5;
   const auto poses = sampleTargetPoses(spec, camera, 3, rng, moderate);
   ASSERT_EQ(poses.size(), 3u);
   CalibrationTargetRenderer renderer(spec, camera);
   for (const auto& cTo : poses) {
-    const cv::Mat image = renderer.render(cTo, {}, rng);
+    const cv::Mat image = renderer.render(cTo, rng);
     const PatternObservation observation = detectPattern(image, spec);
     ASSERT_TRUE(observation.found) << observation.reason;
     const auto truth = camera.project(observation.object_points, cTo);
-    EXPECT_LT(rmsError(observation.image_points, truth), 0.1);
+    EXPECT_LT(rmsDistance(observation.image_points, truth), 0.1);
   }
 }
 

@@ -42,8 +42,10 @@ struct IntrinsicCalibrationParams {
   /// cv::calibrateCamera flags (0: all five distortion coefficients, free aspect ratio).
   int opencv_flags = 0;
   /// Gain of ViSP's virtual-visual-servoing iterations (vpCalibration::setLambda): ViSP's
-  /// default 0.25 needs thousands of iterations on 20 views; near 1 it is Gauss–Newton.
-  double visp_gain = 0.9;
+  /// default 0.25 needs thousands of iterations on 20 views; 1 is Gauss–Newton, which
+  /// converges from the homography initialisation in the fewest (each is an SVD of the
+  /// whole problem's Jacobian).
+  double visp_gain = 1.0;
   /// Levenberg–Marquardt stop for OpenCV: iterations and relative change.
   int opencv_max_iterations = 100;
   double opencv_epsilon = 1e-12;

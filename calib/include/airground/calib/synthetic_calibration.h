@@ -1,6 +1,7 @@
 #pragma once
 // Calibration data with known truth: image sets of a planar target seen by a distorted
-// camera, and body/target pose pairs for hand-eye calibration, both with controlled noise.
+// camera, rendered through the dataset renderer (chessboard_scene.h), and body/target pose
+// pairs for hand-eye calibration, both with controlled noise.
 
 #include <random>
 #include <string>
@@ -11,10 +12,36 @@
 #include <visp3/core/vpHomogeneousMatrix.h>
 
 #include "airground/calib/calibration_pattern.h"
-#include "airground/calib/calibration_target_renderer.h"
+#include "airground/calib/chessboard_scene.h"
 #include "airground/calib/pinhole_camera.h"
+#include "airground/datasets/scene_renderer.h"
 
 namespace airground::calib {
+
+struct TargetPoseSamplingParams {
+  // A careful user's view set: the board tilted in every direction by up to ~45°, as close
+  // as it can be while wholly in view, so that it fills the image and its corners reach the
+  // image's corners, where the distortion is largest (Zhang 2000; OpenCV's calibration
+  // tutorial). Small boards in the image leave the distortion and the principal point
+  // entangled (OpenCV's p1, p2 trade off against cx, cy).
+  double max_tilt_deg = 45.0;    ///< tilt of the board from fronto-parallel, uniform in [0, max]
+  double max_roll_deg = 30.0;    ///< rotation about the optical axis (±)
+  /// Where the ray to the board's centre meets the image: within ± centre_spread / 2 of the
+  /// image size around the image centre.
+  double centre_spread = 0.2;
+  /// Distance: uniform between these multiples of the nearest distance at which the whole
+  /// board is in the image (1: as close as it can be).
+  double min_distance_factor = 1.0;
+  double max_distance_factor = 1.0;
+  double margin_px = 12.0;       ///< the whole board stays this far inside the image
+  int max_attempts = 2000;       ///< draws per view before giving up
+};
+
+/// n poses cTo from which the whole target is seen inside the image; random, seeded.
+/// Returns fewer than n only if a view could not be placed within max_attempts.
+std::vector<vpHomogeneousMatrix> sampleTargetPoses(const PatternSpec& spec, const PinholeCamera& camera, int n,
+                                                   std::mt19937_64& rng,
+                                                   const TargetPoseSamplingParams& params = {});
 
 /// The reference synthetic camera: 640 × 480, fx 600, fy 596, (322.5, 238.5), k1 = -0.12.
 /// One radial coefficient, so that ViSP's and OpenCV's models can both represent it.
@@ -22,10 +49,15 @@ PinholeCamera referenceSyntheticCamera();
 
 struct SyntheticIntrinsicsParams {
   PinholeCamera camera = referenceSyntheticCamera();
-  PatternSpec pattern = {PatternKind::chessboard, 11, 8, 0.025, 0.0, "DICT_4X4_50"};
+  /// 22 × 17 inner corners of 11 mm (an A4 sheet; one side even, one odd, so that the
+  /// board's orientation is unambiguous): with 88 corners (11 × 8) and OpenCV's five
+  /// coefficients, 20 views fix the principal point only to ~1.2 px (1σ) at 0.3 px of corner
+  /// noise; 374 corners bring it to ~0.4 px.
+  PatternSpec pattern = {PatternKind::chessboard, 22, 17, 0.011, 0.0, "DICT_4X4_50"};
   int views = 20;
   double corner_noise_px = 0.3;     ///< σ per image axis of the offset of every point
-  TargetRenderParams render;
+  datasets::Optics optics;          ///< blur and intensity noise (seeded per view from rng)
+  ChessboardSceneParams scene;
   TargetPoseSamplingParams poses;
 };
 
@@ -37,7 +69,8 @@ struct SyntheticIntrinsics {
   std::vector<std::vector<cv::Point2d>> points_px;  ///< where each point was drawn (noise included)
 };
 
-/// Renders params.views views; errors if the poses cannot be placed in the image.
+/// Renders params.views views through the dataset renderer; errors if the poses cannot be
+/// placed in the image, or if the pattern or the camera is one the renderer cannot draw.
 Result<SyntheticIntrinsics> makeSyntheticIntrinsics(const SyntheticIntrinsicsParams& params,
                                                     std::mt19937_64& rng);
 
@@ -54,10 +87,13 @@ struct SyntheticPosePairsParams {
   vpHomogeneousMatrix bTc;           ///< truth; default: the downward camera of body frame B
   vpHomogeneousMatrix iTo;           ///< target on the floor, in I
   SyntheticMotion motion = SyntheticMotion::general;
-  double min_height_m = 0.9;         ///< camera-to-target distance along the optical axis
-  double max_height_m = 1.4;
+  /// Camera-to-target distance along the optical axis. Close, as Tsai & Lenz advise: the
+  /// rotation noise of ITB and CTO moves the target by the angle times this lever arm.
+  double min_height_m = 0.6;
+  double max_height_m = 0.9;
   double horizontal_spread_m = 0.1;  ///< lateral offset of the camera (±, in I's x and y)
-  double max_tilt_deg = 40.0;        ///< roll and pitch (the body tilted by hand)
+  double min_tilt_deg = 30.0;        ///< tilt of the body from level (general motion), smallest
+  double max_tilt_deg = 45.0;        ///< and largest (the body tilted by hand)
   /// Yaw range (±). Relative rotations near 180° break the Tsai, Horaud and Daniilidis
   /// parameterisations OpenCV uses (ViSP's and Park's are fine), so keep them apart.
   double max_yaw_deg = 60.0;
