@@ -1,6 +1,7 @@
 #include "airground/mission/mission_runner.h"
 
 #include <chrono>
+#include <ctime>
 #include <thread>
 
 #include "airground/control/planners/dwa_planner.h"
@@ -56,13 +57,13 @@ Result<MissionResult> runMission(const World& world, const MissionOptions& optio
   if (!uav) return uav.error();
   std::vector<std::string> ugv_names;
   for (const auto& g : world.ugvs) ugv_names.push_back(g.name);
-  CoordinatorNode coordinator(bus, ugv_names, std::move(*allocator));
+  CoordinatorNode coordinator(bus, ugv_names, std::move(*allocator), world.area.boundary);
   std::vector<std::unique_ptr<UgvNode>> ugvs;
   for (std::size_t i = 0; i < world.ugvs.size(); ++i) {
     UgvParams p;
     p.planner_rate = world.mission.planner_rate;
     p.reach_radius = world.mission.reach_radius;
-    ugvs.push_back(std::make_unique<UgvNode>(bus, world.ugvs[i].name, *planners[i], p));
+    ugvs.push_back(std::make_unique<UgvNode>(bus, world.ugvs[i].name, *planners[i], world.area.boundary, p));
   }
   GcsNode gcs(bus, world);
 
@@ -75,6 +76,7 @@ Result<MissionResult> runMission(const World& world, const MissionOptions& optio
   if (!ok) return makeError("world: a node rate is not positive");
 
   const auto wall_start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();  // the speed on one core, whatever else runs
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
   const TimeNs limit = static_cast<TimeNs>(std::llround(world.mission.time_limit * 1e9));
   const TimeNs chunk = std::max<TimeNs>(1, static_cast<TimeNs>(std::llround(options.progress_period * 1e9)));
@@ -95,8 +97,14 @@ Result<MissionResult> runMission(const World& world, const MissionOptions& optio
   }
   if ((*sim)->failure()) (*uav)->abort(now, "simulation failed: " + *(*sim)->failure());
   if ((*uav)->phase() != Phase::kDone) {
-    char reason[64];
-    std::snprintf(reason, sizeof reason, "time limit %.0f s", world.mission.time_limit);
+    // Whatever a robot is still trying, the time limit ends the mission, saying where it was.
+    bus.deliverPending();
+    const auto& record = gcs.record();
+    int reached = 0;
+    for (const auto& e : record.task_ends) reached += e.outcome == TaskOutcome::kReached;
+    char reason[160];
+    std::snprintf(reason, sizeof reason, "time limit %.0f s (in phase %s, %zu targets found, %d reached)",
+                  world.mission.time_limit, phaseName((*uav)->phase()), record.targets.targets.size(), reached);
     (*uav)->abort(now, reason);
   }
   bus.deliverPending();
@@ -110,6 +118,7 @@ Result<MissionResult> runMission(const World& world, const MissionOptions& optio
   run.finished = run.end_reason == "all targets reached";
   run.simulated_s = toSeconds(now);
   run.wall_s = wall();
+  run.cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
   MissionResult result{gcs.record(), {}};
   result.summary = summarizeMission(result.record, world, run);
   return result;

@@ -120,12 +120,15 @@ std::string summaryJson(const MissionSummary& s, const MissionRecord& record) {
   j["collisions"] = {{"count", s.collisions.size()}, {"events", collisions}};
   ordered_json rounds = ordered_json::array();
   for (const auto& a : record.assignments)
-    rounds.push_back({{"t", m(toSeconds(a.stamp_ns))}, {"round", a.round}, {"robot", a.robot}, {"target", a.target_id}});
+    rounds.push_back({{"t", m(toSeconds(a.stamp_ns))}, {"round", a.round}, {"robot", a.robot}, {"target", a.target_id},
+                      {"park", a.park}});
   j["allocation"] = {{"rounds", s.allocation_rounds}, {"assignments", rounds}};
   j["simulated_s"] = m(s.run.simulated_s);
   // The only part that changes from run to run with the same inputs.
   j["timing"] = {{"wall_s", rounded(s.run.wall_s, 1e-3)},
-                 {"simulated_over_wall", s.run.wall_s > 0 ? rounded(s.run.simulated_s / s.run.wall_s, 0.01) : 0.0}};
+                 {"simulated_over_wall", s.run.wall_s > 0 ? rounded(s.run.simulated_s / s.run.wall_s, 0.01) : 0.0},
+                 {"cpu_s", rounded(s.run.cpu_s, 1e-3)},
+                 {"simulated_over_cpu", s.run.cpu_s > 0 ? rounded(s.run.simulated_s / s.run.cpu_s, 0.01) : 0.0}};
   return j.dump(2) + "\n";
 }
 

@@ -12,6 +12,7 @@
 #include <random>
 
 #include "process_temp_dir.h"
+#include "visp_images.h"
 #include "airground/datasets/dataset_format.h"
 #include "airground/datasets/dataset_loader.h"
 #include "airground/datasets/detection_evaluation.h"
@@ -69,7 +70,7 @@ TEST(AccuracyPaper, SuiteHasMarkersOfBothKinds) {
 }
 
 // The perception issue's figure (≥ 98%). Disabled while the robust detector misses it on
-// these frames: measured 1.8% (OpenCV 5.5%) on 55 stroked markers of a 40-frame paper set;
+// these frames with the altitude known: measured 80/83 = 96.4% (docs/perception-detector.md);
 // enable it when the detector meets it.
 TEST(AccuracyPaper, DISABLED_RobustFindsMarkersWithStrokes) {
   EXPECT_GE(summarize(select(paper(), "robust", withStrokes)).recall, 0.98);
@@ -120,8 +121,8 @@ TEST(AccuracyStress, NoDetectorReadsAWrongId) {
 }
 
 TEST(AccuracyViSPBenchmark, AprilTagPosesMeetViSPsTolerances) {
-  const std::string dir = "/usr/share/visp-images-data/ViSP-images/AprilTag/benchmark/640x480";
-  if (!fs::exists(dir)) GTEST_SKIP() << "visp-images-data is not installed";
+  const std::string dir = airground::test::vispImagesPath("AprilTag/benchmark/640x480");
+  AIRGROUND_REQUIRE_VISP_IMAGES(dir);
   auto d = loadDataset(dir);
   ASSERT_TRUE(d.ok()) << d.error().message;
   EvaluationParams p;
@@ -149,8 +150,8 @@ TEST(AccuracyViSPBenchmark, AprilTagPosesMeetViSPsTolerances) {
 }
 
 TEST(AccuracyViSPBenchmark, AprilTagCornersWithinViSPsHalfPixel) {
-  const std::string dir = "/usr/share/visp-images-data/ViSP-images/AprilTag/benchmark/640x480";
-  if (!fs::exists(dir)) GTEST_SKIP() << "visp-images-data is not installed";
+  const std::string dir = airground::test::vispImagesPath("AprilTag/benchmark/640x480");
+  AIRGROUND_REQUIRE_VISP_IMAGES(dir);
   auto d = loadDataset(dir);
   ASSERT_TRUE(d.ok());
   EvaluationParams p;
