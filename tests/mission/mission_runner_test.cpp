@@ -4,15 +4,12 @@
 
 #include "airground/mission/twin_camera.h"
 #include "airground/mission/world_file.h"
+#include "default_world.h"
 
 namespace airground::mission {
 namespace {
 
-World defaultWorld() {
-  auto world = loadWorldFile(std::string(AIRGROUND_WORLDS_DIR) + "/default.yaml");
-  EXPECT_TRUE(world.ok()) << world.error().message;
-  return *world;
-}
+using airground::mission::test::defaultWorld;
 
 std::string summaryWithoutTiming(const MissionResult& r) {
   std::string json = summaryJson(r.summary, r.record);

@@ -7,15 +7,12 @@
 #include "airground/mission/camera_marker_locator.h"
 #include "airground/mission/twin_scene.h"
 #include "airground/mission/world_file.h"
+#include "default_world.h"
 
 namespace airground::mission {
 namespace {
 
-World defaultWorld() {
-  auto world = loadWorldFile(std::string(AIRGROUND_WORLDS_DIR) + "/default.yaml");
-  EXPECT_TRUE(world.ok()) << world.error().message;
-  return *world;
-}
+using airground::mission::test::defaultWorld;
 
 Eigen::Isometry3d hoverOver(const Eigen::Vector2d& xy, double altitude) {
   Eigen::Isometry3d i_T_b = Eigen::Isometry3d::Identity();
