@@ -12,6 +12,7 @@
 #include <benchmark/benchmark.h>
 #include <opencv2/aruco.hpp>
 #include <opencv2/core/utility.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "airground/perception/marker_detector_factory.h"
@@ -105,6 +106,23 @@ private:
 int runBenchDetect(const BenchDetectOptions& options, std::ostream& out, std::ostream& err) {
   const std::vector<BenchFrame> frames = {composeFrame(320, 240, options.seed),
                                           composeFrame(640, 480, options.seed + 1)};
+  if (!options.save_frames.empty()) {
+    for (const BenchFrame& frame : frames) {
+      const std::string path = options.save_frames + "/" + frame.name + ".png";
+      const cv::Mat image(static_cast<int>(frame.image.getHeight()),
+                          static_cast<int>(frame.image.getWidth()), CV_8UC1,
+                          const_cast<unsigned char*>(frame.image.bitmap));
+      bool written = false;
+      try {
+        written = cv::imwrite(path, image);
+      } catch (const cv::Exception&) {
+      }
+      if (!written) {
+        err << "airground bench detect: --save-frames: cannot write " << path << "\n";
+        return 1;
+      }
+    }
+  }
   // The robust detector in both of its modes: the altitude known (a = f·d/z, the paper's
   // setting and what the mission and `live --altitude` use) and unknown (the default
   // range of sides, searched at several scales).
@@ -146,7 +164,9 @@ int runBenchDetect(const BenchDetectOptions& options, std::ostream& out, std::os
   const int opencv_threads = cv::getNumThreads();
   cv::setNumThreads(1);
   RatioReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
+  const size_t ran = options.filter.empty()
+                         ? benchmark::RunSpecifiedBenchmarks(&reporter)
+                         : benchmark::RunSpecifiedBenchmarks(&reporter, options.filter);
   benchmark::ClearRegisteredBenchmarks();
   cv::setNumThreads(opencv_threads);
 
@@ -162,7 +182,11 @@ int runBenchDetect(const BenchDetectOptions& options, std::ostream& out, std::os
   };
   out << "\nCPU time per frame (ms), one thread; ratio = robust / opencv\n"
       << "frame      opencv  robust-known-a  ratio  robust-range  ratio\n";
-  int status = 0;
+  int status = owned.size() == frames.size() * variants.size() ? 0 : 1;
+  if (ran == 0) {
+    err << "airground bench detect: --filter '" << options.filter << "' matches no benchmark\n";
+    status = 1;
+  }
   for (const BenchFrame& frame : frames) {
     const std::optional<double> opencv = cpuMs("opencv", frame);
     const std::optional<double> known = cpuMs("robust-known-a", frame);
@@ -179,7 +203,6 @@ int runBenchDetect(const BenchDetectOptions& options, std::ostream& out, std::os
     cell(range, 14);
     cell(ratio(range), 7);
     out << "\n";
-    if (!opencv || !known || !range) status = 1;
   }
   return status;
 }
@@ -191,6 +214,10 @@ void addBenchDetectCommand(CLI::App& bench, int& exit_code) {
   cmd->add_option("--min-time", options->min_time_s, "Minimum seconds per benchmark")
       ->capture_default_str();
   cmd->add_option("--seed", options->seed, "Seed of the composed frames")->capture_default_str();
+  cmd->add_option("--filter", options->filter,
+                  "Run only the benchmarks whose name (detect/VARIANT/WxH) matches this regex");
+  cmd->add_option("--save-frames", options->save_frames,
+                  "Write the composed frames to this existing folder as WxH.png");
   cmd->callback([options, &exit_code] {
     exit_code = runBenchDetect(*options, std::cout, std::cerr);
   });

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <ostream>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -15,9 +16,15 @@ namespace airground::perception {
 struct BenchDetectOptions {
   double min_time_s = 0.5;  ///< Google Benchmark's minimum time per benchmark
   std::uint64_t seed = 1;   ///< seed of the composed frames
+  /// Google Benchmark's --benchmark_filter: a regex on "detect/VARIANT/WxH" (all when empty)
+  std::string filter;
+  /// Folder to write the composed frames to as PNG (WxH.png), to run them through
+  /// `airground detect` or another detector; none when empty.
+  std::string save_frames;
 };
 
-/// Runs the benchmarks; returns 0, or 1 when a detector cannot be built.
+/// Runs the benchmarks; returns 0, or 1 when a detector cannot be built or the filter
+/// matches no benchmark.
 int runBenchDetect(const BenchDetectOptions& options, std::ostream& out, std::ostream& err);
 
 void addBenchDetectCommand(CLI::App& bench, int& exit_code);

@@ -393,7 +393,7 @@ double inscribedRadius(const cv::Mat& mask) {
 // suggests, and that scale fills every hole a larger one would, the opening would return
 // that quad with rounded corners: take it as it is.
 std::optional<MarkerCandidate> cleanQuad(const ComponentMask& alone, const MaskHoles& holes,
-                                         const std::vector<ScaleSettings>& scales) {
+                                   const std::vector<ScaleSettings>& scales) {
   if (holes.outer.size() != 1) return std::nullopt;
   const std::vector<cv::Point>& outline = holes.outer.front();
   const double side = cv::arcLength(outline, true) / 4.0;
@@ -419,10 +419,20 @@ std::optional<MarkerCandidate> cleanQuad(const ComponentMask& alone, const MaskH
   return toCandidate(quad, nearest->a);
 }
 
+// Whether every point of the outline (in mask coordinates) lies inside the quad.
+bool outlineInsideQuad(const std::vector<cv::Point>& outline, cv::Point offset,
+                       const std::array<cv::Point2f, 4>& quad) {
+  const std::vector<cv::Point2f> polygon(quad.begin(), quad.end());
+  return std::all_of(outline.begin(), outline.end(), [&](const cv::Point& p) {
+    return cv::pointPolygonTest(polygon, cv::Point2f(p + offset), false) > 0.0;
+  });
+}
+
 }  // namespace
 
 std::vector<MarkerCandidate> detectCandidates(const cv::Mat& grey,
-                                              const RobustCandidateParams& params) {
+                                              const RobustCandidateParams& params,
+                                              const MarkerCheck& is_marker) {
   const std::vector<ScaleSettings> scales = scaleSettings(params);
   const double smallest_module = scales.front().a / params.marker_bits;
   const int window = std::max(3, oddKernelSize(params.threshold_window_modules * smallest_module));
@@ -442,23 +452,55 @@ std::vector<MarkerCandidate> detectCandidates(const cv::Mat& grey,
       components, scales.front().min_area_px, scales.front().window.min_side_px);
 
   std::vector<MarkerCandidate> candidates;
-  for (const int label : labels) {
-    const cv::Rect box = components.box(label);
-    const int area = components.area(label);
-    // Once per component: the component alone and its holes. Without a closing they do
-    // not depend on the scale.
-    const ComponentMask alone = isolateComponent(components, label, margin);
+  // A component inside a confirmed marker is one of its code cells, or a piece of its
+  // border that a threshold window narrower than the border left apart (a range's smallest
+  // scale, for a large marker): markers do not nest, so it is not searched. Larger
+  // components first, so that a marker is confirmed before what lies inside it.
+  std::vector<int> by_size = labels;
+  std::stable_sort(by_size.begin(), by_size.end(), [&](int l, int r) {
+    return components.box(l).area() > components.box(r).area();
+  });
+  std::vector<std::array<cv::Point2f, 4>> markers;  // clean quads is_marker confirmed
+  auto insideAMarker = [&](const ComponentMask& alone, const MaskHoles& holes) {
+    return !holes.outer.empty() &&
+           std::any_of(markers.begin(), markers.end(), [&](const auto& quad) {
+             return outlineInsideQuad(holes.outer.front(), alone.offset, quad);
+           });
+  };
+  // First pass, once per component: the component alone and its holes (without a closing
+  // they do not depend on the scale), and the clean markers taken directly.
+  struct Component {
+    int label = 0;
+    ComponentMask alone;
     MaskHoles holes;
-    double radius = 1e9;
+  };
+  std::vector<Component> searched;
+  for (const int label : by_size) {
+    Component c{label, isolateComponent(components, label, margin), {}};
     if (!closes) {
-      holes = findHoles(alone.mask);
-      if (!params.fill_holes) holes.contours.clear(), holes.extent_px.clear();
+      c.holes = findHoles(c.alone.mask);
+      if (insideAMarker(c.alone, c.holes)) continue;
+      if (!params.fill_holes) c.holes.contours.clear(), c.holes.extent_px.clear();
       if (params.take_clean_quads_directly) {
-        if (const std::optional<MarkerCandidate> direct = cleanQuad(alone, holes, scales)) {
+        if (const std::optional<MarkerCandidate> direct = cleanQuad(c.alone, c.holes, scales)) {
           candidates.push_back(*direct);
+          if (is_marker && is_marker(*direct)) markers.push_back(direct->corners);
           continue;
         }
       }
+    }
+    searched.push_back(std::move(c));
+  }
+  // Second pass, the per-scale search, on what no marker confirmed since holds.
+  for (const Component& c : searched) {
+    const int label = c.label;
+    const ComponentMask& alone = c.alone;
+    const MaskHoles& holes = c.holes;
+    if (!closes && insideAMarker(alone, holes)) continue;
+    const cv::Rect box = components.box(label);
+    const int area = components.area(label);
+    double radius = 1e9;
+    if (!closes) {
       if (scales.size() > 1) {
         cv::Mat filled = alone.mask.clone();
         fillHoles(filled, holes, 1e9);

@@ -71,23 +71,39 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
   // Outlines already read (centre, side): the same outline found at another scale is not
   // refined and decoded again.
   std::vector<std::pair<cv::Point2f, double>> read;
-  for (const MarkerCandidate& candidate : detectCandidates(grey, candidate_params_)) {
-    const cv::Point2f c = centre(candidate.corners);
-    const double side = meanSide(candidate.corners);
-    const bool seen = std::any_of(read.begin(), read.end(), [&](const auto& r) {
+  auto alreadyRead = [&](const cv::Point2f& c, double side) {
+    return std::any_of(read.begin(), read.end(), [&](const auto& r) {
       return cv::norm(c - r.first) < params_.same_outline_fraction * std::min(side, r.second) &&
              std::abs(side - r.second) < params_.same_outline_fraction * std::min(side, r.second);
     });
-    if (seen) continue;
+  };
+  // Candidates that did not decode, kept so that a clean quad checked during the search
+  // is not decoded again when it comes back with the other candidates.
+  std::vector<std::array<cv::Point2f, 4>> unread;
+  // Refines and decodes a candidate, once per outline; true when it is a marker.
+  auto readCandidate = [&](const MarkerCandidate& candidate) {
+    const cv::Point2f c = centre(candidate.corners);
+    const double side = meanSide(candidate.corners);
+    if (alreadyRead(c, side)) return true;
+    if (std::find(unread.begin(), unread.end(), candidate.corners) != unread.end()) return false;
     // Refine before decoding: the refined outline samples the cells better than the
     // candidate's, whose corners the opening rounded off.
     const std::optional<std::array<cv::Point2f, 4>> refined =
         refineMarkerCorners(grey, candidate.corners, params_.refiner);
     const std::optional<DecodedMarker> marker = decodeMarker(
         grey, refined ? *refined : candidate.corners, *params_.dictionary, params_.decoder);
-    if (!marker) continue;
+    if (!marker) {
+      unread.push_back(candidate.corners);
+      return false;
+    }
     found.push_back({*marker, candidate.side_px});
     read.emplace_back(c, side);
+    return true;
+  };
+  // Clean markers are read while the candidates are searched, so that nothing inside them
+  // is searched; the other candidates after.
+  for (const MarkerCandidate& candidate : detectCandidates(grey, candidate_params_, readCandidate)) {
+    readCandidate(candidate);
   }
 
   // One marker may come out twice (two scales, or an outline found twice): keep the read

@@ -243,5 +243,30 @@ TEST(DetectCandidates, SearchesARangeWhenTheAltitudeIsUnknown) {
   EXPECT_TRUE(large);
 }
 
+TEST(DetectCandidates, DoesNotSearchInsideAMarkerTheCheckConfirms) {
+  // A large marker searched from the smallest scale of a range: a threshold window of a
+  // few small modules reads only the edges of its wide black border, so its code cells and
+  // the inner edge of the border come apart as smaller squares of their own.
+  cv::Mat grey(160, 200, CV_8U, cv::Scalar(180));
+  drawMarkerAt(grey, 4, 72, {60, 40});
+  RobustCandidateParams params;
+  params.side_px = {12, 120};
+  const size_t unchecked = detectCandidates(grey, params).size();
+  ASSERT_GT(unchecked, 1u);
+  int checked = 0;
+  const auto confirmed = detectCandidates(grey, params, [&](const MarkerCandidate&) {
+    ++checked;
+    return true;
+  });
+  EXPECT_EQ(checked, 1);  // the marker's outline, taken as it is
+  ASSERT_EQ(confirmed.size(), 1u);
+  const cv::Rect box =
+      cv::boundingRect(std::vector<cv::Point2f>(confirmed[0].corners.begin(), confirmed[0].corners.end()));
+  EXPECT_NEAR(box.width, 72, 3);
+  // A check that rejects the outline (it did not decode) leaves the inside searched.
+  EXPECT_EQ(detectCandidates(grey, params, [](const MarkerCandidate&) { return false; }).size(),
+            unchecked);
+}
+
 }  // namespace
 }  // namespace airground::perception

@@ -143,6 +143,25 @@ TEST(RobustMarkerDetector, FindsMarkersWhenOnlyASideRangeIsKnown) {
   EXPECT_EQ(found[0].id, 7);
 }
 
+TEST(RobustMarkerDetector, FindsAMarkerInsideADarkSquareFrameThatIsNoMarker) {
+  // A dark square frame the size of a large marker, with a small marker and its white
+  // margin inside: the frame's outline is a clean quad that does not decode, so what lies
+  // inside it is still searched.
+  cv::Mat grey(200, 240, CV_8U, cv::Scalar(170));
+  cv::rectangle(grey, cv::Rect(60, 40, 110, 110), cv::Scalar(35), cv::FILLED);
+  cv::rectangle(grey, cv::Rect(72, 52, 86, 86), cv::Scalar(230), cv::FILLED);
+  cv::Mat marker;
+  defaultParams().dictionary->drawMarker(9, 42, marker, 1);
+  marker.copyTo(grey(cv::Rect(94, 74, 42, 42)));
+  cv::GaussianBlur(grey, grey, cv::Size(0, 0), 0.6);
+  RobustMarkerDetectorParams params = defaultParams();
+  params.altitude_m.reset();
+  params.side_range_px = {12.0, 120.0};
+  const std::vector<MarkerDetection> found = RobustMarkerDetector(params).detectOnGrey(grey);
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_EQ(found[0].id, 9);
+}
+
 TEST(RobustMarkerDetector, ReportsNothingOnAFloorWithoutMarkers) {
   cv::Mat floor(240, 320, CV_8U);
   cv::Mat coarse(12, 16, CV_8U);

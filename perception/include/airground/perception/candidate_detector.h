@@ -17,6 +17,7 @@
 // may run concurrently on different images.
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -231,10 +232,19 @@ bool isMarkerQuad(const std::vector<cv::Point2f>& polygon, const QuadSideWindow&
 /// tile the range.
 std::vector<double> candidateScales(const MarkerSideRange& range, double spacing);
 
+/// Whether a candidate is a marker (e.g. it decodes); see detectCandidates.
+using MarkerCheck = std::function<bool(const MarkerCandidate&)>;
+
 /// The whole pipeline on a grey (CV_8U) image. Returns quads in clockwise image order;
 /// an outline found at several scales is returned once per scale (the decoder's caller
 /// removes duplicates).
+/// @param is_marker optional: called on each clean quad (a component whose outline is a
+///   marker quad as it is, taken without the per-scale morphology) before the per-scale
+///   search; the components inside a quad it confirms are not searched, since markers do
+///   not nest (they are its code cells, or pieces of its border). The confirmed quads are
+///   still returned.
 std::vector<MarkerCandidate> detectCandidates(const cv::Mat& grey,
-                                              const RobustCandidateParams& params);
+                                              const RobustCandidateParams& params,
+                                              const MarkerCheck& is_marker = {});
 
 }  // namespace airground::perception
