@@ -164,6 +164,8 @@ int runBenchDetect(const BenchDetectOptions& options, std::ostream& out, std::os
   const int opencv_threads = cv::getNumThreads();
   cv::setNumThreads(1);
   RatioReporter reporter;
+  reporter.SetOutputStream(&out);
+  reporter.SetErrorStream(&err);
   const size_t ran = options.filter.empty()
                          ? benchmark::RunSpecifiedBenchmarks(&reporter)
                          : benchmark::RunSpecifiedBenchmarks(&reporter, options.filter);

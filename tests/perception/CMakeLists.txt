@@ -6,6 +6,7 @@ add_executable(test_perception
   camera_file_test.cpp
   candidate_detector_test.cpp
   corner_refiner_test.cpp
+  bench_detect_command_test.cpp
   detect_command_test.cpp
   frames_test.cpp
   marker_decoder_test.cpp
