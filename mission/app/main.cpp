@@ -1,7 +1,12 @@
 // airground: one program, git-style subcommands. Each library registers its own
 // subcommands; this file only wires them together.
 
+#include <exception>
+#include <iostream>
+
 #include <CLI/CLI.hpp>
+
+#include "airground/core/result.h"
 
 #include "calib_commands.h"
 #include "dataset_commands.h"
@@ -26,6 +31,15 @@ int main(int argc, char** argv) {
   airground::calib::addCalibCommands(app, *bench, exit_code);
   airground::live::addLiveCommands(app, *bench, exit_code);
 
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);  // runs the chosen subcommand's callback
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const std::exception& e) {
+    // The commands report bad input themselves; this is the last guard against a library
+    // throwing on something they did not foresee: one line and a non-zero exit, no abort.
+    std::cerr << "airground: " << airground::oneLine(e.what()) << "\n";
+    return 2;
+  }
   return exit_code;
 }

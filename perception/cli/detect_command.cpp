@@ -1,6 +1,8 @@
 #include "detect_command.h"
 
 #include <chrono>
+#include <cmath>
+#include <utility>
 #include <memory>
 
 #include <nlohmann/json.hpp>
@@ -36,9 +38,14 @@ nlohmann::json detectionJson(const MarkerDetection& d) {
 
 int runDetect(const DetectOptions& options, std::ostream& out, std::ostream& err) {
   const std::string prefix = "airground detect: ";
-  if (options.marker_size_m && !(*options.marker_size_m > 0.0)) {
-    err << prefix << "--marker-size must be positive\n";
-    return 2;
+  auto positive = [](const std::optional<double>& v) { return !v || (std::isfinite(*v) && *v > 0.0); };
+  for (const auto& [name, value] : {std::pair{"--marker-size", options.marker_size_m},
+                                    std::pair{"--altitude", options.altitude_m},
+                                    std::pair{"--marker-px", options.marker_px}}) {
+    if (!positive(value)) {
+      err << prefix << name << " must be positive and finite\n";
+      return 2;
+    }
   }
   std::optional<CameraModel> camera;
   if (!options.camera_file.empty()) {
@@ -85,12 +92,26 @@ int runDetect(const DetectOptions& options, std::ostream& out, std::ostream& err
       status = 1;
       continue;
     }
-    const auto start = std::chrono::steady_clock::now();
-    (*detector)->detect(*image);
-    const auto stop = std::chrono::steady_clock::now();
-
-    std::vector<MarkerDetection> detections = (*detector)->detections();
-    if (camera && options.marker_size_m) addMarkerPoses(detections, *options.marker_size_m, *camera);
+    if (choice.expected_side_px &&
+        *choice.expected_side_px > std::hypot(image->getWidth(), image->getHeight())) {
+      err << prefix << path << ": " << (options.marker_px ? "--marker-px" : "--altitude")
+          << " gives a marker side of " << *choice.expected_side_px << " px, longer than the image's diagonal\n";
+      status = 1;
+      continue;
+    }
+    std::chrono::steady_clock::time_point start, stop;
+    std::vector<MarkerDetection> detections;
+    try {  // a library failure on one image (OpenCV, ViSP) must not lose the others
+      start = std::chrono::steady_clock::now();
+      (*detector)->detect(*image);
+      stop = std::chrono::steady_clock::now();
+      detections = (*detector)->detections();
+      if (camera && options.marker_size_m) addMarkerPoses(detections, *options.marker_size_m, *camera);
+    } catch (const std::exception& e) {
+      err << prefix << path << ": detection failed: " << oneLine(e.what()) << "\n";
+      status = 1;
+      continue;
+    }
 
     nlohmann::json line;
     line["image"] = path;

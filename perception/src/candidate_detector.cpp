@@ -351,7 +351,10 @@ struct ScaleSettings {
   double epsilon_px = 0.0, max_epsilon_px = 0.0, inlier_px = 0.0;
 };
 
-std::vector<ScaleSettings> scaleSettings(const RobustCandidateParams& params) {
+// The scales whose shortest accepted side fits in max_side_px (the image's diagonal): a
+// side given for another camera, or an altitude of a few millimetres, would otherwise
+// build disks and windows larger than the image.
+std::vector<ScaleSettings> scaleSettings(const RobustCandidateParams& params, double max_side_px) {
   std::vector<ScaleSettings> settings;
   const double t = params.side_tolerance;
   const int b = params.marker_bits;
@@ -361,6 +364,7 @@ std::vector<ScaleSettings> scaleSettings(const RobustCandidateParams& params) {
     s.a = a;
     s.window = {a * (1.0 - t) - params.side_slack_px, a * (1.0 + t) + params.side_slack_px,
                 params.min_side_ratio};
+    if (s.window.min_side_px > max_side_px) break;  // the scales increase
     s.min_area_px = params.min_area_fraction * s.window.min_side_px * s.window.min_side_px;
     s.closing_px = oddKernelSize(params.closing_diameter_modules * module);
     const int opening_px = oddKernelSize(params.opening_diameter_modules * module);
@@ -433,7 +437,8 @@ bool outlineInsideQuad(const std::vector<cv::Point>& outline, cv::Point offset,
 std::vector<MarkerCandidate> detectCandidates(const cv::Mat& grey,
                                               const RobustCandidateParams& params,
                                               const MarkerCheck& is_marker) {
-  const std::vector<ScaleSettings> scales = scaleSettings(params);
+  const std::vector<ScaleSettings> scales = scaleSettings(params, std::hypot(grey.cols, grey.rows));
+  if (scales.empty()) return {};
   const double smallest_module = scales.front().a / params.marker_bits;
   const int window = std::max(3, oddKernelSize(params.threshold_window_modules * smallest_module));
 

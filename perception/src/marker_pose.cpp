@@ -135,8 +135,10 @@ Result<MarkerPose> estimateMarkerPose(const std::array<vpImagePoint, 4>& corners
   const auto& other = solutions.size() > 1 ? solutions[1] : solutions[0];
   result.alternative_cMo = other.second;
   result.alternative_error_px = other.first;
-  result.ambiguous = solutions.size() > 1 &&
-                     other.first <= params.ambiguity_ratio * result.reprojection_error_px;
+  result.ambiguous =
+      solutions.size() > 1 &&
+      (other.first <= params.ambiguity_ratio * result.reprojection_error_px ||
+       other.first - result.reprojection_error_px <= params.ambiguity_margin_px);
   return result;
 }
 

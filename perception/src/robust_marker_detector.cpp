@@ -13,15 +13,16 @@ Status validate(const RobustMarkerDetectorParams& params) {
   if (params.decoder.border_bits < 1) {
     return makeError("robust detector: border_bits must be at least 1");
   }
+  auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
   if (params.altitude_m) {
-    if (!(*params.altitude_m > 0.0)) return makeError("robust detector: altitude must be > 0 m");
-    if (!(params.marker_side_m > 0.0)) {
-      return makeError("robust detector: marker size must be > 0 m");
+    if (!positive(*params.altitude_m)) return makeError("robust detector: altitude must be > 0 m and finite");
+    if (!positive(params.marker_side_m)) {
+      return makeError("robust detector: marker size must be > 0 m and finite");
     }
-    if (!(params.focal_px > 0.0)) return makeError("robust detector: focal length must be > 0 px");
-  } else if (!(params.side_range_px.min_px > 0.0) ||
+    if (!positive(params.focal_px)) return makeError("robust detector: focal length must be > 0 px and finite");
+  } else if (!positive(params.side_range_px.min_px) || !positive(params.side_range_px.max_px) ||
              !(params.side_range_px.max_px >= params.side_range_px.min_px)) {
-    return makeError("robust detector: marker side range must satisfy 0 < min <= max pixels");
+    return makeError("robust detector: marker side range must satisfy 0 < min <= max pixels, finite");
   }
   const double t = params.candidates.side_tolerance;
   if (!(t > 0.0 && t < 1.0)) return makeError("robust detector: side_tolerance must be in (0, 1)");

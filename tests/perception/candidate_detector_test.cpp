@@ -268,5 +268,14 @@ TEST(DetectCandidates, DoesNotSearchInsideAMarkerTheCheckConfirms) {
             unchecked);
 }
 
+TEST(DetectCandidates, ASideLongerThanTheImageFindsNothingWithoutBuildingItsDisk) {
+  cv::Mat grey(120, 160, CV_8U, cv::Scalar(180));
+  drawMarkerAt(grey, 7, 30, {60, 40});
+  EXPECT_TRUE(detectCandidates(grey, paramsForSide(1e9)).empty());  // threw: out of memory
+  RobustCandidateParams params;
+  params.side_px = {12, 1e9};  // the scales that fit are still searched
+  EXPECT_FALSE(detectCandidates(grey, params).empty());
+}
+
 }  // namespace
 }  // namespace airground::perception

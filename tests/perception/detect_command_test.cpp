@@ -6,6 +6,9 @@
 
 #include <algorithm>
 #include <fstream>
+#include <limits>
+#include <utility>
+#include <vector>
 #include <sstream>
 #include <string>
 
@@ -156,6 +159,33 @@ TEST_F(DetectCommand, AltitudeWithoutCameraIsAnErrorNamingTheOption) {
   options.altitude_m = 1.0;
   EXPECT_NE(run(options), 0);
   EXPECT_NE(err_.str().find("--altitude"), std::string::npos);
+}
+
+TEST_F(DetectCommand, ZeroOrNonFiniteSizesAreErrorsNamingTheOption) {
+  for (const auto& [name, set] : std::vector<std::pair<std::string, void (*)(DetectOptions&)>>{
+           {"--altitude", [](DetectOptions& o) { o.altitude_m = 0.0; }},
+           {"--marker-px", [](DetectOptions& o) { o.marker_px = 0.0; }},
+           {"--marker-px", [](DetectOptions& o) { o.marker_px = std::numeric_limits<double>::infinity(); }},
+           {"--marker-size", [](DetectOptions& o) { o.marker_size_m = -0.1; }}}) {
+    DetectOptions options;
+    options.images = {good_};
+    set(options);
+    EXPECT_EQ(run(options), 2) << name;
+    EXPECT_NE(err_.str().find(name), std::string::npos) << err_.str();
+    EXPECT_EQ(lineCount(err_.str()), 1u) << err_.str();
+    EXPECT_TRUE(out_.str().empty());
+  }
+}
+
+TEST_F(DetectCommand, MarkerSideLongerThanTheImageIsNamedForEachImageWithoutAbort) {
+  // a = 1e9 px once built a disk of 1.7e8 px and OpenCV threw (the program aborted).
+  DetectOptions options;
+  options.images = {good_, good_};
+  options.marker_px = 1e9;
+  EXPECT_EQ(run(options), 1);
+  EXPECT_EQ(lineCount(err_.str()), 2u) << err_.str();
+  EXPECT_NE(err_.str().find("--marker-px gives a marker side of"), std::string::npos) << err_.str();
+  EXPECT_TRUE(out_.str().empty());
 }
 
 }  // namespace

@@ -95,6 +95,21 @@ TEST(MarkerPose, HeadOnNoisyMarkerIsFlaggedAmbiguous) {
   EXPECT_LE(pose->reprojection_error_px, pose->alternative_error_px);
 }
 
+TEST(MarkerPose, HeadOnMarkerWithExactCornersIsFlaggedAmbiguous) {
+  // Without noise both planar solutions reproject within hundredths of a pixel: their
+  // ratio says nothing, their difference says the image cannot separate them.
+  const CameraModel camera = pinholeCamera(256, 256, 160, 120, 320, 240);
+  const auto pose = estimateMarkerPose(project(markerBelow(0, 0, 1.4, 0.02, 0.0), camera), kSide, camera);
+  ASSERT_TRUE(pose) << pose.error().message;
+  EXPECT_LT(pose->alternative_error_px - pose->reprojection_error_px, MarkerPoseParams().ambiguity_margin_px);
+  EXPECT_TRUE(pose->ambiguous) << pose->reprojection_error_px << " vs " << pose->alternative_error_px;
+  MarkerPoseParams ratio_only;
+  ratio_only.ambiguity_margin_px = 0.0;
+  const auto by_ratio = estimateMarkerPose(project(markerBelow(0, 0, 1.4, 0.02, 0.0), camera), kSide, camera, ratio_only);
+  ASSERT_TRUE(by_ratio);
+  EXPECT_FALSE(by_ratio->ambiguous) << by_ratio->reprojection_error_px << " vs " << by_ratio->alternative_error_px;
+}
+
 TEST(MarkerPose, StronglyTiltedCloseMarkerIsNotAmbiguous) {
   const CameraModel camera = pinholeCamera(512, 512, 320, 240, 640, 480);
   std::mt19937_64 rng(11);
@@ -106,6 +121,7 @@ TEST(MarkerPose, StronglyTiltedCloseMarkerIsNotAmbiguous) {
   ASSERT_TRUE(pose) << pose.error().message;
   EXPECT_FALSE(pose->ambiguous);
   EXPECT_GT(pose->alternative_error_px, MarkerPoseParams().ambiguity_ratio * pose->reprojection_error_px);
+  EXPECT_GT(pose->alternative_error_px - pose->reprojection_error_px, MarkerPoseParams().ambiguity_margin_px);
   expectSamePose(pose->cMo, truth, 0.02);
 }
 

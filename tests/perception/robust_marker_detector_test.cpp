@@ -1,5 +1,7 @@
 #include "airground/perception/robust_marker_detector.h"
 
+#include <cmath>
+#include <limits>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -211,6 +213,19 @@ TEST(RobustMarkerDetector, CreateNamesTheBadParameter) {
   const auto c = RobustMarkerDetector::create(bad_range);
   ASSERT_FALSE(c.ok());
   EXPECT_NE(c.error().message.find("range"), std::string::npos);
+
+  RobustMarkerDetectorParams infinite_altitude = defaultParams();
+  infinite_altitude.altitude_m = std::numeric_limits<double>::infinity();
+  const auto d = RobustMarkerDetector::create(infinite_altitude);
+  ASSERT_FALSE(d.ok());
+  EXPECT_NE(d.error().message.find("altitude"), std::string::npos);
+
+  RobustMarkerDetectorParams nan_range = defaultParams();
+  nan_range.altitude_m.reset();
+  nan_range.side_range_px = {12.0, std::nan("")};
+  const auto e = RobustMarkerDetector::create(nan_range);
+  ASSERT_FALSE(e.ok());
+  EXPECT_NE(e.error().message.find("range"), std::string::npos);
 
   EXPECT_TRUE(RobustMarkerDetector::create(defaultParams()).ok());
 }

@@ -43,4 +43,14 @@ inline Status okStatus() { return Status(std::monostate{}); }
 
 inline Error makeError(std::string message) { return Error{std::move(message)}; }
 
+/// A library's exception message on one line: OpenCV's span several ("OpenCV(4.6.0)
+/// file:line: error: (-4:...) ... in function '...'\n"), which would break the one-line
+/// error rule.
+inline std::string oneLine(std::string text) {
+  for (char& c : text)
+    if (c == '\n' || c == '\r') c = ' ';
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
+}
+
 }  // namespace airground

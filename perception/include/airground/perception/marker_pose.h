@@ -23,6 +23,11 @@ struct MarkerPoseParams {
   /// Simulated 18–26 px markers with 0.3 px corner noise: 90% of the picks whose rotation is
   /// off by more than 0.1 rad had a ratio below 3.
   double ambiguity_ratio = 3.0;
+  /// … or within this many pixels of it: when the corners are nearly exact (a clean,
+  /// sharp marker), both errors are a few hundredths of a pixel and their ratio is
+  /// noise, yet a difference this far below what the detector's corners are good for
+  /// (~0.1 px RMS) cannot tell the two poses apart either.
+  double ambiguity_margin_px = 0.2;
   /// Virtual visual servoing (vpPose::VIRTUAL_VS): at most this many iterations…
   int vvs_max_iterations = 200;
   /// …stopping when the residual changes by less than this (normalized coordinates²).
@@ -34,7 +39,7 @@ struct MarkerPose {
   double reprojection_error_px = 0.0;   ///< RMS over the four corners
   vpHomogeneousMatrix alternative_cMo;  ///< the other planar solution
   double alternative_error_px = 0.0;    ///< its RMS reprojection error
-  bool ambiguous = false;               ///< the two errors are within ambiguity_ratio
+  bool ambiguous = false;  ///< the two errors are within ambiguity_ratio or ambiguity_margin_px
 };
 
 /// The corners of a marker of side `side_m` in its own frame M, in the order TL, TR, BR, BL.
