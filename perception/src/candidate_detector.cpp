@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <opencv2/imgproc.hpp>
 
@@ -97,7 +98,7 @@ ComponentMask isolateComponent(const DarkComponents& components, int label, int 
   return out;
 }
 
-MaskHoles findHoles(const cv::Mat& mask) {
+MaskHoles findHoles(const cv::Mat& mask, double min_wall_px) {
   MaskHoles holes;
   std::vector<cv::Vec4i> hierarchy;
   std::vector<std::vector<cv::Point>> contours;
@@ -113,7 +114,35 @@ MaskHoles findHoles(const cv::Mat& mask) {
     holes.extent_px.push_back(std::max(box.width, box.height) - 2);
     holes.contours.push_back(std::move(contours[i]));
   }
+  if (min_wall_px > 0.0 && !holes.contours.empty()) {
+    const std::vector<double> wall = holeWallThickness(mask, holes);
+    MaskHoles walled;
+    walled.outer = std::move(holes.outer);
+    for (size_t h = 0; h < wall.size(); ++h) {
+      if (wall[h] < min_wall_px) continue;
+      walled.contours.push_back(std::move(holes.contours[h]));
+      walled.extent_px.push_back(holes.extent_px[h]);
+    }
+    return walled;
+  }
   return holes;
+}
+
+std::vector<double> holeWallThickness(const cv::Mat& mask, const MaskHoles& holes) {
+  // Distance to the outside only: the holes count as inside.
+  cv::Mat solid = mask.clone();
+  cv::drawContours(solid, holes.contours, -1, cv::Scalar(255), cv::FILLED);
+  cv::Mat distance;
+  cv::distanceTransform(solid, distance, cv::DIST_L2, cv::DIST_MASK_5, CV_32F);
+  std::vector<double> wall;
+  wall.reserve(holes.contours.size());
+  // A hole's contour runs on the mask pixels that bound it, the inner side of its wall.
+  for (const std::vector<cv::Point>& hole : holes.contours) {
+    float thinnest = std::numeric_limits<float>::max();
+    for (const cv::Point& p : hole) thinnest = std::min(thinnest, distance.at<float>(p));
+    wall.push_back(thinnest);
+  }
+  return wall;
 }
 
 void fillHoles(cv::Mat& mask, const MaskHoles& holes, double max_extent_px) {
@@ -125,12 +154,15 @@ void fillHoles(cv::Mat& mask, const MaskHoles& holes, double max_extent_px) {
 }
 
 ComponentMask cleanComponentMask(const DarkComponents& components, int label, int closing_px,
-                                 int opening_px, double max_hole_extent_px) {
+                                 int opening_px, double max_hole_extent_px,
+                                 double min_hole_wall_px) {
   // The closing grows the shape by up to its radius before shrinking it back; a margin one
   // pixel wider keeps the ROI edge background, as findHoles needs.
   ComponentMask out = isolateComponent(components, label, closing_px / 2 + 1);
   if (closing_px > 1) cv::morphologyEx(out.mask, out.mask, cv::MORPH_CLOSE, disk(closing_px));
-  if (max_hole_extent_px > 0.0) fillHoles(out.mask, findHoles(out.mask), max_hole_extent_px);
+  if (max_hole_extent_px > 0.0) {
+    fillHoles(out.mask, findHoles(out.mask, min_hole_wall_px), max_hole_extent_px);
+  }
   if (opening_px > 1) cv::morphologyEx(out.mask, out.mask, cv::MORPH_OPEN, disk(opening_px));
   return out;
 }
@@ -348,6 +380,7 @@ struct ScaleSettings {
   int closing_px = 1;
   cv::Mat opening;  // disk, or empty for none
   double max_hole_extent_px = 0.0;
+  double min_hole_wall_px = 0.0;
   double epsilon_px = 0.0, max_epsilon_px = 0.0, inlier_px = 0.0;
 };
 
@@ -368,6 +401,7 @@ std::vector<ScaleSettings> scaleSettings(const RobustCandidateParams& params) {
     // The code area spans (b-2) modules, √2 times that across a diagonal.
     if (params.fill_holes) {
       s.max_hole_extent_px = ((b - 2) * std::sqrt(2.0) + params.fill_hole_slack_modules) * module;
+      s.min_hole_wall_px = params.min_hole_wall_modules * module;
     }
     s.epsilon_px = params.polygon_epsilon_fraction * a;
     s.max_epsilon_px = params.polygon_epsilon_max_fraction * a;
@@ -451,7 +485,9 @@ std::vector<MarkerCandidate> detectCandidates(const cv::Mat& grey,
     MaskHoles holes;
     double radius = 1e9;
     if (!closes) {
-      holes = findHoles(alone.mask);
+      // The holes serve every scale: walls judged at the smallest module (the most holes
+      // kept), so that larger scales still fill a superset, as the incremental filling needs.
+      holes = findHoles(alone.mask, scales.front().min_hole_wall_px);
       if (!params.fill_holes) holes.contours.clear(), holes.extent_px.clear();
       if (params.take_clean_quads_directly) {
         if (const std::optional<MarkerCandidate> direct = cleanQuad(alone, holes, scales)) {
@@ -483,7 +519,7 @@ std::vector<MarkerCandidate> detectCandidates(const cv::Mat& grey,
       if (closes) {
         mask.mask = alone.mask.clone();
         if (s.closing_px > 1) cv::morphologyEx(mask.mask, mask.mask, cv::MORPH_CLOSE, disk(s.closing_px));
-        if (s.max_hole_extent_px > 0.0) fillHoles(mask.mask, findHoles(mask.mask), s.max_hole_extent_px);
+        if (s.max_hole_extent_px > 0.0) fillHoles(mask.mask, findHoles(mask.mask, s.min_hole_wall_px), s.max_hole_extent_px);
         if (!s.opening.empty()) cv::morphologyEx(mask.mask, mask.mask, cv::MORPH_OPEN, s.opening);
         outlines = extractOutlines(mask);
       } else {

@@ -69,10 +69,8 @@ TEST(AccuracyPaper, SuiteHasMarkersOfBothKinds) {
   EXPECT_GE(select(paper(), "robust", clean).size(), 40u);
 }
 
-// The perception issue's figure (≥ 98%). Disabled while the robust detector misses it on
-// these frames with the altitude known: measured 80/83 = 96.4% (docs/perception-detector.md);
-// enable it when the detector meets it.
-TEST(AccuracyPaper, DISABLED_RobustFindsMarkersWithStrokes) {
+// The perception issue's figure (≥ 98%).
+TEST(AccuracyPaper, RobustFindsMarkersWithStrokes) {
   EXPECT_GE(summarize(select(paper(), "robust", withStrokes)).recall, 0.98);
 }
 

@@ -127,6 +127,56 @@ TEST(CleanComponentMask, DoesNotFillAMarginEnclosedByARingJoinedToTheBorder) {
   EXPECT_NEAR(box.height, 30, 2);
 }
 
+// A 30 px marker mask (module 5 px) with its code area white, the thin dark ring the
+// threshold reads on the floor 1.5 modules outside a bright margin, and two strokes from
+// that ring to the border: the piece of margin between the strokes is a hole small enough
+// to be a code cell.
+cv::Mat markerWithStrokesToARing() {
+  cv::Mat dark = cv::Mat::zeros(90, 90, CV_8U);
+  cv::rectangle(dark, cv::Rect(30, 30, 30, 30), cv::Scalar(255), cv::FILLED);
+  cv::rectangle(dark, cv::Rect(35, 35, 20, 20), cv::Scalar(0), cv::FILLED);  // code area
+  cv::rectangle(dark, cv::Rect(22, 22, 46, 46), cv::Scalar(255), 1);         // 1 px ring
+  cv::line(dark, {37, 22}, {37, 30}, cv::Scalar(255), 2);
+  cv::line(dark, {48, 22}, {48, 30}, cv::Scalar(255), 2);
+  return dark;
+}
+
+TEST(HoleWallThickness, IsTheThinnestDarkWallBetweenAHoleAndTheOutside) {
+  const cv::Mat dark = markerWithStrokesToARing();
+  const MaskHoles holes = findHoles(dark);
+  const std::vector<double> wall = holeWallThickness(dark, holes);
+  ASSERT_EQ(wall.size(), holes.contours.size());
+  bool code_area = false, margin_piece = false;
+  for (size_t h = 0; h < wall.size(); ++h) {
+    const cv::Rect box = cv::boundingRect(holes.contours[h]);
+    if (box.contains({45, 45}) && box.width < 25) {
+      code_area = true;
+      EXPECT_GE(wall[h], 5.0);  // the border, and what lies beyond it
+    }
+    if (box.contains({42, 26})) {
+      margin_piece = true;
+      EXPECT_NEAR(wall[h], 1.0, 0.1);  // the ring
+    }
+  }
+  EXPECT_TRUE(code_area);
+  EXPECT_TRUE(margin_piece);
+}
+
+TEST(CleanComponentMask, LeavesAMarginPieceWalledOnlyByTheThinRingUnfilled) {
+  const DarkComponents components = labelDarkComponents(markerWithStrokesToARing());
+  ASSERT_EQ(components.count(), 2);  // one component: square, strokes and ring
+  const double module = 5.0;
+  const double code_area_holes = (4 * 1.4142 + 1.0) * module;
+  const double min_wall = RobustCandidateParams{}.min_hole_wall_modules * module;
+  const ComponentMask mask = cleanComponentMask(components, 1, 1, 9, code_area_holes, min_wall);
+  const auto outlines = extractOutlines(mask);
+  ASSERT_EQ(outlines.size(), 1u);
+  const cv::Rect box = cv::boundingRect(outlines[0]);
+  EXPECT_NEAR(box.width, 30, 2);  // the square alone: ring and strokes opened away
+  EXPECT_NEAR(box.height, 30, 2);
+  EXPECT_GT(cv::countNonZero(mask.mask), 0.9 * 30 * 30);  // the code area is filled
+}
+
 TEST(FitQuadToOutline, FindsTheSquareBesideABlobFusedToIt) {
   // A blob fused to one side through a neck: its hull hides the square's corner there.
   cv::Mat mask = cv::Mat::zeros(90, 90, CV_8U);

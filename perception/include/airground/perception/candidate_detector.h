@@ -79,6 +79,15 @@ struct RobustCandidateParams {
   /// can read the floor just outside a bright margin as a dark ring; a stroke joining that
   /// ring to the border would otherwise turn margin and marker into one solid blob.
   double fill_hole_slack_modules = 1.0;
+  /// Stage 4. Only holes walled off from the outside by at least this many modules of dark
+  /// pixels are filled (holeWallThickness). A code cell is enclosed by the one-module black
+  /// border; a piece of white margin cut off by strokes is enclosed on its outer side only
+  /// by the thin dark ring the threshold reads on the floor next to the bright margin.
+  /// Filling such a piece turns margin, ring and strokes into a solid blob the opening
+  /// cannot remove (paper Fig. 6 strokes); left open, the opening removes ring and strokes.
+  /// Measured on a 500-frame paper set: code-cell walls ≥ 0.45 module (a 3 px border
+  /// blurred by σ 0.8 reads 1.4 px), margin-piece walls ≤ 0.3 module for 71 of 81.
+  double min_hole_wall_modules = 0.4;
 
   /// Stages 4-5 shortcut: a component whose hole-filled outline already is a marker-sized
   /// quad (at the scale its perimeter suggests) is taken as it is, without the per-scale
@@ -170,23 +179,33 @@ ComponentMask isolateComponent(const DarkComponents& components, int label, int 
 
 /// Stage 4: the holes of a mask (background regions enclosed by it), as the contours of
 /// cv::findContours(RETR_CCOMP) that have a parent, with the larger side of each hole's
-/// bounding box in pixels.
+/// bounding box in pixels. With min_wall_px > 0, holes whose wall to the outside is
+/// thinner than that (holeWallThickness) are left out: they are open to the outside
+/// through a wall the opening removes, not enclosed (RobustCandidateParams::min_hole_wall_modules).
 struct MaskHoles {
   std::vector<std::vector<cv::Point>> outer;  ///< the outer outlines, found on the way
   std::vector<std::vector<cv::Point>> contours;
   std::vector<int> extent_px;
 };
-MaskHoles findHoles(const cv::Mat& mask);
+MaskHoles findHoles(const cv::Mat& mask, double min_wall_px = 0.0);
+
+/// Stage 4: per hole of `holes` (found on `mask`), the thickness in pixels of the mask's
+/// thinnest wall between the hole and the outside: the smallest Euclidean distance to the
+/// outside (other holes counted as inside) of the mask pixels that bound the hole; 1 for a
+/// wall one pixel thick.
+std::vector<double> holeWallThickness(const cv::Mat& mask, const MaskHoles& holes);
 
 /// Stage 4: sets the mask inside every hole whose extent is at most max_extent_px.
 void fillHoles(cv::Mat& mask, const MaskHoles& holes, double max_extent_px);
 
 /// Stage 4: isolateComponent with a margin that keeps the closing away from the ROI edge,
 /// then a closing with a disk of closing_px (none when ≤ 1), filling of the holes no
-/// larger than max_hole_extent_px (none when ≤ 0), and an opening with a disk of
-/// opening_px (none when ≤ 1). Diameters are odd kernel sizes (oddKernelSize).
+/// larger than max_hole_extent_px (none when ≤ 0) and walled off by at least
+/// min_hole_wall_px, and an opening with a disk of opening_px (none when ≤ 1). Diameters
+/// are odd kernel sizes (oddKernelSize).
 ComponentMask cleanComponentMask(const DarkComponents& components, int label, int closing_px,
-                                 int opening_px, double max_hole_extent_px);
+                                 int opening_px, double max_hole_extent_px,
+                                 double min_hole_wall_px = 0.0);
 
 /// Stage 5: outer contours of the mask, in image coordinates.
 std::vector<std::vector<cv::Point>> extractOutlines(const ComponentMask& mask);
