@@ -185,7 +185,13 @@ std::optional<std::vector<cv::Point2f>> approximateQuad(const std::vector<cv::Po
   if (polygon.size() < 4) return std::nullopt;
   if (polygon.size() == 4) {
     std::vector<cv::Point2f> quad(polygon.begin(), polygon.end());
-    if (isMarkerQuad(quad, window)) return quad;
+    if (isMarkerQuad(quad, window)) {
+      // The vertices of an opened outline sit where the opening rounded the corners off, or
+      // on what is left of a stroke next to a corner; its sides are the marker's straight
+      // edges: refit them and intersect (stage 5's quad, not its polygon's vertices).
+      const std::optional<std::vector<cv::Point2f>> refit = refitQuadSides(outline, quad, inlier_px);
+      return refit && isMarkerQuad(*refit, window) ? *refit : quad;
+    }
   }
   return fitQuadToOutline(outline, epsilon_px, inlier_px, window);
 }
@@ -301,11 +307,20 @@ std::optional<std::vector<cv::Point2f>> fitQuadToOutline(const std::vector<cv::P
     }
   if (best_support < 0) return std::nullopt;
 
+  for (int c = 0; c < 4; ++c) quad[c] = cv::Point2f(best[c]);
+  return refitQuadSides(outline, quad, inlier_px);
+}
+
+std::optional<std::vector<cv::Point2f>> refitQuadSides(const std::vector<cv::Point>& outline,
+                                                       const std::vector<cv::Point2f>& quad,
+                                                       double inlier_px) {
+  if (quad.size() != 4) return std::nullopt;
   CornerRefinerParams fit;  // the refiner's robust line fit, on outline points
   std::array<Line2, 4> lines;
   for (int s = 0; s < 4; ++s) {
-    const cv::Point2d from(best[s]), to(best[(s + 1) % 4]);
+    const cv::Point2d from(quad[s]), to(quad[(s + 1) % 4]);
     const double length = cv::norm(to - from);
+    if (!(length > 0.0)) return std::nullopt;
     const cv::Point2d dir = (to - from) / length;
     std::vector<cv::Point2d> points;
     for (const cv::Point& p : outline) {
@@ -317,12 +332,13 @@ std::optional<std::vector<cv::Point2f>> fitQuadToOutline(const std::vector<cv::P
     if (!line) return std::nullopt;
     lines[s] = *line;
   }
+  std::vector<cv::Point2f> refit(4);
   for (int i = 0; i < 4; ++i) {
     const std::optional<cv::Point2d> corner = intersect(lines[(i + 3) % 4], lines[i]);
     if (!corner) return std::nullopt;
-    quad[i] = cv::Point2f(*corner);
+    refit[i] = cv::Point2f(*corner);
   }
-  return quad;
+  return refit;
 }
 
 bool isMarkerQuad(const std::vector<cv::Point2f>& polygon, double min_side_px,

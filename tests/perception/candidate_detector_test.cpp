@@ -212,6 +212,45 @@ TEST(FitQuadToOutline, FollowsTheSquareNotAStrokeLeavingIt) {
   }
 }
 
+TEST(ApproximateQuad, TakesTheCornersFromTheSidesNotFromAStrokeStubAtACorner) {
+  // What is left of a thick stroke after the opening, at a corner of a 30 px square: the
+  // Douglas-Peucker quad takes the stub's tip for the corner.
+  cv::Mat mask = cv::Mat::zeros(70, 70, CV_8U);
+  const std::vector<cv::Point> square{{20, 20}, {49, 20}, {49, 49}, {20, 49}};
+  cv::fillConvexPoly(mask, square, cv::Scalar(255));
+  cv::line(mask, {22, 47}, {17, 55}, cv::Scalar(255), 4);
+  const auto outlines = extractOutlines(ComponentMask{mask, {0, 0}});
+  ASSERT_EQ(outlines.size(), 1u);
+  const double a = 30.0;
+  std::vector<cv::Point> polygon;
+  cv::approxPolyDP(outlines[0], polygon, 1.5 * 0.12 * a, true);  // approximateQuad's second try
+  ASSERT_EQ(polygon.size(), 4u);  // the case: four vertices, one of them on the stub
+  double nearest_vertex = 1e9;  // to the corner under the stub
+  for (const cv::Point& v : polygon) nearest_vertex = std::min(nearest_vertex, cv::norm(v - square[3]));
+  ASSERT_GT(nearest_vertex, 3.0);
+  const QuadSideWindow window{0.75 * a - 2, 1.25 * a + 2, 0.7};
+  const auto quad = approximateQuad(outlines[0], 0.12 * a, 0.2 * a, a / 6, window);
+  ASSERT_TRUE(quad.has_value());
+  for (const cv::Point2f& corner : *quad) {
+    double nearest = 1e9;
+    for (const cv::Point& c : square) nearest = std::min(nearest, cv::norm(corner - cv::Point2f(c)));
+    EXPECT_LT(nearest, 1.0);
+  }
+}
+
+TEST(RefitQuadSides, FitsEachSideToTheOutlineAndIntersects) {
+  cv::Mat mask = cv::Mat::zeros(60, 60, CV_8U);
+  const std::vector<cv::Point> square{{30, 5}, {50, 25}, {30, 45}, {10, 25}};
+  cv::fillConvexPoly(mask, square, cv::Scalar(255));
+  const auto outlines = extractOutlines(ComponentMask{mask, {0, 0}});
+  ASSERT_EQ(outlines.size(), 1u);
+  // Start from corners 3 px off the true ones.
+  const std::vector<cv::Point2f> start{{33, 6}, {50, 28}, {27, 44}, {11, 22}};
+  const auto quad = refitQuadSides(outlines[0], start, 5.0);
+  ASSERT_TRUE(quad.has_value());
+  for (int i = 0; i < 4; ++i) EXPECT_LT(cv::norm((*quad)[i] - cv::Point2f(square[i])), 1.0);
+}
+
 TEST(IsMarkerQuad, AcceptsConvexQuadsOfTheExpectedSideOnly) {
   const std::vector<cv::Point2f> square{{0, 0}, {30, 0}, {30, 30}, {0, 30}};
   const std::vector<cv::Point2f> concave{{0, 0}, {30, 0}, {10, 10}, {0, 30}};

@@ -220,7 +220,9 @@ struct QuadSideWindow {
 
 /// Stage 5: the quadrilateral an outline approximates, or nothing. Douglas-Peucker with
 /// tolerance epsilon_px, grown 1.5× at a time up to max_epsilon_px while the polygon has
-/// more than four vertices; an outline that still does not reduce to four (a stroke that
+/// more than four vertices; a marker-sized four-vertex polygon has its sides refitted
+/// (refitQuadSides), since its vertices sit on corners the opening rounded off or on the
+/// stub of a stroke; an outline that still does not reduce to four (a stroke that
 /// survived the opening, a corner it cut), or whose quad is not marker-sized, is fitted
 /// by fitQuadToOutline.
 std::optional<std::vector<cv::Point2f>> approximateQuad(const std::vector<cv::Point>& outline,
@@ -238,6 +240,14 @@ std::optional<std::vector<cv::Point2f>> approximateQuad(const std::vector<cv::Po
 std::optional<std::vector<cv::Point2f>> fitQuadToOutline(const std::vector<cv::Point>& outline,
                                                          double epsilon_px, double inlier_px,
                                                          const QuadSideWindow& window = {});
+
+/// Stage 5: a quad's four sides refitted to the outline: each side's line is the robust
+/// (Tukey-weighted, CornerRefinerParams' fit) line through the outline points within
+/// inlier_px of it, its ends (10% each side, where corners are rounded) left out; corners
+/// are the intersections of adjacent lines. Empty when a side has too few points.
+std::optional<std::vector<cv::Point2f>> refitQuadSides(const std::vector<cv::Point>& outline,
+                                                       const std::vector<cv::Point2f>& quad,
+                                                       double inlier_px);
 
 /// Stage 6: true for a convex quadrilateral whose four sides lie in
 /// [min_side_px, max_side_px] and whose shortest/longest side ratio is ≥ min_side_ratio.
