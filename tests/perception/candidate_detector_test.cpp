@@ -127,6 +127,13 @@ TEST(CleanComponentMask, DoesNotFillAMarginEnclosedByARingJoinedToTheBorder) {
   EXPECT_NEAR(box.height, 30, 2);
 }
 
+// Distance from a point to the nearest of some corners.
+double distanceToNearest(const cv::Point2f& p, const std::vector<cv::Point>& corners) {
+  double nearest = 1e9;
+  for (const cv::Point& c : corners) nearest = std::min(nearest, cv::norm(p - cv::Point2f(c)));
+  return nearest;
+}
+
 // A 30 px marker mask (module 5 px) with its code area white, the thin dark ring the
 // threshold reads on the floor 1.5 modules outside a bright margin, and two strokes from
 // that ring to the border: the piece of margin between the strokes is a hole small enough
@@ -190,9 +197,7 @@ TEST(FitQuadToOutline, FindsTheSquareBesideABlobFusedToIt) {
   const auto quad = fitQuadToOutline(outlines[0], 0.12 * 30, 5.0, window);
   ASSERT_TRUE(quad.has_value());
   for (const cv::Point2f& corner : *quad) {
-    double nearest = 1e9;
-    for (const cv::Point& s : square) nearest = std::min(nearest, cv::norm(corner - cv::Point2f(s)));
-    EXPECT_LT(nearest, 1.5);
+    EXPECT_LT(distanceToNearest(corner, square), 1.5);
   }
 }
 
@@ -206,9 +211,7 @@ TEST(FitQuadToOutline, FollowsTheSquareNotAStrokeLeavingIt) {
   const auto quad = fitQuadToOutline(outlines[0], 2.0, 3.0);
   ASSERT_TRUE(quad.has_value());
   for (const cv::Point2f& corner : *quad) {
-    double nearest = 1e9;
-    for (const cv::Point& s : square) nearest = std::min(nearest, cv::norm(corner - cv::Point2f(s)));
-    EXPECT_LT(nearest, 1.5);
+    EXPECT_LT(distanceToNearest(corner, square), 1.5);
   }
 }
 
@@ -225,16 +228,12 @@ TEST(ApproximateQuad, TakesTheCornersFromTheSidesNotFromAStrokeStubAtACorner) {
   std::vector<cv::Point> polygon;
   cv::approxPolyDP(outlines[0], polygon, 1.5 * 0.12 * a, true);  // approximateQuad's second try
   ASSERT_EQ(polygon.size(), 4u);  // the case: four vertices, one of them on the stub
-  double nearest_vertex = 1e9;  // to the corner under the stub
-  for (const cv::Point& v : polygon) nearest_vertex = std::min(nearest_vertex, cv::norm(v - square[3]));
-  ASSERT_GT(nearest_vertex, 3.0);
+  ASSERT_GT(distanceToNearest(square[3], polygon), 3.0);  // no vertex on the corner under the stub
   const QuadSideWindow window{0.75 * a - 2, 1.25 * a + 2, 0.7};
   const auto quad = approximateQuad(outlines[0], 0.12 * a, 0.2 * a, a / 6, window);
   ASSERT_TRUE(quad.has_value());
   for (const cv::Point2f& corner : *quad) {
-    double nearest = 1e9;
-    for (const cv::Point& c : square) nearest = std::min(nearest, cv::norm(corner - cv::Point2f(c)));
-    EXPECT_LT(nearest, 1.0);
+    EXPECT_LT(distanceToNearest(corner, square), 1.0);
   }
 }
 
