@@ -98,7 +98,7 @@ ComponentMask isolateComponent(const DarkComponents& components, int label, int 
   return out;
 }
 
-MaskHoles findHoles(const cv::Mat& mask, double min_wall_px) {
+MaskHoles findHoles(const cv::Mat& mask) {
   MaskHoles holes;
   std::vector<cv::Vec4i> hierarchy;
   std::vector<std::vector<cv::Point>> contours;
@@ -114,18 +114,29 @@ MaskHoles findHoles(const cv::Mat& mask, double min_wall_px) {
     holes.extent_px.push_back(std::max(box.width, box.height) - 2);
     holes.contours.push_back(std::move(contours[i]));
   }
-  if (min_wall_px > 0.0 && !holes.contours.empty()) {
-    const std::vector<double> wall = holeWallThickness(mask, holes);
-    MaskHoles walled;
-    walled.outer = std::move(holes.outer);
-    for (size_t h = 0; h < wall.size(); ++h) {
-      if (wall[h] < min_wall_px) continue;
-      walled.contours.push_back(std::move(holes.contours[h]));
-      walled.extent_px.push_back(holes.extent_px[h]);
-    }
-    return walled;
-  }
   return holes;
+}
+
+void dropThinWalledHoles(const cv::Mat& mask, MaskHoles& holes, double min_wall_px,
+                         double max_extent_px) {
+  if (!(min_wall_px > 0.0)) return;
+  // Only holes that may be filled matter; without one, no distance transform is needed.
+  if (std::none_of(holes.extent_px.begin(), holes.extent_px.end(),
+                   [&](int extent) { return extent <= max_extent_px; })) {
+    return;
+  }
+  const std::vector<double> wall = holeWallThickness(mask, holes);
+  size_t kept = 0;
+  for (size_t h = 0; h < wall.size(); ++h) {
+    if (holes.extent_px[h] <= max_extent_px && wall[h] < min_wall_px) continue;
+    if (kept != h) {
+      holes.contours[kept] = std::move(holes.contours[h]);
+      holes.extent_px[kept] = holes.extent_px[h];
+    }
+    ++kept;
+  }
+  holes.contours.resize(kept);
+  holes.extent_px.resize(kept);
 }
 
 std::vector<double> holeWallThickness(const cv::Mat& mask, const MaskHoles& holes) {
@@ -161,7 +172,9 @@ ComponentMask cleanComponentMask(const DarkComponents& components, int label, in
   ComponentMask out = isolateComponent(components, label, closing_px / 2 + 1);
   if (closing_px > 1) cv::morphologyEx(out.mask, out.mask, cv::MORPH_CLOSE, disk(closing_px));
   if (max_hole_extent_px > 0.0) {
-    fillHoles(out.mask, findHoles(out.mask, min_hole_wall_px), max_hole_extent_px);
+    MaskHoles holes = findHoles(out.mask);
+    dropThinWalledHoles(out.mask, holes, min_hole_wall_px, max_hole_extent_px);
+    fillHoles(out.mask, holes, max_hole_extent_px);
   }
   if (opening_px > 1) cv::morphologyEx(out.mask, out.mask, cv::MORPH_OPEN, disk(opening_px));
   return out;
@@ -501,9 +514,7 @@ std::vector<MarkerCandidate> detectCandidates(const cv::Mat& grey,
     MaskHoles holes;
     double radius = 1e9;
     if (!closes) {
-      // The holes serve every scale: walls judged at the smallest module (the most holes
-      // kept), so that larger scales still fill a superset, as the incremental filling needs.
-      holes = findHoles(alone.mask, scales.front().min_hole_wall_px);
+      holes = findHoles(alone.mask);
       if (!params.fill_holes) holes.contours.clear(), holes.extent_px.clear();
       if (params.take_clean_quads_directly) {
         if (const std::optional<MarkerCandidate> direct = cleanQuad(alone, holes, scales)) {
@@ -515,6 +526,14 @@ std::vector<MarkerCandidate> detectCandidates(const cv::Mat& grey,
         cv::Mat filled = alone.mask.clone();
         fillHoles(filled, holes, 1e9);
         radius = inscribedRadius(filled);
+      }
+      // The holes serve every scale: walls judged at the smallest module (the most holes
+      // kept), so that larger scales still fill a superset, as the incremental filling needs.
+      // Not for a component that cannot hold a marker even with every hole filled (the
+      // scale loop below stops at once).
+      if (radius + 1.5 >= 0.5 * scales.front().window.min_side_px) {
+        dropThinWalledHoles(alone.mask, holes, scales.front().min_hole_wall_px,
+                            scales.back().max_hole_extent_px);
       }
     }
     // Without a closing, the hole-filled mask only grows with the scale (larger scales
@@ -535,7 +554,11 @@ std::vector<MarkerCandidate> detectCandidates(const cv::Mat& grey,
       if (closes) {
         mask.mask = alone.mask.clone();
         if (s.closing_px > 1) cv::morphologyEx(mask.mask, mask.mask, cv::MORPH_CLOSE, disk(s.closing_px));
-        if (s.max_hole_extent_px > 0.0) fillHoles(mask.mask, findHoles(mask.mask, s.min_hole_wall_px), s.max_hole_extent_px);
+        if (s.max_hole_extent_px > 0.0) {
+          MaskHoles closed_holes = findHoles(mask.mask);
+          dropThinWalledHoles(mask.mask, closed_holes, s.min_hole_wall_px, s.max_hole_extent_px);
+          fillHoles(mask.mask, closed_holes, s.max_hole_extent_px);
+        }
         if (!s.opening.empty()) cv::morphologyEx(mask.mask, mask.mask, cv::MORPH_OPEN, s.opening);
         outlines = extractOutlines(mask);
       } else {

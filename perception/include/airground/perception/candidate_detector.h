@@ -179,15 +179,20 @@ ComponentMask isolateComponent(const DarkComponents& components, int label, int 
 
 /// Stage 4: the holes of a mask (background regions enclosed by it), as the contours of
 /// cv::findContours(RETR_CCOMP) that have a parent, with the larger side of each hole's
-/// bounding box in pixels. With min_wall_px > 0, holes whose wall to the outside is
-/// thinner than that (holeWallThickness) are left out: they are open to the outside
-/// through a wall the opening removes, not enclosed (RobustCandidateParams::min_hole_wall_modules).
+/// bounding box in pixels.
 struct MaskHoles {
   std::vector<std::vector<cv::Point>> outer;  ///< the outer outlines, found on the way
   std::vector<std::vector<cv::Point>> contours;
   std::vector<int> extent_px;
 };
-MaskHoles findHoles(const cv::Mat& mask, double min_wall_px = 0.0);
+MaskHoles findHoles(const cv::Mat& mask);
+
+/// Stage 4: removes from `holes` (found on `mask`) those no larger than max_extent_px (the
+/// ones that may be filled) whose wall to the outside is thinner than min_wall_px
+/// (holeWallThickness): they are open to the outside through a wall the opening removes,
+/// not enclosed (RobustCandidateParams::min_hole_wall_modules). Nothing when min_wall_px ≤ 0.
+void dropThinWalledHoles(const cv::Mat& mask, MaskHoles& holes, double min_wall_px,
+                         double max_extent_px);
 
 /// Stage 4: per hole of `holes` (found on `mask`), the thickness in pixels of the mask's
 /// thinnest wall between the hole and the outside: the smallest Euclidean distance to the
