@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <opencv2/imgproc.hpp>
 
@@ -116,6 +117,45 @@ MaskHoles findHoles(const cv::Mat& mask) {
   return holes;
 }
 
+void dropThinWalledHoles(const cv::Mat& mask, MaskHoles& holes, double min_wall_px,
+                         double max_extent_px) {
+  if (!(min_wall_px > 0.0)) return;
+  // Only holes that may be filled matter; without one, no distance transform is needed.
+  if (std::none_of(holes.extent_px.begin(), holes.extent_px.end(),
+                   [&](int extent) { return extent <= max_extent_px; })) {
+    return;
+  }
+  const std::vector<double> wall = holeWallThickness(mask, holes);
+  size_t kept = 0;
+  for (size_t h = 0; h < wall.size(); ++h) {
+    if (holes.extent_px[h] <= max_extent_px && wall[h] < min_wall_px) continue;
+    if (kept != h) {
+      holes.contours[kept] = std::move(holes.contours[h]);
+      holes.extent_px[kept] = holes.extent_px[h];
+    }
+    ++kept;
+  }
+  holes.contours.resize(kept);
+  holes.extent_px.resize(kept);
+}
+
+std::vector<double> holeWallThickness(const cv::Mat& mask, const MaskHoles& holes) {
+  // Distance to the outside only: the holes count as inside.
+  cv::Mat solid = mask.clone();
+  cv::drawContours(solid, holes.contours, -1, cv::Scalar(255), cv::FILLED);
+  cv::Mat distance;
+  cv::distanceTransform(solid, distance, cv::DIST_L2, cv::DIST_MASK_5, CV_32F);
+  std::vector<double> wall;
+  wall.reserve(holes.contours.size());
+  // A hole's contour runs on the mask pixels that bound it, the inner side of its wall.
+  for (const std::vector<cv::Point>& hole : holes.contours) {
+    float thinnest = std::numeric_limits<float>::max();
+    for (const cv::Point& p : hole) thinnest = std::min(thinnest, distance.at<float>(p));
+    wall.push_back(thinnest);
+  }
+  return wall;
+}
+
 void fillHoles(cv::Mat& mask, const MaskHoles& holes, double max_extent_px) {
   for (size_t i = 0; i < holes.contours.size(); ++i) {
     if (holes.extent_px[i] <= max_extent_px) {
@@ -125,12 +165,17 @@ void fillHoles(cv::Mat& mask, const MaskHoles& holes, double max_extent_px) {
 }
 
 ComponentMask cleanComponentMask(const DarkComponents& components, int label, int closing_px,
-                                 int opening_px, double max_hole_extent_px) {
+                                 int opening_px, double max_hole_extent_px,
+                                 double min_hole_wall_px) {
   // The closing grows the shape by up to its radius before shrinking it back; a margin one
   // pixel wider keeps the ROI edge background, as findHoles needs.
   ComponentMask out = isolateComponent(components, label, closing_px / 2 + 1);
   if (closing_px > 1) cv::morphologyEx(out.mask, out.mask, cv::MORPH_CLOSE, disk(closing_px));
-  if (max_hole_extent_px > 0.0) fillHoles(out.mask, findHoles(out.mask), max_hole_extent_px);
+  if (max_hole_extent_px > 0.0) {
+    MaskHoles holes = findHoles(out.mask);
+    dropThinWalledHoles(out.mask, holes, min_hole_wall_px, max_hole_extent_px);
+    fillHoles(out.mask, holes, max_hole_extent_px);
+  }
   if (opening_px > 1) cv::morphologyEx(out.mask, out.mask, cv::MORPH_OPEN, disk(opening_px));
   return out;
 }
@@ -153,7 +198,13 @@ std::optional<std::vector<cv::Point2f>> approximateQuad(const std::vector<cv::Po
   if (polygon.size() < 4) return std::nullopt;
   if (polygon.size() == 4) {
     std::vector<cv::Point2f> quad(polygon.begin(), polygon.end());
-    if (isMarkerQuad(quad, window)) return quad;
+    if (isMarkerQuad(quad, window)) {
+      // The vertices of an opened outline sit where the opening rounded the corners off, or
+      // on what is left of a stroke next to a corner; its sides are the marker's straight
+      // edges: refit them and intersect (stage 5's quad, not its polygon's vertices).
+      const std::optional<std::vector<cv::Point2f>> refit = refitQuadSides(outline, quad, inlier_px);
+      return refit && isMarkerQuad(*refit, window) ? *refit : quad;
+    }
   }
   return fitQuadToOutline(outline, epsilon_px, inlier_px, window);
 }
@@ -269,11 +320,20 @@ std::optional<std::vector<cv::Point2f>> fitQuadToOutline(const std::vector<cv::P
     }
   if (best_support < 0) return std::nullopt;
 
+  for (int c = 0; c < 4; ++c) quad[c] = cv::Point2f(best[c]);
+  return refitQuadSides(outline, quad, inlier_px);
+}
+
+std::optional<std::vector<cv::Point2f>> refitQuadSides(const std::vector<cv::Point>& outline,
+                                                       const std::vector<cv::Point2f>& quad,
+                                                       double inlier_px) {
+  if (quad.size() != 4) return std::nullopt;
   CornerRefinerParams fit;  // the refiner's robust line fit, on outline points
   std::array<Line2, 4> lines;
   for (int s = 0; s < 4; ++s) {
-    const cv::Point2d from(best[s]), to(best[(s + 1) % 4]);
+    const cv::Point2d from(quad[s]), to(quad[(s + 1) % 4]);
     const double length = cv::norm(to - from);
+    if (!(length > 0.0)) return std::nullopt;
     const cv::Point2d dir = (to - from) / length;
     std::vector<cv::Point2d> points;
     for (const cv::Point& p : outline) {
@@ -285,12 +345,13 @@ std::optional<std::vector<cv::Point2f>> fitQuadToOutline(const std::vector<cv::P
     if (!line) return std::nullopt;
     lines[s] = *line;
   }
+  std::vector<cv::Point2f> refit(4);
   for (int i = 0; i < 4; ++i) {
     const std::optional<cv::Point2d> corner = intersect(lines[(i + 3) % 4], lines[i]);
     if (!corner) return std::nullopt;
-    quad[i] = cv::Point2f(*corner);
+    refit[i] = cv::Point2f(*corner);
   }
-  return quad;
+  return refit;
 }
 
 bool isMarkerQuad(const std::vector<cv::Point2f>& polygon, double min_side_px,
@@ -348,6 +409,7 @@ struct ScaleSettings {
   int closing_px = 1;
   cv::Mat opening;  // disk, or empty for none
   double max_hole_extent_px = 0.0;
+  double min_hole_wall_px = 0.0;
   double epsilon_px = 0.0, max_epsilon_px = 0.0, inlier_px = 0.0;
 };
 
@@ -372,6 +434,7 @@ std::vector<ScaleSettings> scaleSettings(const RobustCandidateParams& params, do
     // The code area spans (b-2) modules, √2 times that across a diagonal.
     if (params.fill_holes) {
       s.max_hole_extent_px = ((b - 2) * std::sqrt(2.0) + params.fill_hole_slack_modules) * module;
+      s.min_hole_wall_px = params.min_hole_wall_modules * module;
     }
     s.epsilon_px = params.polygon_epsilon_fraction * a;
     s.max_epsilon_px = params.polygon_epsilon_max_fraction * a;
@@ -497,10 +560,10 @@ std::vector<MarkerCandidate> detectCandidates(const cv::Mat& grey,
     searched.push_back(std::move(c));
   }
   // Second pass, the per-scale search, on what no marker confirmed since holds.
-  for (const Component& c : searched) {
+  for (Component& c : searched) {
     const int label = c.label;
     const ComponentMask& alone = c.alone;
-    const MaskHoles& holes = c.holes;
+    MaskHoles& holes = c.holes;  // thin-walled holes are dropped below
     if (!closes && insideAMarker(alone, holes)) continue;
     const cv::Rect box = components.box(label);
     const int area = components.area(label);
@@ -510,6 +573,14 @@ std::vector<MarkerCandidate> detectCandidates(const cv::Mat& grey,
         cv::Mat filled = alone.mask.clone();
         fillHoles(filled, holes, 1e9);
         radius = inscribedRadius(filled);
+      }
+      // The holes serve every scale: walls judged at the smallest module (the most holes
+      // kept), so that larger scales still fill a superset, as the incremental filling needs.
+      // Not for a component that cannot hold a marker even with every hole filled (the
+      // scale loop below stops at once).
+      if (radius + 1.5 >= 0.5 * scales.front().window.min_side_px) {
+        dropThinWalledHoles(alone.mask, holes, scales.front().min_hole_wall_px,
+                            scales.back().max_hole_extent_px);
       }
     }
     // Without a closing, the hole-filled mask only grows with the scale (larger scales
@@ -530,7 +601,11 @@ std::vector<MarkerCandidate> detectCandidates(const cv::Mat& grey,
       if (closes) {
         mask.mask = alone.mask.clone();
         if (s.closing_px > 1) cv::morphologyEx(mask.mask, mask.mask, cv::MORPH_CLOSE, disk(s.closing_px));
-        if (s.max_hole_extent_px > 0.0) fillHoles(mask.mask, findHoles(mask.mask), s.max_hole_extent_px);
+        if (s.max_hole_extent_px > 0.0) {
+          MaskHoles closed_holes = findHoles(mask.mask);
+          dropThinWalledHoles(mask.mask, closed_holes, s.min_hole_wall_px, s.max_hole_extent_px);
+          fillHoles(mask.mask, closed_holes, s.max_hole_extent_px);
+        }
         if (!s.opening.empty()) cv::morphologyEx(mask.mask, mask.mask, cv::MORPH_OPEN, s.opening);
         outlines = extractOutlines(mask);
       } else {

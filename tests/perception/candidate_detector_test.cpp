@@ -127,6 +127,63 @@ TEST(CleanComponentMask, DoesNotFillAMarginEnclosedByARingJoinedToTheBorder) {
   EXPECT_NEAR(box.height, 30, 2);
 }
 
+// Distance from a point to the nearest of some corners.
+double distanceToNearest(const cv::Point2f& p, const std::vector<cv::Point>& corners) {
+  double nearest = 1e9;
+  for (const cv::Point& c : corners) nearest = std::min(nearest, cv::norm(p - cv::Point2f(c)));
+  return nearest;
+}
+
+// A 30 px marker mask (module 5 px) with its code area white, the thin dark ring the
+// threshold reads on the floor 1.5 modules outside a bright margin, and two strokes from
+// that ring to the border: the piece of margin between the strokes is a hole small enough
+// to be a code cell.
+cv::Mat markerWithStrokesToARing() {
+  cv::Mat dark = cv::Mat::zeros(90, 90, CV_8U);
+  cv::rectangle(dark, cv::Rect(30, 30, 30, 30), cv::Scalar(255), cv::FILLED);
+  cv::rectangle(dark, cv::Rect(35, 35, 20, 20), cv::Scalar(0), cv::FILLED);  // code area
+  cv::rectangle(dark, cv::Rect(22, 22, 46, 46), cv::Scalar(255), 1);         // 1 px ring
+  cv::line(dark, {37, 22}, {37, 30}, cv::Scalar(255), 2);
+  cv::line(dark, {48, 22}, {48, 30}, cv::Scalar(255), 2);
+  return dark;
+}
+
+TEST(HoleWallThickness, IsTheThinnestDarkWallBetweenAHoleAndTheOutside) {
+  const cv::Mat dark = markerWithStrokesToARing();
+  const MaskHoles holes = findHoles(dark);
+  const std::vector<double> wall = holeWallThickness(dark, holes);
+  ASSERT_EQ(wall.size(), holes.contours.size());
+  bool code_area = false, margin_piece = false;
+  for (size_t h = 0; h < wall.size(); ++h) {
+    const cv::Rect box = cv::boundingRect(holes.contours[h]);
+    if (box.contains({45, 45}) && box.width < 25) {
+      code_area = true;
+      EXPECT_GE(wall[h], 5.0);  // the border, and what lies beyond it
+    }
+    if (box.contains({42, 26})) {
+      margin_piece = true;
+      EXPECT_NEAR(wall[h], 1.0, 0.1);  // the ring
+    }
+  }
+  EXPECT_TRUE(code_area);
+  EXPECT_TRUE(margin_piece);
+}
+
+TEST(CleanComponentMask, LeavesAMarginPieceWalledOnlyByTheThinRingUnfilled) {
+  const DarkComponents components = labelDarkComponents(markerWithStrokesToARing());
+  ASSERT_EQ(components.count(), 2);  // one component: square, strokes and ring
+  const double module = 5.0;
+  const double code_area_holes = (4 * 1.4142 + 1.0) * module;
+  const double min_wall = RobustCandidateParams{}.min_hole_wall_modules * module;
+  const ComponentMask mask = cleanComponentMask(components, 1, 1, 9, code_area_holes, min_wall);
+  const auto outlines = extractOutlines(mask);
+  ASSERT_EQ(outlines.size(), 1u);
+  const cv::Rect box = cv::boundingRect(outlines[0]);
+  EXPECT_NEAR(box.width, 30, 2);  // the square alone: ring and strokes opened away
+  EXPECT_NEAR(box.height, 30, 2);
+  EXPECT_GT(cv::countNonZero(mask.mask), 0.9 * 30 * 30);  // the code area is filled
+}
+
 TEST(FitQuadToOutline, FindsTheSquareBesideABlobFusedToIt) {
   // A blob fused to one side through a neck: its hull hides the square's corner there.
   cv::Mat mask = cv::Mat::zeros(90, 90, CV_8U);
@@ -140,9 +197,7 @@ TEST(FitQuadToOutline, FindsTheSquareBesideABlobFusedToIt) {
   const auto quad = fitQuadToOutline(outlines[0], 0.12 * 30, 5.0, window);
   ASSERT_TRUE(quad.has_value());
   for (const cv::Point2f& corner : *quad) {
-    double nearest = 1e9;
-    for (const cv::Point& s : square) nearest = std::min(nearest, cv::norm(corner - cv::Point2f(s)));
-    EXPECT_LT(nearest, 1.5);
+    EXPECT_LT(distanceToNearest(corner, square), 1.5);
   }
 }
 
@@ -156,10 +211,43 @@ TEST(FitQuadToOutline, FollowsTheSquareNotAStrokeLeavingIt) {
   const auto quad = fitQuadToOutline(outlines[0], 2.0, 3.0);
   ASSERT_TRUE(quad.has_value());
   for (const cv::Point2f& corner : *quad) {
-    double nearest = 1e9;
-    for (const cv::Point& s : square) nearest = std::min(nearest, cv::norm(corner - cv::Point2f(s)));
-    EXPECT_LT(nearest, 1.5);
+    EXPECT_LT(distanceToNearest(corner, square), 1.5);
   }
+}
+
+TEST(ApproximateQuad, TakesTheCornersFromTheSidesNotFromAStrokeStubAtACorner) {
+  // What is left of a thick stroke after the opening, at a corner of a 30 px square: the
+  // Douglas-Peucker quad takes the stub's tip for the corner.
+  cv::Mat mask = cv::Mat::zeros(70, 70, CV_8U);
+  const std::vector<cv::Point> square{{20, 20}, {49, 20}, {49, 49}, {20, 49}};
+  cv::fillConvexPoly(mask, square, cv::Scalar(255));
+  cv::line(mask, {22, 47}, {17, 55}, cv::Scalar(255), 4);
+  const auto outlines = extractOutlines(ComponentMask{mask, {0, 0}});
+  ASSERT_EQ(outlines.size(), 1u);
+  const double a = 30.0;
+  std::vector<cv::Point> polygon;
+  cv::approxPolyDP(outlines[0], polygon, 1.5 * 0.12 * a, true);  // approximateQuad's second try
+  ASSERT_EQ(polygon.size(), 4u);  // the case: four vertices, one of them on the stub
+  ASSERT_GT(distanceToNearest(square[3], polygon), 3.0);  // no vertex on the corner under the stub
+  const QuadSideWindow window{0.75 * a - 2, 1.25 * a + 2, 0.7};
+  const auto quad = approximateQuad(outlines[0], 0.12 * a, 0.2 * a, a / 6, window);
+  ASSERT_TRUE(quad.has_value());
+  for (const cv::Point2f& corner : *quad) {
+    EXPECT_LT(distanceToNearest(corner, square), 1.0);
+  }
+}
+
+TEST(RefitQuadSides, FitsEachSideToTheOutlineAndIntersects) {
+  cv::Mat mask = cv::Mat::zeros(60, 60, CV_8U);
+  const std::vector<cv::Point> square{{30, 5}, {50, 25}, {30, 45}, {10, 25}};
+  cv::fillConvexPoly(mask, square, cv::Scalar(255));
+  const auto outlines = extractOutlines(ComponentMask{mask, {0, 0}});
+  ASSERT_EQ(outlines.size(), 1u);
+  // Start from corners 3 px off the true ones.
+  const std::vector<cv::Point2f> start{{33, 6}, {50, 28}, {27, 44}, {11, 22}};
+  const auto quad = refitQuadSides(outlines[0], start, 5.0);
+  ASSERT_TRUE(quad.has_value());
+  for (int i = 0; i < 4; ++i) EXPECT_LT(cv::norm((*quad)[i] - cv::Point2f(square[i])), 1.0);
 }
 
 TEST(IsMarkerQuad, AcceptsConvexQuadsOfTheExpectedSideOnly) {

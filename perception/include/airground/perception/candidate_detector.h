@@ -80,6 +80,15 @@ struct RobustCandidateParams {
   /// can read the floor just outside a bright margin as a dark ring; a stroke joining that
   /// ring to the border would otherwise turn margin and marker into one solid blob.
   double fill_hole_slack_modules = 1.0;
+  /// Stage 4. Only holes walled off from the outside by at least this many modules of dark
+  /// pixels are filled (holeWallThickness). A code cell is enclosed by the one-module black
+  /// border; a piece of white margin cut off by strokes is enclosed on its outer side only
+  /// by the thin dark ring the threshold reads on the floor next to the bright margin.
+  /// Filling such a piece turns margin, ring and strokes into a solid blob the opening
+  /// cannot remove (paper Fig. 6 strokes); left open, the opening removes ring and strokes.
+  /// Measured on a 500-frame paper set: code-cell walls ≥ 0.45 module (a 3 px border
+  /// blurred by σ 0.8 reads 1.4 px), margin-piece walls ≤ 0.3 module for 71 of 81.
+  double min_hole_wall_modules = 0.4;
 
   /// Stages 4-5 shortcut: a component whose hole-filled outline already is a marker-sized
   /// quad (at the scale its perimeter suggests) is taken as it is, without the per-scale
@@ -179,15 +188,30 @@ struct MaskHoles {
 };
 MaskHoles findHoles(const cv::Mat& mask);
 
+/// Stage 4: removes from `holes` (found on `mask`) those no larger than max_extent_px (the
+/// ones that may be filled) whose wall to the outside is thinner than min_wall_px
+/// (holeWallThickness): they are open to the outside through a wall the opening removes,
+/// not enclosed (RobustCandidateParams::min_hole_wall_modules). Nothing when min_wall_px ≤ 0.
+void dropThinWalledHoles(const cv::Mat& mask, MaskHoles& holes, double min_wall_px,
+                         double max_extent_px);
+
+/// Stage 4: per hole of `holes` (found on `mask`), the thickness in pixels of the mask's
+/// thinnest wall between the hole and the outside: the smallest Euclidean distance to the
+/// outside (other holes counted as inside) of the mask pixels that bound the hole; 1 for a
+/// wall one pixel thick.
+std::vector<double> holeWallThickness(const cv::Mat& mask, const MaskHoles& holes);
+
 /// Stage 4: sets the mask inside every hole whose extent is at most max_extent_px.
 void fillHoles(cv::Mat& mask, const MaskHoles& holes, double max_extent_px);
 
 /// Stage 4: isolateComponent with a margin that keeps the closing away from the ROI edge,
 /// then a closing with a disk of closing_px (none when ≤ 1), filling of the holes no
-/// larger than max_hole_extent_px (none when ≤ 0), and an opening with a disk of
-/// opening_px (none when ≤ 1). Diameters are odd kernel sizes (oddKernelSize).
+/// larger than max_hole_extent_px (none when ≤ 0) and walled off by at least
+/// min_hole_wall_px, and an opening with a disk of opening_px (none when ≤ 1). Diameters
+/// are odd kernel sizes (oddKernelSize).
 ComponentMask cleanComponentMask(const DarkComponents& components, int label, int closing_px,
-                                 int opening_px, double max_hole_extent_px);
+                                 int opening_px, double max_hole_extent_px,
+                                 double min_hole_wall_px = 0.0);
 
 /// Stage 5: outer contours of the mask, in image coordinates.
 std::vector<std::vector<cv::Point>> extractOutlines(const ComponentMask& mask);
@@ -202,7 +226,9 @@ struct QuadSideWindow {
 
 /// Stage 5: the quadrilateral an outline approximates, or nothing. Douglas-Peucker with
 /// tolerance epsilon_px, grown 1.5× at a time up to max_epsilon_px while the polygon has
-/// more than four vertices; an outline that still does not reduce to four (a stroke that
+/// more than four vertices; a marker-sized four-vertex polygon has its sides refitted
+/// (refitQuadSides), since its vertices sit on corners the opening rounded off or on the
+/// stub of a stroke; an outline that still does not reduce to four (a stroke that
 /// survived the opening, a corner it cut), or whose quad is not marker-sized, is fitted
 /// by fitQuadToOutline.
 std::optional<std::vector<cv::Point2f>> approximateQuad(const std::vector<cv::Point>& outline,
@@ -220,6 +246,14 @@ std::optional<std::vector<cv::Point2f>> approximateQuad(const std::vector<cv::Po
 std::optional<std::vector<cv::Point2f>> fitQuadToOutline(const std::vector<cv::Point>& outline,
                                                          double epsilon_px, double inlier_px,
                                                          const QuadSideWindow& window = {});
+
+/// Stage 5: a quad's four sides refitted to the outline: each side's line is the robust
+/// (Tukey-weighted, CornerRefinerParams' fit) line through the outline points within
+/// inlier_px of it, its ends (10% each side, where corners are rounded) left out; corners
+/// are the intersections of adjacent lines. Empty when a side has too few points.
+std::optional<std::vector<cv::Point2f>> refitQuadSides(const std::vector<cv::Point>& outline,
+                                                       const std::vector<cv::Point2f>& quad,
+                                                       double inlier_px);
 
 /// Stage 6: true for a convex quadrilateral whose four sides lie in
 /// [min_side_px, max_side_px] and whose shortest/longest side ratio is ≥ min_side_ratio.
