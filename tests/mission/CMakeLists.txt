@@ -9,6 +9,6 @@ add_executable(test_mission
   mission_runner_test.cpp
   twin_camera_test.cpp
 )
-target_link_libraries(test_mission PRIVATE airground_mission GTest::gtest_main airground_warnings)
+target_link_libraries(test_mission PRIVATE airground_mission nlohmann_json::nlohmann_json GTest::gtest_main airground_warnings)
 target_compile_definitions(test_mission PRIVATE AIRGROUND_WORLDS_DIR="${PROJECT_SOURCE_DIR}/mission/worlds")
 gtest_discover_tests(test_mission DISCOVERY_MODE PRE_TEST)

@@ -1,8 +1,16 @@
 #include "airground/mission/mission_runner.h"
 
-#include <gtest/gtest.h>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "airground/mission/mission_report.h"
 #include "airground/mission/twin_camera.h"
+#include "airground/mission/world_generator.h"
+#include "process_temp_dir.h"
 #include "airground/mission/world_file.h"
 #include "default_world.h"
 
@@ -49,6 +57,46 @@ TEST(MissionRunner, GivesTheSameSummaryForTheSameSeed) {
   const MissionResult a = run(world);
   EXPECT_GT(a.record.observations.size(), 0u);
   EXPECT_EQ(summaryWithoutTiming(a), summaryWithoutTiming(run(world)));
+}
+
+std::string fileText(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+TEST(MissionRunner, GivesTheSameRecordForTheSameSeedThroughAllocationAndReaching) {
+  // A small random world run to its end twice: allocation, re-allocation when a robot
+  // reaches its target, parking and landing all happen, where map order and ties matter.
+  RandomWorldParams small;
+  small.min_side = small.max_side = 3.0;
+  small.min_ugvs = small.max_ugvs = 2;
+  small.min_markers = small.max_markers = 3;
+  small.min_obstacles = small.max_obstacles = 2;
+  const World world = randomWorld(4, small);
+  const MissionResult a = run(world);
+  const MissionResult b = run(world);
+  ASSERT_TRUE(a.summary.success) << a.summary.run.end_reason;
+  EXPECT_EQ(a.summary.targets_reached, 3);
+  const std::filesystem::path dir = airground::test::processTempDir();
+  ReportParams no_plots;
+  no_plots.plots = false;
+  ASSERT_TRUE(writeMissionReport((dir / "a").string(), a.record, world, a.summary, no_plots).ok());
+  ASSERT_TRUE(writeMissionReport((dir / "b").string(), b.record, world, b.summary, no_plots).ok());
+  nlohmann::json sa = nlohmann::json::parse(fileText(dir / "a" / "summary.json"));
+  nlohmann::json sb = nlohmann::json::parse(fileText(dir / "b" / "summary.json"));
+  sa.erase("timing");  // the wall clock is the only part that may differ
+  sb.erase("timing");
+  EXPECT_EQ(sa, sb);
+  for (const auto& entry : std::filesystem::directory_iterator(dir / "a")) {
+    if (entry.path().extension() != ".csv") continue;
+    const std::filesystem::path twin = dir / "b" / entry.path().filename();
+    ASSERT_TRUE(std::filesystem::exists(twin)) << twin;
+    EXPECT_EQ(fileText(entry.path()), fileText(twin)) << entry.path().filename();
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir / "a" / "assignments.csv"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "a" / "events.csv"));
 }
 
 TEST(MissionRunner, StopsAtTheTimeLimitWithThatReason) {
