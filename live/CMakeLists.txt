@@ -29,7 +29,6 @@ target_link_libraries(airground_live
 add_library(airground_live_cli
   cli/live_commands.cpp
   cli/live_run.cpp
-  cli/signal_watch.cpp
 )
 target_include_directories(airground_live_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(airground_live_cli

@@ -4,7 +4,7 @@
 #include <iostream>
 
 #include "live_run.h"
-#include "signal_watch.h"
+#include "airground/core/signal_watch.h"
 
 namespace airground::live {
 
@@ -34,7 +34,7 @@ void addLiveCommands(CLI::App& app, CLI::App& /*bench*/, int& exit_code) {
   live->add_option("--duration", options->pipeline.max_duration_s, "Stop after this many seconds (0: no limit)");
   live->callback([options, &exit_code] {
     std::atomic<bool> stop{false};
-    SignalWatch signals(stop);
+    airground::SignalWatch signals(stop);
     exit_code = runLive(*options, LiveParts{}, std::cout, std::cerr, stop);
   });
 }

@@ -1,10 +1,13 @@
 #include "mission_command.h"
 
+#include <atomic>
 #include <cstdio>
 
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
+
+#include "airground/core/signal_watch.h"
 
 #include "airground/mission/mission_report.h"
 #include "airground/mission/mission_runner.h"
@@ -42,6 +45,10 @@ void printSummary(const MissionSummary& s, const std::string& out) {
 }  // namespace
 
 int runMissionCommand(const MissionCommandOptions& o) {
+  // Ctrl-C ends the run where it is; the report of what it did is still written. First,
+  // before OpenCV or ViSP start a thread that would not have the signals blocked.
+  std::atomic<bool> interrupt{false};
+  const SignalWatch signals(interrupt);
   auto world = o.world.empty() ? parseWorld(kDefaultWorldYaml, "default.yaml (built in)") : loadWorldFile(o.world);
   if (!world) {
     std::fprintf(stderr, "airground mission: %s\n", world.error().message.c_str());
@@ -61,6 +68,7 @@ int runMissionCommand(const MissionCommandOptions& o) {
   // The progress line rewrites itself with \r: only on a terminal, not into a log file.
   const bool progress = !o.quiet && isatty(fileno(stderr));
   if (progress) options.progress = printProgress;
+  options.interrupt = &interrupt;
   auto result = runMission(*world, options, std::move(*camera));
   if (progress) std::fprintf(stderr, "\n");
   if (!result) {
@@ -73,6 +81,7 @@ int runMissionCommand(const MissionCommandOptions& o) {
     std::fprintf(stderr, "airground mission: %s\n", written.error().message.c_str());
     return 2;
   }
+  if (signals.signal() != 0) return 128 + signals.signal();  // the shell's convention
   return result->summary.success ? 0 : 1;
 }
 

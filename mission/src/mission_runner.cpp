@@ -80,7 +80,10 @@ Result<MissionResult> runMission(const World& world, const MissionOptions& optio
   auto wall = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
   const TimeNs limit = static_cast<TimeNs>(std::llround(world.mission.time_limit * 1e9));
   const TimeNs chunk = std::max<TimeNs>(1, static_cast<TimeNs>(std::llround(options.progress_period * 1e9)));
-  auto stop = [&] { return (*uav)->phase() == Phase::kDone || (*sim)->failure().has_value(); };
+  auto interrupted = [&] { return options.interrupt && options.interrupt->load(); };
+  auto stop = [&] {
+    return (*uav)->phase() == Phase::kDone || (*sim)->failure().has_value() || interrupted();
+  };
   TimeNs now = 0;
   while (!stop() && now < limit) {
     now = scheduler.runUntil(std::min(limit, now + chunk), stop);
@@ -97,14 +100,18 @@ Result<MissionResult> runMission(const World& world, const MissionOptions& optio
   }
   if ((*sim)->failure()) (*uav)->abort(now, "simulation failed: " + *(*sim)->failure());
   if ((*uav)->phase() != Phase::kDone) {
-    // Whatever a robot is still trying, the time limit ends the mission, saying where it was.
+    // Whatever a robot is still trying, the time limit (or an interrupt) ends the mission,
+    // saying where it was.
     bus.deliverPending();
     const auto& record = gcs.record();
     int reached = 0;
     for (const auto& e : record.task_ends) reached += e.outcome == TaskOutcome::kReached;
-    char reason[160];
-    std::snprintf(reason, sizeof reason, "time limit %.0f s (in phase %s, %zu targets found, %d reached)",
-                  world.mission.time_limit, phaseName((*uav)->phase()), record.targets.targets.size(), reached);
+    char limit_text[64];
+    std::snprintf(limit_text, sizeof limit_text, "time limit %.0f s", world.mission.time_limit);
+    char reason[192];
+    std::snprintf(reason, sizeof reason, "%s (in phase %s, %zu targets found, %d reached)",
+                  interrupted() ? "interrupted" : limit_text, phaseName((*uav)->phase()),
+                  record.targets.targets.size(), reached);
     (*uav)->abort(now, reason);
   }
   bus.deliverPending();

@@ -26,5 +26,11 @@ TEST(Result, HoldsTheMessageOnFailure) {
 
 TEST(Status, OkStatusIsOk) { EXPECT_TRUE(okStatus().ok()); }
 
+TEST(OneLine, PutsAMultiLineLibraryMessageOnOneLine) {
+  EXPECT_EQ(oneLine("OpenCV(4.6.0) alloc.cpp:73: error: (-4) Failed\r\nin function 'f'\n"),
+            "OpenCV(4.6.0) alloc.cpp:73: error: (-4) Failed  in function 'f'");
+  EXPECT_EQ(oneLine("plain"), "plain");
+}
+
 }  // namespace
 }  // namespace airground

@@ -1,5 +1,6 @@
 #include "airground/mission/mission_runner.h"
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -106,6 +107,25 @@ TEST(MissionRunner, StopsAtTheTimeLimitWithThatReason) {
   EXPECT_EQ(r.summary.run.end_reason, "time limit 5 s (in phase coverage, 0 targets found, 0 reached)");
   EXPECT_FALSE(r.summary.success);
   EXPECT_NEAR(r.summary.run.simulated_s, 5.0, 1e-9);
+}
+
+TEST(MissionRunner, AnInterruptEndsTheRunWhereItIsAndKeepsTheRecord) {
+  std::atomic<bool> interrupt{false};
+  MissionOptions options;
+  options.interrupt = &interrupt;
+  options.progress = [&](const MissionProgress& p) {
+    if (p.simulated_s >= 6.0) interrupt = true;  // as Ctrl-C would, during the coverage
+  };
+  const World world = defaultWorld();
+  auto camera = makeTwinCamera(world);
+  ASSERT_TRUE(camera.ok());
+  auto result = runMission(world, options, std::move(*camera));
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  EXPECT_EQ(result->summary.run.end_reason.rfind("interrupted (in phase coverage", 0), 0u)
+      << result->summary.run.end_reason;
+  EXPECT_FALSE(result->summary.success);
+  EXPECT_NEAR(result->summary.run.simulated_s, 6.0, 1.0 + 1e-9);  // within one progress period
+  EXPECT_FALSE(result->record.uav.empty());
 }
 
 TEST(MissionRunner, RefusesAnUnknownPlannerNamingTheOption) {

@@ -4,6 +4,7 @@
 // until the UAV lands, the time limit or a failure, and scores the run. Nothing in here is
 // random but through the world's seed, so the same inputs give the same record.
 
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <string>
@@ -32,6 +33,9 @@ struct MissionOptions {
   bool realtime = false;             ///< pace the simulated clock to the wall clock
   double progress_period = 1.0;      ///< simulated seconds between progress calls
   std::function<void(const MissionProgress&)> progress;
+  /// When set and it becomes true (Ctrl-C, see SignalWatch), the run ends at the next
+  /// scheduler step with the reason "interrupted (...)"; the record so far is returned.
+  const std::atomic<bool>* interrupt = nullptr;
 };
 
 struct MissionResult {

@@ -8,9 +8,9 @@
 #include <cstdlib>
 #include <thread>
 
-#include "signal_watch.h"
+#include "airground/core/signal_watch.h"
 
-namespace airground::live {
+namespace airground {
 namespace {
 
 // In a child process (EXPECT_EXIT forks), where no other thread could take the signal.
@@ -31,4 +31,4 @@ TEST(SignalWatch, SigtermSetsStopInsteadOfKillingTheProcess) {
 }
 
 }  // namespace
-}  // namespace airground::live
+}  // namespace airground
