@@ -5,6 +5,7 @@ add_library(airground_datasets
   src/floor_texture.cpp
   src/floor_pass.cpp
   src/scene_renderer.cpp
+  src/lens_distortion.cpp
   src/marker_cells.cpp
   src/synthetic_frames.cpp
   src/truth_json.cpp

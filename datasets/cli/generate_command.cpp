@@ -2,8 +2,8 @@
 
 #include <cstdio>
 
-
 #include "airground/datasets/dataset_format.h"
+#include "airground/datasets/lens_distortion.h"
 #include "airground/datasets/scene_renderer.h"
 #include "airground/datasets/synthetic_frames.h"
 #include "airground/perception/camera_file.h"
@@ -33,8 +33,9 @@ Result<DatasetCamera> readCamera(const std::string& path) {
     if (k[1] != 0.0 || k[2] != 0.0 || k[3] != 0.0 || k[4] != 0.0)
       return makeError(path + ": distortion_coefficients: the renderer models k1 only (ViSP's kud)");
     const vpCameraParameters& i = model->intrinsics;
+    // OpenCV's k1 is ViSP's kud (both distort undistorted metres); kdu is fitted to its inverse.
     if (k[0] != 0.0)
-      c.intrinsics.initPersProjWithDistortion(i.get_px(), i.get_py(), i.get_u0(), i.get_v0(), k[0], -k[0]);
+      c.intrinsics = cameraWithFittedKdu(i.get_px(), i.get_py(), i.get_u0(), i.get_v0(), k[0], c.width, c.height);
   }
   if (c.intrinsics.get_projModel() == vpCameraParameters::ProjWithKannalaBrandtDistortion)
     return makeError(path + ": Kannala-Brandt distortion is not modelled by the renderer");

@@ -8,6 +8,7 @@
 #include <visp3/core/vpRxyzVector.h>
 #include <visp3/core/vpTranslationVector.h>
 
+#include "airground/datasets/lens_distortion.h"
 #include "airground/datasets/marker_cells.h"
 
 namespace airground::datasets {
@@ -132,9 +133,8 @@ PresetParams presetParams(Preset preset) {
 
 vpCameraParameters presetCamera(const PresetParams& p) {
   const double u0 = 0.5 * (p.width - 1), v0 = 0.5 * (p.height - 1);
-  if (p.kud == 0.0) return vpCameraParameters(p.focal_px, p.focal_px, u0, v0);
-  // kdu is only ViSP's approximate inverse; the renderer inverts kud exactly.
-  return vpCameraParameters(p.focal_px, p.focal_px, u0, v0, p.kud, -p.kud);
+  // The renderer inverts kud exactly; kdu (what ViSP undistorts with) is fitted to that inverse.
+  return cameraWithFittedKdu(p.focal_px, p.focal_px, u0, v0, p.kud, p.width, p.height);
 }
 
 RenderedFrame SyntheticFrame::render() const {

@@ -109,7 +109,8 @@ private:
   int dictionary_size_;
 };
 
-/// The camera of a preset: px = py = focal_px, principal point at the image centre.
+/// The camera of a preset: px = py = focal_px, principal point at the image centre; with
+/// kud, ViSP's kdu is fitted to its exact inverse (lens_distortion.h).
 vpCameraParameters presetCamera(const PresetParams& params);
 
 }  // namespace airground::datasets
