@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 
@@ -154,6 +155,35 @@ Result<double> yamlNumber(const YAML::Node& map, const char* key, const std::str
   }
 }
 
+/// A number that must be finite and, with `positive`, greater than zero: a zero focal length
+/// or marker side would only fail later, far from the file.
+Result<double> yamlFiniteNumber(const YAML::Node& map, const char* key, const std::string& file,
+                                const std::string& section, bool positive) {
+  auto x = yamlNumber(map, key, file, section);
+  if (!x) return x;
+  if (!std::isfinite(*x) || (positive && *x <= 0.0))
+    return makeError(at(file, map[key]) + ": field '" + section + key + "': must be " +
+                     (positive ? "a positive " : "a ") + "finite number (got " + map[key].as<std::string>("?") + ")");
+  return x;
+}
+
+/// An image dimension: an integer greater than zero.
+Result<unsigned> yamlImageSize(const YAML::Node& map, const char* key, const std::string& file,
+                               const std::string& section) {
+  const YAML::Node n = map[key];
+  if (!n) return makeError(at(file, map) + ": field '" + section + key + "' is missing");
+  long long v = 0;
+  try {
+    v = n.as<long long>();
+  } catch (const YAML::Exception&) {
+    return makeError(at(file, n) + ": field '" + section + key + "' is not an integer");
+  }
+  if (v <= 0 || v > 1000000)
+    return makeError(at(file, n) + ": field '" + section + key + "': must be a positive number of pixels (got " +
+                     std::to_string(v) + ")");
+  return static_cast<unsigned>(v);
+}
+
 }  // namespace
 
 Result<Dataset> readAirgroundDataset(const std::string& dir) {
@@ -187,20 +217,20 @@ Result<Dataset> readAirgroundDataset(const std::string& dir) {
     double v[6] = {0, 0, 0, 0, 0, 0};
     const char* keys[] = {"px", "py", "u0", "v0"};
     for (int k = 0; k < 4; ++k) {
-      auto x = yamlNumber(c, keys[k], file, "camera.");
+      auto x = yamlFiniteNumber(c, keys[k], file, "camera.", /*positive=*/k < 2);  // px, py > 0
       if (!x) return x.error();
       v[k] = *x;
     }
-    try {
-      cam.width = c["width"].as<unsigned>();
-      cam.height = c["height"].as<unsigned>();
-    } catch (const YAML::Exception&) {
-      return makeError(at(file, c) + ": fields 'camera.width' and 'camera.height' must be integers");
-    }
+    auto width = yamlImageSize(c, "width", file, "camera.");
+    if (!width) return width.error();
+    auto height = yamlImageSize(c, "height", file, "camera.");
+    if (!height) return height.error();
+    cam.width = *width;
+    cam.height = *height;
     const std::string model = c["model"].as<std::string>("pinhole");
     if (model == "visp_kud") {
-      auto kud = yamlNumber(c, "kud", file, "camera.");
-      auto kdu = yamlNumber(c, "kdu", file, "camera.");
+      auto kud = yamlFiniteNumber(c, "kud", file, "camera.", false);
+      auto kdu = yamlFiniteNumber(c, "kdu", file, "camera.", false);
       if (!kud) return kud.error();
       if (!kdu) return kdu.error();
       cam.intrinsics.initPersProjWithDistortion(v[0], v[1], v[2], v[3], *kud, *kdu);
@@ -220,7 +250,7 @@ Result<Dataset> readAirgroundDataset(const std::string& dir) {
   if (!isKnownDictionary(d.info.dictionary))
     return makeError(at(file, markers["dictionary"]) + ": field 'markers.dictionary': unknown dictionary '" +
                      d.info.dictionary + "'");
-  auto side = yamlNumber(markers, "side_m", file, "markers.");
+  auto side = yamlFiniteNumber(markers, "side_m", file, "markers.", /*positive=*/true);
   if (!side) return side.error();
   d.info.marker_side_m = *side;
   if (const YAML::Node m = y["made_by"]) {

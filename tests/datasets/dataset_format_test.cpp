@@ -179,6 +179,51 @@ TEST(DatasetFormat, ASectionThatIsNotAMapIsAnErrorNamingTheField) {
       << d.error().message;
 }
 
+/// Replaces `from` (a whole "key: value" line of dataset.yaml) by `to` and expects the reader
+/// to refuse it with "dataset.yaml:<that line>: field '<field>': ...".
+void expectYamlFieldError(const std::string& from, const std::string& to, const std::string& field) {
+  TempDir tmp;
+  writeDataset(tmp.str("d"), 1);
+  const std::string yaml = tmp.str("d/dataset.yaml");
+  std::ifstream in(yaml);
+  int line = 0;
+  bool found = false;
+  for (std::string l; !found && std::getline(in, l);) {
+    ++line;
+    found = l.find(from) != std::string::npos;
+  }
+  ASSERT_TRUE(found) << from;
+  replaceInFile(yaml, from, to);
+  auto d = readAirgroundDataset(tmp.str("d"));
+  ASSERT_FALSE(d.ok()) << to;
+  EXPECT_NE(d.error().message.find("dataset.yaml:" + std::to_string(line) + ": field '" + field + "': "),
+            std::string::npos)
+      << d.error().message;
+}
+
+TEST(DatasetFormat, ZeroMarkerSideIsAnErrorNamingFileLineAndField) {
+  expectYamlFieldError("side_m: 0.1", "side_m: 0", "markers.side_m");
+}
+
+TEST(DatasetFormat, NegativeMarkerSideIsAnErrorNamingFileLineAndField) {
+  expectYamlFieldError("side_m: 0.1", "side_m: -0.1", "markers.side_m");
+}
+
+TEST(DatasetFormat, NonFiniteMarkerSideIsAnErrorNamingFileLineAndField) {
+  expectYamlFieldError("side_m: 0.1", "side_m: .nan", "markers.side_m");
+  expectYamlFieldError("side_m: 0.1", "side_m: .inf", "markers.side_m");
+}
+
+TEST(DatasetFormat, NonPositiveFocalLengthIsAnErrorNamingFileLineAndField) {
+  expectYamlFieldError("px: 256", "px: 0", "camera.px");
+  expectYamlFieldError("py: 256", "py: -256", "camera.py");
+}
+
+TEST(DatasetFormat, NonPositiveImageSizeIsAnErrorNamingFileLineAndField) {
+  expectYamlFieldError("width: 320", "width: 0", "camera.width");
+  expectYamlFieldError("height: 240", "height: -240", "camera.height");
+}
+
 TEST(DatasetFormat, UnknownDictionaryInAGroundTruthLineSkipsThatFrame) {
   TempDir tmp;
   writeDataset(tmp.str("d"), 2);
