@@ -46,6 +46,13 @@ void addDatasetsCommands(CLI::App& app, CLI::App& bench, int& exit_code) {
                    "Marker dictionary (default: the dataset's; needed for a folder of images)");
   eval->add_flag("--unknown-altitude", eval_options->unknown_altitude,
                  "Do not give the robust detector the expected marker side from the altitude");
+  eval->add_option("--altitude-error", eval_options->altitude_error_pct,
+                   "Relative error (%) on the altitude given to the robust detector: uniform in "
+                   "+-PCT per frame, seeded (an altimeter's error)")
+      ->capture_default_str();
+  eval->add_option("--altitude-error-seed", eval_options->altitude_error_seed,
+                   "Seed of --altitude-error (frame k's error depends on seed and k only)")
+      ->capture_default_str();
   eval->add_flag("!--no-progress", eval_options->progress, "No progress bar");
   eval->callback([eval_options, &exit_code] { exit_code = runEval(*eval_options); });
 

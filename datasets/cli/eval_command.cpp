@@ -21,6 +21,8 @@ int runEval(const EvalOptions& o) {
     return 2;
   }
   params.known_altitude = !o.unknown_altitude;
+  params.altitude_error_pct = o.altitude_error_pct;
+  params.altitude_error_seed = o.altitude_error_seed;
   params.dictionary = o.dictionary;
   auto dataset = loadDataset(o.dataset);
   if (!dataset) {

@@ -1,6 +1,7 @@
 #pragma once
 // `airground dataset eval`: runs detectors on a dataset and reports against its truth.
 
+#include <cstdint>
 #include <string>
 
 #include "airground/datasets/detection_evaluation.h"
@@ -13,6 +14,8 @@ struct EvalOptions {
   std::string out;  ///< report folder; empty: none
   bool json = false;
   bool unknown_altitude = false;
+  double altitude_error_pct = 0.0;    ///< --altitude-error PCT
+  std::uint64_t altitude_error_seed = 1;  ///< --altitude-error-seed S
   std::string dictionary;  ///< --dict; empty: the dataset's
   bool progress = true;
 };

@@ -78,7 +78,8 @@ std::string stat3(const Statistic& s, int digits = 3) {
 /// Rows of the overall comparison: (label, value per detector).
 std::vector<std::pair<std::string, std::vector<std::string>>> overallRows(const EvaluationResult& result) {
   std::vector<std::pair<std::string, std::vector<std::string>>> rows = {
-      {"frames", {}}, {"detections per frame", {}}, {"markers in view", {}}, {"recall", {}}, {"precision", {}}, {"wrong ids", {}},
+      {"frames", {}}, {"detections per frame", {}}, {"markers fully in view", {}}, {"recall", {}},
+      {"partial markers: n, recall", {}}, {"precision", {}}, {"wrong ids", {}},
       {"corner RMS px (mean/median/p95)", {}}, {"translation error mm (mean/median/p95)", {}},
       {"translation error % of distance", {}}, {"rotation error deg", {}},
       {"fused position error mm (mean fusion)", {}}, {"fused position error mm (robust fusion)", {}},
@@ -90,13 +91,26 @@ std::vector<std::pair<std::string, std::vector<std::string>>> overallRows(const 
     std::vector<std::string> v = {
         std::to_string(o.frames), o.frames ? num(static_cast<double>(o.detections_all_frames) / o.frames, 2) : "n/a",
         std::to_string(s.markers), has && s.markers ? pct(s.recall) : "n/a",
-        has && o.detections ? pct(o.precision) : "n/a", has && s.markers ? std::to_string(s.wrong_ids) : "n/a", stat3(s.corner_rms_px), stat3(s.translation_error_mm, 1),
+        std::to_string(o.partial.markers) + (has && o.partial.markers ? ", " + pct(o.partial.recall) : ""),
+        has && o.detections ? pct(o.precision) : "n/a",
+        has && s.markers + o.partial.markers ? std::to_string(s.wrong_ids + o.partial.wrong_ids) : "n/a",
+        stat3(s.corner_rms_px), stat3(s.translation_error_mm, 1),
         stat3(s.translation_error_pct, 2), stat3(s.rotation_error_deg, 2), stat3(o.fused_mean_error_mm, 1),
         stat3(o.fused_robust_error_mm, 1),
         o.latency_ms.n ? num(o.latency_ms.median, 2) + " / " + num(o.latency_ms.p95, 2) : "n/a"};
     for (std::size_t k = 0; k < rows.size(); ++k) rows[k].second.push_back(v[k]);
   }
   return rows;
+}
+
+/// How the robust detector learnt the marker side, for the reports' headers.
+std::string altitudeMode(const EvaluationParams& params) {
+  if (!params.known_altitude) return "unknown (the robust detector searches its side range)";
+  std::string mode = "known (robust detector given a = f*d/z from the camera height";
+  if (params.altitude_error_pct > 0.0)
+    mode += ", with a uniform +-" + num(params.altitude_error_pct, 1) + "% error per frame, seed " +
+            std::to_string(params.altitude_error_seed);
+  return mode + ")";
 }
 
 std::string pad(const std::string& s, std::size_t w) {
@@ -114,6 +128,9 @@ json evaluationJson(const EvaluationResult& result, const EvaluationParams& para
   j["skipped"] = result.skipped;
   j["notes"] = result.notes;
   j["known_altitude"] = params.known_altitude;
+  j["altitude_error_pct"] = params.altitude_error_pct;
+  j["altitude_error_seed"] = params.altitude_error_seed;
+  j["altitude"] = altitudeMode(params);
   json dets = json::object();
   const auto gs = groups(result, params);
   for (const std::string& d : result.detectors) {
@@ -129,6 +146,8 @@ json evaluationJson(const EvaluationResult& result, const EvaluationParams& para
     dj["overall"]["latency_ms"] = statJson(o.latency_ms);
     dj["overall"]["fused_mean_error_mm"] = statJson(o.fused_mean_error_mm);
     dj["overall"]["fused_robust_error_mm"] = statJson(o.fused_robust_error_mm);
+    dj["overall"]["markers_selection"] = "fully_visible";
+    dj["partial"] = summaryJson(o.partial);  // markers not fully visible
     for (const Group& g : gs) dj["by_" + g.section][g.key] = summaryJson(summarize(select(result, d, g.keep)));
     json fused = json::array();
     for (const FusedMarkerRecord& f : result.fused)
@@ -146,6 +165,8 @@ std::string evaluationTable(const EvaluationResult& result, const EvaluationPara
   std::ostringstream out;
   const std::size_t w0 = 42, w = 27;
   out << "dataset " << result.dataset << "\n";
+  out << "altitude " << altitudeMode(params) << "\n";
+  out << "overall rows: fully visible markers; partial: cut by the border or occluded; breakdowns: all markers\n";
   out << pad("", w0);
   for (const std::string& d : result.detectors) out << pad(d, w);
   out << "\n";
@@ -180,7 +201,9 @@ std::string evaluationTable(const EvaluationResult& result, const EvaluationPara
 
 std::string evaluationMarkdown(const EvaluationResult& result, const EvaluationParams& params) {
   std::ostringstream out;
-  out << "# Detection evaluation\n\nDataset: `" << result.dataset << "`\n\n| |";
+  out << "# Detection evaluation\n\nDataset: `" << result.dataset << "`\n\nAltitude: " << altitudeMode(params)
+      << "\n\nOverall rows count the fully visible markers; partial ones (cut by the image border or "
+         "occluded) have their own row; the breakdowns count every marker.\n\n| |";
   for (const std::string& d : result.detectors) out << " " << d << " |";
   out << "\n|---|";
   for (std::size_t k = 0; k < result.detectors.size(); ++k) out << "---|";
@@ -239,7 +262,9 @@ Status writeEvaluationReport(const std::string& dir, const EvaluationResult& res
         << s.rotation_error_deg.mean << "," << s.rotation_error_deg.median << "," << s.rotation_error_deg.p95 << "\n";
     };
     for (const std::string& d : result.detectors) {
-      row(d, "overall", "all", summarize(select(result, d)));
+      const DetectorOverall o = overall(result, d);
+      row(d, "overall", "fully_visible", o.summary);
+      row(d, "overall", "partial", o.partial);
       for (const Group& g : groups(result, params)) row(d, g.section, g.key, summarize(select(result, d, g.keep)));
     }
     if (!f) return makeError(file("summary.csv") + ": cannot write");

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <random>
 #include <set>
 #include <tuple>
 
@@ -72,6 +73,14 @@ double frameAltitude(const FrameTruth& t) {
 
 }  // namespace
 
+double altitudeErrorFactor(const EvaluationParams& params, std::size_t frame) {
+  if (params.altitude_error_pct == 0.0) return 1.0;
+  std::seed_seq seq{static_cast<std::uint64_t>(params.altitude_error_seed), static_cast<std::uint64_t>(frame)};
+  std::mt19937_64 rng(seq);
+  const double e = params.altitude_error_pct / 100.0;
+  return 1.0 + std::uniform_real_distribution<double>(-e, e)(rng);
+}
+
 Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const EvaluationParams& params,
                                            const EvaluationProgress& progress) {
   EvaluationResult result;
@@ -82,6 +91,12 @@ Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const Evaluat
     if (std::find(std::begin(perception::kDetectorNames), std::end(perception::kDetectorNames), d) ==
         std::end(perception::kDetectorNames))
       return makeError("--detector: unknown detector '" + d + "' (expected robust, opencv or apriltag)");
+  if (!std::isfinite(params.altitude_error_pct) || params.altitude_error_pct < 0.0 ||
+      params.altitude_error_pct >= 100.0)
+    return makeError("--altitude-error: " + std::to_string(params.altitude_error_pct) +
+                     " is not a percentage in [0, 100)");
+  if (params.altitude_error_pct > 0.0 && !params.known_altitude)
+    return makeError("--altitude-error: the robust detector is given no altitude (--unknown-altitude)");
   // Without a camera (a folder of images) there are detections and latency, but no poses.
   std::optional<perception::CameraModel> camera;
   if (dataset.info.camera) {
@@ -144,7 +159,7 @@ Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const Evaluat
         perception::DetectorChoice choice;
         choice.detector = name;
         choice.dictionary = *dict;
-        const double altitude = frame.truth ? frameAltitude(truth) : 0.0;
+        const double altitude = frame.truth ? frameAltitude(truth) * altitudeErrorFactor(params, f) : 0.0;
         if (name == "robust" && camera && params.known_altitude && altitude > 0.0) {
           choice.expected_side_px = camera->intrinsics.get_px() * dataset.info.marker_side_m / altitude;
           auto made = perception::makeMarkerDetector(choice);
@@ -309,9 +324,13 @@ std::vector<const MarkerRecord*> select(const EvaluationResult& result, const st
   return out;
 }
 
+bool isFullyVisible(const MarkerRecord& r) { return r.fully_visible; }
+bool isPartial(const MarkerRecord& r) { return !r.fully_visible; }
+
 DetectorOverall overall(const EvaluationResult& result, const std::string& detector) {
   DetectorOverall o;
-  o.summary = summarize(select(result, detector));
+  o.summary = summarize(select(result, detector, isFullyVisible));
+  o.partial = summarize(select(result, detector, isPartial));
   std::vector<double> ms;
   for (const FrameRecord& f : result.frames)
     if (f.detector == detector) {
@@ -321,7 +340,7 @@ DetectorOverall overall(const EvaluationResult& result, const std::string& detec
       if (f.has_truth) o.detections += f.detections;
     }
   for (const FalseDetection& f : result.false_detections) o.false_detections += f.detector == detector;
-  o.precision = o.detections ? 1.0 - static_cast<double>(o.false_detections + o.summary.wrong_ids) / o.detections : 0.0;
+  o.precision = o.detections ? 1.0 - static_cast<double>(o.false_detections + o.summary.wrong_ids + o.partial.wrong_ids) / o.detections : 0.0;
   o.precision = std::max(0.0, o.precision);
   o.latency_ms = statistic(ms);
   std::vector<double> mean_mm, robust_mm;

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -145,6 +146,108 @@ TEST(DetectionEvaluation, FolderOfImagesWithoutDictionaryIsAnError) {
   r = evaluateDetectors(*folder, p);
   ASSERT_FALSE(r.ok());
   EXPECT_NE(r.error().message.find("unknown dictionary '5X5_7000'"), std::string::npos) << r.error().message;
+}
+
+MarkerRecord record(bool fully_visible, bool detected, bool wrong_id = false) {
+  MarkerRecord r;
+  r.detector = "robust";
+  r.fully_visible = fully_visible;
+  r.detected = detected;
+  r.wrong_id = wrong_id;
+  return r;
+}
+
+TEST(DetectionEvaluation, OverallRecallCountsFullyVisibleMarkersAndPartialOnesApart) {
+  EvaluationResult r;
+  r.detectors = {"robust"};
+  r.markers = {record(true, true), record(true, true), record(true, false), record(false, false),
+               record(false, false, /*wrong_id=*/true)};
+  FrameRecord f;
+  f.detector = "robust";
+  f.has_truth = true;
+  f.detections = 3;
+  r.frames = {f};
+  const DetectorOverall o = overall(r, "robust");
+  EXPECT_EQ(o.summary.markers, 3u);
+  EXPECT_DOUBLE_EQ(o.summary.recall, 2.0 / 3.0);
+  EXPECT_EQ(o.partial.markers, 2u);
+  EXPECT_EQ(o.partial.detected, 0u);
+  // A wrong id on a partial marker still costs precision.
+  EXPECT_DOUBLE_EQ(o.precision, 1.0 - 1.0 / 3.0);
+}
+
+TEST(DetectionEvaluation, AltitudeErrorFactorIsSeededPerFrameAndWithinThePercentage) {
+  EvaluationParams p;
+  p.altitude_error_pct = 60.0;
+  p.altitude_error_seed = 4;
+  bool varies = false;
+  for (std::size_t f = 0; f < 50; ++f) {
+    const double k = altitudeErrorFactor(p, f);
+    EXPECT_GE(k, 0.4);
+    EXPECT_LE(k, 1.6);
+    EXPECT_EQ(k, altitudeErrorFactor(p, f));  // the same for the same (seed, frame)
+    varies = varies || k != altitudeErrorFactor(p, 0);
+  }
+  EXPECT_TRUE(varies);
+  EvaluationParams other = p;
+  other.altitude_error_seed = 5;
+  EXPECT_NE(altitudeErrorFactor(p, 0), altitudeErrorFactor(other, 0));
+  p.altitude_error_pct = 0.0;
+  EXPECT_EQ(altitudeErrorFactor(p, 3), 1.0);
+}
+
+/// The robust detector on 6 clean frames, given the altitude with that error.
+EvaluationResult robustWithAltitudeError(double error_pct, std::uint64_t seed = 1) {
+  TempDataset t(6);
+  auto d = readAirgroundDataset(t.path());
+  EXPECT_TRUE(d.ok());
+  EvaluationParams p;
+  p.detectors = {"robust"};
+  p.altitude_error_pct = error_pct;
+  p.altitude_error_seed = seed;
+  auto r = evaluateDetectors(*d, p);
+  EXPECT_TRUE(r.ok()) << r.error().message;
+  return r.ok() ? *r : EvaluationResult{};
+}
+
+TEST(DetectionEvaluation, ZeroAltitudeErrorGivesTheDefaultResult) {
+  const EvaluationResult exact = robustWithAltitudeError(0.0), zero = robustWithAltitudeError(0.0, 99);
+  ASSERT_EQ(exact.markers.size(), zero.markers.size());
+  ASSERT_FALSE(exact.markers.empty());
+  for (std::size_t k = 0; k < exact.markers.size(); ++k) {
+    EXPECT_EQ(exact.markers[k].detected, zero.markers[k].detected);
+    EXPECT_EQ(exact.markers[k].corner_rms_px, zero.markers[k].corner_rms_px);
+  }
+}
+
+TEST(DetectionEvaluation, LargeAltitudeErrorLowersTheRobustDetectorsRecall) {
+  EXPECT_LT(overall(robustWithAltitudeError(60.0), "robust").summary.recall,
+            overall(robustWithAltitudeError(0.0), "robust").summary.recall);
+}
+
+TEST(DetectionEvaluation, AltitudeErrorOutsideAPercentageIsAnError) {
+  TempDataset t(1);
+  auto d = readAirgroundDataset(t.path());
+  ASSERT_TRUE(d.ok());
+  for (double bad : {-1.0, 100.0, std::nan("")}) {
+    EvaluationParams p;
+    p.altitude_error_pct = bad;
+    auto r = evaluateDetectors(*d, p);
+    ASSERT_FALSE(r.ok()) << bad;
+    EXPECT_NE(r.error().message.find("--altitude-error"), std::string::npos) << r.error().message;
+  }
+}
+
+TEST(DetectionEvaluation, AltitudeErrorWithAnUnknownAltitudeIsAnError) {
+  TempDataset t(1);
+  auto d = readAirgroundDataset(t.path());
+  ASSERT_TRUE(d.ok());
+  EvaluationParams p;
+  p.known_altitude = false;
+  p.altitude_error_pct = 10.0;
+  auto r = evaluateDetectors(*d, p);
+  ASSERT_FALSE(r.ok());
+  EXPECT_NE(r.error().message.find("--unknown-altitude"), std::string::npos) << r.error().message;
 }
 
 TEST(DatasetFormat, RecordingWithoutGroundTruthReadsItsImagesInNameOrder) {

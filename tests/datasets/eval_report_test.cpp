@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include "process_temp_dir.h"
 #include "airground/datasets/detection_evaluation.h"
@@ -43,6 +44,74 @@ TEST(EvaluationReport, DetectionsOnlyReportWritesEveryFileAndItsPlots) {
   for (const char* f : {"summary.csv", "frames.csv", "report.md", "report.json", "recall_vs_distance.png",
                         "corner_error.svg", "pose_error.png"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
+}
+
+/// One frame with a fully visible marker found and a partial one missed.
+EvaluationResult withAPartialMarker() {
+  EvaluationResult r;
+  r.detectors = {"robust"};
+  r.dataset = "synthetic";
+  FrameRecord f;
+  f.detector = "robust";
+  f.has_truth = true;
+  f.detections = 1;
+  r.frames = {f};
+  MarkerRecord seen, cut;
+  seen.detector = cut.detector = "robust";
+  seen.fully_visible = seen.detected = seen.has_pose = true;
+  seen.corner_rms_px = 0.3;
+  seen.translation_error_m = 0.004;
+  seen.translation_error_pct = 0.4;
+  seen.distance_m = cut.distance_m = 1.1;
+  cut.perturbations = {"truncated"};
+  r.markers = {seen, cut};
+  return r;
+}
+
+TEST(EvaluationReport, TableShowsOverallRecallOfFullyVisibleMarkersAndAPartialRow) {
+  const std::string table = evaluationTable(withAPartialMarker(), EvaluationParams{});
+  EXPECT_NE(table.find("markers fully in view                     1 "), std::string::npos) << table;
+  EXPECT_NE(table.find("recall                                    100.0%"), std::string::npos) << table;
+  EXPECT_NE(table.find("partial markers: n, recall                1, 0.0%"), std::string::npos) << table;
+  EXPECT_NE(table.find("  truncated (n=1)"), std::string::npos) << table;  // the breakdown stays
+}
+
+TEST(EvaluationReport, JsonAndCsvCarryThePartialRow) {
+  const EvaluationResult r = withAPartialMarker();
+  const nlohmann::json j = evaluationJson(r, EvaluationParams{});
+  EXPECT_EQ(j["detectors"]["robust"]["overall"]["markers"], 1);
+  EXPECT_EQ(j["detectors"]["robust"]["partial"]["markers"], 1);
+  EXPECT_EQ(j["detectors"]["robust"]["partial"]["recall"], 0.0);
+  const fs::path dir = airground::test::uniqueTempDir("report_partial");
+  ASSERT_TRUE(writeEvaluationReport(dir.string(), r, EvaluationParams{}).ok());
+  std::ifstream csv(dir / "summary.csv");
+  const std::string text((std::istreambuf_iterator<char>(csv)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("robust,overall,fully_visible,1,1,1,"), std::string::npos) << text;
+  EXPECT_NE(text.find("robust,overall,partial,1,0,0,"), std::string::npos) << text;
+  std::ifstream md(dir / "report.md");
+  const std::string markdown((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(markdown.find("| partial markers: n, recall | 1, 0.0% |"), std::string::npos) << markdown;
+}
+
+TEST(EvaluationReport, AltitudeModeIsInTheTableTheMarkdownAndTheJson) {
+  const EvaluationResult r = withAPartialMarker();
+  EvaluationParams known;
+  EXPECT_NE(evaluationTable(r, known).find("altitude known"), std::string::npos);
+  EXPECT_NE(evaluationMarkdown(r, known).find("Altitude: known"), std::string::npos);
+  EvaluationParams erred;
+  erred.altitude_error_pct = 60.0;
+  erred.altitude_error_seed = 7;
+  const std::string table = evaluationTable(r, erred);
+  EXPECT_NE(table.find("altitude known"), std::string::npos) << table;
+  EXPECT_NE(table.find("+-60.0% error per frame, seed 7"), std::string::npos) << table;
+  const nlohmann::json j = evaluationJson(r, erred);
+  EXPECT_EQ(j["known_altitude"], true);
+  EXPECT_EQ(j["altitude_error_pct"], 60.0);
+  EXPECT_EQ(j["altitude_error_seed"], 7);
+  EvaluationParams unknown;
+  unknown.known_altitude = false;
+  EXPECT_NE(evaluationTable(r, unknown).find("altitude unknown"), std::string::npos);
+  EXPECT_EQ(evaluationJson(r, unknown)["known_altitude"], false);
 }
 
 }  // namespace

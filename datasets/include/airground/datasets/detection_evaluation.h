@@ -7,6 +7,7 @@
 // `airground dataset eval` (recall, precision, wrong ids, corner RMS, pose errors,
 // latency), which breakdowns by perturbation and by distance band reuse.
 
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -22,6 +23,12 @@ struct EvaluationParams {
   /// Give the robust detector the expected marker side a = f·d/z from the camera altitude
   /// (the paper's setting: the UAV knows its altitude); otherwise it searches a range.
   bool known_altitude = true;
+  /// With a known altitude: a relative error, uniform in ±this percentage, drawn per frame
+  /// and multiplied into the altitude given to the robust detector — an altimeter's error,
+  /// to see how the detector's side tolerance copes. 0: the exact altitude. In [0, 100).
+  double altitude_error_pct = 0.0;
+  /// Seed of that error; frame k's error depends on (seed, k) only.
+  std::uint64_t altitude_error_seed = 1;
   /// The markers' dictionary, for every detector; empty: the dataset's (a folder of images
   /// names none, so it needs one).
   std::string dictionary;
@@ -88,7 +95,10 @@ struct EvaluationResult {
 /// Per-frame progress callback (frames done, frames total).
 using EvaluationProgress = std::function<void(std::size_t, std::size_t)>;
 
-/// Fails on an unknown detector name or dictionary; frames whose image cannot be read are
+/// The factor (1 + e) applied to frame `frame`'s altitude, e uniform in ±altitude_error_pct %.
+double altitudeErrorFactor(const EvaluationParams& params, std::size_t frame);
+
+/// Fails on an unknown detector name or dictionary, or an altitude error outside [0, 100) %; frames whose image cannot be read are
 /// skipped (EvaluationResult::skipped) and the others evaluated. Frames without ground
 /// truth give detections and latency only; without a camera, no poses.
 Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const EvaluationParams& params,
@@ -110,16 +120,26 @@ DetectorSummary summarize(const std::vector<const MarkerRecord*>& records);
 
 /// The overall figures of one detector, with precision and latency.
 struct DetectorOverall {
+  /// Over the fully visible markers only: the detectors drop candidates that touch the image
+  /// border on purpose, so a marker cut by the border (or hidden by an obstacle) is not a
+  /// miss. The accuracy suite judges on the same selection.
   DetectorSummary summary;
+  /// Over the markers that are not fully visible (cut by the border, occluded).
+  DetectorSummary partial;
   std::size_t frames = 0;                 ///< frames it ran on, with or without ground truth
   std::size_t detections_all_frames = 0;  ///< detections in all of them
   /// Detections in frames with ground truth, and those that lie on no true marker.
   std::size_t detections = 0, false_detections = 0;
+  /// 1 − (false detections + wrong ids on any marker, partial ones included) / detections.
   double precision = 0.0;
   Statistic latency_ms;
   Statistic fused_mean_error_mm, fused_robust_error_mm;
 };
 DetectorOverall overall(const EvaluationResult& result, const std::string& detector);
+
+/// The selections of DetectorOverall::summary and DetectorOverall::partial.
+bool isFullyVisible(const MarkerRecord& r);
+bool isPartial(const MarkerRecord& r);
 
 /// Records of one detector, optionally restricted by a predicate.
 std::vector<const MarkerRecord*> select(const EvaluationResult& result, const std::string& detector,
