@@ -2,11 +2,12 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <sstream>
+
+#include "airground/core/run_program.h"
 
 namespace airground::datasets {
 namespace fs = std::filesystem;
@@ -354,10 +355,12 @@ Status writeEvaluationReport(const std::string& dir, const EvaluationResult& res
       g << "\nunset logscale x\n";
     }
   }
-  // Empty data files make gnuplot warn; quiet it and judge by its exit status.
-  const std::string cmd = "cd '" + dir + "' && gnuplot plots.gp 2>/dev/null";
-  if (std::system(cmd.c_str()) != 0)
-    return makeError(file("plots.gp") + ": gnuplot failed (is gnuplot installed?); CSV and Markdown are written");
+  // Empty data files make gnuplot warn; its messages go to plots.log, its exit status judges.
+  const auto plotted = runProgram({"gnuplot", {"plots.gp"}, dir, file("plots.log")});
+  if (!plotted || *plotted != 0)
+    return makeError(file("plots.gp") + ": gnuplot failed (" +
+                     (plotted ? "see plots.log" : plotted.error().message + "; is gnuplot installed?") +
+                     "); CSV and Markdown are written");
   return okStatus();
 }
 

@@ -1,10 +1,11 @@
 #include "airground/mission/mission_report.h"
 
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include "airground/core/run_program.h"
 
 namespace airground::mission {
 namespace fs = std::filesystem;
@@ -205,10 +206,8 @@ Status writeMissionReport(const std::string& directory, const MissionRecord& rec
   Status plotted = okStatus();
   if (params.plots) {
     if (Status s = writeText(dir / "plots.gp", plotScript(world)); !s) return s;
-    std::string quoted;  // the folder in single quotes, for the shell
-    for (char c : dir.string()) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-    const std::string command = "cd '" + quoted + "' && " + params.gnuplot + " plots.gp 2> plots.log";
-    if (std::system(command.c_str()) != 0)
+    const auto ran = runProgram({params.gnuplot, {"plots.gp"}, dir.string(), (dir / "plots.log").string()});
+    if (!ran || *ran != 0)
       plotted = makeError(directory + "/plots.gp: " + params.gnuplot + " failed (see plots.log); summary and logs are written");
   }
   if (Status s = writeText(dir / "report.html", reportHtml(dir, summary, json, params.plots && plotted.ok())); !s) return s;

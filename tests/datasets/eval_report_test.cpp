@@ -114,5 +114,13 @@ TEST(EvaluationReport, AltitudeModeIsInTheTableTheMarkdownAndTheJson) {
   EXPECT_EQ(evaluationJson(r, unknown)["known_altitude"], false);
 }
 
+TEST(EvaluationReport, PlotsAreDrawnInAFolderWhoseNameHasAQuoteAndASpace) {
+  const fs::path dir = airground::test::uniqueTempDir("report") / "it's a report";
+  const Status written = writeEvaluationReport(dir.string(), withAPartialMarker(), EvaluationParams{});
+  ASSERT_TRUE(written.ok()) << written.error().message;
+  for (const char* f : {"recall_vs_distance.png", "recall_vs_distance.svg", "corner_error.png", "pose_error.svg"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+}
+
 }  // namespace
 }  // namespace airground::datasets
