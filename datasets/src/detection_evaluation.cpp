@@ -7,6 +7,7 @@
 #include <memory>
 #include <random>
 #include <set>
+#include <sstream>
 #include <tuple>
 
 #include <opencv2/core.hpp>
@@ -92,9 +93,11 @@ Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const Evaluat
         std::end(perception::kDetectorNames))
       return makeError("--detector: unknown detector '" + d + "' (expected robust, opencv or apriltag)");
   if (!std::isfinite(params.altitude_error_pct) || params.altitude_error_pct < 0.0 ||
-      params.altitude_error_pct >= 100.0)
-    return makeError("--altitude-error: " + std::to_string(params.altitude_error_pct) +
-                     " is not a percentage in [0, 100)");
+      params.altitude_error_pct >= 100.0) {
+    std::ostringstream value;
+    value << params.altitude_error_pct;
+    return makeError("--altitude-error: " + value.str() + " is not a percentage in [0, 100)");
+  }
   if (params.altitude_error_pct > 0.0 && !params.known_altitude)
     return makeError("--altitude-error: the robust detector is given no altitude (--unknown-altitude)");
   // Without a camera (a folder of images) there are detections and latency, but no poses.

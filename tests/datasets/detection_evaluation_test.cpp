@@ -229,12 +229,14 @@ TEST(DetectionEvaluation, AltitudeErrorOutsideAPercentageIsAnError) {
   TempDataset t(1);
   auto d = readAirgroundDataset(t.path());
   ASSERT_TRUE(d.ok());
-  for (double bad : {-1.0, 100.0, std::nan("")}) {
+  const std::pair<double, const char*> bad[] = {{-1.0, "-1"}, {100.0, "100"}, {std::nan(""), "nan"}};
+  for (const auto& [value, text] : bad) {
     EvaluationParams p;
-    p.altitude_error_pct = bad;
+    p.altitude_error_pct = value;
     auto r = evaluateDetectors(*d, p);
-    ASSERT_FALSE(r.ok()) << bad;
-    EXPECT_NE(r.error().message.find("--altitude-error"), std::string::npos) << r.error().message;
+    ASSERT_FALSE(r.ok()) << text;
+    EXPECT_NE(r.error().message.find(std::string("--altitude-error: ") + text + " is not a percentage"), std::string::npos)
+        << r.error().message;
   }
 }
 
