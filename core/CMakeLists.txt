@@ -1,5 +1,6 @@
-# Header-only primitives shared by every library (error reporting, the stop signal).
+# Primitives shared by every library: error reporting and the stop signal (header-only),
+# and running another program without a shell (the reports' gnuplot).
 find_package(Threads REQUIRED)
-add_library(airground_core INTERFACE)
-target_include_directories(airground_core INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(airground_core INTERFACE Threads::Threads)
+add_library(airground_core STATIC src/run_program.cpp)
+target_include_directories(airground_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(airground_core PUBLIC Threads::Threads PRIVATE airground_warnings)
