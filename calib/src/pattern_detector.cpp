@@ -16,19 +16,6 @@ std::string sizeText(cv::Size size) {
   return std::to_string(size.width) + "x" + std::to_string(size.height);
 }
 
-/// Smallest distance between grid neighbours, pixels (bounds the sub-pixel window).
-double smallestSpacing(const std::vector<cv::Point2f>& points, cv::Size grid) {
-  double smallest = std::numeric_limits<double>::infinity();
-  for (int r = 0; r < grid.height; ++r) {
-    for (int c = 0; c < grid.width; ++c) {
-      const cv::Point2f& p = points[static_cast<size_t>(r * grid.width + c)];
-      if (c + 1 < grid.width) smallest = std::min(smallest, cv::norm(p - points[static_cast<size_t>(r * grid.width + c + 1)]));
-      if (r + 1 < grid.height) smallest = std::min(smallest, cv::norm(p - points[static_cast<size_t>((r + 1) * grid.width + c)]));
-    }
-  }
-  return smallest;
-}
-
 /// cornerSubPix with a window that stays inside the squares around each corner.
 /// clear_px is how far from a corner the two squares stay uniform (a charuco marker's edge
 /// may be closer than the next corner).
@@ -49,17 +36,49 @@ void fillFromGrid(const PatternSpec& spec, PatternObservation& observation) {
   for (size_t k = 0; k < model.size(); ++k) observation.point_ids[k] = static_cast<int>(k);
 }
 
+/// Mean grey level inside the grid cell whose corners are grid points k, k + 1, k + cols + 1,
+/// k + cols (a 3 × 3 lattice of bilinear samples, clear of the cell's edges).
+double cellGrey(const cv::Mat& grey, cv::Size grid, const std::vector<cv::Point2f>& corners, size_t k) {
+  const cv::Point2f a = corners[k], b = corners[k + 1], c = corners[k + static_cast<size_t>(grid.width) + 1],
+                    d = corners[k + static_cast<size_t>(grid.width)];
+  double sum = 0.0;
+  int n = 0;
+  for (const float s : {0.3f, 0.5f, 0.7f}) {
+    for (const float t : {0.3f, 0.5f, 0.7f}) {
+      const cv::Point2f p = (1 - s) * (1 - t) * a + s * (1 - t) * b + s * t * c + (1 - s) * t * d;
+      cv::Mat pixel;
+      cv::getRectSubPix(grey, {1, 1}, p, pixel, CV_32F);
+      sum += pixel.at<float>(0, 0);
+      ++n;
+    }
+  }
+  return sum / n;
+}
+
 PatternObservation detectChessboard(const cv::Mat& grey, const PatternSpec& spec,
                                     const PatternDetectorParams& params) {
   PatternObservation observation;
   const cv::Size grid = patternGridSize(spec);
-  const int flags = cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE;
-  if (!cv::findChessboardCorners(grey, grid, observation.image_points, flags)) {
+  const ChessboardDetector which = params.chessboard_detector;
+  bool found = false;
+  if (which != ChessboardDetector::sector_based) {
+    const int flags = cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE;
+    found = cv::findChessboardCorners(grey, grid, observation.image_points, flags);
+  }
+  if (!found && which != ChessboardDetector::classic) {
+    // Exhaustive: the views the classic detector misses are the hard ones.
+    const int flags = cv::CALIB_CB_NORMALIZE_IMAGE | cv::CALIB_CB_EXHAUSTIVE | cv::CALIB_CB_ACCURACY;
+    found = cv::findChessboardCornersSB(grey, grid, observation.image_points, flags);
+    if (found) {
+      observation.image_points = chessboardCornersInClassicOrder(grey, grid, std::move(observation.image_points));
+    }
+  }
+  if (!found) {
     observation.reason = "no chessboard of " + sizeText(grid) + " inner corners found";
     observation.image_points.clear();
     return observation;
   }
-  const double spacing = smallestSpacing(observation.image_points, grid);
+  const double spacing = smallestGridSpacing(observation.image_points, grid);
   refineCorners(grey, spacing, spacing, params, observation.image_points);
   observation.found = true;
   fillFromGrid(spec, observation);
@@ -119,6 +138,33 @@ PatternObservation detectCharuco(const cv::Mat& grey, const PatternSpec& spec,
 }
 
 }  // namespace
+
+std::vector<cv::Point2f> chessboardCornersInClassicOrder(const cv::Mat& grey, cv::Size grid,
+                                                         std::vector<cv::Point2f> corners) {
+  const int w = grid.width, h = grid.height;
+  auto at = [&](const std::vector<cv::Point2f>& p, int col, int row) { return p[static_cast<size_t>(row * w + col)]; };
+  // The orientation of the grid in the image: first row's direction × first column's.
+  auto clockwise = [&](const std::vector<cv::Point2f>& p) {
+    const cv::Point2f along = at(p, w - 1, 0) - at(p, 0, 0), down = at(p, 0, h - 1) - at(p, 0, 0);
+    return along.x * down.y - along.y * down.x > 0.0f;
+  };
+  if (!clockwise(corners)) {  // mirrored: reverse the order within each row
+    for (int r = 0; r < h; ++r) {
+      std::reverse(corners.begin() + r * w, corners.begin() + (r + 1) * w);
+    }
+  }
+  // The two clockwise orders are this one and its 180° turn (the whole list reversed).
+  std::vector<cv::Point2f> turned(corners.rbegin(), corners.rend());
+  bool keep;
+  if ((w + h) % 2 == 1) {
+    // The first inner square is black in OpenCV's layout; the turned order's first square
+    // is the last one, white when cols + rows is odd.
+    keep = cellGrey(grey, grid, corners, 0) <= cellGrey(grey, grid, turned, 0);
+  } else {
+    keep = at(corners, 0, h - 1).y >= at(corners, 0, 0).y;
+  }
+  return keep ? corners : turned;
+}
 
 PatternObservation detectPattern(const cv::Mat& grey, const PatternSpec& spec,
                                  const PatternDetectorParams& params) {

@@ -18,19 +18,33 @@ PinholeCamera referenceSyntheticCamera() {
 
 namespace {
 
-/// True when the whole board outline (its edges sampled, as distortion bends them) is in
-/// front of the camera and inside the image by margin_px.
-bool boardInImage(const std::vector<cv::Point3f>& outline, const PinholeCamera& camera,
-                  const vpHomogeneousMatrix& cTo, double margin_px) {
+/// True when every point of the outline (the board's edges sampled, as distortion bends
+/// them) is in front of the camera and inside the image.
+bool outlineInImage(const std::vector<cv::Point3f>& outline, const PinholeCamera& camera,
+                    const vpHomogeneousMatrix& cTo) {
   for (const cv::Point3f& p : outline) {
     const vpColVector pc = cTo * vpColVector(std::vector<double>{p.x, p.y, p.z, 1.0});
     if (pc[2] <= 1e-3) return false;
   }
   const double W = camera.image_size.width, H = camera.image_size.height;
   for (const cv::Point2d& px : camera.project(outline, cTo)) {
-    if (px.x < margin_px || px.y < margin_px || px.x > W - 1 - margin_px || px.y > H - 1 - margin_px) return false;
+    if (px.x < 0.0 || px.y < 0.0 || px.x > W - 1 || px.y > H - 1) return false;
   }
   return true;
+}
+
+/// The edges of rectangle r sampled at steps + 1 points each, on the plane z = 0.
+std::vector<cv::Point3f> sampledOutline(const cv::Rect2d& r, int steps) {
+  std::vector<cv::Point3f> outline;
+  for (int i = 0; i <= steps; ++i) {
+    const double a = static_cast<double>(i) / steps;
+    const auto x = static_cast<float>(r.x + a * r.width), y = static_cast<float>(r.y + a * r.height);
+    outline.insert(outline.end(), {{x, static_cast<float>(r.y), 0.f},
+                                   {x, static_cast<float>(r.y + r.height), 0.f},
+                                   {static_cast<float>(r.x), y, 0.f},
+                                   {static_cast<float>(r.x + r.width), y, 0.f}});
+  }
+  return outline;
 }
 
 }  // namespace
@@ -38,15 +52,16 @@ bool boardInImage(const std::vector<cv::Point3f>& outline, const PinholeCamera& 
 std::vector<vpHomogeneousMatrix> sampleTargetPoses(const PatternSpec& spec, const PinholeCamera& camera, int n,
                                                    std::mt19937_64& rng, const TargetPoseSamplingParams& params) {
   const cv::Rect2d e = patternExtent(spec);
-  std::vector<cv::Point3f> outline;
-  constexpr int kSteps = 8;
-  for (int i = 0; i <= kSteps; ++i) {
-    const double a = static_cast<double>(i) / kSteps;
-    const auto x = static_cast<float>(e.x + a * e.width), y = static_cast<float>(e.y + a * e.height);
-    outline.insert(outline.end(), {{x, static_cast<float>(e.y), 0.f},
-                                   {x, static_cast<float>(e.y + e.height), 0.f},
-                                   {static_cast<float>(e.x), y, 0.f},
-                                   {static_cast<float>(e.x + e.width), y, 0.f}});
+  const double m = params.margin_squares * spec.square_m;
+  const std::vector<cv::Point3f> outline = sampledOutline({e.x - m, e.y - m, e.width + 2 * m, e.height + 2 * m}, 8);
+  // The corners of every square of the extent (the pattern's spacing), for the size check.
+  const cv::Size nodes(static_cast<int>(std::lround(e.width / spec.square_m)) + 1,
+                       static_cast<int>(std::lround(e.height / spec.square_m)) + 1);
+  std::vector<cv::Point3f> square_corners;
+  for (int r = 0; r < nodes.height; ++r) {
+    for (int c = 0; c < nodes.width; ++c) {
+      square_corners.emplace_back(static_cast<float>(e.x + c * spec.square_m), static_cast<float>(e.y + r * spec.square_m), 0.f);
+    }
   }
   const vpColVector centre(std::vector<double>{e.x + 0.5 * e.width, e.y + 0.5 * e.height, 0.0});
   const double W = camera.image_size.width, H = camera.image_size.height;
@@ -64,6 +79,7 @@ std::vector<vpHomogeneousMatrix> sampleTargetPoses(const PatternSpec& spec, cons
                                  vpRotationMatrix(vpThetaUVector(tilt * std::cos(phi), tilt * std::sin(phi), 0));
       const double u = (0.5 + params.centre_spread * (unit(rng) - 0.5)) * (W - 1);
       const double w = (0.5 + params.centre_spread * (unit(rng) - 0.5)) * (H - 1);
+      const double factor = uniform(params.min_distance_factor, params.max_distance_factor);
       const vpColVector ray(std::vector<double>{(u - camera.K(0, 2)) / camera.K(0, 0),
                                                 (w - camera.K(1, 2)) / camera.K(1, 1), 1.0});
       auto at = [&](double z) {
@@ -72,13 +88,14 @@ std::vector<vpHomogeneousMatrix> sampleTargetPoses(const PatternSpec& spec, cons
       };
       // The nearest distance at which the board fits, by bisection (it fits from there on).
       double far = 20.0 * camera.K(0, 0) * e.width / W, near = 0.0;
-      if (!boardInImage(outline, camera, at(far), params.margin_px)) continue;
+      if (!outlineInImage(outline, camera, at(far))) continue;
       for (int it = 0; it < 40; ++it) {
         const double mid = 0.5 * (near + far);
-        (boardInImage(outline, camera, at(mid), params.margin_px) ? far : near) = mid;
+        (outlineInImage(outline, camera, at(mid)) ? far : near) = mid;
       }
-      const vpHomogeneousMatrix cTo = at(far * uniform(params.min_distance_factor, params.max_distance_factor));
-      if (!boardInImage(outline, camera, cTo, params.margin_px)) continue;
+      const vpHomogeneousMatrix cTo = at(far * factor);
+      if (!outlineInImage(outline, camera, cTo)) continue;
+      if (smallestGridSpacing(camera.project(square_corners, cTo), nodes) < params.min_square_px) continue;
       poses.push_back(cTo);
       placed = true;
     }

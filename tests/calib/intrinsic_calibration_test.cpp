@@ -1,8 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <map>
 #include <random>
 #include <tuple>
 
@@ -12,105 +12,74 @@
 namespace airground::calib {
 namespace {
 
-/// The set: 20 chessboard views rendered through the dataset renderer with 0.3 px
-/// of corner noise, detected like real images, and both models' calibrations of them.
-struct CalibratedSet {
-  SyntheticIntrinsics truth;
-  std::vector<CalibrationView> views;
-  Result<IntrinsicCalibration> visp = makeError("not run");
-  Result<IntrinsicCalibration> opencv = makeError("not run");
-
-  explicit CalibratedSet(std::uint64_t seed) {
-    std::mt19937_64 rng(seed);
-    truth = makeSyntheticIntrinsics(SyntheticIntrinsicsParams{}, rng).value();
-    for (size_t v = 0; v < truth.images.size(); ++v) {
-      CalibrationView view{"view" + std::to_string(v), detectPattern(truth.images[v], truth.pattern)};
-      if (view.observation.found) views.push_back(view);
-    }
-    visp = calibrateIntrinsics(CameraModelKind::visp, views, truth.camera.image_size);
-    opencv = calibrateIntrinsics(CameraModelKind::opencv, views, truth.camera.image_size);
-    // The measured figures, for the record (the tests below assert the bounds).
-    for (const Result<IntrinsicCalibration>* r : {&visp, &opencv}) {
-      if (!r->ok()) continue;
-      const cv::Matx33d& K = (*r)->camera.K;
-      const cv::Matx33d& T = truth.camera.K;
-      std::printf("seed %llu %-6s views %zu: fx %+.4f %%, fy %+.4f %%, principal point %.3f px, global RMS %.4f px\n",
-                  static_cast<unsigned long long>(seed), cameraModelKindName((*r)->model).c_str(), views.size(),
-                  100.0 * (K(0, 0) / T(0, 0) - 1.0), 100.0 * (K(1, 1) / T(1, 1) - 1.0),
-                  std::hypot(K(0, 2) - T(0, 2), K(1, 2) - T(1, 2)), (*r)->rms_px);
-    }
-  }
-  const Result<IntrinsicCalibration>& of(CameraModelKind model) const {
-    return model == CameraModelKind::visp ? visp : opencv;
-  }
-};
-
 constexpr double kCornerNoisePx = 0.3;  // SyntheticIntrinsicsParams' default, the figure
 
-/// One set per seed, made once (ViSP's calibration of 20 × 374 points takes seconds).
-const CalibratedSet& calibratedSet(std::uint64_t seed) {
-  static std::map<std::uint64_t, CalibratedSet> sets;
-  auto it = sets.find(seed);
-  if (it == sets.end()) it = sets.emplace(seed, CalibratedSet(seed)).first;
-  return it->second;
-}
+using AccuracyCase = std::tuple<std::uint64_t, CameraModelKind>;
 
-/// Each (seed, model) on its own: the acceptance holds for every seed, not on average.
-class IntrinsicAccuracy : public ::testing::TestWithParam<std::tuple<std::uint64_t, CameraModelKind>> {
-protected:
-  const CalibratedSet& set() const { return calibratedSet(std::get<0>(GetParam())); }
-  const IntrinsicCalibration& result() const {
-    const auto& r = set().of(std::get<1>(GetParam()));
-    EXPECT_TRUE(r.ok()) << (r.ok() ? "" : r.error().message);
-    return *r;
+/// The acceptance, for each seed and model on its own (it holds for every seed, not
+/// on average): 20 chessboard views rendered through the dataset renderer with 0.3 px of
+/// corner noise, detected like real images and calibrated once; one test checks every
+/// figure of that calibration, each with its own expectation naming the figure (a test
+/// per figure would render and calibrate the same set once per figure, one process each).
+class IntrinsicAccuracy : public ::testing::TestWithParam<AccuracyCase> {};
+
+TEST_P(IntrinsicAccuracy, MeetsEveryFigure) {
+  const auto [seed, model] = GetParam();
+  std::mt19937_64 rng(seed);
+  auto truth = makeSyntheticIntrinsics(SyntheticIntrinsicsParams{}, rng);
+  ASSERT_TRUE(truth.ok()) << truth.error().message;
+  std::vector<CalibrationView> views;
+  for (size_t v = 0; v < truth->images.size(); ++v) {
+    CalibrationView view{"view" + std::to_string(v), detectPattern(truth->images[v], truth->pattern)};
+    EXPECT_TRUE(view.observation.found) << "figure: every view detected; view " << v << ": " << view.observation.reason;
+    if (view.observation.found) views.push_back(view);
   }
-};
+  EXPECT_EQ(views.size(), 20u) << "figure: all 20 of the 20 synthetic views detected";
 
-// findChessboardCorners misses 1 or 2 of the 20 views on seeds 3, 4, 5 (strongly tilted boards
-// with small far squares); the bounds below hold on the 18 it finds. Open: a fallback to
-// findChessboardCornersSB in the detector.
-TEST_P(IntrinsicAccuracy, FindsThePatternInAtLeastEighteenOfTheTwentyViews) {
-  EXPECT_GE(set().views.size(), 18u);
-}
+  const auto result = calibrateIntrinsics(model, views, truth->camera.image_size);
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  const cv::Matx33d& K = result->camera.K;
+  const cv::Matx33d& T = truth->camera.K;
+  // The measured figures, for the record (the expectations below assert the bounds).
+  std::printf("seed %llu %-6s views %zu: fx %+.4f %%, fy %+.4f %%, principal point %.3f px, global RMS %.4f px\n",
+              static_cast<unsigned long long>(seed), cameraModelKindName(model).c_str(), views.size(),
+              100.0 * (K(0, 0) / T(0, 0) - 1.0), 100.0 * (K(1, 1) / T(1, 1) - 1.0),
+              std::hypot(K(0, 2) - T(0, 2), K(1, 2) - T(1, 2)), result->rms_px);
 
-TEST_P(IntrinsicAccuracy, FocalLengthsWithinTwoTenthsOfAPercent) {
-  const cv::Matx33d& K = result().camera.K;
-  const cv::Matx33d& T = set().truth.camera.K;
-  EXPECT_LE(std::abs(K(0, 0) / T(0, 0) - 1.0), 0.002) << "fx " << K(0, 0) << " truth " << T(0, 0);
-  EXPECT_LE(std::abs(K(1, 1) / T(1, 1) - 1.0), 0.002) << "fy " << K(1, 1) << " truth " << T(1, 1);
-}
-
-TEST_P(IntrinsicAccuracy, PrincipalPointWithinOnePixel) {
-  const cv::Matx33d& K = result().camera.K;
-  const cv::Matx33d& T = set().truth.camera.K;
+  EXPECT_LE(std::abs(K(0, 0) / T(0, 0) - 1.0), 0.002)
+      << "figure: focal length within 0.2%: fx " << K(0, 0) << ", truth " << T(0, 0);
+  EXPECT_LE(std::abs(K(1, 1) / T(1, 1) - 1.0), 0.002)
+      << "figure: focal length within 0.2%: fy " << K(1, 1) << ", truth " << T(1, 1);
   EXPECT_LE(std::hypot(K(0, 2) - T(0, 2), K(1, 2) - T(1, 2)), 1.0)
-      << "(" << K(0, 2) << ", " << K(1, 2) << ") truth (" << T(0, 2) << ", " << T(1, 2) << ")";
-}
-
-TEST_P(IntrinsicAccuracy, GlobalRmsWithinTwentyPercentOfTheInjectedNoise) {
+      << "figure: principal point within 1 px: (" << K(0, 2) << ", " << K(1, 2) << "), truth (" << T(0, 2) << ", "
+      << T(1, 2) << ")";
   // σ per axis: the expected RMS of a 2-D residual is σ·√2.
-  const double expected = kCornerNoisePx * std::sqrt(2.0);
-  EXPECT_NEAR(result().rms_px, expected, 0.2 * expected);
-}
+  const double expected_rms = kCornerNoisePx * std::sqrt(2.0);
+  EXPECT_NEAR(result->rms_px, expected_rms, 0.2 * expected_rms)
+      << "figure: global RMS within 20% of the injected noise (σ·√2 = " << expected_rms << " px)";
 
-// The reported deviations are honest: 40 comparisons (5 seeds, 2 models, 4 parameters), so
-// the bound is 4σ rather than 3σ (which a correct estimator misses once in 370 draws).
-TEST_P(IntrinsicAccuracy, FocalAndPrincipalPointErrorsWithinFourReportedStdDeviations) {
-  const IntrinsicCalibration& r = result();
-  const cv::Matx33d& K = r.camera.K;
-  const cv::Matx33d& T = set().truth.camera.K;
-  const double truth[] = {T(0, 0), T(1, 1), T(0, 2), T(1, 2)};
-  const double estimate[] = {K(0, 0), K(1, 1), K(0, 2), K(1, 2)};
-  for (int i = 0; i < 4; ++i) {
-    const ParameterDeviation& p = r.parameters[static_cast<size_t>(i)];
-    EXPECT_GT(p.std_dev, 0.0) << p.name;
-    EXPECT_LT(std::abs(estimate[i] - truth[i]), 4.0 * p.std_dev) << p.name;
+  // The reported deviations are honest: 40 comparisons (5 seeds, 2 models, 4 parameters), so
+  // the bound is 4σ rather than 3σ (which a correct estimator misses once in 370 draws).
+  const double truths[] = {T(0, 0), T(1, 1), T(0, 2), T(1, 2)};
+  const double estimates[] = {K(0, 0), K(1, 1), K(0, 2), K(1, 2)};
+  for (size_t i = 0; i < 4; ++i) {
+    const ParameterDeviation& p = result->parameters[i];
+    EXPECT_GT(p.std_dev, 0.0) << "figure: reported standard deviation of " << p.name << " is positive";
+    EXPECT_LT(std::abs(estimates[i] - truths[i]), 4.0 * p.std_dev)
+        << "figure: " << p.name << " error within 4 reported standard deviations (" << p.std_dev << ")";
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(FiveSeedsBothModels, IntrinsicAccuracy,
-                         ::testing::Combine(::testing::Values(1u, 2u, 3u, 4u, 5u),
-                                            ::testing::Values(CameraModelKind::visp, CameraModelKind::opencv)));
+std::string accuracyCaseName(const ::testing::TestParamInfo<AccuracyCase>& info) {
+  std::string model = cameraModelKindName(std::get<1>(info.param));
+  model[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(model[0])));
+  return "Seed" + std::to_string(std::get<0>(info.param)) + model + "Model";
+}
+
+INSTANTIATE_TEST_SUITE_P(, IntrinsicAccuracy,
+                         ::testing::Combine(::testing::Values<std::uint64_t>(1, 2, 3, 4, 5),
+                                            ::testing::Values(CameraModelKind::visp, CameraModelKind::opencv)),
+                         accuracyCaseName);
 
 /// A small set for the behaviours that do not need the accuracy set.
 const std::vector<CalibrationView>& smallSet() {

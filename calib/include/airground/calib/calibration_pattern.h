@@ -12,6 +12,8 @@
 //               side `marker_m` from dictionary `dictionary`; (cols-1) × (rows-1) inner
 //               corners; origin at the board's top-left outer corner (as cv::aruco).
 
+#include <algorithm>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -55,5 +57,20 @@ std::vector<cv::Point3f> patternPoints(const PatternSpec& spec);
 
 /// The board's outer extent in O (x0, y0, width, height), the area a camera must see.
 cv::Rect2d patternExtent(const PatternSpec& spec);
+
+/// Smallest distance between row or column neighbours of image points laid out as a grid
+/// (grid.width × grid.height, row-major), pixels.
+template <class Point>
+double smallestGridSpacing(const std::vector<Point>& points, cv::Size grid) {
+  double smallest = std::numeric_limits<double>::infinity();
+  auto at = [&](int r, int c) { return points[static_cast<size_t>(r * grid.width + c)]; };
+  for (int r = 0; r < grid.height; ++r) {
+    for (int c = 0; c < grid.width; ++c) {
+      if (c + 1 < grid.width) smallest = std::min(smallest, static_cast<double>(cv::norm(at(r, c) - at(r, c + 1))));
+      if (r + 1 < grid.height) smallest = std::min(smallest, static_cast<double>(cv::norm(at(r, c) - at(r + 1, c))));
+    }
+  }
+  return smallest;
+}
 
 }  // namespace airground::calib

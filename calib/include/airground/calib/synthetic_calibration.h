@@ -33,11 +33,20 @@ struct TargetPoseSamplingParams {
   /// board is in the image (1: as close as it can be).
   double min_distance_factor = 1.0;
   double max_distance_factor = 1.0;
-  double margin_px = 12.0;       ///< the whole board stays this far inside the image
-  int max_attempts = 2000;       ///< draws per view before giving up
+  /// The board's outer extent grown by this many squares (the paper around the squares, as
+  /// a user keeps it in view) stays inside the image.
+  double margin_squares = 1.0;
+  /// Every square of the board is at least this many pixels on each side in the image. A
+  /// board tilted by 45° as close as it fits shows its far squares at 7–10 px, where
+  /// OpenCV's classic detector loses them: to split the diagonally touching black squares
+  /// it dilates the binarised image, which erases squares that small. A careful user keeps
+  /// the far squares resolvable (moves the board away or tilts it less); so do we.
+  double min_square_px = 10.0;
+  int max_attempts = 2000;       ///< draws per view before giving up (rejected draws are redrawn)
 };
 
-/// n poses cTo from which the whole target is seen inside the image; random, seeded.
+/// n poses cTo from which the whole target, its margin and its smallest square are seen as
+/// params ask; random, deterministic for a seed (a rejected draw is drawn again from rng).
 /// Returns fewer than n only if a view could not be placed within max_attempts.
 std::vector<vpHomogeneousMatrix> sampleTargetPoses(const PatternSpec& spec, const PinholeCamera& camera, int n,
                                                    std::mt19937_64& rng,
