@@ -25,7 +25,7 @@ add_library(airground_mission
 target_include_directories(airground_mission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(airground_mission
   PUBLIC airground_core airground_control airground_perception airground_datasets Eigen3::Eigen
-  PRIVATE yaml-cpp nlohmann_json::nlohmann_json airground_warnings)
+  PRIVATE airground_calib yaml-cpp nlohmann_json::nlohmann_json airground_warnings)
 
 # The `airground mission`, `airground bench mission` and `airground bench allocation`
 # subcommands; the default world is built in, so the program needs no file beside it.

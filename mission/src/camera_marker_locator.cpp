@@ -17,28 +17,38 @@ vpCameraParameters cameraParameters(const CameraSpec& c) {
   return cam;
 }
 
+BelievedCamera believedCamera(const World& world) {
+  BelievedCamera believed;
+  believed.model.intrinsics = cameraParameters(world.camera);
+  believed.model.width = static_cast<unsigned>(world.camera.width);
+  believed.model.height = static_cast<unsigned>(world.camera.height);
+  believed.body_T_camera = world.camera.body_T_camera;
+  if (world.calibration) {
+    if (world.calibration->camera) believed.model = *world.calibration->camera;
+    if (world.calibration->body_T_camera) believed.body_T_camera = *world.calibration->body_T_camera;
+  }
+  return believed;
+}
+
 Result<std::unique_ptr<CameraMarkerLocator>> CameraMarkerLocator::create(const World& world,
                                                                          CameraMarkerLocatorParams params) {
   auto dictionary = perception::predefinedDictionary(world.marker_dictionary);
   if (!dictionary) return makeError("world field 'marker_dictionary': " + dictionary.error().message);
   if (!(params.min_altitude_m > 0.0) || !(params.altitude_update_fraction >= 0.0))
     return makeError("camera marker locator: min_altitude_m must be > 0 and altitude_update_fraction >= 0");
+  const BelievedCamera believed = believedCamera(world);
   perception::RobustMarkerDetectorParams p;
   p.dictionary = *dictionary;
   p.marker_side_m = world.markers.front().size;
-  p.focal_px = 0.5 * (world.camera.px + world.camera.py);
+  p.focal_px = 0.5 * (believed.model.intrinsics.get_px() + believed.model.intrinsics.get_py());
   // Checked at the camera's height over the floor while covering; from then on z of the
   // paper's a = f·d/z is the height measured at each frame (locate()).
-  p.altitude_m = world.uav.coverage_altitude + world.camera.body_T_camera.translation().z();
+  p.altitude_m = world.uav.coverage_altitude + believed.body_T_camera.translation().z();
   auto detector = perception::RobustMarkerDetector::create(p);
   if (!detector) return makeError("world field 'camera': " + detector.error().message);
-  perception::CameraModel camera;
-  camera.intrinsics = cameraParameters(world.camera);
-  camera.width = static_cast<unsigned>(world.camera.width);
-  camera.height = static_cast<unsigned>(world.camera.height);
   return std::unique_ptr<CameraMarkerLocator>(
-      new CameraMarkerLocator(std::move(p), world.markers.front().margin / world.markers.front().size, camera,
-                              world.camera.body_T_camera, params));
+      new CameraMarkerLocator(std::move(p), world.markers.front().margin / world.markers.front().size, believed.model,
+                              believed.body_T_camera, params));
 }
 
 CameraMarkerLocator::CameraMarkerLocator(perception::RobustMarkerDetectorParams detector_params,

@@ -1,6 +1,7 @@
 #include "airground/mission/world_file.h"
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <optional>
@@ -9,6 +10,10 @@
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
+
+#include "airground/calib/extrinsics_file.h"
+#include "airground/mission/visp_conversions.h"
+#include "airground/perception/camera_file.h"
 
 namespace airground::mission {
 namespace {
@@ -31,6 +36,13 @@ public:
     std::string where = source_;
     if (at.IsDefined() && at.Mark().line >= 0) where += ":" + std::to_string(at.Mark().line + 1);
     throw FieldError{where + ": field '" + path + "' " + problem};
+  }
+
+  /// A path the world file names, relative to the world file's folder unless absolute.
+  std::string resolve(const std::string& path) const {
+    const std::filesystem::path p(path);
+    if (p.is_absolute()) return path;
+    return (std::filesystem::path(source_).parent_path() / p).lexically_normal().string();
   }
 
 private:
@@ -88,6 +100,8 @@ public:
 
   std::string pathOf(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
   bool has(const std::string& key) const { return static_cast<bool>(node_[key]); }
+
+  const Context& context() const { return ctx_; }
 
   YAML::Node get(const std::string& key) {
     read_.insert(key);
@@ -241,6 +255,36 @@ CameraSpec readCamera(MapReader r) {
   return c;
 }
 
+/// The calibration files the UAV believes (intrinsics + distortion in the camera file that
+/// `airground detect --camera` reads, BTC in the extrinsics file of `airground calib
+/// extrinsics`); a file that cannot be read fails naming the field and the file.
+CameraCalibration readCalibration(MapReader r, const CameraSpec& truth) {
+  CameraCalibration c;
+  const Context& ctx = r.context();
+  if (r.has("camera")) {
+    const YAML::Node node = r.get("camera");
+    c.camera_file = scalar<std::string>(ctx, node, r.pathOf("camera"));
+    auto camera = perception::readCameraFile(ctx.resolve(c.camera_file), "", static_cast<unsigned>(truth.width),
+                                             static_cast<unsigned>(truth.height));
+    if (!camera) ctx.fail(node, r.pathOf("camera"), "cannot be used: " + camera.error().message);
+    if (camera->width == 0 || camera->height == 0) {
+      camera->width = static_cast<unsigned>(truth.width);
+      camera->height = static_cast<unsigned>(truth.height);
+    }
+    c.camera = *camera;
+  }
+  if (r.has("extrinsics")) {
+    const YAML::Node node = r.get("extrinsics");
+    c.extrinsics_file = scalar<std::string>(ctx, node, r.pathOf("extrinsics"));
+    auto extrinsics = calib::readExtrinsicsFile(ctx.resolve(c.extrinsics_file));
+    if (!extrinsics) ctx.fail(node, r.pathOf("extrinsics"), "cannot be used: " + extrinsics.error().message);
+    c.body_T_camera = toEigen(extrinsics->bTc);
+  }
+  if (!c.camera && !c.body_T_camera) ctx.fail(YAML::Node(), "calibration", "must name a camera file, an extrinsics file or both");
+  r.finish();
+  return c;
+}
+
 World readWorld(MapReader top) {
   World w;
   w.version = top.read<int>("version");
@@ -256,6 +300,7 @@ World readWorld(MapReader top) {
   w.uav = readUav(top.map("uav"));
   for (auto& g : top.list("ugvs")) w.ugvs.push_back(readUgv(std::move(g)));
   w.camera = readCamera(top.map("camera"));
+  if (top.has("calibration")) w.calibration = readCalibration(top.map("calibration"), w.camera);
   if (auto m = top.optionalMap("motion_capture")) {
     w.motion_capture.rate = m->read<double>("rate", w.motion_capture.rate);
     w.motion_capture.position_noise = m->read<double>("position_noise", w.motion_capture.position_noise);

@@ -8,7 +8,8 @@ add_executable(test_mission
   gcs_report_test.cpp
   mission_runner_test.cpp
   twin_camera_test.cpp
+  world_calibration_test.cpp
 )
-target_link_libraries(test_mission PRIVATE airground_mission GTest::gtest_main airground_warnings)
+target_link_libraries(test_mission PRIVATE airground_mission airground_calib GTest::gtest_main airground_warnings)
 target_compile_definitions(test_mission PRIVATE AIRGROUND_WORLDS_DIR="${PROJECT_SOURCE_DIR}/mission/worlds")
 gtest_discover_tests(test_mission DISCOVERY_MODE PRE_TEST)

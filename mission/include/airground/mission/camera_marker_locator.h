@@ -30,8 +30,9 @@ struct CameraMarkerLocatorParams {
 
 class CameraMarkerLocator final : public MarkerLocator {
 public:
-  /// From what the UAV is told: the calibrated camera and BTC, the dictionary and marker
-  /// side, and its coverage altitude. Fails naming the world field the detector refuses.
+  /// From what the UAV is told: the calibrated camera and BTC (believedCamera), the
+  /// dictionary and marker side, and its coverage altitude. Fails naming the world field
+  /// the detector refuses.
   static Result<std::unique_ptr<CameraMarkerLocator>> create(const World& world,
                                                              CameraMarkerLocatorParams params = {});
 
@@ -58,5 +59,15 @@ private:
 
 /// The world camera's intrinsics as ViSP's camera (with kud/kdu when it has distortion).
 vpCameraParameters cameraParameters(const CameraSpec& camera);
+
+/// The camera the UAV's vision believes in.
+struct BelievedCamera {
+  perception::CameraModel model;    ///< intrinsics and distortion
+  Eigen::Isometry3d body_T_camera;  ///< BTC
+};
+
+/// The world's `calibration` files where it names them (the camera file, the extrinsics
+/// file, each on its own), else the twin's true camera and mounting (`camera`).
+BelievedCamera believedCamera(const World& world);
 
 }  // namespace airground::mission

@@ -5,11 +5,14 @@
 // random draw of the run. Positions are in the inertial frame I (z up, metres, radians).
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+
+#include "airground/perception/camera_model.h"
 
 namespace airground::mission {
 
@@ -80,6 +83,17 @@ struct CameraSpec {
   double exposure = 0.004;   ///< s, for motion blur
 };
 
+/// What the UAV believes about its camera, when it is not the twin's true camera: files
+/// written by `airground calib intrinsics` / `airground calib extrinsics` (world-file
+/// section `calibration`). The twin renders with `camera` (the truth); the UAV's vision
+/// (marker poses, ITM = ITB·BTC·CTM) uses these.
+struct CameraCalibration {
+  std::string camera_file;      ///< as given, relative to the world file; empty: `camera`'s intrinsics
+  std::string extrinsics_file;  ///< as given, relative to the world file; empty: `camera`'s BTC
+  std::optional<perception::CameraModel> camera;   ///< read from camera_file
+  std::optional<Eigen::Isometry3d> body_T_camera;  ///< BTC read from extrinsics_file
+};
+
 struct MotionCaptureSpec {
   double rate = 100.0;              ///< Hz
   double position_noise = 0.001;    ///< m, standard deviation per axis (OptiTrack ~1 mm)
@@ -111,6 +125,7 @@ struct World {
   UavSpec uav;
   std::vector<UgvSpec> ugvs;
   CameraSpec camera;
+  std::optional<CameraCalibration> calibration;
   MotionCaptureSpec motion_capture;
   LidarSpec lidar;
   MissionSpec mission;
