@@ -1,7 +1,9 @@
 # airground_live: the live camera pipeline (frame sources, capture/processing threads,
 # body poses, JSON output, publishing, recording). Sits above perception and datasets.
 add_library(airground_live
+  src/body_pose_buffer.cpp
   src/body_pose_file.cpp
+  src/body_pose_interpolation.cpp
   src/body_pose_source.cpp
   src/detection_display.cpp
   src/endpoint.cpp

@@ -140,10 +140,12 @@ int runLive(const LiveOptions& o, LiveParts parts, std::ostream& out, std::ostre
   };
 
   LivePipeline pipeline(*parts.source, handle, log, o.pipeline);
+  if (poses) pipeline.setStatisticsNote([&] { return describe(poses->counts(), poses->name()); });
   const Status ran = pipeline.run(stop);
   const Status recorded = recorder ? recorder->finish() : okStatus();
   if (publisher) publisher->flush();
   if (pipeline.started()) log(describe(pipeline.totals()));
+  if (poses) log("live: " + describe(poses->counts(), poses->name()));
   if (publisher)
     log("airground live: published " + std::to_string(publisher->sent()) + " lines to " + publisher->endpoint().url() +
         ", " + std::to_string(publisher->dropped()) + " dropped");

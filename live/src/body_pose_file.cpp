@@ -3,20 +3,9 @@
 #include <algorithm>
 #include <fstream>
 
-#include <Eigen/Geometry>
-
-#include "airground/perception/frames.h"
+#include "airground/live/body_pose_interpolation.h"
 
 namespace airground::live {
-
-namespace {
-
-Eigen::Quaterniond eigenRotation(const vpHomogeneousMatrix& T) {
-  const perception::Quaternion q = perception::quaternionOf(T.getRotationMatrix());
-  return Eigen::Quaterniond(q.w, q.x, q.y, q.z);
-}
-
-}  // namespace
 
 Result<BodyPoseFile> BodyPoseFile::read(const std::string& path, double max_extrapolation_s) {
   std::ifstream in(path);
@@ -39,21 +28,9 @@ Result<BodyPoseFile> BodyPoseFile::read(const std::string& path, double max_extr
 }
 
 std::optional<vpHomogeneousMatrix> BodyPoseFile::poseAt(double t) {
-  if (t < poses_.front().t_s - max_extrapolation_s_ || t > poses_.back().t_s + max_extrapolation_s_)
-    return std::nullopt;
-  if (t <= poses_.front().t_s) return poses_.front().iTb;
-  if (t >= poses_.back().t_s) return poses_.back().iTb;
-  const auto after = std::upper_bound(poses_.begin(), poses_.end(), t,
-                                      [](double s, const TimedBodyPose& p) { return s < p.t_s; });
-  const TimedBodyPose& b = *after;
-  const TimedBodyPose& a = *(after - 1);
-  const double w = (t - a.t_s) / (b.t_s - a.t_s);
-  const vpTranslationVector ta = a.iTb.getTranslationVector();
-  const vpTranslationVector tb = b.iTb.getTranslationVector();
-  const Eigen::Quaterniond q = eigenRotation(a.iTb).slerp(w, eigenRotation(b.iTb));
-  return perception::poseOf(vpTranslationVector((1 - w) * ta[0] + w * tb[0], (1 - w) * ta[1] + w * tb[1],
-                                                 (1 - w) * ta[2] + w * tb[2]),
-                            perception::Quaternion{q.w(), q.x(), q.y(), q.z()});
+  BodyPoseLookup found = lookupBodyPose(poses_.begin(), poses_.end(), t, max_extrapolation_s_);
+  counts_.add(found.where);
+  return found.iTb;
 }
 
 }  // namespace airground::live

@@ -39,12 +39,27 @@ Result<TimedBodyPose> parseBodyPoseLine(const std::string& line, const std::stri
   return p;
 }
 
+void BodyPoseCounts::add(PoseLookup where) {
+  switch (where) {
+    case PoseLookup::kFound: ++found; break;
+    case PoseLookup::kNoPose: ++no_pose; break;
+    case PoseLookup::kIntoThePast: ++into_the_past; break;
+    case PoseLookup::kIntoTheFuture: ++into_the_future; break;
+  }
+}
+
+std::string describe(const BodyPoseCounts& c, const std::string& source_name) {
+  return "poses from '" + source_name + "': " + std::to_string(c.found) + " found (" + std::to_string(c.waited) +
+         " after waiting), " + std::to_string(c.into_the_future) + " into the future, " +
+         std::to_string(c.into_the_past) + " into the past, " + std::to_string(c.no_pose) + " before the first pose";
+}
+
 Result<std::unique_ptr<BodyPoseSource>> makeBodyPoseSource(const std::string& spec,
                                                            const BodyPoseParams& params) {
   if (spec.rfind("udp://", 0) == 0) {
     Result<Endpoint> e = parseEndpoint(spec, "argument --pose-source");
     if (!e) return e.error();
-    auto receiver = UdpBodyPoseReceiver::listen(e->host, e->port, params.udp_max_age_s);
+    auto receiver = UdpBodyPoseReceiver::listen(e->host, e->port, params);
     if (!receiver) return receiver.error();
     return std::unique_ptr<BodyPoseSource>(std::move(*receiver));
   }

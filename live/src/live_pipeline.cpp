@@ -139,7 +139,7 @@ Status LivePipeline::run(const std::atomic<bool>& stop) {
       }
     }
     if (params_.stats_period_s > 0.0 && Clock::now() >= next_report) {
-      log_(describe(stats_.takeWindow()));
+      log_(describe(stats_.takeWindow()) + (note_ ? "; " + note_() : std::string()));
       next_report += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(params_.stats_period_s));
     }
     // On stop the capture thread closes the queue; the frames already waiting are still

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <chrono>
 #include <cerrno>
 #include <cstring>
 #include <sstream>
@@ -15,7 +16,7 @@
 namespace airground::live {
 
 Result<std::unique_ptr<UdpBodyPoseReceiver>> UdpBodyPoseReceiver::listen(const std::string& host, int port,
-                                                                         double max_age_s) {
+                                                                         const BodyPoseParams& params) {
   Endpoint e{Endpoint::Protocol::kUdp, host, port};
   Result<SocketAddress> addr = resolve(e, true);
   if (!addr) return makeError("argument --pose-source: " + addr.error().message);
@@ -32,11 +33,15 @@ Result<std::unique_ptr<UdpBodyPoseReceiver>> UdpBodyPoseReceiver::listen(const s
   const int actual = bound.ss_family == AF_INET6 ? ntohs(reinterpret_cast<sockaddr_in6*>(&bound)->sin6_port)
                                                  : ntohs(reinterpret_cast<sockaddr_in*>(&bound)->sin_port);
   e.port = actual;
-  return std::unique_ptr<UdpBodyPoseReceiver>(new UdpBodyPoseReceiver(fd, actual, e.url(), max_age_s));
+  return std::unique_ptr<UdpBodyPoseReceiver>(new UdpBodyPoseReceiver(fd, actual, e.url(), params));
 }
 
-UdpBodyPoseReceiver::UdpBodyPoseReceiver(int fd, int port, std::string name, double max_age_s)
-    : fd_(fd), port_(port), name_(std::move(name)), max_age_s_(max_age_s) {
+UdpBodyPoseReceiver::UdpBodyPoseReceiver(int fd, int port, std::string name, const BodyPoseParams& params)
+    : fd_(fd),
+      port_(port),
+      name_(std::move(name)),
+      max_wait_s_(params.udp_max_wait_s),
+      buffer_(params.udp_buffer_poses) {
   thread_ = std::thread([this] { receive(); });
 }
 
@@ -63,19 +68,38 @@ void UdpBodyPoseReceiver::receive() {
         continue;
       }
       std::lock_guard<std::mutex> lock(mutex_);
-      latest_ = std::move(*pose);
-      latest_arrival_ = std::chrono::steady_clock::now();
+      if (!buffer_.insert(std::move(*pose))) {
+        ++rejected_;
+        continue;
+      }
       ++received_;
+      wait_timed_out_ = false;
+      arrived_.notify_all();
     }
   }
 }
 
-std::optional<vpHomogeneousMatrix> UdpBodyPoseReceiver::poseAt(double /*stamp_s*/) {
+std::optional<vpHomogeneousMatrix> UdpBodyPoseReceiver::poseAt(double stamp_s) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  BodyPoseLookup found = buffer_.at(stamp_s);
+  if (found.where == PoseLookup::kIntoTheFuture && !wait_timed_out_ && max_wait_s_ > 0.0) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                                  std::chrono::duration<double>(max_wait_s_));
+    const bool bracketed = arrived_.wait_until(lock, deadline, [&] { return *buffer_.newestStamp() >= stamp_s; });
+    if (bracketed) {
+      found = buffer_.at(stamp_s);
+      ++counts_.waited;
+    } else {
+      wait_timed_out_ = true;
+    }
+  }
+  counts_.add(found.where);
+  return found.iTb;
+}
+
+BodyPoseCounts UdpBodyPoseReceiver::counts() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!latest_) return std::nullopt;
-  const double age = std::chrono::duration<double>(std::chrono::steady_clock::now() - latest_arrival_).count();
-  if (age > max_age_s_) return std::nullopt;
-  return latest_->iTb;
+  return counts_;
 }
 
 }  // namespace airground::live

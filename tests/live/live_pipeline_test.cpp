@@ -266,5 +266,22 @@ TEST(FrameQueue, HandsOutWaitingFramesAfterClose) {
   EXPECT_TRUE(queue.drained());
 }
 
+TEST(LivePipeline, PeriodicStatisticsLineCarriesTheNote) {
+  ScriptedFrameSource source;
+  source.frames = 3;
+  source.live = false;
+  LivePipelineParams params = fastParams();
+  params.stats_period_s = 1e-9;  // a line after every frame
+  std::vector<std::string> log;
+  std::atomic<bool> stop{false};
+  LivePipeline pipeline(source, [](const Frame&) -> Result<double> { return 0.001; },
+                        [&](const std::string& line) { log.push_back(line); }, params);
+  pipeline.setStatisticsNote([] { return "poses from 'x': 3 found"; });
+  ASSERT_TRUE(pipeline.run(stop));
+  ASSERT_FALSE(log.empty());
+  EXPECT_NE(log.front().find(" fps in, "), std::string::npos) << log.front();
+  EXPECT_NE(log.front().find("; poses from 'x': 3 found"), std::string::npos) << log.front();
+}
+
 }  // namespace
 }  // namespace airground::live

@@ -16,6 +16,7 @@ public:
   static Result<BodyPoseFile> read(const std::string& path, double max_extrapolation_s);
 
   std::optional<vpHomogeneousMatrix> poseAt(double stamp_s) override;
+  BodyPoseCounts counts() const override { return counts_; }
   std::string name() const override { return path_; }
   std::size_t size() const { return poses_.size(); }
 
@@ -23,6 +24,7 @@ private:
   std::string path_;
   std::vector<TimedBodyPose> poses_;
   double max_extrapolation_s_ = 0.0;
+  BodyPoseCounts counts_;
 };
 
 }  // namespace airground::live

@@ -10,6 +10,7 @@
 // as a Hamilton unit quaternion, scalar first. Lines starting with '#' and a header line
 // starting with "t," are ignored.
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -29,20 +30,50 @@ struct TimedBodyPose {
 /// ("poses.csv:12").
 Result<TimedBodyPose> parseBodyPoseLine(const std::string& line, const std::string& where);
 
+/// Where a frame's time stamp falls against the poses a source holds, named as tf2 names
+/// its lookup errors ("extrapolation into the future / past").
+enum class PoseLookup {
+  kFound,         ///< bracketed by two poses (or within a file's hold of its first or last)
+  kNoPose,        ///< no pose received yet
+  kIntoThePast,   ///< older than the oldest pose held: it has left the buffer, or never was in it
+  kIntoTheFuture  ///< newer than the newest pose (for UDP, still so after the bounded wait)
+};
+
+/// How the frames' pose look-ups went, for the statistics.
+struct BodyPoseCounts {
+  std::uint64_t found = 0;
+  std::uint64_t waited = 0;  ///< of the found, those that waited for a newer UDP pose
+  std::uint64_t no_pose = 0;
+  std::uint64_t into_the_past = 0;
+  std::uint64_t into_the_future = 0;
+  void add(PoseLookup where);
+};
+
+/// "poses from 'udp://0.0.0.0:5601': 1790 found (12 after waiting), 3 into the future,
+/// 0 into the past, 5 before the first pose"
+std::string describe(const BodyPoseCounts& c, const std::string& source_name);
+
 class BodyPoseSource {
 public:
   virtual ~BodyPoseSource() = default;
   /// ITB at the frame time stamp_s (SourceFrame::stamp_s), or nothing when no pose is
-  /// known for that time. Called from the processing thread.
+  /// known for that time; either way counted in counts(). Called from the processing thread.
   virtual std::optional<vpHomogeneousMatrix> poseAt(double stamp_s) = 0;
+  virtual BodyPoseCounts counts() const = 0;
   virtual std::string name() const = 0;
 };
 
 struct BodyPoseParams {
-  /// A pose file answers for times at most this far outside its first and last sample (s).
+  /// A pose file answers for times at most this far outside its first and last sample (s),
+  /// with that sample unchanged.
   double file_max_extrapolation_s = 0.05;
-  /// A UDP pose older than this (seconds since it was received) is not used.
-  double udp_max_age_s = 0.2;
+  /// Poses the UDP receiver keeps, newest first (2 s of a 240 Hz motion-capture stream):
+  /// frames older than the oldest are "into the past".
+  std::size_t udp_buffer_poses = 512;
+  /// Longest wait (s) of a frame newer than the newest UDP pose for the pose that brackets
+  /// it, as tf2's lookupTransform timeout; then the frame gets no pose ("into the
+  /// future"). Never extrapolated, never the stale newest pose.
+  double udp_max_wait_s = 0.05;
 };
 
 /// "udp://HOST:PORT" listens for datagrams on that address; anything else is a pose file.

@@ -58,6 +58,10 @@ public:
   /// until then still count.
   Status run(const std::atomic<bool>& stop);
 
+  /// Text appended, after "; ", to each periodic statistics line (e.g. how the frames'
+  /// body poses were found so far); called on run()'s thread.
+  void setStatisticsNote(std::function<std::string()> note) { note_ = std::move(note); }
+
   LiveTotals totals() const { return stats_.totals(); }
   /// True once the source opened: there is a run to summarise.
   bool started() const { return started_; }
@@ -71,6 +75,7 @@ private:
   FrameSource& source_;
   FrameHandler handler_;
   Log log_;
+  std::function<std::string()> note_;
   LivePipelineParams params_;
   LiveStatistics stats_;
   FrameQueue queue_;
