@@ -10,6 +10,7 @@ add_library(airground_live
   src/frame_queue.cpp
   src/frame_recorder.cpp
   src/frame_source.cpp
+  src/frame_stamp.cpp
   src/image_sequence_source.cpp
   src/latency_histogram.cpp
   src/live_pipeline.cpp

@@ -144,7 +144,10 @@ int runLive(const LiveOptions& o, LiveParts parts, std::ostream& out, std::ostre
   const Status ran = pipeline.run(stop);
   const Status recorded = recorder ? recorder->finish() : okStatus();
   if (publisher) publisher->flush();
-  if (pipeline.started()) log(describe(pipeline.totals()));
+  if (pipeline.started()) {
+    log(describe(pipeline.totals()));
+    log("live: " + parts.source->describeStamps());
+  }
   if (poses) log("live: " + describe(poses->counts(), poses->name()));
   if (publisher)
     log("airground live: published " + std::to_string(publisher->sent()) + " lines to " + publisher->endpoint().url() +

@@ -101,8 +101,12 @@ void LivePipeline::capture(const std::atomic<bool>& stop) {
     frame.index = index++;
     frame.stamp_s = (*read)->stamp_s;
     frame.image = std::move((*read)->image);
-    frame.captured = Clock::now();
-    frame.captured_unix_s = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    // The latency counts from the frame's stamp: for a camera with driver stamps, the
+    // frame's time in the driver, age_s before read() returned it; else now.
+    frame.captured = Clock::now() - std::chrono::duration_cast<Clock::duration>(
+                                        std::chrono::duration<double>((*read)->age_s));
+    frame.captured_unix_s =
+        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count() - (*read)->age_s;
     stats_.countCaptured();
     if (drops) {
       if (queue_.push(std::move(frame))) stats_.countDropped();

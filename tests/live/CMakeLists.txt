@@ -1,6 +1,7 @@
 add_executable(test_live
   body_pose_test.cpp
   frame_source_test.cpp
+  frame_stamp_test.cpp
   live_pipeline_test.cpp
   live_run_test.cpp
   live_statistics_test.cpp

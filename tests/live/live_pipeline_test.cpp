@@ -266,6 +266,21 @@ TEST(FrameQueue, HandsOutWaitingFramesAfterClose) {
   EXPECT_TRUE(queue.drained());
 }
 
+TEST(LivePipeline, LatencyCountsFromTheFramesStampNotFromWhenTheSourceReturnedIt) {
+  ScriptedFrameSource source;
+  source.frames = 3;
+  source.age_s = 1000.0;  // stamped by the driver long before read() returned it
+  source.live = false;    // waits for room: every frame reaches the handler
+  PipelineRun run;
+  std::vector<double> ages_at_handler;
+  runPipeline(source, fastParams(), run, [&](const Frame& f) -> Result<double> {
+    ages_at_handler.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - f.captured).count());
+    return 0.001;
+  });
+  ASSERT_EQ(ages_at_handler.size(), 3u);
+  for (double age : ages_at_handler) EXPECT_GE(age, 1000.0);
+}
+
 TEST(LivePipeline, PeriodicStatisticsLineCarriesTheNote) {
   ScriptedFrameSource source;
   source.frames = 3;

@@ -113,11 +113,12 @@ TEST(LiveRun, PlacesMarkersInTheInertialFrameWithPosesAndExtrinsics) {
   EXPECT_NEAR(t[1].get<double>(), 2.0, 1e-9);
   EXPECT_NEAR(t[2].get<double>(), 1.0, 1e-9);  // 3 m up, 2 m down
   EXPECT_EQ(j["detections"][0]["fused"]["observations"], 1u);  // id differs per frame
-  // the summary says how each frame's pose was found
+  // the summary says how each frame's pose was found, and where the stamps came from
   EXPECT_NE(err.str().find("live: poses from '" + options.pose_source +
                            "': 3 found (0 after waiting), 0 into the future, 0 into the past, 0 before the first pose"),
             std::string::npos)
       << err.str();
+  EXPECT_NE(err.str().find("live: frame stamps: media time"), std::string::npos);
 }
 
 TEST(LiveRun, RecordKeepsFramesAndJsonLines) {

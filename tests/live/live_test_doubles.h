@@ -31,6 +31,8 @@ public:
   int refused_reopens = 0;
   bool refuse_first_open = false;
   unsigned width = 8, height = 6;
+  /// SourceFrame::age_s of every frame (a camera's frame waiting in the driver's queue).
+  double age_s = 0.0;
 
   int opens = 0;
   int closes = 0;
@@ -61,6 +63,7 @@ public:
     f.image.resize(height, width, 0);
     f.image[0][0] = static_cast<unsigned char>(next_ % 256);
     f.stamp_s = next_ / fps;
+    f.age_s = age_s;
     ++next_;
     return std::optional<SourceFrame>(std::move(f));
   }

@@ -19,9 +19,11 @@ namespace airground::live {
 struct Frame {
   std::int64_t index = 0;  ///< 0-based over the run, counting dropped frames and re-opens
   double stamp_s = 0.0;    ///< the source's time stamp (SourceFrame::stamp_s)
-  /// When the frame left the source (after real-time pacing): the origin of the latency.
+  /// The origin of the latency: the frame's stamp for a camera whose driver stamps its
+  /// buffers (SourceFrame::age_s before it left the source), else when it left the source
+  /// (after real-time pacing).
   std::chrono::steady_clock::time_point captured;
-  double captured_unix_s = 0.0;  ///< the same instant as UNIX time, for the ground station
+  double captured_unix_s = 0.0;  ///< the same instant (the latency origin) as UNIX time
   vpImage<unsigned char> image;
 };
 

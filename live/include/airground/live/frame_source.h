@@ -26,8 +26,13 @@ namespace airground::live {
 struct SourceFrame {
   vpImage<unsigned char> image;  ///< grey, what the detectors see
   /// Time of the frame on the source's own clock, in seconds: the media time in a file or
-  /// sequence (index / fps from 0), UNIX time for a camera.
+  /// sequence (index / fps from 0), UNIX time for a camera (the driver's buffer time stamp
+  /// when it gives one, else the dequeue time).
   double stamp_s = 0.0;
+  /// How long before read() returned it the frame was stamped, seconds (a camera's frame
+  /// waits in the driver's queue); 0 when stamped as it is read. The latency counts from
+  /// the stamp: read time − age_s.
+  double age_s = 0.0;
 };
 
 class FrameSource {
@@ -45,6 +50,8 @@ public:
   virtual bool isLive() const = 0;
   /// The source as the user named it, for messages.
   virtual std::string name() const = 0;
+  /// Where the frames' stamps came from, for the summary ("frame stamps: ...").
+  virtual std::string describeStamps() const { return "frame stamps: media time (index / fps)"; }
 };
 
 /// What the user can tune about sources made from a SOURCE argument.
@@ -56,6 +63,11 @@ struct FrameSourceParams {
   int device_height = 0;
   /// Seconds a V4L2 camera may stay silent before read() reports it stalled.
   int device_stall_timeout_s = 2;
+  /// A V4L2 buffer time stamp more than this many seconds before its dequeue is not taken
+  /// for a CLOCK_MONOTONIC stamp: the frame is stamped with its dequeue time instead. The
+  /// driver's queue holds 4 frames (133 ms at 30 fps); a stamp older than this is a driver
+  /// on another clock.
+  double device_max_stamp_age_s = 1.0;
 };
 
 /// Converts a frame as OpenCV delivers it (BGR, BGRA or grey, 8 bits) to the grey image the
