@@ -1,13 +1,16 @@
 # airground_live: the live camera pipeline (frame sources, capture/processing threads,
 # body poses, JSON output, publishing, recording). Sits above perception and datasets.
 add_library(airground_live
+  src/body_pose_buffer.cpp
   src/body_pose_file.cpp
+  src/body_pose_interpolation.cpp
   src/body_pose_source.cpp
   src/detection_display.cpp
   src/endpoint.cpp
   src/frame_queue.cpp
   src/frame_recorder.cpp
   src/frame_source.cpp
+  src/frame_stamp.cpp
   src/image_sequence_source.cpp
   src/latency_histogram.cpp
   src/live_pipeline.cpp

@@ -101,8 +101,12 @@ void LivePipeline::capture(const std::atomic<bool>& stop) {
     frame.index = index++;
     frame.stamp_s = (*read)->stamp_s;
     frame.image = std::move((*read)->image);
-    frame.captured = Clock::now();
-    frame.captured_unix_s = std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
+    // The latency counts from the frame's stamp: for a camera with driver stamps, the
+    // frame's time in the driver, age_s before read() returned it; else now.
+    frame.captured = Clock::now() - std::chrono::duration_cast<Clock::duration>(
+                                        std::chrono::duration<double>((*read)->age_s));
+    frame.captured_unix_s =
+        std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count() - (*read)->age_s;
     stats_.countCaptured();
     if (drops) {
       if (queue_.push(std::move(frame))) stats_.countDropped();
@@ -139,7 +143,7 @@ Status LivePipeline::run(const std::atomic<bool>& stop) {
       }
     }
     if (params_.stats_period_s > 0.0 && Clock::now() >= next_report) {
-      log_(describe(stats_.takeWindow()));
+      log_(describe(stats_.takeWindow()) + (note_ ? "; " + note_() : std::string()));
       next_report += std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(params_.stats_period_s));
     }
     // On stop the capture thread closes the queue; the frames already waiting are still

@@ -266,5 +266,37 @@ TEST(FrameQueue, HandsOutWaitingFramesAfterClose) {
   EXPECT_TRUE(queue.drained());
 }
 
+TEST(LivePipeline, LatencyCountsFromTheFramesStampNotFromWhenTheSourceReturnedIt) {
+  ScriptedFrameSource source;
+  source.frames = 3;
+  source.age_s = 1000.0;  // stamped by the driver long before read() returned it
+  source.live = false;    // waits for room: every frame reaches the handler
+  PipelineRun run;
+  std::vector<double> ages_at_handler;
+  runPipeline(source, fastParams(), run, [&](const Frame& f) -> Result<double> {
+    ages_at_handler.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - f.captured).count());
+    return 0.001;
+  });
+  ASSERT_EQ(ages_at_handler.size(), 3u);
+  for (double age : ages_at_handler) EXPECT_GE(age, 1000.0);
+}
+
+TEST(LivePipeline, PeriodicStatisticsLineCarriesTheNote) {
+  ScriptedFrameSource source;
+  source.frames = 3;
+  source.live = false;
+  LivePipelineParams params = fastParams();
+  params.stats_period_s = 1e-9;  // a line after every frame
+  std::vector<std::string> log;
+  std::atomic<bool> stop{false};
+  LivePipeline pipeline(source, [](const Frame&) -> Result<double> { return 0.001; },
+                        [&](const std::string& line) { log.push_back(line); }, params);
+  pipeline.setStatisticsNote([] { return "poses from 'x': 3 found"; });
+  ASSERT_TRUE(pipeline.run(stop));
+  ASSERT_FALSE(log.empty());
+  EXPECT_NE(log.front().find(" fps in, "), std::string::npos) << log.front();
+  EXPECT_NE(log.front().find("; poses from 'x': 3 found"), std::string::npos) << log.front();
+}
+
 }  // namespace
 }  // namespace airground::live
