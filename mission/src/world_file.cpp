@@ -12,6 +12,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "airground/calib/extrinsics_file.h"
+#include "airground/datasets/lens_distortion.h"
 #include "airground/mission/visp_conversions.h"
 #include "airground/perception/camera_file.h"
 
@@ -131,6 +132,11 @@ public:
     for (std::size_t i = 0; i < seq.size(); ++i) items.emplace_back(ctx_, seq[i], pathOf(key) + "[" + std::to_string(i) + "]");
     return items;
   }
+  /// Refuses the value of a field that was read, pointing at its line.
+  [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
+    const YAML::Node& node = node_;
+    ctx_.fail(node[key], pathOf(key), problem);
+  }
   void finish() const {
     for (const auto& kv : node_) {
       const std::string key = kv.first.as<std::string>();
@@ -156,8 +162,7 @@ SearchArea readArea(MapReader r) {
   } else if (type == "polygon") {
     area.boundary = r.poly("vertices");
   } else {
-    // Re-read to point at the line of the bad value.
-    throw FieldError{"field '" + r.pathOf("type") + "' must be rectangle or polygon, got '" + type + "'"};
+    r.fail("type", "must be rectangle or polygon, got '" + type + "'");
   }
   r.finish();
   return area;
@@ -191,7 +196,7 @@ Obstacle readObstacle(MapReader r) {
     o.shape = Obstacle::Shape::kPolygon;
     o.vertices = r.poly("vertices");
   } else {
-    throw FieldError{"field '" + r.pathOf("shape") + "' must be circle, box or polygon, got '" + shape + "'"};
+    r.fail("shape", "must be circle, box or polygon, got '" + shape + "'");
   }
   o.height = r.read<double>("height", o.height);
   r.finish();
@@ -240,7 +245,14 @@ CameraSpec readCamera(MapReader r) {
   k.finish();
   if (auto d = r.optionalMap("distortion")) {
     c.kud = d->read<double>("kud", 0.0);
-    c.kdu = d->read<double>("kdu", 0.0);
+    // Without kdu, the best inverse of kud over the image: the twin renders with kud's
+    // exact inverse, and the UAV undistorts its detections through ViSP with kdu.
+    // (A camera the validation refuses later gets 0.)
+    const bool valid = c.width > 0 && c.height > 0 && c.px > 0.0 && c.py > 0.0;
+    c.kdu = d->read<double>("kdu", valid ? datasets::fitInverseKdu(c.px, c.py, c.u0, c.v0, c.kud,
+                                                                   static_cast<unsigned>(c.width),
+                                                                   static_cast<unsigned>(c.height))
+                                         : 0.0);
     d->finish();
   }
   c.body_T_camera = downwardCameraPose();

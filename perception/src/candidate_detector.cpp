@@ -551,8 +551,11 @@ std::vector<MarkerCandidate> detectCandidates(const cv::Mat& grey,
       if (!params.fill_holes) c.holes.contours.clear(), c.holes.extent_px.clear();
       if (params.take_clean_quads_directly) {
         if (const std::optional<MarkerCandidate> direct = cleanQuad(c.alone, c.holes, scales)) {
-          candidates.push_back(*direct);
-          if (is_marker && is_marker(*direct)) markers.push_back(direct->corners);
+          // Stage 6's border rule before anyone reads it (the others are dropped below).
+          if (insideImageBorder(direct->corners, grey.size(), params.min_border_distance_px)) {
+            candidates.push_back(*direct);
+            if (is_marker && is_marker(*direct)) markers.push_back(direct->corners);
+          }
           continue;
         }
       }

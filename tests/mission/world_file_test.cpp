@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include "airground/datasets/lens_distortion.h"
+
 namespace airground::mission {
 namespace {
 
@@ -149,6 +151,27 @@ TEST(WorldFile, RefusesMarkersOfDifferentSizes) {
 TEST(WorldFile, RefusesAnUnknownObstacleShape) {
   const std::string e = errorOf(kMinimalWorld + "obstacles:\n  - {shape: cone, center: [2, 2]}\n");
   EXPECT_NE(e.find("'obstacles[0].shape' must be circle, box or polygon, got 'cone'"), std::string::npos) << e;
+  EXPECT_EQ(e.rfind("w.yaml:17:", 0), 0u) << e;  // the line of the bad value
+}
+
+TEST(WorldFile, RefusesAnUnknownAreaTypeNamingItsLine) {
+  const std::string e = errorOf(replaced(kMinimalWorld, "area: {type: rectangle,", "area: {type: circle,"));
+  EXPECT_NE(e.find("'area.type' must be rectangle or polygon, got 'circle'"), std::string::npos) << e;
+  EXPECT_EQ(e.rfind("w.yaml:3:", 0), 0u) << e;
+}
+
+TEST(WorldFile, GivesKduTheBestInverseOfKudWhenOnlyKudIsGiven) {
+  // The twin renders with kud's exact inverse and the UAV undistorts with kdu: without a
+  // kdu, 0 would leave the detections distorted.
+  const std::string yaml = replaced(kMinimalWorld, "  frame_rate: 15\n", "  distortion: {kud: 0.05}\n  frame_rate: 15\n");
+  const auto world = parseWorld(yaml, "w.yaml");
+  ASSERT_TRUE(world.ok()) << world.error().message;
+  EXPECT_DOUBLE_EQ(world->camera.kud, 0.05);
+  EXPECT_DOUBLE_EQ(world->camera.kdu, datasets::fitInverseKdu(320, 320, 159.5, 119.5, 0.05, 320, 240));
+  EXPECT_LT(world->camera.kdu, 0.0);
+  const auto given = parseWorld(replaced(yaml, "{kud: 0.05}", "{kud: 0.05, kdu: -0.04}"), "w.yaml");
+  ASSERT_TRUE(given.ok());
+  EXPECT_DOUBLE_EQ(given->camera.kdu, -0.04);  // a calibrated kdu is kept
 }
 
 TEST(WorldFile, ReadsAPolygonAreaAndChecksMarkersAgainstIt) {
