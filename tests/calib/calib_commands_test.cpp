@@ -37,6 +37,14 @@ int run(std::vector<std::string> args) {
   return exit_code;
 }
 
+/// run(), with what the command printed on stderr.
+int runCapturingStderr(std::vector<std::string> args, std::string& stderr_text) {
+  ::testing::internal::CaptureStderr();
+  const int status = run(std::move(args));
+  stderr_text = ::testing::internal::GetCapturedStderr();
+  return status;
+}
+
 fs::path scratch(const std::string& name) {
   const fs::path dir = airground::test::processTempDir() / "airground_calib_commands" / name;
   fs::remove_all(dir);
@@ -86,11 +94,13 @@ TEST(CalibIntrinsicsCommand, FewerViewsThanNeededExitsNonZeroAndWritesNothing) {
   EXPECT_FALSE(fs::exists(out / "camera.yaml"));
 }
 
-TEST(CalibIntrinsicsCommand, MissingImageExitsNonZero) {
+TEST(CalibIntrinsicsCommand, MissingImageIsNamedAndExitsNonZero) {
   const fs::path out = scratch("missing");
   std::vector<std::string> images = views();
   images.push_back((out / "no_such_image.png").string());
-  EXPECT_NE(run(intrinsicsArgs(images, out)), 0);
+  std::string err;
+  EXPECT_NE(runCapturingStderr(intrinsicsArgs(images, out), err), 0);
+  EXPECT_NE(err.find((out / "no_such_image.png").string()), std::string::npos) << err;
 }
 
 TEST(CalibIntrinsicsCommand, AnnotateFolderThatCannotBeCreatedExitsNonZero) {
@@ -235,14 +245,23 @@ TEST(CalibExtrinsicsCommand, DegenerateMotionExitsNonZeroWithoutWriting) {
   EXPECT_FALSE(fs::exists(out / "extrinsics.yaml"));
 }
 
-TEST(CalibExtrinsicsCommand, MalformedPoseFileExitsNonZero) {
+TEST(CalibExtrinsicsCommand, MalformedPoseFileIsOneLineNamingFileAndFieldAndWritesNothing) {
   const fs::path out = scratch("malformed");
   std::ofstream(out / "pairs.yaml") << "format: airground-pose-pairs\nversion: 1\npairs:\n  - ITB: {translation_m: [0, 0]}\n";
-  EXPECT_NE(run({"calib", "extrinsics", "--pairs", (out / "pairs.yaml").string(), "-o", (out / "e.yaml").string()}), 0);
+  std::string err;
+  EXPECT_NE(runCapturingStderr({"calib", "extrinsics", "--pairs", (out / "pairs.yaml").string(), "-o", (out / "e.yaml").string()}, err), 0);
+  EXPECT_NE(err.find((out / "pairs.yaml").string()), std::string::npos) << err;
+  EXPECT_NE(err.find("translation_m"), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_FALSE(fs::exists(out / "e.yaml"));
 }
 
-TEST(CalibExtrinsicsCommand, MissingPoseFileExitsNonZero) {
-  EXPECT_NE(run({"calib", "extrinsics", "--pairs", "/nonexistent/pairs.yaml", "-o", (airground::test::processTempDir() / "e.yaml").string()}), 0);
+TEST(CalibExtrinsicsCommand, MissingPoseFileIsOneLineNamingIt) {
+  std::string err;
+  EXPECT_NE(runCapturingStderr({"calib", "extrinsics", "--pairs", "/nonexistent/pairs.yaml", "-o",
+                                (airground::test::processTempDir() / "e.yaml").string()}, err), 0);
+  EXPECT_NE(err.find("/nonexistent/pairs.yaml"), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
 }
 
 }  // namespace
