@@ -113,6 +113,25 @@ TEST(AccuracyStress, RobustRecallNotBelowOpenCvOnFullyVisibleMarkers) {
   EXPECT_GE(robust, opencv);
 }
 
+TEST(AccuracyStress, RobustCornersCloserToTheTruthThanOpenCvs) {
+  // The sub-pixel line fit against OpenCV's contour corners (no refinement): the paper
+  // preset's margin is about 0.2 px against 0.8 px; blur, tilt and lighting must not erase it.
+  auto visible = [](const MarkerRecord& r) { return r.fully_visible; };
+  const DetectorSummary robust = summarize(select(stress(), "robust", visible));
+  const DetectorSummary opencv = summarize(select(stress(), "opencv", visible));
+  ASSERT_GT(robust.corner_rms_px.n, 0u);
+  ASSERT_GT(opencv.corner_rms_px.n, 0u);
+  EXPECT_LT(robust.corner_rms_px.median, opencv.corner_rms_px.median);
+}
+
+TEST(AccuracyStress, RobustPoseWithinOnePercentOfDistance) {
+  // Issue 2's pose figure (median translation error ≤ 1% of the distance), on the harder frames.
+  auto visible = [](const MarkerRecord& r) { return r.fully_visible; };
+  const DetectorSummary robust = summarize(select(stress(), "robust", visible));
+  ASSERT_GT(robust.translation_error_pct.n, 0u);
+  EXPECT_LE(robust.translation_error_pct.median, 1.0);
+}
+
 TEST(AccuracyStress, NoDetectorReadsAWrongId) {
   EXPECT_EQ(summarize(select(stress(), "robust")).wrong_ids, 0u);
   EXPECT_EQ(summarize(select(stress(), "opencv")).wrong_ids, 0u);
