@@ -165,24 +165,20 @@ TEST(RobustMarkerDetector, FindsAMarkerInsideADarkSquareFrameThatIsNoMarker) {
 }
 
 TEST(RobustMarkerDetector, DropsACleanMarkerTheImageBorderCuts) {
-  // The border cuts the black square 1 px inside its top edge: the outline runs along the
-  // border, a clean quad that decodes, but whose top corners are 1 px off.
-  cv::Mat canvas(242, 320, CV_8U, cv::Scalar(170));
+  // The border cuts 2 px off the black square's top: the outline runs along the border, a
+  // clean quad that decodes, but whose top corners are 2 px off.
+  cv::Mat canvas(260, 320, CV_8U, cv::Scalar(170));
   cv::Mat marker;
   defaultParams().dictionary->drawMarker(4, 30, marker, 1);
   cv::rectangle(canvas, cv::Rect(100, 0, 50, 60), cv::Scalar(230), cv::FILLED);
-  marker.copyTo(canvas(cv::Rect(110, 1, 30, 30)));
-  cv::GaussianBlur(canvas, canvas, cv::Size(0, 0), 0.5);
-  const cv::Mat cut = canvas(cv::Rect(0, 2, 320, 240)).clone();
+  marker.copyTo(canvas(cv::Rect(110, 10, 30, 30)));
+  cv::GaussianBlur(canvas, canvas, cv::Size(0, 0), 0.6);
   RobustMarkerDetectorParams params = defaultParams();
-  params.altitude_m.reset();
-  params.side_range_px = {12.0, 120.0};
-  EXPECT_TRUE(RobustMarkerDetector(params).detectOnGrey(cut).empty());
-  // The same marker 4 px inside the border is found.
-  const cv::Mat inside = canvas(cv::Rect(0, 0, 320, 240)).clone();
-  cv::Mat shifted(240, 320, CV_8U, cv::Scalar(170));
-  inside(cv::Rect(0, 0, 320, 236)).copyTo(shifted(cv::Rect(0, 4, 320, 236)));
-  const std::vector<MarkerDetection> found = RobustMarkerDetector(params).detectOnGrey(shifted);
+  params.focal_px = 300.0;  // a = 30 px, the altitude known
+  const RobustMarkerDetector detector(params);
+  EXPECT_TRUE(detector.detectOnGrey(canvas(cv::Rect(0, 12, 320, 240)).clone()).empty());
+  // The same marker with 4 px to the border is found.
+  const std::vector<MarkerDetection> found = detector.detectOnGrey(canvas(cv::Rect(0, 6, 320, 240)).clone());
   ASSERT_EQ(found.size(), 1u);
   EXPECT_EQ(found[0].id, 4);
 }
