@@ -20,14 +20,14 @@ PinholeCamera testCamera() {
   return camera;
 }
 
-class PatternDetection : public ::testing::TestWithParam<PatternKind> {};
-
-TEST_P(PatternDetection, FindsRenderedPatternPointsWithinATenthOfAPixelRms) {
+/// RMS distance, per view, between the points detectPattern finds on rendered views of a
+/// pattern and the projections of the pattern's points.
+std::vector<double> renderedPatternErrors(PatternKind kind) {
   PatternSpec spec;
-  spec.kind = GetParam();
+  spec.kind = kind;
   if (spec.kind == PatternKind::circles) { spec.cols = 7; spec.rows = 5; }
   if (spec.kind == PatternKind::charuco) { spec.cols = 8; spec.rows = 6; spec.marker_m = 0.022; }
-  ASSERT_TRUE(validatePattern(spec).ok());
+  EXPECT_TRUE(validatePattern(spec).ok());
   const PinholeCamera camera = testCamera();
   std::mt19937_64 rng(7);
   // Moderate views: under strong tilt, circle-blob centroids drift from the projected
@@ -37,26 +37,40 @@ TEST_P(PatternDetection, FindsRenderedPatternPointsWithinATenthOfAPixelRms) {
   moderate.min_distance_factor = 1.3;
   moderate.max_distance_factor = 2.5;
   const auto poses = sampleTargetPoses(spec, camera, 3, rng, moderate);
-  ASSERT_EQ(poses.size(), 3u);
+  EXPECT_EQ(poses.size(), 3u);
   CalibrationTargetRenderer renderer(spec, camera);
-  // Chessboard corners are exact to the renderer's anti-aliasing. A circle's blob centroid
-  // is not the projection of its centre under perspective, and charuco corners are refined
-  // in the small window clear of the markers: on tilted views with small squares both
-  // reach 0.10–0.13 px (measured: charuco 0.134 px on one of these views, circles
-  // 0.101 px on another draw of the same sampler).
-  const double bound_px = spec.kind == PatternKind::chessboard ? 0.1 : 0.15;
+  std::vector<double> errors;
   for (size_t v = 0; v < poses.size(); ++v) {
     const cv::Mat image = renderer.render(poses[v], rng);
     const PatternObservation observation = detectPattern(image, spec);
-    ASSERT_TRUE(observation.found) << "view " << v << ": " << observation.reason;
-    const auto truth = camera.project(observation.object_points, poses[v]);
-    EXPECT_LT(rmsDistance(observation.image_points, truth), bound_px) << "view " << v;
+    EXPECT_TRUE(observation.found) << "view " << v << ": " << observation.reason;
+    if (!observation.found) continue;
+    errors.push_back(rmsDistance(observation.image_points, camera.project(observation.object_points, poses[v])));
   }
+  return errors;
 }
 
-INSTANTIATE_TEST_SUITE_P(AllPatterns, PatternDetection,
-                         ::testing::Values(PatternKind::chessboard, PatternKind::circles,
-                                           PatternKind::charuco));
+TEST(PatternDetection, FindsRenderedChessboardCornersWithinATenthOfAPixelRms) {
+  // Chessboard corners are exact to the renderer's anti-aliasing.
+  const std::vector<double> errors = renderedPatternErrors(PatternKind::chessboard);
+  ASSERT_EQ(errors.size(), 3u);
+  for (size_t v = 0; v < errors.size(); ++v) EXPECT_LT(errors[v], 0.1) << "view " << v;
+}
+
+class BiasedPatternDetection : public ::testing::TestWithParam<PatternKind> {};
+
+TEST_P(BiasedPatternDetection, FindsRenderedPatternPointsWithinFifteenHundredthsOfAPixelRms) {
+  // Looser than the chessboard, for two known biases: a circle's blob centroid is not the
+  // projection of its centre under perspective, and charuco corners are refined in the
+  // small window clear of the markers. On these tilted views with small squares both reach
+  // 0.10–0.13 px (charuco 0.134 px on one view, circles 0.101 px on another draw).
+  const std::vector<double> errors = renderedPatternErrors(GetParam());
+  ASSERT_EQ(errors.size(), 3u);
+  for (size_t v = 0; v < errors.size(); ++v) EXPECT_LT(errors[v], 0.15) << "view " << v;
+}
+
+INSTANTIATE_TEST_SUITE_P(CirclesAndCharuco, BiasedPatternDetection,
+                         ::testing::Values(PatternKind::circles, PatternKind::charuco));
 
 /// Largest distance between the points of two observations, index by index.
 double largestPointDistance(const PatternObservation& a, const PatternObservation& b) {
