@@ -443,6 +443,24 @@ Status validateWorld(const World& w, const std::string& source) {
   if (!positive(c.py)) return fail("camera.intrinsics.py", "must be positive");
   if (!positive(c.frame_rate)) return fail("camera.frame_rate", "must be positive");
   if (c.exposure < 0.0) return fail("camera.exposure", "must not be negative");
+  {
+    // Lanes run along I x, the image's width across them (coverageWaypoints). A marker
+    // midway between two lanes must still come fully into view, white margin included (the
+    // UAV's image-margin gate) and clear of the detector's 3 px border rule.
+    double half_extent = 0.0;  // of a marker and its margin, at any yaw
+    for (const MarkerSpec& m : w.markers) half_extent = std::max(half_extent, std::sqrt(2.0) * (0.5 * m.size + m.margin));
+    const double footprint = u.coverage_altitude * c.width / c.px;
+    const double border = 3.0 * u.coverage_altitude / c.px;
+    const double widest = footprint - 2.0 * half_extent - 2.0 * border;
+    if (u.lane_spacing > widest) {
+      char buffer[200];
+      std::snprintf(buffer, sizeof buffer,
+                    "%.3g m leaves strips where no marker is ever fully in view: at most %.3g m for a %.3g m "
+                    "footprint across the lanes at %.3g m",
+                    u.lane_spacing, widest, footprint, u.coverage_altitude);
+      return fail("uav.lane_spacing", buffer);
+    }
+  }
 
   if (!positive(w.motion_capture.rate)) return fail("motion_capture.rate", "must be positive");
   if (w.motion_capture.position_noise < 0.0) return fail("motion_capture.position_noise", "must not be negative");

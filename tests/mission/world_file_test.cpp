@@ -184,6 +184,17 @@ TEST(WorldFile, ReadsAPolygonAreaAndChecksMarkersAgainstIt) {
   EXPECT_EQ(ok->area.boundary.size(), 3u);
 }
 
+TEST(WorldFile, RefusesLanesTooFarApartToSeeEveryMarkerWhole) {
+  // 320 px at f = 320 px from 1 m: a 1 m footprint across the lanes; a 10 cm marker with
+  // 2.5 cm margins spans up to 0.21 m at 45°, and the 3 px border rule takes 9 mm each side.
+  const std::string wide = replaced(kMinimalWorld, "uav: {start: [0.5, 2.5, 0.0, 0.0]}",
+                                    "uav: {start: [0.5, 2.5, 0.0, 0.0], lane_spacing: 0.8}");
+  const std::string e = errorOf(wide);
+  EXPECT_NE(e.find("'uav.lane_spacing'"), std::string::npos) << e;
+  EXPECT_NE(e.find("at most 0.769 m"), std::string::npos) << e;
+  EXPECT_TRUE(parseWorld(replaced(wide, "lane_spacing: 0.8", "lane_spacing: 0.75"), "w.yaml").ok());
+}
+
 TEST(WorldFile, RefusesTextThatIsNotYaml) {
   const std::string e = errorOf("version: [1\n");
   EXPECT_NE(e.find("not valid YAML"), std::string::npos) << e;
