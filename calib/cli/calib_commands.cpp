@@ -1,6 +1,5 @@
 #include "calib_commands.h"
 
-#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -78,9 +77,7 @@ int runGuarded(const std::string& command, const std::function<int()>& run) {
   try {
     return run();
   } catch (const std::exception& e) {
-    std::string message = e.what();  // OpenCV's messages span lines: keep the error on one
-    std::replace(message.begin(), message.end(), '\n', ' ');
-    std::cerr << command << ": " << message << "\n";
+    std::cerr << command << ": " << oneLine(e.what()) << "\n";  // OpenCV's messages span lines
   } catch (...) {
     std::cerr << command << ": unexpected error\n";
   }

@@ -520,6 +520,12 @@ std::vector<MarkerCandidate> detectCandidates(const cv::Mat& grey,
       components, scales.front().min_area_px, scales.front().window.min_side_px);
 
   std::vector<MarkerCandidate> candidates;
+  // Stage 6's border rule, as each candidate is found (before anyone reads it).
+  auto add = [&](const MarkerCandidate& c) {
+    if (!insideImageBorder(c.corners, grey.size(), params.min_border_distance_px)) return false;
+    candidates.push_back(c);
+    return true;
+  };
   // A component inside a confirmed marker is one of its code cells, or a piece of its
   // border that a threshold window narrower than the border left apart (a range's smallest
   // scale, for a large marker): markers do not nest, so it is not searched. Larger
@@ -551,23 +557,19 @@ std::vector<MarkerCandidate> detectCandidates(const cv::Mat& grey,
       if (!params.fill_holes) c.holes.contours.clear(), c.holes.extent_px.clear();
       if (params.take_clean_quads_directly) {
         if (const std::optional<MarkerCandidate> direct = cleanQuad(c.alone, c.holes, scales)) {
-          // Stage 6's border rule before anyone reads it (the others are dropped below).
-          if (insideImageBorder(direct->corners, grey.size(), params.min_border_distance_px)) {
-            candidates.push_back(*direct);
-            if (is_marker && is_marker(*direct)) markers.push_back(direct->corners);
-          }
+          if (add(*direct) && is_marker && is_marker(*direct)) markers.push_back(direct->corners);
           continue;
         }
       }
     }
     searched.push_back(std::move(c));
   }
-  // Second pass, the per-scale search, on what no marker confirmed since holds.
+  // Second pass, the per-scale search. Markers are confirmed in the first pass only, and a
+  // component inside one comes after it there (its box is smaller), so none is left here.
   for (Component& c : searched) {
     const int label = c.label;
     const ComponentMask& alone = c.alone;
     MaskHoles& holes = c.holes;  // thin-walled holes are dropped below
-    if (!closes && insideAMarker(alone, holes)) continue;
     const cv::Rect box = components.box(label);
     const int area = components.area(label);
     double radius = 1e9;
@@ -636,15 +638,10 @@ std::vector<MarkerCandidate> detectCandidates(const cv::Mat& grey,
       for (const auto& outline : outlines) {
         const std::optional<std::vector<cv::Point2f>> quad =
             approximateQuad(outline, s.epsilon_px, s.max_epsilon_px, s.inlier_px, s.window);
-        if (quad && isMarkerQuad(*quad, s.window)) candidates.push_back(toCandidate(*quad, s.a));
+        if (quad && isMarkerQuad(*quad, s.window)) add(toCandidate(*quad, s.a));
       }
     }
   }
-  candidates.erase(std::remove_if(candidates.begin(), candidates.end(),
-                                  [&](const MarkerCandidate& c) {
-                                    return !insideImageBorder(c.corners, grey.size(), params.min_border_distance_px);
-                                  }),
-                   candidates.end());
   return candidates;
 }
 
