@@ -11,6 +11,7 @@
 namespace airground::perception {
 namespace {
 
+using test::tempPath;
 using test::writeTempFile;
 
 const char* kTwoCamerasXml = R"(<?xml version="1.0"?>
@@ -73,7 +74,7 @@ TEST(CameraFile, UnknownVispCameraNameIsAnErrorNamingFileAndCamera) {
 }
 
 TEST(CameraFile, ReadsOpenCvYamlAsFileStorageWritesIt) {
-  const std::string path = ::testing::TempDir() + "opencv_camera.yml";
+  const std::string path = tempPath("opencv_camera.yml");
   {
     cv::FileStorage fs(path, cv::FileStorage::WRITE);
     fs << "image_width" << 320 << "image_height" << 240;
@@ -95,7 +96,7 @@ TEST(CameraFile, ReadsOpenCvYamlAsFileStorageWritesIt) {
 TEST(CameraFile, OpenCvYamlRoundTrips) {
   CameraModel camera = pinholeCamera(300, 301, 161, 121, 320, 240);
   camera.opencv_distortion = std::array<double, 5>{0.1, -0.02, 0.0, 0.001, 0.0};
-  const std::string path = ::testing::TempDir() + "roundtrip.yaml";
+  const std::string path = tempPath("roundtrip.yaml");
   ASSERT_TRUE(writeOpenCvCameraYaml(path, camera));
   const auto read = readCameraFile(path);
   ASSERT_TRUE(read) << read.error().message;
@@ -110,7 +111,7 @@ TEST(CameraFile, VispXmlRoundTrips) {
   camera.intrinsics.initPersProjWithDistortion(500, 502, 319, 239, -0.05, 0.06);
   camera.width = 640;
   camera.height = 480;
-  const std::string path = ::testing::TempDir() + "roundtrip.xml";
+  const std::string path = tempPath("roundtrip.xml");
   std::remove(path.c_str());  // vpXmlParserCamera appends to an existing file
   ASSERT_TRUE(writeVispCameraXml(path, camera, "down"));
   const auto read = readCameraFile(path, "down");
@@ -125,7 +126,7 @@ TEST(CameraFile, VispXmlRoundTrips) {
 TEST(CameraFile, VispKudIsWrittenAsOpenCvK1) {
   CameraModel camera;
   camera.intrinsics.initPersProjWithDistortion(500, 500, 320, 240, -0.07, 0.08);
-  const std::string path = ::testing::TempDir() + "kud.yml";
+  const std::string path = tempPath("kud.yml");
   ASSERT_TRUE(writeOpenCvCameraYaml(path, camera));
   const auto read = readCameraFile(path);
   ASSERT_TRUE(read) << read.error().message;
@@ -141,7 +142,7 @@ TEST(CameraFile, VispKudIsWrittenAsOpenCvK1) {
 TEST(CameraFile, OpenCvDistortionIsNotSilentlyDroppedFromVispXml) {
   CameraModel camera = pinholeCamera(300, 300, 160, 120);
   camera.opencv_distortion = std::array<double, 5>{0.1, 0, 0, 0, 0};
-  EXPECT_FALSE(writeVispCameraXml(::testing::TempDir() + "lossy.xml", camera));
+  EXPECT_FALSE(writeVispCameraXml(tempPath("lossy.xml"), camera));
 }
 
 TEST(CameraFile, MalformedXmlIsAnErrorNamingTheFile) {
@@ -167,7 +168,7 @@ TEST(CameraFile, YamlWithoutCameraMatrixNamesTheField) {
 }
 
 TEST(CameraFile, YamlWithWrongDistortionLengthNamesTheField) {
-  const std::string path = ::testing::TempDir() + "dist3.yml";
+  const std::string path = tempPath("dist3.yml");
   {
     cv::FileStorage fs(path, cv::FileStorage::WRITE);
     fs << "camera_matrix" << cv::Mat(cv::Matx33d(256, 0, 160, 0, 256, 120, 0, 0, 1));

@@ -30,7 +30,7 @@ protected:
     ASSERT_TRUE(dictionary);
     const test::DrawnMarkers drawn = test::drawMarkerGrid(**dictionary, {7, 9}, 64, 320, 240);
     cv::Mat mat(240, 320, CV_8UC1, const_cast<unsigned char*>(drawn.image.bitmap));
-    good_ = ::testing::TempDir() + "detect_good.png";
+    good_ = test::tempPath("detect_good.png");
     cv::imwrite(good_, mat);
   }
 
@@ -74,7 +74,7 @@ TEST_F(DetectCommand, PrintsOneJsonObjectPerImageWithIdsCornersAndTime) {
 }
 
 TEST_F(DetectCommand, GivesPosesWithCameraAndMarkerSize) {
-  const std::string camera = ::testing::TempDir() + "detect_camera.yml";
+  const std::string camera = test::tempPath("detect_camera.yml");
   {
     cv::FileStorage fs(camera, cv::FileStorage::WRITE);
     fs << "camera_matrix" << cv::Mat(cv::Matx33d(640, 0, 159.5, 0, 640, 119.5, 0, 0, 1));
@@ -119,7 +119,7 @@ TEST_F(DetectCommand, EmptyFileIsNamedAndTheNextImageStillProcessed) {
 }
 
 TEST_F(DetectCommand, MissingFileIsNamedAndTheOtherImagesStillProcessed) {
-  const std::string missing = ::testing::TempDir() + "does_not_exist.png";
+  const std::string missing = test::tempPath("does_not_exist.png");
   DetectOptions options;
   options.images = {good_, missing, good_};
   options.detector = "opencv";

@@ -10,6 +10,7 @@
 namespace airground::perception {
 namespace {
 
+using test::tempPath;
 using test::writeTempFile;
 
 TEST(MarkerDictionary, EveryPredefinedNameLoadsWithAndWithoutPrefix) {
@@ -48,7 +49,7 @@ TEST(MarkerDictionary, UnknownNameIsAnErrorNamingIt) {
 TEST(MarkerDictionary, CustomFileRoundTripsOpenCvsWriter) {
   const auto source = predefinedDictionary("5X5_50");
   ASSERT_TRUE(source);
-  const std::string path = ::testing::TempDir() + "dict_5x5.yml";
+  const std::string path = tempPath("dict_5x5.yml");
   {
     cv::Ptr<cv::FileStorage> fs = cv::makePtr<cv::FileStorage>(path, cv::FileStorage::WRITE);
     (*source)->writeDictionary(fs);
