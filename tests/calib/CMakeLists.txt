@@ -8,4 +8,4 @@ add_executable(test_calib
   calib_commands_test.cpp
 )
 target_link_libraries(test_calib PRIVATE airground_calib airground_calib_cli airground_perception_cli GTest::gtest_main airground_warnings)
-gtest_discover_tests(test_calib DISCOVERY_MODE PRE_TEST)
+gtest_discover_tests(test_calib DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)

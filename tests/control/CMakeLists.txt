@@ -12,4 +12,4 @@ add_executable(test_control
   local_planner_test.cpp
 )
 target_link_libraries(test_control PRIVATE airground_control GTest::gtest_main airground_warnings)
-gtest_discover_tests(test_control DISCOVERY_MODE PRE_TEST)
+gtest_discover_tests(test_control DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)

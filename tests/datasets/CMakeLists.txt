@@ -8,7 +8,7 @@ add_executable(test_datasets
 )
 target_link_libraries(test_datasets PRIVATE airground_datasets airground_datasets_cli GTest::gtest_main
                       airground_warnings)
-gtest_discover_tests(test_datasets DISCOVERY_MODE PRE_TEST)
+gtest_discover_tests(test_datasets DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 
 # The accuracy suite (fixed-seed synthetic datasets and ViSP's AprilTag images): its own
 # binary, a few minutes at most on 2 cores.

@@ -8,7 +8,7 @@ add_executable(test_live
   stream_publisher_test.cpp
 )
 target_link_libraries(test_live PRIVATE airground_live airground_live_cli airground_calib GTest::gtest_main airground_warnings)
-gtest_discover_tests(test_live DISCOVERY_MODE PRE_TEST)
+gtest_discover_tests(test_live DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
 
 # airground_live_match (the acceptance tool) on malformed input: a one-line error naming the
 # file and line and a non-zero exit, never an uncaught exception or a division by zero.

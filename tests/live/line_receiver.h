@@ -1,6 +1,8 @@
 #pragma once
 // A ground station for tests: listens on 127.0.0.1 (TCP: accepts connections one after the
-// other; UDP: takes datagrams) and keeps every line it receives.
+// other; UDP: takes datagrams) and keeps every line it receives. A TCP station can also be
+// bound without listening: connections to its port are refused, yet no other program and no
+// outgoing connection can take the port, until listen() opens it.
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
@@ -21,7 +23,7 @@ namespace airground::live::testing {
 class LineReceiver {
 public:
   /// port 0 picks a free port; a given port that is taken leaves port() at 0.
-  explicit LineReceiver(bool tcp, int port = 0) : tcp_(tcp) {
+  explicit LineReceiver(bool tcp, int port = 0, bool listen_now = true) : tcp_(tcp) {
     fd_ = ::socket(AF_INET, tcp ? SOCK_STREAM : SOCK_DGRAM, 0);
     const int one = 1;
     ::setsockopt(fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
@@ -33,13 +35,18 @@ public:
     socklen_t len = sizeof a;
     ::getsockname(fd_, reinterpret_cast<sockaddr*>(&a), &len);
     port_ = ntohs(a.sin_port);
-    if (tcp) ::listen(fd_, 4);
-    thread_ = std::thread([this] { tcp_ ? acceptLoop() : datagramLoop(); });
+    if (listen_now || !tcp) listen();
   }
   ~LineReceiver() {
     stop_ = true;
-    thread_.join();
+    if (thread_.joinable()) thread_.join();
     ::close(fd_);
+  }
+  /// Starts taking connections (TCP) or datagrams; the constructor calls it unless told not to.
+  void listen() {
+    if (thread_.joinable()) return;
+    if (tcp_) ::listen(fd_, 4);
+    thread_ = std::thread([this] { tcp_ ? acceptLoop() : datagramLoop(); });
   }
   int port() const { return port_; }
   std::vector<std::string> lines() {

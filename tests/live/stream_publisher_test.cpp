@@ -11,11 +11,19 @@ namespace {
 
 Endpoint loopback(Endpoint::Protocol p, int port) { return Endpoint{p, "127.0.0.1", port}; }
 
+/// flush() returns as soon as the queue is empty; the long limit only matters when a loaded
+/// machine starves the sender thread, where the default 2 s could fail the test.
+StreamPublisherParams patientFlush() {
+  StreamPublisherParams params;
+  params.flush_timeout_s = 60.0;
+  return params;
+}
+
 TEST(StreamPublisher, TcpReceiverGetsEveryPublishedLineInOrder) {
   testing::LineReceiver station(true);
   std::size_t sent = 0;
   {
-    auto publisher = StreamPublisher::open(loopback(Endpoint::Protocol::kTcp, station.port()));
+    auto publisher = StreamPublisher::open(loopback(Endpoint::Protocol::kTcp, station.port()), patientFlush());
     ASSERT_TRUE(publisher) << publisher.error().message;
     for (int i = 0; i < 500; ++i) (*publisher)->publish("{\"frame\":" + std::to_string(i) + "}");
     EXPECT_TRUE((*publisher)->flush());
@@ -29,9 +37,10 @@ TEST(StreamPublisher, TcpReceiverGetsEveryPublishedLineInOrder) {
 }
 
 TEST(StreamPublisher, TcpLinesQueuedBeforeTheStationListensAreSentOnceItDoes) {
-  // Find a free port, then close it so that nothing listens there yet.
-  int port = 0;
-  { testing::LineReceiver probe(true); port = probe.port(); }
+  // The station's port is bound but not listening yet: connections are refused.
+  testing::LineReceiver late(true, 0, false);
+  const int port = late.port();
+  ASSERT_NE(port, 0);
   StreamPublisherParams params;
   params.reconnect_backoff_initial_s = 0.01;
   params.reconnect_backoff_max_s = 0.02;
@@ -40,9 +49,7 @@ TEST(StreamPublisher, TcpLinesQueuedBeforeTheStationListensAreSentOnceItDoes) {
   ASSERT_TRUE(publisher);
   (*publisher)->publish("first");
   (*publisher)->publish("second");
-  // The station comes up on the same port (bind may race with another program; skip then).
-  testing::LineReceiver late(true, port);
-  if (late.port() != port) GTEST_SKIP() << "port " << port << " was taken meanwhile";
+  late.listen();
   ASSERT_EQ(late.waitFor(2), 2u);
   EXPECT_EQ(late.lines(), (std::vector<std::string>{"first", "second"}));
 }
@@ -50,7 +57,7 @@ TEST(StreamPublisher, TcpLinesQueuedBeforeTheStationListensAreSentOnceItDoes) {
 TEST(StreamPublisher, UdpSendsOneDatagramPerLine) {
   testing::LineReceiver station(false);
   {
-    auto publisher = StreamPublisher::open(loopback(Endpoint::Protocol::kUdp, station.port()));
+    auto publisher = StreamPublisher::open(loopback(Endpoint::Protocol::kUdp, station.port()), patientFlush());
     ASSERT_TRUE(publisher);
     for (int i = 0; i < 20; ++i) (*publisher)->publish("line " + std::to_string(i));
     EXPECT_TRUE((*publisher)->flush());
@@ -61,8 +68,9 @@ TEST(StreamPublisher, UdpSendsOneDatagramPerLine) {
 }
 
 TEST(StreamPublisher, CountsLinesThatFindTheQueueFull) {
-  int port = 0;
-  { testing::LineReceiver probe(true); port = probe.port(); }
+  testing::LineReceiver refusing(true, 0, false);  // bound, never listening
+  const int port = refusing.port();
+  ASSERT_NE(port, 0);
   StreamPublisherParams params;
   params.max_queued_lines = 3;
   params.flush_timeout_s = 0.0;

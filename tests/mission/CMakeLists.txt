@@ -13,4 +13,4 @@ add_executable(test_mission
 target_link_libraries(test_mission PRIVATE airground_mission airground_calib nlohmann_json::nlohmann_json
   GTest::gtest_main airground_warnings)
 target_compile_definitions(test_mission PRIVATE AIRGROUND_WORLDS_DIR="${PROJECT_SOURCE_DIR}/mission/worlds")
-gtest_discover_tests(test_mission DISCOVERY_MODE PRE_TEST)
+gtest_discover_tests(test_mission DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)

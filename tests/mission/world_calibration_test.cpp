@@ -16,17 +16,14 @@
 #include "airground/mission/world_file.h"
 #include "airground/perception/camera_file.h"
 
+#include "process_temp_dir.h"
+
 namespace airground::mission {
 namespace {
 
 /// A fresh folder for this test's files.
 std::filesystem::path freshFolder() {
-  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const std::filesystem::path dir =
-      std::filesystem::temp_directory_path() / ("airground_" + std::string(info->test_suite_name()) + "_" + info->name());
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
+  return airground::test::uniqueTempDir(::testing::UnitTest::GetInstance()->current_test_info()->name());
 }
 
 std::string defaultWorldText() {

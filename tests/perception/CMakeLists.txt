@@ -21,4 +21,4 @@ add_executable(test_perception
 target_link_libraries(test_perception PRIVATE
   airground_perception airground_perception_cli airground_datasets airground_opencv GTest::gtest_main
   airground_warnings)
-gtest_discover_tests(test_perception DISCOVERY_MODE PRE_TEST)
+gtest_discover_tests(test_perception DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)

@@ -15,8 +15,13 @@ namespace airground::test {
 inline std::filesystem::path processTempDir() {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() /
                                     ("airground-test-" + std::to_string(::getpid()));
-  if (!std::filesystem::exists(dir)) {
+  static pid_t made_for = 0;  // a forked child makes its own
+  if (made_for != ::getpid()) {
+    // A folder of that name can only be a leftover of an earlier process with this id
+    // (killed before its atexit ran); start empty.
+    std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
+    made_for = ::getpid();
     // Removed when the test process ends, whatever the test left in it.
     std::atexit([] {
       std::error_code ignored;
