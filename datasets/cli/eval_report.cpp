@@ -1,5 +1,6 @@
 #include "eval_report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -25,6 +26,7 @@ json summaryJson(const DetectorSummary& s) {
           {"recall", s.recall},
           {"wrong_ids", s.wrong_ids},
           {"corner_rms_px", statJson(s.corner_rms_px)},
+          {"corner_offset_px", statJson(s.corner_offset_px)},
           {"translation_error_mm", statJson(s.translation_error_mm)},
           {"translation_error_pct", statJson(s.translation_error_pct)},
           {"rotation_error_deg", statJson(s.rotation_error_deg)}};
@@ -81,7 +83,8 @@ std::vector<std::pair<std::string, std::vector<std::string>>> overallRows(const 
   std::vector<std::pair<std::string, std::vector<std::string>>> rows = {
       {"frames", {}}, {"detections per frame", {}}, {"markers fully in view", {}}, {"recall", {}},
       {"partial markers: n, recall", {}}, {"precision", {}}, {"wrong ids", {}},
-      {"corner RMS px (mean/median/p95)", {}}, {"translation error mm (mean/median/p95)", {}},
+      {"corner RMS px (mean/median/p95)", {}}, {"corner offset px (mean/median/p95)", {}},
+      {"translation error mm (mean/median/p95)", {}},
       {"translation error % of distance", {}}, {"rotation error deg", {}},
       {"fused position error mm (mean fusion)", {}}, {"fused position error mm (robust fusion)", {}},
       {"latency ms (median / p95)", {}}};
@@ -95,7 +98,7 @@ std::vector<std::pair<std::string, std::vector<std::string>>> overallRows(const 
         std::to_string(o.partial.markers) + (has && o.partial.markers ? ", " + pct(o.partial.recall) : ""),
         has && o.detections ? pct(o.precision) : "n/a",
         has && s.markers + o.partial.markers ? std::to_string(s.wrong_ids + o.partial.wrong_ids) : "n/a",
-        stat3(s.corner_rms_px), stat3(s.translation_error_mm, 1),
+        stat3(s.corner_rms_px), stat3(s.corner_offset_px), stat3(s.translation_error_mm, 1),
         stat3(s.translation_error_pct, 2), stat3(s.rotation_error_deg, 2), stat3(o.fused_mean_error_mm, 1),
         stat3(o.fused_robust_error_mm, 1),
         o.latency_ms.n ? num(o.latency_ms.median, 2) + " / " + num(o.latency_ms.p95, 2) : "n/a"};
@@ -164,14 +167,17 @@ json evaluationJson(const EvaluationResult& result, const EvaluationParams& para
 
 std::string evaluationTable(const EvaluationResult& result, const EvaluationParams& params) {
   std::ostringstream out;
-  const std::size_t w0 = 42, w = 27;
+  const auto rows = overallRows(result);
+  std::size_t w0 = 42;  // the label column: room for the longest label and two spaces
+  for (const auto& row : rows) w0 = std::max(w0, row.first.size() + 2);
+  const std::size_t w = 27;
   out << "dataset " << result.dataset << "\n";
   out << "altitude " << altitudeMode(params) << "\n";
   out << "overall rows: fully visible markers; partial: cut by the border or occluded; breakdowns: all markers\n";
   out << pad("", w0);
   for (const std::string& d : result.detectors) out << pad(d, w);
   out << "\n";
-  for (const auto& [label, values] : overallRows(result)) {
+  for (const auto& [label, values] : rows) {
     out << pad(label, w0);
     for (const std::string& v : values) out << pad(v, w);
     out << "\n";
@@ -253,12 +259,13 @@ Status writeEvaluationReport(const std::string& dir, const EvaluationResult& res
   {
     std::ofstream f(file("summary.csv"));
     f << "detector,section,group,markers,detected,recall,wrong_ids,corner_rms_px_mean,corner_rms_px_median,"
-         "corner_rms_px_p95,translation_error_mm_mean,translation_error_mm_median,translation_error_mm_p95,"
+         "corner_rms_px_p95,corner_offset_px_mean,corner_offset_px_median,translation_error_mm_mean,translation_error_mm_median,translation_error_mm_p95,"
          "translation_error_pct_median,rotation_error_deg_mean,rotation_error_deg_median,rotation_error_deg_p95\n";
     auto row = [&](const std::string& d, const std::string& sec, const std::string& key, const DetectorSummary& s) {
       f << d << "," << sec << "," << key << "," << s.markers << "," << s.detected << "," << s.recall << ","
         << s.wrong_ids << "," << s.corner_rms_px.mean << "," << s.corner_rms_px.median << ","
-        << s.corner_rms_px.p95 << "," << s.translation_error_mm.mean << "," << s.translation_error_mm.median
+        << s.corner_rms_px.p95 << "," << s.corner_offset_px.mean << "," << s.corner_offset_px.median << ","
+        << s.translation_error_mm.mean << "," << s.translation_error_mm.median
         << "," << s.translation_error_mm.p95 << "," << s.translation_error_pct.median << ","
         << s.rotation_error_deg.mean << "," << s.rotation_error_deg.median << "," << s.rotation_error_deg.p95 << "\n";
     };
@@ -273,13 +280,13 @@ Status writeEvaluationReport(const std::string& dir, const EvaluationResult& res
   {
     std::ofstream f(file("markers.csv"));
     f << "detector,frame,id,distance_m,side_px,perturbations,fully_visible,detected,wrong_id,corner_rms_px,"
-         "translation_error_m,translation_error_pct,rotation_error_deg\n";
+         "corner_offset_px,translation_error_m,translation_error_pct,rotation_error_deg\n";
     for (const MarkerRecord& r : result.markers) {
       std::string p;
       for (const std::string& s : r.perturbations) p += (p.empty() ? "" : ";") + s;
       f << r.detector << "," << r.frame << "," << r.id << "," << r.distance_m << "," << r.side_px << "," << p << ","
         << r.fully_visible << "," << r.detected << "," << r.wrong_id << "," << r.corner_rms_px << ","
-        << r.translation_error_m << "," << r.translation_error_pct << "," << r.rotation_error_deg << "\n";
+        << r.corner_offset_px << "," << r.translation_error_m << "," << r.translation_error_pct << "," << r.rotation_error_deg << "\n";
     }
   }
   {

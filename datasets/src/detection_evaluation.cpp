@@ -235,6 +235,7 @@ Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const Evaluat
         if (hit) {
           r.detected = true;
           r.corner_rms_px = cornerRms(hit->corners, m.corners);
+          r.corner_offset_px = outwardCornerOffsetPx(hit->corners, m.corners);
           auto pose = camera ? perception::estimateMarkerPose(hit->corners, m.side_m, *camera)
                              : Result<perception::MarkerPose>(makeError("no camera"));
           if (pose) {
@@ -277,6 +278,17 @@ Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const Evaluat
   return result;
 }
 
+double outwardCornerOffsetPx(const std::array<vpImagePoint, 4>& detected, const std::array<vpImagePoint, 4>& truth) {
+  const cv::Point2d c = centroid(truth);
+  double s = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    const cv::Point2d t(truth[k].get_u(), truth[k].get_v());
+    const cv::Point2d outward = (t - c) / cv::norm(t - c);
+    s += (cv::Point2d(detected[k].get_u(), detected[k].get_v()) - t).dot(outward);
+  }
+  return s / 4.0;
+}
+
 Statistic statistic(std::vector<double> v) {
   Statistic s;
   s.n = v.size();
@@ -298,13 +310,14 @@ Statistic statistic(std::vector<double> v) {
 
 DetectorSummary summarize(const std::vector<const MarkerRecord*>& records) {
   DetectorSummary s;
-  std::vector<double> corners, t_mm, t_pct, r_deg;
+  std::vector<double> corners, offsets, t_mm, t_pct, r_deg;
   for (const MarkerRecord* r : records) {
     ++s.markers;
     s.wrong_ids += r->wrong_id;
     if (!r->detected) continue;
     ++s.detected;
     corners.push_back(r->corner_rms_px);
+    offsets.push_back(r->corner_offset_px);
     if (r->has_pose) {
       t_mm.push_back(r->translation_error_m * 1000.0);
       t_pct.push_back(r->translation_error_pct);
@@ -313,6 +326,7 @@ DetectorSummary summarize(const std::vector<const MarkerRecord*>& records) {
   }
   s.recall = s.markers ? static_cast<double>(s.detected) / s.markers : 0.0;
   s.corner_rms_px = statistic(corners);
+  s.corner_offset_px = statistic(offsets);
   s.translation_error_mm = statistic(t_mm);
   s.translation_error_pct = statistic(t_pct);
   s.rotation_error_deg = statistic(r_deg);

@@ -62,6 +62,42 @@ TEST(DetectionEvaluation, FindsTheMarkersOfCleanFramesWithSmallErrors) {
   EXPECT_EQ(o.fused_mean_error_mm.n, 8u);
 }
 
+TEST(OutwardCornerOffset, IsMinusTheShrinkOfACornerSetAndZeroForAShift) {
+  // A turned, slightly perspective quad (u, v), and the same quad shrunk 0.5 px towards its
+  // centroid along each corner's direction, and shifted by (0.7, -0.3).
+  const std::array<vpImagePoint, 4> truth = {vpImagePoint(20.0, 10.0), vpImagePoint(12.0, 41.0),
+                                             vpImagePoint(43.0, 50.0), vpImagePoint(51.0, 18.0)};
+  double cu = 0.0, cv = 0.0;
+  for (const auto& p : truth) cu += p.get_u() / 4.0, cv += p.get_v() / 4.0;
+  std::array<vpImagePoint, 4> shrunk = truth, shifted = truth;
+  for (int k = 0; k < 4; ++k) {
+    const double du = truth[k].get_u() - cu, dv = truth[k].get_v() - cv, n = std::hypot(du, dv);
+    shrunk[k].set_uv(truth[k].get_u() - 0.5 * du / n, truth[k].get_v() - 0.5 * dv / n);
+    shifted[k].set_uv(truth[k].get_u() + 0.7, truth[k].get_v() - 0.3);
+  }
+  EXPECT_NEAR(outwardCornerOffsetPx(shrunk, truth), -0.5, 1e-12);
+  EXPECT_NEAR(outwardCornerOffsetPx(truth, truth), 0.0, 1e-12);
+  // A shift moves two corners outward and two inward; for this quad the mean is small but
+  // not zero (the unit vectors to its corners do not sum to zero).
+  EXPECT_LT(std::abs(outwardCornerOffsetPx(shifted, truth)), 0.2);
+}
+
+TEST(DetectionEvaluation, OpenCvCornersSitInsideTheEdgeAndTheRobustOnesOnIt) {
+  TempDataset t(4);
+  auto d = readAirgroundDataset(t.path());
+  ASSERT_TRUE(d.ok());
+  EvaluationParams p;
+  p.detectors = {"robust", "opencv"};
+  auto r = evaluateDetectors(*d, p);
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  const DetectorSummary robust = overall(*r, "robust").summary, opencv = overall(*r, "opencv").summary;
+  ASSERT_GT(opencv.corner_offset_px.n, 0u);
+  // Corners from contour pixel centres sit about half a pixel inside the true edge
+  // (the perception issue); corners from fitted edge lines do not.
+  EXPECT_LT(opencv.corner_offset_px.median, -0.3);
+  EXPECT_LT(std::abs(robust.corner_offset_px.median), 0.1);
+}
+
 TEST(DetectionEvaluation, UnreadableImageIsSkippedAndTheRestEvaluated) {
   TempDataset t(3);
   std::ofstream(t.path("images/000001.png")) << "not a png";

@@ -93,6 +93,26 @@ TEST(EvaluationReport, JsonAndCsvCarryThePartialRow) {
   EXPECT_NE(markdown.find("| partial markers: n, recall | 1, 0.0% |"), std::string::npos) << markdown;
 }
 
+TEST(EvaluationReport, CornerOffsetIsInTheTableTheJsonAndBothCsvFiles) {
+  EvaluationResult r = withAPartialMarker();
+  r.markers[0].corner_offset_px = -0.625;
+  EXPECT_NE(evaluationTable(r, EvaluationParams{}).find("corner offset px (mean/median/p95)        -0.625 / -0.625 / -0.625"),
+            std::string::npos)
+      << evaluationTable(r, EvaluationParams{});
+  EXPECT_EQ(evaluationJson(r, EvaluationParams{})["detectors"]["robust"]["overall"]["corner_offset_px"]["median"], -0.625);
+  const fs::path dir = airground::test::uniqueTempDir("report_offset");
+  ASSERT_TRUE(writeEvaluationReport(dir.string(), r, EvaluationParams{}).ok());
+  auto read = [&](const char* name) {
+    std::ifstream f(dir / name);
+    return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  };
+  const std::string summary = read("summary.csv"), markers = read("markers.csv");
+  EXPECT_NE(summary.find(",corner_rms_px_p95,corner_offset_px_mean,corner_offset_px_median,"), std::string::npos);
+  EXPECT_NE(summary.find("robust,overall,fully_visible,1,1,1,0,0.3,0.3,0.3,-0.625,-0.625,"), std::string::npos) << summary;
+  EXPECT_NE(markers.find(",corner_rms_px,corner_offset_px,"), std::string::npos);
+  EXPECT_NE(markers.find(",0.3,-0.625,"), std::string::npos) << markers;
+}
+
 TEST(EvaluationReport, AltitudeModeIsInTheTableTheMarkdownAndTheJson) {
   const EvaluationResult r = withAPartialMarker();
   EvaluationParams known;

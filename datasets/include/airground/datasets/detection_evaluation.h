@@ -7,11 +7,14 @@
 // `airground dataset eval` (recall, precision, wrong ids, corner RMS, pose errors,
 // latency), which breakdowns by perturbation and by distance band reuse.
 
+#include <array>
 #include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <visp3/core/vpImagePoint.h>
 
 #include "airground/core/result.h"
 #include "airground/datasets/dataset.h"
@@ -51,6 +54,10 @@ struct MarkerRecord {
   bool detected = false;    ///< found with its id
   bool wrong_id = false;    ///< a detection on it decoded another id
   double corner_rms_px = 0.0;  ///< when detected
+  /// When detected: the mean over the four corners of the corner error along the true
+  /// corner's direction from the true centre, outward positive. A detector whose corners
+  /// come from contour pixel centres shows a negative offset (inside the true edge).
+  double corner_offset_px = 0.0;
   bool has_pose = false;
   double translation_error_m = 0.0, translation_error_pct = 0.0, rotation_error_deg = 0.0;
 };
@@ -104,6 +111,10 @@ double altitudeErrorFactor(const EvaluationParams& params, std::size_t frame);
 Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const EvaluationParams& params,
                                            const EvaluationProgress& progress = {});
 
+/// MarkerRecord::corner_offset_px: the mean over the four corners of (detected − true)
+/// along the unit vector from the true corners' centroid to the true corner.
+double outwardCornerOffsetPx(const std::array<vpImagePoint, 4>& detected, const std::array<vpImagePoint, 4>& truth);
+
 struct Statistic {
   std::size_t n = 0;
   double mean = 0.0, median = 0.0, p95 = 0.0;
@@ -114,7 +125,7 @@ Statistic statistic(std::vector<double> values);
 struct DetectorSummary {
   std::size_t markers = 0, detected = 0, wrong_ids = 0;
   double recall = 0.0;
-  Statistic corner_rms_px, translation_error_mm, translation_error_pct, rotation_error_deg;
+  Statistic corner_rms_px, corner_offset_px, translation_error_mm, translation_error_pct, rotation_error_deg;
 };
 DetectorSummary summarize(const std::vector<const MarkerRecord*>& records);
 
