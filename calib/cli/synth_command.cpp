@@ -1,12 +1,14 @@
 // `airground calib synth intrinsics | extrinsics`: calibration data with known truth,
 // rendered through the dataset renderer (airground/calib/chessboard_scene.h).
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <random>
+#include <sstream>
 
 #include <opencv2/imgcodecs.hpp>
 
@@ -43,7 +45,31 @@ std::string numbered(const std::string& stem, size_t i) {
   return buffer;
 }
 
+/// A numeric option and the least value it takes.
+struct NumericBound {
+  const char* name;
+  double value;
+  double least;
+};
+
+/// "--name: must be a number of at least L (got v)" for the first option out of its range
+/// (or not finite), or "" when all are in range.
+std::string outOfRange(std::initializer_list<NumericBound> bounds) {
+  for (const NumericBound& b : bounds) {
+    if (std::isfinite(b.value) && b.value >= b.least) continue;
+    std::ostringstream message;
+    message << b.name << ": must be a number of at least " << b.least << " (got " << b.value << ")";
+    return message.str();
+  }
+  return "";
+}
+
 bool prepare(const SynthOptions& o, PatternSpec& spec, datasets::Optics& optics) {
+  const std::string bad = outOfRange({{"--pixel-noise", o.pixel_noise, 0.0}, {"--blur", o.blur, 0.0}});
+  if (!bad.empty()) {
+    std::cerr << "calib synth: " << bad << "\n";
+    return false;
+  }
   auto resolved = o.pattern.resolve();
   if (!resolved) {
     std::cerr << "calib synth: " << resolved.error().message << "\n";
@@ -63,6 +89,12 @@ bool prepare(const SynthOptions& o, PatternSpec& spec, datasets::Optics& optics)
 
 int runSynthIntrinsics(const SynthOptions& o) {
   SyntheticIntrinsicsParams params;
+  const std::string bad = outOfRange({{"--views", static_cast<double>(o.views), 1.0},
+                                      {"--corner-noise", o.corner_noise, 0.0}});
+  if (!bad.empty()) {
+    std::cerr << "calib synth: " << bad << "\n";
+    return 2;
+  }
   if (!prepare(o, params.pattern, params.optics)) return 2;
   params.views = o.views;
   params.corner_noise_px = o.corner_noise;
@@ -92,6 +124,13 @@ int runSynthExtrinsics(const SynthOptions& o) {
   SyntheticPosePairsParams params;
   PatternSpec spec;
   datasets::Optics optics;
+  const std::string bad = outOfRange({{"--pairs", static_cast<double>(o.pairs), 1.0},
+                                      {"--translation-noise", o.translation_noise, 0.0},
+                                      {"--rotation-noise", o.rotation_noise_deg, 0.0}});
+  if (!bad.empty()) {
+    std::cerr << "calib synth: " << bad << "\n";
+    return 2;
+  }
   if (!prepare(o, spec, optics)) return 2;
   auto motion = parseSyntheticMotion(o.motion);
   if (!motion) {

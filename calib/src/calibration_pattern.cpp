@@ -1,6 +1,7 @@
 #include "airground/calib/calibration_pattern.h"
 
 #include <array>
+#include <cmath>
 #include <utility>
 
 namespace airground::calib {
@@ -55,7 +56,7 @@ Status validatePattern(const PatternSpec& spec) {
                      std::to_string(min_side) + " x " + std::to_string(min_side) + ", got " +
                      std::to_string(spec.cols) + " x " + std::to_string(spec.rows));
   }
-  if (!(spec.square_m > 0.0)) return makeError("--square: must be a positive length in metres");
+  if (!(spec.square_m > 0.0) || !std::isfinite(spec.square_m)) return makeError("--square: must be a positive length in metres");
   if (spec.kind == PatternKind::charuco) {
     if (!(spec.marker_m > 0.0) || spec.marker_m >= spec.square_m) {
       return makeError("--marker: charuco needs a marker side in metres, smaller than --square");

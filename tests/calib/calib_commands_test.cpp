@@ -264,5 +264,42 @@ TEST(CalibExtrinsicsCommand, MissingPoseFileIsOneLineNamingIt) {
   EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
 }
 
+/// One out-of-range numeric option of `calib synth` and the option the error must name.
+struct BadSynthOption {
+  std::vector<std::string> args;  ///< after `calib synth`, before --out
+  std::string option;
+};
+
+class CalibSynthCommandBadNumber : public ::testing::TestWithParam<BadSynthOption> {};
+
+TEST_P(CalibSynthCommandBadNumber, ExitsTwoWithOneLineNamingTheOptionAndWritesNothing) {
+  const fs::path out = scratch("bad_number");
+  std::vector<std::string> args{"calib", "synth"};
+  args.insert(args.end(), GetParam().args.begin(), GetParam().args.end());
+  args.insert(args.end(), {"--out", (out / "set").string()});
+  std::string err;
+  EXPECT_EQ(runCapturingStderr(args, err), 2);
+  EXPECT_EQ(err.rfind("calib synth: " + GetParam().option, 0), 0u) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  EXPECT_FALSE(fs::exists(out / "set" / "view_00.png"));
+  EXPECT_FALSE(fs::exists(out / "set" / "pairs.yaml"));
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    EveryNumericOption, CalibSynthCommandBadNumber,
+    ::testing::Values(BadSynthOption{{"intrinsics", "--views", "0"}, "--views"},
+                      BadSynthOption{{"intrinsics", "--views", "-2"}, "--views"},
+                      BadSynthOption{{"intrinsics", "--corner-noise", "-1"}, "--corner-noise"},
+                      BadSynthOption{{"intrinsics", "--corner-noise", "nan"}, "--corner-noise"},
+                      BadSynthOption{{"intrinsics", "--pixel-noise", "-1"}, "--pixel-noise"},
+                      BadSynthOption{{"intrinsics", "--blur", "-0.5"}, "--blur"},
+                      BadSynthOption{{"intrinsics", "--square", "-0.01"}, "--square"},
+                      BadSynthOption{{"intrinsics", "--cols", "1"}, "--cols"},
+                      BadSynthOption{{"extrinsics", "--pairs", "0"}, "--pairs"},
+                      BadSynthOption{{"extrinsics", "--translation-noise", "-0.001"}, "--translation-noise"},
+                      BadSynthOption{{"extrinsics", "--rotation-noise", "-0.1"}, "--rotation-noise"},
+                      BadSynthOption{{"extrinsics", "--pixel-noise", "-3"}, "--pixel-noise"},
+                      BadSynthOption{{"extrinsics", "--blur", "inf"}, "--blur"}));
+
 }  // namespace
 }  // namespace airground::calib
