@@ -102,5 +102,34 @@ TEST(PosePairsFile, NotYamlIsAnErrorWithTheLine) {
   EXPECT_NE(read.error().message.find("not valid YAML"), std::string::npos);
 }
 
+/// The first ```yaml block after `heading` in docs/calibration.md.
+std::string documentedYaml(const std::string& heading) {
+  std::ifstream in(std::string(AIRGROUND_DOCS_DIR) + "/calibration.md");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t at = text.find(heading);
+  if (at == std::string::npos) return "";
+  const size_t begin = text.find("```yaml\n", at);
+  if (begin == std::string::npos) return "";
+  const size_t end = text.find("```", begin + 8);
+  return text.substr(begin + 8, end - begin - 8);
+}
+
+TEST(PosePairsFile, TheDocumentedExampleIsRead) {
+  const std::string yaml = documentedYaml("### Pose-pairs file (input)");
+  ASSERT_FALSE(yaml.empty());
+  const auto read = readPosePairsFile(writeText("documented_pairs.yaml", yaml));
+  ASSERT_TRUE(read.ok()) << read.error().message;
+  ASSERT_EQ(read->pairs.size(), 2u);
+  EXPECT_TRUE(read->pairs[0].cTo.has_value());
+  EXPECT_FALSE(read->pairs[1].image.empty());
+}
+
+TEST(ExtrinsicsFile, TheDocumentedExampleIsRead) {
+  const std::string yaml = documentedYaml("### Extrinsics file (output)");
+  ASSERT_FALSE(yaml.empty());
+  const auto read = readExtrinsicsFile(writeText("documented_extrinsics.yaml", yaml));
+  ASSERT_TRUE(read.ok()) << read.error().message;
+}
+
 }  // namespace
 }  // namespace airground::calib
