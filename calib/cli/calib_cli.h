@@ -3,6 +3,7 @@
 // terminal progress.
 
 #include <functional>
+#include <optional>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -31,7 +32,10 @@ struct PatternOptions {
 /// appended to) and OpenCV YAML.
 Status writeVispCamera(const std::string& path, const vpCameraParameters& cam, cv::Size size,
                        const std::string& camera_name);
-Status writeOpenCvCamera(const std::string& path, const PinholeCamera& camera);
+/// With `avg_reprojection_error_px`, the calibration's global RMS is written as
+/// `avg_reprojection_error`, as OpenCV's calibration sample writes it (the readers ignore it).
+Status writeOpenCvCamera(const std::string& path, const PinholeCamera& camera,
+                         std::optional<double> avg_reprojection_error_px = std::nullopt);
 /// Either format; errors name the file.
 Result<PinholeCamera> readCamera(const std::string& path);
 

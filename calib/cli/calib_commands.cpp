@@ -6,6 +6,8 @@
 
 #include <unistd.h>
 
+#include <opencv2/core/persistence.hpp>
+
 #include "airground/perception/camera_file.h"
 
 #include "calib_cli.h"
@@ -61,8 +63,18 @@ Status writeVispCamera(const std::string& path, const vpCameraParameters& cam, c
   return perception::writeVispCameraXml(path, model, camera_name);
 }
 
-Status writeOpenCvCamera(const std::string& path, const PinholeCamera& camera) {
-  return perception::writeOpenCvCameraYaml(path, cameraModelFromPinhole(camera));
+Status writeOpenCvCamera(const std::string& path, const PinholeCamera& camera,
+                         std::optional<double> avg_reprojection_error_px) {
+  if (Status s = perception::writeOpenCvCameraYaml(path, cameraModelFromPinhole(camera)); !s) return s;
+  if (!avg_reprojection_error_px) return okStatus();
+  try {
+    cv::FileStorage fs(path, cv::FileStorage::APPEND | cv::FileStorage::FORMAT_YAML);
+    if (!fs.isOpened()) return makeError(path + ": cannot write camera file");
+    fs << "avg_reprojection_error" << *avg_reprojection_error_px;
+  } catch (const cv::Exception&) {
+    return makeError(path + ": cannot write camera file");
+  }
+  return okStatus();
 }
 
 Result<PinholeCamera> readCamera(const std::string& path) {

@@ -206,7 +206,7 @@ int runIntrinsics(const IntrinsicsOptions& o) {
     report["calibrations"].push_back(calibrationJson(*result, rejected));
     const Status written = model == CameraModelKind::visp
                                ? writeVispCamera(o.xml_path, result->visp, size, o.camera_name)
-                               : writeOpenCvCamera(yaml_path, result->camera);
+                               : writeOpenCvCamera(yaml_path, result->camera, result->rms_px);
     if (!written) {
       std::cerr << "calib intrinsics: " << written.error().message << "\n";
       status = 1;

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include <nlohmann/json.hpp>
 #include <opencv2/core/persistence.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -152,6 +153,20 @@ TEST(CalibIntrinsicsCommand, WritesCameraFilesThatVispAndOpenCvRead) {
   first["distortion_coefficients"] >> D;
   EXPECT_NEAR(K.at<double>(0, 0), 600.0, 6.0);
   EXPECT_EQ(D.total(), 5u);
+}
+
+TEST(CalibIntrinsicsCommand, OpenCvYamlHoldsTheGlobalRmsAsAvgReprojectionError) {
+  const fs::path out = scratch("avg_reprojection_error");
+  ASSERT_EQ(run(intrinsicsArgs(views(), out)), 0);
+  std::ifstream report_file(out / "report.json");
+  const nlohmann::json report = nlohmann::json::parse(report_file);
+  cv::FileStorage yaml((out / "camera.yaml").string(), cv::FileStorage::READ);
+  ASSERT_FALSE(yaml["avg_reprojection_error"].empty());
+  EXPECT_EQ(static_cast<double>(yaml["avg_reprojection_error"]), report["calibrations"][0]["rms_px"].get<double>());
+  // And the camera readers (detect --camera, the mission) still read the file.
+  const auto camera = perception::readCameraFile((out / "camera.yaml").string());
+  ASSERT_TRUE(camera.ok()) << camera.error().message;
+  EXPECT_NEAR(camera->intrinsics.get_px(), 600.0, 6.0);
 }
 
 TEST(CameraFiles, OpenCvYamlRoundTripsBitForBit) {
