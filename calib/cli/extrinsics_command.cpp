@@ -114,7 +114,7 @@ int runExtrinsics(const ExtrinsicsOptions& o) {
   for (const HandEyeCrossCheck& check : result->cross_checks) {
     std::cout << "cross-check " << check.method << ": differs from visp by " << std::setprecision(3)
               << 1000.0 * check.translation_diff_m << " mm, " << check.rotation_diff_deg << " deg"
-              << (check.agrees ? "" : "  DISAGREES (OpenCV 4.6's Tsai/Horaud/Daniilidis fail on some motion sets, opencv/opencv#24871)")
+              << (check.agrees ? "" : "  DISAGREES") << (check.note.empty() ? "" : ": " + check.note)
               << "\n";
   }
   if (!o.truth_path.empty()) {
@@ -139,7 +139,7 @@ int runExtrinsics(const ExtrinsicsOptions& o) {
     j["rms_rotation_deg"] = result->rms_rotation_deg;
     j["degeneracies"] = result->degeneracies;
     for (const HandEyeCrossCheck& c : result->cross_checks) {
-      j["cross_checks"].push_back({{"method", c.method}, {"translation_diff_m", c.translation_diff_m}, {"rotation_diff_deg", c.rotation_diff_deg}, {"agrees", c.agrees}});
+      j["cross_checks"].push_back({{"method", c.method}, {"translation_diff_m", c.translation_diff_m}, {"rotation_diff_deg", c.rotation_diff_deg}, {"agrees", c.agrees}, {"note", c.note}});
     }
     std::vector<double> m;
     for (unsigned r = 0; r < 3; ++r) {

@@ -143,6 +143,10 @@ int runSynthExtrinsics(const SynthOptions& o) {
   params.rotation_noise_deg = o.rotation_noise_deg;
   std::mt19937_64 rng(o.seed);
   const std::vector<SyntheticPosePair> synthetic = makeSyntheticPosePairs(params, rng);
+  if (static_cast<int>(synthetic.size()) < params.pairs) {
+    std::cerr << "calib synth: could only place " << synthetic.size() << " of " << params.pairs << " pose pairs\n";
+    return 1;
+  }
 
   const std::filesystem::path dir(o.out_dir);
   PosePairsFile file;

@@ -168,6 +168,14 @@ Result<HandEyeCalibration> calibrateHandEye(const std::vector<HandEyePair>& pair
   result.rms_translation_m = std::sqrt(sum_t / static_cast<double>(pairs.size()));
   result.rms_rotation_deg = std::sqrt(sum_r / static_cast<double>(pairs.size()));
 
+  for (size_t i = 0; i < pairs.size(); ++i) {
+    for (size_t j = i + 1; j < pairs.size(); ++j) {
+      const double angle = rotationAngleDeg(pairs[i].iTb, pairs[j].iTb);
+      ++result.motions;
+      if (angle >= kOpenCvQuaternionSignLimitDeg) ++result.wide_motions;
+      result.largest_motion_deg = std::max(result.largest_motion_deg, angle);
+    }
+  }
   // OpenCV's names: gripper2base = ITB, target2cam = CTO, cam2gripper = BTC.
   std::vector<cv::Mat> R_b, t_b, R_c, t_c;
   for (const HandEyePair& pair : pairs) {
@@ -193,9 +201,25 @@ Result<HandEyeCalibration> calibrateHandEye(const std::vector<HandEyePair>& pair
       for (unsigned c = 0; c < 3; ++c) bTc[r][c] = R.at<double>(static_cast<int>(r), static_cast<int>(c));
       bTc[r][3] = t.at<double>(static_cast<int>(r));
     }
-    HandEyeCrossCheck check{name, bTc, translationDistance(bTc, result.bTc), rotationAngleDeg(bTc, result.bTc), true};
+    HandEyeCrossCheck check{name, bTc, translationDistance(bTc, result.bTc), rotationAngleDeg(bTc, result.bTc), true, ""};
     check.agrees = check.translation_diff_m <= params.cross_check_tolerance_m &&
                    check.rotation_diff_deg <= params.cross_check_tolerance_deg;
+    if (!check.agrees) {
+      char note[320];
+      if (result.wide_motions > 0 && method != cv::CALIB_HAND_EYE_PARK) {  // Park's uses no quaternions
+        std::snprintf(note, sizeof note,
+                      "%d of the %d relative body motions turn by %.0f deg or more (largest %.1f deg), where "
+                      "OpenCV 4.6 gives the body's and the camera's motion quaternions opposite signs "
+                      "(opencv/opencv#24871, fixed in 4.10)",
+                      result.wide_motions, result.motions, kOpenCvQuaternionSignLimitDeg, result.largest_motion_deg);
+      } else {
+        std::snprintf(note, sizeof note,
+                      "no relative motion reaches %.0f deg (largest %.1f deg), so not OpenCV 4.6's quaternion-sign "
+                      "failure: the methods weigh noisy pairs differently, or a pair is bad",
+                      kOpenCvQuaternionSignLimitDeg, result.largest_motion_deg);
+      }
+      check.note = note;
+    }
     result.cross_checks.push_back(check);
   }
   return result;

@@ -1,5 +1,7 @@
 #include "airground/calib/synthetic_calibration.h"
 
+#include "airground/calib/hand_eye_calibration.h"
+
 #include <cmath>
 
 #include <visp3/core/vpMath.h>
@@ -177,41 +179,53 @@ std::vector<SyntheticPosePair> makeSyntheticPosePairs(const SyntheticPosePairsPa
   // (so that any two pairs tilt about different axes), and yaws alternately left and right
   // by [max_yaw / 2, max_yaw]: every relative motion is a large rotation, and the axes of
   // the relative motions span all three directions.
+  // Relative rotations of 120° or more break OpenCV 4.6's Tsai and Daniilidis cross-checks
+  // (hand_eye_calibration.h): a draw too far from an earlier pair is drawn again.
   const double phase = uniform(0.0, 2.0 * M_PI);
   for (int i = 0; i < params.pairs; ++i) {
-    double roll = 0.0, pitch = 0.0, yaw = 0.0;
-    switch (params.motion) {
-      case SyntheticMotion::general: {
-        const double step = 2.0 * M_PI / std::max(1, params.pairs);
-        const double direction = phase + i * step + uniform(-0.25, 0.25) * step;
-        const double magnitude = uniform(vpMath::rad(params.min_tilt_deg), tilt);
-        roll = magnitude * std::cos(direction);
-        pitch = magnitude * std::sin(direction);
-        yaw = (i % 2 == 0 ? 1.0 : -1.0) * uniform(0.5, 1.0) * vpMath::rad(params.max_yaw_deg);
-        break;
+    bool placed = false;
+    for (int attempt = 0; attempt < params.max_attempts && !placed; ++attempt) {
+      double roll = 0.0, pitch = 0.0, yaw = 0.0;
+      switch (params.motion) {
+        case SyntheticMotion::general: {
+          const double step = 2.0 * M_PI / std::max(1, params.pairs);
+          const double direction = phase + i * step + uniform(-0.25, 0.25) * step;
+          const double magnitude = uniform(vpMath::rad(params.min_tilt_deg), tilt);
+          roll = magnitude * std::cos(direction);
+          pitch = magnitude * std::sin(direction);
+          yaw = (i % 2 == 0 ? 1.0 : -1.0) * uniform(0.5, 1.0) * vpMath::rad(params.max_yaw_deg);
+          break;
+        }
+        case SyntheticMotion::pure_translation: break;
+        case SyntheticMotion::yaw_only:
+          yaw = uniform(-vpMath::rad(params.max_yaw_deg), vpMath::rad(params.max_yaw_deg));
+          break;
       }
-      case SyntheticMotion::pure_translation: break;
-      case SyntheticMotion::yaw_only:
-        yaw = uniform(-vpMath::rad(params.max_yaw_deg), vpMath::rad(params.max_yaw_deg));
-        break;
+      const vpRotationMatrix iRb(vpRxyzVector(roll, pitch, yaw));
+      // Put the camera on its optical axis at distance d from the target (plus a lateral
+      // offset), so that the target is in view whatever the attitude; then the body.
+      const vpRotationMatrix iRc = iRb * params.bTc.getRotationMatrix();
+      const vpTranslationVector o = params.iTo.getTranslationVector();
+      const double d = uniform(params.min_height_m, params.max_height_m);
+      const vpTranslationVector axis(iRc[0][2], iRc[1][2], iRc[2][2]);
+      const vpTranslationVector lateral(uniform(-params.horizontal_spread_m, params.horizontal_spread_m),
+                                        uniform(-params.horizontal_spread_m, params.horizontal_spread_m), 0.0);
+      const vpHomogeneousMatrix iTc(o - axis * d + lateral, iRc);
+      SyntheticPosePair pair;
+      pair.iTb_true = iTc * cTb;
+      bool too_far = false;
+      for (const SyntheticPosePair& earlier : pairs) {
+        too_far = too_far || rotationAngleDeg(earlier.iTb_true, pair.iTb_true) >= params.max_relative_rotation_deg;
+      }
+      if (too_far) continue;
+      pair.cTo_true = iTc.inverse() * params.iTo;
+      const double rotation_sigma = vpMath::rad(params.rotation_noise_deg);
+      pair.iTb = perturbPose(pair.iTb_true, params.translation_noise_m, rotation_sigma, rng);
+      pair.cTo = perturbPose(pair.cTo_true, params.translation_noise_m, rotation_sigma, rng);
+      pairs.push_back(pair);
+      placed = true;
     }
-    const vpRotationMatrix iRb(vpRxyzVector(roll, pitch, yaw));
-    // Put the camera on its optical axis at distance d from the target (plus a lateral
-    // offset), so that the target is in view whatever the attitude; then the body.
-    const vpRotationMatrix iRc = iRb * params.bTc.getRotationMatrix();
-    const vpTranslationVector o = params.iTo.getTranslationVector();
-    const double d = uniform(params.min_height_m, params.max_height_m);
-    const vpTranslationVector axis(iRc[0][2], iRc[1][2], iRc[2][2]);
-    const vpTranslationVector lateral(uniform(-params.horizontal_spread_m, params.horizontal_spread_m),
-                                      uniform(-params.horizontal_spread_m, params.horizontal_spread_m), 0.0);
-    const vpHomogeneousMatrix iTc(o - axis * d + lateral, iRc);
-    SyntheticPosePair pair;
-    pair.iTb_true = iTc * cTb;
-    pair.cTo_true = iTc.inverse() * params.iTo;
-    const double rotation_sigma = vpMath::rad(params.rotation_noise_deg);
-    pair.iTb = perturbPose(pair.iTb_true, params.translation_noise_m, rotation_sigma, rng);
-    pair.cTo = perturbPose(pair.cTo_true, params.translation_noise_m, rotation_sigma, rng);
-    pairs.push_back(pair);
+    if (!placed) break;
   }
   return pairs;
 }

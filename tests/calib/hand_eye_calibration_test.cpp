@@ -52,20 +52,53 @@ TEST_P(HandEyeAccuracy, NoisyPairsGiveBtcWithinThreeMillimetresAndThreeTenthsOfA
 
 INSTANTIATE_TEST_SUITE_P(FiveSeeds, HandEyeAccuracy, ::testing::Values(1u, 2u, 3u, 4u, 5u));
 
-TEST(HandEyeCalibration, OpenCvParkAgreesWithVispOnNoiselessPairs) {
-  // Park is the OpenCV 4.6 method without the known failures (see HandEyeParams).
+TEST(HandEyeCalibration, EveryOpenCvMethodAgreesWithVispOnNoiselessGeneralPairs) {
+  // Relative rotations kept below OpenCV 4.6's quaternion-sign limit (kOpenCvQuaternionSignLimitDeg).
   SyntheticPosePairsParams params;
+  params.max_relative_rotation_deg = 110.0;
   std::mt19937_64 rng(13);
   for (int set = 0; set < 10; ++set) {
     const auto result = calibrateHandEye(pairsOf(makeSyntheticPosePairs(params, rng)));
     ASSERT_TRUE(result.ok());
+    EXPECT_EQ(result->wide_motions, 0);
     ASSERT_EQ(result->cross_checks.size(), 4u);
-    const HandEyeCrossCheck& park = result->cross_checks[1];
-    ASSERT_EQ(park.method, "opencv-park");
-    EXPECT_LT(park.translation_diff_m, 1e-6);
-    EXPECT_LT(park.rotation_diff_deg, 1e-4);
-    EXPECT_TRUE(park.agrees);
+    for (const HandEyeCrossCheck& check : result->cross_checks) {
+      EXPECT_LT(check.translation_diff_m, 1e-6) << check.method << " set " << set;
+      EXPECT_LT(check.rotation_diff_deg, 1e-4) << check.method << " set " << set;
+      EXPECT_TRUE(check.agrees) << check.method;
+      EXPECT_TRUE(check.note.empty()) << check.method;
+    }
   }
+}
+
+TEST(HandEyeCalibration, GeneralMotionKeepsEveryRelativeRotationBelowTheLimit) {
+  SyntheticPosePairsParams params;
+  params.max_relative_rotation_deg = 110.0;
+  for (std::uint64_t seed = 1; seed <= 5; ++seed) {
+    std::mt19937_64 rng(seed);
+    const auto pairs = makeSyntheticPosePairs(params, rng);
+    ASSERT_EQ(static_cast<int>(pairs.size()), params.pairs);
+    for (size_t i = 0; i < pairs.size(); ++i) {
+      for (size_t j = i + 1; j < pairs.size(); ++j) {
+        EXPECT_LT(rotationAngleDeg(pairs[i].iTb_true, pairs[j].iTb_true), params.max_relative_rotation_deg);
+      }
+    }
+  }
+}
+
+TEST(HandEyeCalibration, ExplainsOpenCvTsaiDisagreeingOnAWideRelativeMotion) {
+  // Seed 1 has one relative rotation of 121° (of 45): OpenCV 4.6's Tsai fails there.
+  SyntheticPosePairsParams params;
+  std::mt19937_64 rng(1);
+  const auto result = calibrateHandEye(pairsOf(makeSyntheticPosePairs(params, rng)));
+  ASSERT_TRUE(result.ok());
+  EXPECT_GT(result->wide_motions, 0);
+  ASSERT_EQ(result->cross_checks[0].method, "opencv-tsai");
+  EXPECT_FALSE(result->cross_checks[0].agrees);
+  EXPECT_NE(result->cross_checks[0].note.find("opencv/opencv#24871"), std::string::npos)
+      << result->cross_checks[0].note;
+  ASSERT_EQ(result->cross_checks[1].method, "opencv-park");
+  EXPECT_TRUE(result->cross_checks[1].agrees);
 }
 
 TEST(HandEyeCalibration, FlagsACrossCheckBeyondTolerance) {

@@ -30,12 +30,21 @@ struct HandEyeParams {
   /// along it is not determined.
   double min_axis_spread = 0.1;
   /// A cross-check further than this from ViSP's BTC is flagged as disagreeing. OpenCV 4.6's
-  /// Tsai, Horaud and Daniilidis break on some motion sets (relative rotations near 180°,
-  /// quaternion sign; opencv/opencv#24871, fixed in 4.10), so a disagreement there alone
-  /// does not condemn ViSP's estimate; Park's method is the reliable one in 4.6.
+  /// Tsai and Daniilidis break on a relative motion of 120° or more (see
+  /// kOpenCvQuaternionSignLimitDeg), so a disagreement of theirs on such a set alone does not
+  /// condemn ViSP's estimate; Park's and Horaud's methods agree with ViSP's there.
   double cross_check_tolerance_m = 0.005;
   double cross_check_tolerance_deg = 0.5;
 };
+
+/// OpenCV 4.6's calibrateHandEye turns each relative motion (of the body and of the camera)
+/// into a quaternion with rot2quat, whose sign is positive w only while the trace of the
+/// rotation is positive, that is below 120°; from 120° on it fixes the sign by the largest
+/// diagonal element instead, separately for the body's and the camera's motion, and the two
+/// come out with opposite signs as soon as BTC permutes the axes (a downward camera does).
+/// Tsai's and Daniilidis' equations for such a motion then contradict the others: one such
+/// motion out of 45 moves Tsai's BTC by ~0.7 m (opencv/opencv#24871, fixed in 4.10).
+constexpr double kOpenCvQuaternionSignLimitDeg = 120.0;
 
 /// How far one pair is from the consensus: ITB·BTC·CTO against the mean ITO.
 struct PairResidual {
@@ -51,6 +60,8 @@ struct HandEyeCrossCheck {
   double translation_diff_m = 0.0;
   double rotation_diff_deg = 0.0;
   bool agrees = true;  ///< within HandEyeParams' cross-check tolerances
+  /// Why it disagrees, when that is known (OpenCV 4.6's quaternion signs); else empty.
+  std::string note;
 };
 
 struct HandEyeCalibration {
@@ -60,6 +71,11 @@ struct HandEyeCalibration {
   double rms_translation_m = 0.0;
   double rms_rotation_deg = 0.0;
   std::vector<HandEyeCrossCheck> cross_checks;
+  /// Relative body motions (one per two pairs), those of kOpenCvQuaternionSignLimitDeg or
+  /// more, and the largest relative rotation, degrees.
+  int motions = 0;
+  int wide_motions = 0;
+  double largest_motion_deg = 0.0;
   /// Empty when the motions determine BTC; otherwise one sentence per problem.
   std::vector<std::string> degeneracies;
 };

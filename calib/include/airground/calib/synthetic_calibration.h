@@ -103,9 +103,15 @@ struct SyntheticPosePairsParams {
   double horizontal_spread_m = 0.1;  ///< lateral offset of the camera (±, in I's x and y)
   double min_tilt_deg = 30.0;        ///< tilt of the body from level (general motion), smallest
   double max_tilt_deg = 45.0;        ///< and largest (the body tilted by hand)
-  /// Yaw range (±). Relative rotations near 180° break the Tsai, Horaud and Daniilidis
-  /// parameterisations OpenCV uses (ViSP's and Park's are fine), so keep them apart.
-  double max_yaw_deg = 60.0;
+  double max_yaw_deg = 60.0;          ///< yaw range (±)
+  /// A pair whose rotation from an earlier pair is this large or larger is drawn again.
+  /// OpenCV 4.6's Tsai and Daniilidis cross-checks fail on relative motions of 120° or more
+  /// (kOpenCvQuaternionSignLimitDeg); below ~110° they hold, but the larger rotations Tsai &
+  /// Lenz ask for go, and ViSP's BTC suffers (1 mm / 0.1° noise, seeds 1–40: worst 9.1 mm at
+  /// 110° against 2.8 mm without a limit). So no limit by default: the cross-checks say why
+  /// they disagree.
+  double max_relative_rotation_deg = 180.0;
+  int max_attempts = 2000;           ///< draws per pair before giving up
   double translation_noise_m = 0.0;  ///< σ per axis, on ITB and on CTO
   double rotation_noise_deg = 0.0;   ///< σ per axis of the rotation vector, on ITB and CTO
   SyntheticPosePairsParams();
@@ -118,6 +124,8 @@ struct SyntheticPosePair {
   vpHomogeneousMatrix cTo_true;
 };
 
+/// params.pairs pairs; random, deterministic for a seed (a rejected draw is drawn again from
+/// rng). Returns fewer only if a pair could not be placed within params.max_attempts.
 std::vector<SyntheticPosePair> makeSyntheticPosePairs(const SyntheticPosePairsParams& params,
                                                       std::mt19937_64& rng);
 
