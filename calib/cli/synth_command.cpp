@@ -24,7 +24,8 @@ namespace {
 
 struct SynthOptions {
   std::string out_dir;
-  PatternOptions pattern;
+  PatternOptions pattern;       // intrinsics: the views' board
+  PatternOptions pair_pattern;  // extrinsics: the target of the pose pairs
   std::uint64_t seed = 1;
   double pixel_noise = 0.0;
   double blur = 0.0;
@@ -64,13 +65,13 @@ std::string outOfRange(std::initializer_list<NumericBound> bounds) {
   return "";
 }
 
-bool prepare(const SynthOptions& o, PatternSpec& spec, datasets::Optics& optics) {
+bool prepare(const SynthOptions& o, const PatternOptions& pattern, PatternSpec& spec, datasets::Optics& optics) {
   const std::string bad = outOfRange({{"--pixel-noise", o.pixel_noise, 0.0}, {"--blur", o.blur, 0.0}});
   if (!bad.empty()) {
     std::cerr << "calib synth: " << bad << "\n";
     return false;
   }
-  auto resolved = o.pattern.resolve();
+  auto resolved = pattern.resolve();
   if (!resolved) {
     std::cerr << "calib synth: " << resolved.error().message << "\n";
     return false;
@@ -95,7 +96,7 @@ int runSynthIntrinsics(const SynthOptions& o) {
     std::cerr << "calib synth: " << bad << "\n";
     return 2;
   }
-  if (!prepare(o, params.pattern, params.optics)) return 2;
+  if (!prepare(o, o.pattern, params.pattern, params.optics)) return 2;
   params.views = o.views;
   params.corner_noise_px = o.corner_noise;
   std::mt19937_64 rng(o.seed);
@@ -131,13 +132,14 @@ int runSynthExtrinsics(const SynthOptions& o) {
     std::cerr << "calib synth: " << bad << "\n";
     return 2;
   }
-  if (!prepare(o, spec, optics)) return 2;
+  if (!prepare(o, o.pair_pattern, spec, optics)) return 2;
   auto motion = parseSyntheticMotion(o.motion);
   if (!motion) {
     std::cerr << "calib synth: " << motion.error().message << "\n";
     return 2;
   }
   params.pairs = o.pairs;
+  params.target = spec;
   params.motion = *motion;
   params.translation_noise_m = o.translation_noise;
   params.rotation_noise_deg = o.rotation_noise_deg;
@@ -150,7 +152,7 @@ int runSynthExtrinsics(const SynthOptions& o) {
 
   const std::filesystem::path dir(o.out_dir);
   PosePairsFile file;
-  const PinholeCamera camera = referenceSyntheticCamera();
+  const PinholeCamera& camera = params.camera;
   std::optional<ChessboardScene> scene;
   if (o.images) {
     // The target lies on the floor of a dataset scene where the pairs put it (ITO).
@@ -211,6 +213,7 @@ int runSynthExtrinsics(const SynthOptions& o) {
 void addSynthCommand(CLI::App& calib, int& exit_code) {
   auto options = std::make_shared<SynthOptions>();
   options->pattern.spec = SyntheticIntrinsicsParams{}.pattern;
+  options->pair_pattern.spec = SyntheticPosePairsParams{}.target;
   CLI::App* synth = calib.add_subcommand("synth", "Synthetic calibration data with known truth");
   synth->require_subcommand(1);
 
@@ -218,7 +221,7 @@ void addSynthCommand(CLI::App& calib, int& exit_code) {
   CLI::App* extrinsics = synth->add_subcommand("extrinsics", "Body/target pose pairs for hand-eye calibration");
   for (CLI::App* cmd : {intrinsics, extrinsics}) {
     cmd->add_option("--out", options->out_dir, "folder to write into")->required();
-    options->pattern.addTo(*cmd, false);
+    (cmd == intrinsics ? options->pattern : options->pair_pattern).addTo(*cmd, false);
     cmd->add_option("--seed", options->seed, "random seed")->capture_default_str();
     cmd->add_option("--pixel-noise", options->pixel_noise, "Gaussian intensity noise, grey levels")->capture_default_str();
     cmd->add_option("--blur", options->blur, "Gaussian blur sigma, pixels")->capture_default_str();

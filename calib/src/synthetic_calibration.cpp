@@ -51,10 +51,11 @@ std::vector<cv::Point3f> sampledOutline(const cv::Rect2d& r, int steps) {
 
 }  // namespace
 
-std::vector<vpHomogeneousMatrix> sampleTargetPoses(const PatternSpec& spec, const PinholeCamera& camera, int n,
-                                                   std::mt19937_64& rng, const TargetPoseSamplingParams& params) {
+std::optional<vpHomogeneousMatrix> framedTargetPose(const PatternSpec& spec, const PinholeCamera& camera,
+                                                    const vpRotationMatrix& cRo, const cv::Point2d& centre_px,
+                                                    double distance_factor, const TargetFraming& framing) {
   const cv::Rect2d e = patternExtent(spec);
-  const double m = params.margin_squares * spec.square_m;
+  const double m = framing.margin_squares * spec.square_m;
   const std::vector<cv::Point3f> outline = sampledOutline({e.x - m, e.y - m, e.width + 2 * m, e.height + 2 * m}, 8);
   // The corners of every square of the extent (the pattern's spacing), for the size check.
   const cv::Size nodes(static_cast<int>(std::lround(e.width / spec.square_m)) + 1,
@@ -66,10 +67,41 @@ std::vector<vpHomogeneousMatrix> sampleTargetPoses(const PatternSpec& spec, cons
     }
   }
   const vpColVector centre(std::vector<double>{e.x + 0.5 * e.width, e.y + 0.5 * e.height, 0.0});
-  const double W = camera.image_size.width, H = camera.image_size.height;
+  const vpColVector ray(std::vector<double>{(centre_px.x - camera.K(0, 2)) / camera.K(0, 0),
+                                            (centre_px.y - camera.K(1, 2)) / camera.K(1, 1), 1.0});
+  auto at = [&](double z) {
+    const vpColVector t = z * ray - static_cast<vpMatrix>(cRo) * centre;
+    return vpHomogeneousMatrix(vpTranslationVector(t[0], t[1], t[2]), cRo);
+  };
+  // The nearest distance at which the board fits, by bisection (it fits from there on).
+  double far = 20.0 * camera.K(0, 0) * e.width / camera.image_size.width, near = 0.0;
+  if (!outlineInImage(outline, camera, at(far))) return std::nullopt;
+  for (int it = 0; it < 40; ++it) {
+    const double mid = 0.5 * (near + far);
+    (outlineInImage(outline, camera, at(mid)) ? far : near) = mid;
+  }
+  const vpHomogeneousMatrix cTo = at(far * distance_factor);
+  if (!outlineInImage(outline, camera, cTo)) return std::nullopt;
+  if (smallestGridSpacing(camera.project(square_corners, cTo), nodes) < framing.min_square_px) return std::nullopt;
+  return cTo;
+}
+
+namespace {
+
+/// A pixel within ± spread / 2 of the image size around the image centre.
+cv::Point2d drawCentrePixel(const PinholeCamera& camera, double spread, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double u = (0.5 + spread * (unit(rng) - 0.5)) * (camera.image_size.width - 1);
+  const double w = (0.5 + spread * (unit(rng) - 0.5)) * (camera.image_size.height - 1);
+  return {u, w};
+}
+
+}  // namespace
+
+std::vector<vpHomogeneousMatrix> sampleTargetPoses(const PatternSpec& spec, const PinholeCamera& camera, int n,
+                                                   std::mt19937_64& rng, const TargetPoseSamplingParams& params) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   auto uniform = [&](double lo, double hi) { return lo + (hi - lo) * unit(rng); };
-
   std::vector<vpHomogeneousMatrix> poses;
   for (int v = 0; v < n; ++v) {
     bool placed = false;
@@ -79,26 +111,11 @@ std::vector<vpHomogeneousMatrix> sampleTargetPoses(const PatternSpec& spec, cons
       const double roll = vpMath::rad(uniform(-params.max_roll_deg, params.max_roll_deg));
       const vpRotationMatrix R = vpRotationMatrix(vpThetaUVector(0, 0, roll)) *
                                  vpRotationMatrix(vpThetaUVector(tilt * std::cos(phi), tilt * std::sin(phi), 0));
-      const double u = (0.5 + params.centre_spread * (unit(rng) - 0.5)) * (W - 1);
-      const double w = (0.5 + params.centre_spread * (unit(rng) - 0.5)) * (H - 1);
+      const cv::Point2d centre_px = drawCentrePixel(camera, params.centre_spread, rng);
       const double factor = uniform(params.min_distance_factor, params.max_distance_factor);
-      const vpColVector ray(std::vector<double>{(u - camera.K(0, 2)) / camera.K(0, 0),
-                                                (w - camera.K(1, 2)) / camera.K(1, 1), 1.0});
-      auto at = [&](double z) {
-        const vpColVector t = z * ray - static_cast<vpMatrix>(R) * centre;
-        return vpHomogeneousMatrix(vpTranslationVector(t[0], t[1], t[2]), R);
-      };
-      // The nearest distance at which the board fits, by bisection (it fits from there on).
-      double far = 20.0 * camera.K(0, 0) * e.width / W, near = 0.0;
-      if (!outlineInImage(outline, camera, at(far))) continue;
-      for (int it = 0; it < 40; ++it) {
-        const double mid = 0.5 * (near + far);
-        (outlineInImage(outline, camera, at(mid)) ? far : near) = mid;
-      }
-      const vpHomogeneousMatrix cTo = at(far * factor);
-      if (!outlineInImage(outline, camera, cTo)) continue;
-      if (smallestGridSpacing(camera.project(square_corners, cTo), nodes) < params.min_square_px) continue;
-      poses.push_back(cTo);
+      const auto cTo = framedTargetPose(spec, camera, R, centre_px, factor, params);
+      if (!cTo) continue;
+      poses.push_back(*cTo);
       placed = true;
     }
     if (!placed) break;
@@ -154,6 +171,7 @@ SyntheticPosePairsParams::SyntheticPosePairsParams() {
   bTc = vpHomogeneousMatrix(vpTranslationVector(0.08, -0.02, -0.06), down * mount_error);
   // Target on the floor, seen from above: its z (into the board) points down.
   iTo = vpHomogeneousMatrix(vpTranslationVector(0.5, 0.3, 0.0), vpRotationMatrix{1, 0, 0, 0, -1, 0, 0, 0, -1});
+  framing.max_distance_factor = 1.5;
 }
 
 vpHomogeneousMatrix perturbPose(const vpHomogeneousMatrix& pose, double translation_sigma,
@@ -179,8 +197,8 @@ std::vector<SyntheticPosePair> makeSyntheticPosePairs(const SyntheticPosePairsPa
   // (so that any two pairs tilt about different axes), and yaws alternately left and right
   // by [max_yaw / 2, max_yaw]: every relative motion is a large rotation, and the axes of
   // the relative motions span all three directions.
-  // Relative rotations of 120° or more break OpenCV 4.6's Tsai and Daniilidis cross-checks
-  // (hand_eye_calibration.h): a draw too far from an earlier pair is drawn again.
+  // A draw that cannot frame the board, or (with a limit) turns too far from an earlier pair,
+  // is drawn again.
   const double phase = uniform(0.0, 2.0 * M_PI);
   for (int i = 0; i < params.pairs; ++i) {
     bool placed = false;
@@ -202,23 +220,22 @@ std::vector<SyntheticPosePair> makeSyntheticPosePairs(const SyntheticPosePairsPa
           break;
       }
       const vpRotationMatrix iRb(vpRxyzVector(roll, pitch, yaw));
-      // Put the camera on its optical axis at distance d from the target (plus a lateral
-      // offset), so that the target is in view whatever the attitude; then the body.
+      // The camera's attitude follows from the body's; it is placed so that it frames the
+      // whole board as a user holding it would (framedTargetPose), then the body follows.
       const vpRotationMatrix iRc = iRb * params.bTc.getRotationMatrix();
-      const vpTranslationVector o = params.iTo.getTranslationVector();
-      const double d = uniform(params.min_height_m, params.max_height_m);
-      const vpTranslationVector axis(iRc[0][2], iRc[1][2], iRc[2][2]);
-      const vpTranslationVector lateral(uniform(-params.horizontal_spread_m, params.horizontal_spread_m),
-                                        uniform(-params.horizontal_spread_m, params.horizontal_spread_m), 0.0);
-      const vpHomogeneousMatrix iTc(o - axis * d + lateral, iRc);
+      const vpRotationMatrix cRo = iRc.t() * params.iTo.getRotationMatrix();
+      const cv::Point2d centre_px = drawCentrePixel(params.camera, params.framing.centre_spread, rng);
+      const double factor = uniform(params.framing.min_distance_factor, params.framing.max_distance_factor);
+      const auto cTo = framedTargetPose(params.target, params.camera, cRo, centre_px, factor, params.framing);
+      if (!cTo) continue;
       SyntheticPosePair pair;
-      pair.iTb_true = iTc * cTb;
+      pair.cTo_true = *cTo;
+      pair.iTb_true = params.iTo * cTo->inverse() * cTb;
       bool too_far = false;
       for (const SyntheticPosePair& earlier : pairs) {
         too_far = too_far || rotationAngleDeg(earlier.iTb_true, pair.iTb_true) >= params.max_relative_rotation_deg;
       }
       if (too_far) continue;
-      pair.cTo_true = iTc.inverse() * params.iTo;
       const double rotation_sigma = vpMath::rad(params.rotation_noise_deg);
       pair.iTb = perturbPose(pair.iTb_true, params.translation_noise_m, rotation_sigma, rng);
       pair.cTo = perturbPose(pair.cTo_true, params.translation_noise_m, rotation_sigma, rng);

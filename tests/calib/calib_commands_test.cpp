@@ -316,5 +316,27 @@ INSTANTIATE_TEST_SUITE_P(
                       BadSynthOption{{"extrinsics", "--pixel-noise", "-3"}, "--pixel-noise"},
                       BadSynthOption{{"extrinsics", "--blur", "inf"}, "--blur"}));
 
+class CalibSynthExtrinsicsImages : public ::testing::TestWithParam<int> {};
+
+TEST_P(CalibSynthExtrinsicsImages, EveryPairImageShowsTheTargetWithTheDefaults) {
+  // The documented command: default board, 10 pairs; every pair frames the whole board.
+  const fs::path out = scratch("extrinsics_images_seed" + std::to_string(GetParam()));
+  ASSERT_EQ(run({"calib", "synth", "extrinsics", "--out", out.string(), "--images", "--seed", std::to_string(GetParam())}),
+            0);
+  ASSERT_EQ(run({"calib", "extrinsics", "--pairs", (out / "pairs.yaml").string(), "-o", (out / "extrinsics.yaml").string(),
+                 "--report", (out / "report.json").string()}), 0);
+  std::ifstream report_file(out / "report.json");
+  const nlohmann::json report = nlohmann::json::parse(report_file);
+  EXPECT_TRUE(report["skipped"].empty()) << report["skipped"].dump();
+  EXPECT_EQ(report["pairs"].size(), 10u);
+  const auto estimate = readExtrinsicsFile((out / "extrinsics.yaml").string());
+  const auto truth = readExtrinsicsFile((out / "extrinsics_truth.yaml").string());
+  ASSERT_TRUE(estimate.ok() && truth.ok());
+  const vpTranslationVector d = estimate->bTc.getTranslationVector() - truth->bTc.getTranslationVector();
+  EXPECT_LT(d.frobeniusNorm(), 0.005);
+}
+
+INSTANTIATE_TEST_SUITE_P(ThreeSeeds, CalibSynthExtrinsicsImages, ::testing::Values(1, 2, 3));
+
 }  // namespace
 }  // namespace airground::calib

@@ -87,7 +87,7 @@ TEST(HandEyeCalibration, GeneralMotionKeepsEveryRelativeRotationBelowTheLimit) {
 }
 
 TEST(HandEyeCalibration, ExplainsOpenCvTsaiDisagreeingOnAWideRelativeMotion) {
-  // Seed 1 has one relative rotation of 121° (of 45): OpenCV 4.6's Tsai fails there.
+  // Seed 1 has one relative rotation of 121° (of 45): OpenCV 4.6's Tsai fails there (746 mm off).
   SyntheticPosePairsParams params;
   std::mt19937_64 rng(1);
   const auto result = calibrateHandEye(pairsOf(makeSyntheticPosePairs(params, rng)));

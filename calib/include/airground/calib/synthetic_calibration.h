@@ -3,6 +3,7 @@
 // camera, rendered through the dataset renderer (chessboard_scene.h), and body/target pose
 // pairs for hand-eye calibration, both with controlled noise.
 
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
@@ -18,14 +19,9 @@
 
 namespace airground::calib {
 
-struct TargetPoseSamplingParams {
-  // A careful user's view set: the board tilted in every direction by up to ~45°, as close
-  // as it can be while wholly in view, so that it fills the image and its corners reach the
-  // image's corners, where the distortion is largest (Zhang 2000; OpenCV's calibration
-  // tutorial). Small boards in the image leave the distortion and the principal point
-  // entangled (OpenCV's p1, p2 trade off against cx, cy).
-  double max_tilt_deg = 45.0;    ///< tilt of the board from fronto-parallel, uniform in [0, max]
-  double max_roll_deg = 30.0;    ///< rotation about the optical axis (±)
+/// How a target is framed in a view: where its centre is, how close it is, what of it must
+/// be seen.
+struct TargetFraming {
   /// Where the ray to the board's centre meets the image: within ± centre_spread / 2 of the
   /// image size around the image centre.
   double centre_spread = 0.2;
@@ -42,6 +38,24 @@ struct TargetPoseSamplingParams {
   /// it dilates the binarised image, which erases squares that small. A careful user keeps
   /// the far squares resolvable (moves the board away or tilts it less); so do we.
   double min_square_px = 10.0;
+};
+
+/// The pose cTo with rotation cRo that puts the target's centre on the ray through pixel
+/// centre_px, at `distance_factor` times the nearest distance at which the target and its
+/// margin are wholly in the image; none if it does not fit there or a square is smaller
+/// than framing.min_square_px.
+std::optional<vpHomogeneousMatrix> framedTargetPose(const PatternSpec& spec, const PinholeCamera& camera,
+                                                    const vpRotationMatrix& cRo, const cv::Point2d& centre_px,
+                                                    double distance_factor, const TargetFraming& framing);
+
+struct TargetPoseSamplingParams : TargetFraming {
+  // A careful user's view set: the board tilted in every direction by up to ~45°, as close
+  // as it can be while wholly in view, so that it fills the image and its corners reach the
+  // image's corners, where the distortion is largest (Zhang 2000; OpenCV's calibration
+  // tutorial). Small boards in the image leave the distortion and the principal point
+  // entangled (OpenCV's p1, p2 trade off against cx, cy).
+  double max_tilt_deg = 45.0;    ///< tilt of the board from fronto-parallel, uniform in [0, max]
+  double max_roll_deg = 30.0;    ///< rotation about the optical axis (±)
   int max_attempts = 2000;       ///< draws per view before giving up (rejected draws are redrawn)
 };
 
@@ -96,19 +110,25 @@ struct SyntheticPosePairsParams {
   vpHomogeneousMatrix bTc;           ///< truth; default: the downward camera of body frame B
   vpHomogeneousMatrix iTo;           ///< target on the floor, in I
   SyntheticMotion motion = SyntheticMotion::general;
-  /// Camera-to-target distance along the optical axis. Close, as Tsai & Lenz advise: the
-  /// rotation noise of ITB and CTO moves the target by the angle times this lever arm.
-  double min_height_m = 0.6;
-  double max_height_m = 0.9;
-  double horizontal_spread_m = 0.1;  ///< lateral offset of the camera (±, in I's x and y)
+  /// The target (a chessboard on the floor at iTo) and the camera that sees it: every pair
+  /// sees the whole board with a square of margin and its squares at 10 px or more, so that
+  /// `calib synth extrinsics --images` makes images whose target is found.
+  /// 9 × 6 inner corners of 30 mm (an A3 sheet): the 11 mm squares of the intrinsics board
+  /// cannot be framed at 10 px per square when the body is tilted by 30–45° and yawed.
+  PatternSpec target = {PatternKind::chessboard, 9, 6, 0.03, 0.0, "DICT_4X4_50"};
+  PinholeCamera camera = referenceSyntheticCamera();
+  /// Close, as Tsai & Lenz advise (the rotation noise of ITB and CTO moves the target by the
+  /// angle times the camera-to-target distance): 1–1.5 times the nearest distance at which
+  /// the board fits.
+  TargetFraming framing;  ///< default: max_distance_factor 1.5 (set by the constructor)
   double min_tilt_deg = 30.0;        ///< tilt of the body from level (general motion), smallest
   double max_tilt_deg = 45.0;        ///< and largest (the body tilted by hand)
   double max_yaw_deg = 60.0;          ///< yaw range (±)
   /// A pair whose rotation from an earlier pair is this large or larger is drawn again.
   /// OpenCV 4.6's Tsai and Daniilidis cross-checks fail on relative motions of 120° or more
   /// (kOpenCvQuaternionSignLimitDeg); below ~110° they hold, but the larger rotations Tsai &
-  /// Lenz ask for go, and ViSP's BTC suffers (1 mm / 0.1° noise, seeds 1–40: worst 9.1 mm at
-  /// 110° against 2.8 mm without a limit). So no limit by default: the cross-checks say why
+  /// Lenz ask for go, and ViSP's BTC suffers (1 mm / 0.1° noise, seeds 1–40: worst 8.4 mm at
+  /// 110° against 3.0 mm without a limit). So no limit by default: the cross-checks say why
   /// they disagree.
   double max_relative_rotation_deg = 180.0;
   int max_attempts = 2000;           ///< draws per pair before giving up
