@@ -1,5 +1,6 @@
 #include "dataset_commands.h"
 
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -21,7 +22,7 @@ void addDatasetsCommands(CLI::App& app, CLI::App& bench, int& exit_code) {
   generate->add_option("--preset", generate_options->preset, "paper | stress | clean")
       ->capture_default_str();
   generate->add_option("--frames", generate_options->frames, "Number of frames")
-      ->capture_default_str()->check(CLI::PositiveNumber);
+      ->capture_default_str()->check(CLI::Range(1, std::numeric_limits<int>::max()));
   generate->add_option("--seed", generate_options->seed, "Seed (same seed, same dataset)")
       ->capture_default_str();
   generate->add_option("--camera", generate_options->camera_file,

@@ -1,5 +1,6 @@
 #include "generate_command.h"
 
+#include <cmath>
 #include <cstdio>
 
 #include "airground/datasets/dataset_format.h"
@@ -49,7 +50,11 @@ int runGenerate(const GenerateOptions& o) {
   if (!preset) return fail("--preset: " + preset.error().message);
   PresetParams params = presetParams(*preset);
   if (!o.dictionary.empty()) params.dictionary = o.dictionary;
-  if (o.marker_side_m > 0.0) params.marker_side_m = o.marker_side_m;
+  if (o.marker_side_m) {
+    if (!std::isfinite(*o.marker_side_m) || *o.marker_side_m <= 0.0)
+      return fail("--marker-size: must be positive and finite (metres)");
+    params.marker_side_m = *o.marker_side_m;
+  }
   auto generator = [&]() -> Result<SyntheticFrameGenerator> {
     if (o.camera_file.empty()) return SyntheticFrameGenerator::create(params, o.seed);
     auto cam = readCamera(o.camera_file);

@@ -2,6 +2,7 @@
 // `airground dataset generate`: renders a synthetic dataset in the airground format.
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace airground::datasets {
@@ -13,7 +14,7 @@ struct GenerateOptions {
   std::uint64_t seed = 1;
   std::string camera_file;  ///< ViSP camera XML; empty: the preset's camera
   std::string dictionary;   ///< empty: the preset's
-  double marker_side_m = 0.0;  ///< 0: the preset's
+  std::optional<double> marker_side_m;  ///< none: the preset's
   bool progress = true;     ///< progress bar when stderr is a terminal
 };
 

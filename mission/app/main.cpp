@@ -3,6 +3,7 @@
 
 #include <exception>
 #include <iostream>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -14,6 +15,20 @@
 #include "control_commands.h"
 #include "live_commands.h"
 #include "perception_commands.h"
+
+namespace {
+
+/// "airground detect", "airground calib intrinsics": the subcommands parsed so far.
+std::string commandPath(CLI::App& app) {
+  std::string path = "airground";
+  for (CLI::App* a = &app; !a->get_subcommands().empty();) {
+    a = a->get_subcommands().front();
+    path += " " + a->get_name();
+  }
+  return path;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"airground — cooperative air-ground target search"};
@@ -34,7 +49,10 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);  // runs the chosen subcommand's callback
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help, --version
+    // A bad argument: one line naming the command, and the exit code of bad input.
+    std::cerr << commandPath(app) << ": " << airground::oneLine(e.what()) << " (see --help)\n";
+    return 2;
   } catch (const std::exception& e) {
     // The commands report bad input themselves; this is the last guard against a library
     // throwing on something they did not foresee: one line and a non-zero exit, no abort.

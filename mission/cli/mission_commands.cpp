@@ -1,5 +1,6 @@
 #include "mission_commands.h"
 
+#include <limits>
 #include <memory>
 
 #include "allocation_bench.h"
@@ -23,7 +24,7 @@ void addMissionCommands(CLI::App& app, CLI::App& bench, int& exit_code) {
 
   auto missions = std::make_shared<MissionBenchOptions>();
   CLI::App* many = bench.add_subcommand("mission", "Success rate of the mission over seeded random worlds");
-  many->add_option("--worlds", missions->worlds, "Random worlds to run")->check(CLI::PositiveNumber)->capture_default_str();
+  many->add_option("--worlds", missions->worlds, "Random worlds to run")->check(CLI::Range(1, std::numeric_limits<int>::max()))->capture_default_str();
   many->add_option("--first-seed", missions->first_seed, "Seed of the first world")->capture_default_str();
   many->add_option("--planner", missions->planner, "Local planner")->check(CLI::IsMember({"gd-dwa", "dwa"}))->capture_default_str();
   many->add_option("--allocator", missions->allocator, "Task allocation")
@@ -37,11 +38,11 @@ void addMissionCommands(CLI::App& app, CLI::App& bench, int& exit_code) {
       "allocation", "Greedy Algorithm 1 vs optimal (Hungarian) assignment: total distance and time");
   allocation->add_option("--seed", options->seed, "Seed of the random instances")->capture_default_str();
   allocation->add_option("--instances", options->instances, "Random instances compared")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(CLI::Range(1, std::numeric_limits<int>::max()))->capture_default_str();
   allocation->add_option("--max-robots", options->max_robots, "Most robots in an instance")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(CLI::Range(1, std::numeric_limits<int>::max()))->capture_default_str();
   allocation->add_option("--max-targets", options->max_targets, "Most targets in an instance")
-      ->check(CLI::PositiveNumber)->capture_default_str();
+      ->check(CLI::Range(1, std::numeric_limits<int>::max()))->capture_default_str();
   allocation->add_option("--max-size", options->max_size, "Largest n = m timed")
       ->check(CLI::Range(2, 5000))->capture_default_str();
   allocation->add_flag("--json", options->json, "JSON output");

@@ -1,0 +1,27 @@
+# The airground program itself on bad arguments: one line that names the command and the
+# argument, and a non-zero exit (2 for arguments the parser refuses), never CLI11's
+# two-line message and its own exit codes.
+function(app_error_test name expect_rc expect)
+  set(cmd "$<TARGET_FILE:airground>")
+  foreach(arg IN LISTS ARGN)
+    string(APPEND cmd ";${arg}")
+  endforeach()
+  add_test(NAME App.${name}
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" "-DEXPECT_RC=${expect_rc}"
+                   "-DEXPECT=${expect}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_one_line_error.cmake)
+endfunction()
+set(out ${CMAKE_CURRENT_BINARY_DIR}/unwritten)
+app_error_test(UnknownOptionIsOneLineNamingTheCommandAndTheOption 2
+               "^airground detect: [^\n]*--bogus" detect frame.png --bogus)
+app_error_test(MissingRequiredArgumentIsOneLineNamingIt 2 "^airground dataset eval: DIR is required" dataset eval)
+app_error_test(MissingSubcommandIsOneLine 2 "^airground: A subcommand is required")
+app_error_test(ValueOutsideTheChoicesNamesTheOption 2 "^airground detect: --detector: foo not in"
+               detect frame.png --detector foo)
+app_error_test(ValueThatIsNotANumberNamesTheOption 2 "^airground calib intrinsics: [^\n]*--cols"
+               calib intrinsics a.png --pattern chessboard --cols x --rows 5 --square 0.01 -o ${out}/a.xml)
+app_error_test(ZeroFramesNamesTheOption 2 "^airground dataset generate: --frames: Value 0 not in range 1 to"
+               dataset generate --out ${out}/d --frames 0)
+app_error_test(NonPositiveMarkerSizeNamesTheOption 1 "^airground dataset generate: --marker-size: must be positive"
+               dataset generate --out ${out}/d --frames 1 --marker-size 0)
+app_error_test(NonFiniteMarkerSizeNamesTheOption 1 "^airground dataset generate: --marker-size: must be positive"
+               dataset generate --out ${out}/d --frames 1 --marker-size nan)
