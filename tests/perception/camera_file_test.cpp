@@ -1,5 +1,6 @@
 #include "airground/perception/camera_file.h"
 
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -143,6 +144,28 @@ TEST(CameraFile, OpenCvDistortionIsNotSilentlyDroppedFromVispXml) {
   CameraModel camera = pinholeCamera(300, 300, 160, 120);
   camera.opencv_distortion = std::array<double, 5>{0.1, 0, 0, 0, 0};
   EXPECT_FALSE(writeVispCameraXml(tempPath("lossy.xml"), camera));
+}
+
+TEST(CameraFile, WritingIntoAMissingFolderIsAnErrorNamingTheFolder) {
+  const CameraModel camera = pinholeCamera(300, 300, 160, 120);
+  const std::string folder = tempPath("no_such_folder");
+  for (const std::string name : {"camera.xml", "camera.yaml"}) {
+    const std::string path = folder + "/" + name;
+    const Status written = name == "camera.xml" ? writeVispCameraXml(path, camera) : writeOpenCvCameraYaml(path, camera);
+    ASSERT_FALSE(written) << path;  // ViSP's writer alone says it wrote the XML
+    EXPECT_NE(written.error().message.find(path + ": cannot write: folder '" + folder + "' does not exist"),
+              std::string::npos)
+        << written.error().message;
+    EXPECT_FALSE(std::ifstream(path).good());
+  }
+}
+
+TEST(CameraFile, WritingOverAFolderIsAnError) {
+  const std::string folder = tempPath("a_folder.xml");
+  std::filesystem::create_directories(folder);
+  const Status written = writeVispCameraXml(folder, pinholeCamera(300, 300, 160, 120));
+  ASSERT_FALSE(written);
+  EXPECT_NE(written.error().message.find("it is a folder"), std::string::npos) << written.error().message;
 }
 
 TEST(CameraFile, MalformedXmlIsAnErrorNamingTheFile) {
