@@ -2,6 +2,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <map>
 
@@ -87,6 +89,9 @@ void BM_VispImageSimulator320x240(benchmark::State& state) {
 /// The console table, keeping each run's real and CPU time (ms) for the ratios.
 class RenderRatioReporter : public benchmark::ConsoleReporter {
 public:
+  // Colour on a terminal only: a file or a pipe gets plain text.
+  RenderRatioReporter() : ConsoleReporter(isatty(fileno(stdout)) ? OO_ColorTabular : OO_Tabular) {}
+
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& run : runs)
@@ -119,8 +124,12 @@ int runRenderBenchmarks(const std::vector<std::string>& extra_args) {
   benchmark::Initialize(&argc, argv.data());
   if (benchmark::ReportUnrecognizedArguments(argc, argv.data())) return 2;
   RenderRatioReporter reporter;
-  benchmark::RunSpecifiedBenchmarks(&reporter);
+  const std::size_t ran = benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
+  if (ran == 0) {
+    std::fprintf(stderr, "airground bench render: --benchmark_filter matches no benchmark\n");
+    return 1;
+  }
   // Ratios against ViSP's vpImageSimulator on the same camera, from the same run.
   const auto& t = reporter.times();
   const auto base = t.find("baseline/visp_image_simulator_320x240");

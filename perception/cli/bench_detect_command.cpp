@@ -6,6 +6,7 @@
 #include <optional>
 #include <memory>
 #include <random>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -104,6 +105,13 @@ private:
 }  // namespace
 
 int runBenchDetect(const BenchDetectOptions& options, std::ostream& out, std::ostream& err) {
+  try {  // Google Benchmark matches names with an extended regular expression
+    (void)std::regex(options.filter, std::regex::extended);
+  } catch (const std::regex_error& e) {
+    err << "airground bench detect: --filter '" << options.filter << "' is not a regular expression (" << e.what()
+        << ")\n";
+    return 2;
+  }
   const std::vector<BenchFrame> frames = {composeFrame(320, 240, options.seed),
                                           composeFrame(640, 480, options.seed + 1)};
   if (!options.save_frames.empty()) {

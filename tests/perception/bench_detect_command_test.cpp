@@ -52,6 +52,15 @@ TEST(BenchDetectCommand, FilterMatchingNothingIsAnErrorNamingIt) {
   EXPECT_NE(err.str().find("--filter 'no-such-detector'"), std::string::npos) << err.str();
 }
 
+TEST(BenchDetectCommand, FilterThatIsNotARegularExpressionIsAnErrorSayingSo) {
+  BenchDetectOptions options = quickOptions();
+  options.filter = "([";
+  std::ostringstream out, err;
+  EXPECT_EQ(runBenchDetect(options, out, err), 2);
+  EXPECT_NE(err.str().find("--filter '([' is not a regular expression"), std::string::npos) << err.str();
+  EXPECT_TRUE(out.str().empty());  // nothing was timed
+}
+
 TEST(BenchDetectCommand, UnwritableFramesFolderIsAnErrorNamingTheFile) {
   BenchDetectOptions options = quickOptions();
   options.save_frames = (airground::test::processTempDir() / "missing" / "folder").string();
