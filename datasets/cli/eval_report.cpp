@@ -108,12 +108,36 @@ std::vector<std::pair<std::string, std::vector<std::string>>> overallRows(const 
 }
 
 /// How the robust detector learnt the marker side, for the reports' headers.
-std::string altitudeMode(const EvaluationParams& params) {
+/// The robust detector's frames, and those where it was given the altitude.
+std::pair<std::size_t, std::size_t> robustFramesWithAltitude(const EvaluationResult& result) {
+  std::size_t robust = 0, given = 0;
+  for (const FrameRecord& f : result.frames) {
+    if (f.detector != "robust") continue;
+    ++robust;
+    given += f.altitude_given;
+  }
+  return {robust, given};
+}
+
+/// Whether the robust detector was given the altitude: asked for, and possible on some frame
+/// (a folder of images or a recording has no camera height).
+bool altitudeKnown(const EvaluationResult& result, const EvaluationParams& params) {
+  const auto [robust, given] = robustFramesWithAltitude(result);
+  return params.known_altitude && (robust == 0 || given > 0);
+}
+
+std::string altitudeMode(const EvaluationResult& result, const EvaluationParams& params) {
   if (!params.known_altitude) return "unknown (the robust detector searches its side range)";
+  const auto [robust, given] = robustFramesWithAltitude(result);
+  if (!altitudeKnown(result, params))
+    return "unknown (no frame gives a camera height: the robust detector searches its side range)";
   std::string mode = "known (robust detector given a = f*d/z from the camera height";
   if (params.altitude_error_pct > 0.0)
     mode += ", with a uniform +-" + num(params.altitude_error_pct, 1) + "% error per frame, seed " +
             std::to_string(params.altitude_error_seed);
+  if (given < robust)
+    mode += "; on " + std::to_string(given) + " of " + std::to_string(robust) +
+            " frames, the others without a camera height searched its side range";
   return mode + ")";
 }
 
@@ -131,10 +155,10 @@ json evaluationJson(const EvaluationResult& result, const EvaluationParams& para
   j["dataset"] = result.dataset;
   j["skipped"] = result.skipped;
   j["notes"] = result.notes;
-  j["known_altitude"] = params.known_altitude;
+  j["known_altitude"] = altitudeKnown(result, params);
   j["altitude_error_pct"] = params.altitude_error_pct;
   j["altitude_error_seed"] = params.altitude_error_seed;
-  j["altitude"] = altitudeMode(params);
+  j["altitude"] = altitudeMode(result, params);
   json dets = json::object();
   const auto gs = groups(result, params);
   for (const std::string& d : result.detectors) {
@@ -172,7 +196,7 @@ std::string evaluationTable(const EvaluationResult& result, const EvaluationPara
   for (const auto& row : rows) w0 = std::max(w0, row.first.size() + 2);
   const std::size_t w = 27;
   out << "dataset " << result.dataset << "\n";
-  out << "altitude " << altitudeMode(params) << "\n";
+  out << "altitude " << altitudeMode(result, params) << "\n";
   out << "overall rows: fully visible markers; partial: cut by the border or occluded; breakdowns: all markers\n";
   out << pad("", w0);
   for (const std::string& d : result.detectors) out << pad(d, w);
@@ -208,7 +232,7 @@ std::string evaluationTable(const EvaluationResult& result, const EvaluationPara
 
 std::string evaluationMarkdown(const EvaluationResult& result, const EvaluationParams& params) {
   std::ostringstream out;
-  out << "# Detection evaluation\n\nDataset: `" << result.dataset << "`\n\nAltitude: " << altitudeMode(params)
+  out << "# Detection evaluation\n\nDataset: `" << result.dataset << "`\n\nAltitude: " << altitudeMode(result, params)
       << "\n\nOverall rows count the fully visible markers; partial ones (cut by the image border or "
          "occluded) have their own row; the breakdowns count every marker.\n\n| |";
   for (const std::string& d : result.detectors) out << " " << d << " |";

@@ -144,7 +144,13 @@ Result<Dataset> loadDataset(const std::string& dir) {
   if (!fs::is_directory(dir, ec)) return makeError(dir + ": not a folder");
   if (fs::exists(fs::path(dir) / kDatasetYaml)) return readAirgroundDataset(dir);
   if (fs::exists(fs::path(dir) / "cMo_0.txt")) return readVispAprilTagBenchmark(dir);
-  return readImageFolder(dir);
+  Result<Dataset> images = readImageFolder(dir);
+  // A folder that is none of the three: name what each layout needs.
+  if (!images)
+    return makeError(dir + ": no " + std::string(kDatasetYaml) +
+                     " (an airground dataset), no cMo_0.txt (the ViSP AprilTag benchmark) and no images "
+                     "(png, jpg, pgm, ppm, bmp, tif)");
+  return images;
 }
 
 }  // namespace airground::datasets

@@ -117,6 +117,7 @@ Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const Evaluat
   // Detectors by (name, dictionary); the robust one with a known altitude is made per frame.
   std::map<std::pair<std::string, std::string>, std::unique_ptr<perception::MarkerDetector>> cache;
   std::set<std::string> noted;
+  std::set<std::string> warmed_up;  // detectors that ran once untimed
   // Observations per detector and physical marker (id, true position) for the fusion.
   struct PhysicalKey {
     int id;
@@ -149,11 +150,17 @@ Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const Evaluat
       const auto dict = dictionaryFor(name, dictionary);
       if (!dict) {
         // Markers this detector cannot read are not counted against it.
-        if (noted.insert(name + dictionary).second)
-          result.notes.push_back(name + ": cannot read dictionary " + dictionary +
-                                 (name == "apriltag" ? " (ViSP's AprilTag detector reads AprilTag families only)"
-                                                     : " (no ArUco dictionary of that name)") +
-                                 "; its markers are not counted for it");
+        if (noted.insert(name + dictionary).second) {
+          // An AprilTag family by name that this ViSP cannot read says why; another name is no
+          // AprilTag family at all.
+          const bool april_name = aprilTagFamilyOf(dictionary) != dictionary;
+          const std::string why =
+              name != "apriltag" ? "no ArUco dictionary of that name"
+              : april_name       ? perception::aprilTagFamily(aprilTagFamilyOf(dictionary)).error().message
+                                 : "ViSP's AprilTag detector reads AprilTag families only";
+          result.notes.push_back(name + ": cannot read dictionary " + dictionary + " (" + why +
+                                 "); its markers are not counted for it");
+        }
         continue;
       }
       std::unique_ptr<perception::MarkerDetector> per_frame;
@@ -184,7 +191,11 @@ Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const Evaluat
       fr.detector = name;
       fr.frame = f;
       fr.has_truth = frame.truth.has_value();
+      fr.altitude_given = per_frame != nullptr;
       if (detector) {
+        // A detector's first detection also pays one-time set-up (OpenCV's thread pool,
+        // first allocations): it runs once untimed, so that latency is the detection alone.
+        if (warmed_up.insert(name).second) detector->detect(I);
         const auto t0 = std::chrono::steady_clock::now();
         detector->detect(I);
         fr.detect_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

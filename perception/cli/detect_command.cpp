@@ -77,6 +77,7 @@ int runDetect(const DetectOptions& options, std::ostream& out, std::ostream& err
   }
 
   int status = 0;
+  bool warmed_up = false;
   for (const std::string& path : options.images) {
     const Result<vpImage<unsigned char>> image = readGreyImage(path);
     if (!image) {
@@ -102,6 +103,10 @@ int runDetect(const DetectOptions& options, std::ostream& out, std::ostream& err
     std::chrono::steady_clock::time_point start, stop;
     std::vector<MarkerDetection> detections;
     try {  // a library failure on one image (OpenCV, ViSP) must not lose the others
+      // The first detection also pays one-time set-up (OpenCV's thread pool, first
+      // allocations): run it once untimed, so that `ms` is the detection alone.
+      if (!warmed_up) (*detector)->detect(*image);
+      warmed_up = true;
       start = std::chrono::steady_clock::now();
       (*detector)->detect(*image);
       stop = std::chrono::steady_clock::now();

@@ -45,6 +45,11 @@ Result<vpDetectorAprilTag::vpAprilTagFamily> aprilTagFamily(const std::string& n
   for (const NamedFamily& f : kFamilies) {
     if (key == f.name) return f.family;
   }
+  for (const char* big : {"circle49h12", "custom48h12", "standard41h12", "standard52h13"})
+    if (key == big)
+      return makeError("AprilTag family '" + name +
+                       "' needs ViSP built with its big families (VISP_HAVE_APRILTAG_BIG_FAMILY); this ViSP "
+                       "was built without them");
   return makeError("unknown AprilTag family '" + name +
                    "' (expected 36h11, 25h9, 16h5, circle21h7, 36h10 or 25h7)");
 }

@@ -270,11 +270,21 @@ TEST(DatasetLoader, PlainFolderOfImagesHasNoTruth) {
   EXPECT_FALSE(d->frames[0].truth);
 }
 
-TEST(DatasetLoader, EmptyFolderIsAnError) {
+TEST(DatasetLoader, EmptyFolderIsAnErrorNamingWhatEachLayoutNeeds) {
   TempDir tmp;
   auto d = loadDataset(tmp.str());
   ASSERT_FALSE(d.ok());
   EXPECT_NE(d.error().message.find("no images"), std::string::npos);
+  EXPECT_NE(d.error().message.find("no dataset.yaml"), std::string::npos) << d.error().message;
+}
+
+TEST(DatasetLoader, DatasetFolderWithoutItsYamlNamesTheYaml) {
+  TempDir tmp;
+  writeDataset(tmp.str("d"), 1);
+  fs::remove(tmp.str("d/dataset.yaml"));
+  auto d = loadDataset(tmp.str("d"));  // its images are one level down
+  ASSERT_FALSE(d.ok());
+  EXPECT_NE(d.error().message.find(tmp.str("d") + ": no dataset.yaml"), std::string::npos) << d.error().message;
 }
 
 }  // namespace

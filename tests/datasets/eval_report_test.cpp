@@ -54,6 +54,7 @@ EvaluationResult withAPartialMarker() {
   FrameRecord f;
   f.detector = "robust";
   f.has_truth = true;
+  f.altitude_given = true;
   f.detections = 1;
   r.frames = {f};
   MarkerRecord seen, cut;
@@ -132,6 +133,19 @@ TEST(EvaluationReport, AltitudeModeIsInTheTableTheMarkdownAndTheJson) {
   unknown.known_altitude = false;
   EXPECT_NE(evaluationTable(r, unknown).find("altitude unknown"), std::string::npos);
   EXPECT_EQ(evaluationJson(r, unknown)["known_altitude"], false);
+}
+
+TEST(EvaluationReport, AltitudeIsUnknownWhereNoFrameGaveIt) {
+  EvaluationResult r = withAPartialMarker();
+  EvaluationParams known;
+  r.frames[0].altitude_given = false;  // e.g. a folder of images: no camera height
+  const std::string table = evaluationTable(r, known);
+  EXPECT_NE(table.find("altitude unknown (no frame gives a camera height"), std::string::npos) << table;
+  EXPECT_EQ(evaluationJson(r, known)["known_altitude"], false);
+  r.frames.push_back(r.frames[0]);
+  r.frames[1].altitude_given = true;
+  EXPECT_NE(evaluationTable(r, known).find("on 1 of 2 frames"), std::string::npos) << evaluationTable(r, known);
+  EXPECT_EQ(evaluationJson(r, known)["known_altitude"], true);
 }
 
 TEST(EvaluationReport, PlotsAreDrawnInAFolderWhoseNameHasAQuoteAndASpace) {

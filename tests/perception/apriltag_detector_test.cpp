@@ -39,6 +39,17 @@ TEST(AprilTagFamily, AcceptsViSPAndOpenCvSpellings) {
   EXPECT_NE(bad.error().message.find("'37h11'"), std::string::npos);
 }
 
+TEST(AprilTagFamily, BigFamiliesAreReadWhereViSPHasThemAndOtherwiseSaySo) {
+  const auto big = aprilTagFamily("standard41h12");
+#if defined(VISP_HAVE_APRILTAG_BIG_FAMILY)
+  ASSERT_TRUE(big);
+  EXPECT_EQ(*big, vpDetectorAprilTag::TAG_STANDARD41h12);
+#else
+  ASSERT_FALSE(big);
+  EXPECT_NE(big.error().message.find("VISP_HAVE_APRILTAG_BIG_FAMILY"), std::string::npos) << big.error().message;
+#endif
+}
+
 TEST(AprilTagMarkerDetector, RealImageMatchesViSPsRegressionGroundTruth) {
   const std::string image_path = vispImagesPath("AprilTag/AprilTag.pgm");
   REQUIRE_VISP_DATA(image_path);

@@ -76,6 +76,9 @@ struct FrameRecord {
   int detections = 0;
   std::vector<int> ids;    ///< the ids it decoded
   bool has_truth = false;  ///< false: detections only (a folder of images, a recording)
+  /// The robust detector was given a = f·d/z from this frame's camera height (known
+  /// altitude asked for, and the frame has a camera pose and the dataset a camera).
+  bool altitude_given = false;
 };
 
 /// The fused inertial position of one physical marker (same id, same true position) over
