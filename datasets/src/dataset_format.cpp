@@ -98,14 +98,24 @@ Result<DatasetWriter> DatasetWriter::create(const std::string& dir, const Datase
   fs::create_directories(fs::path(dir) / kImagesFolder, ec);
   if (ec) return makeError(dir + ": cannot create (" + ec.message() + ")");
   DatasetWriter w(dir, info);
-  auto yaml = writeDatasetYaml((fs::path(dir) / kDatasetYaml).string(), info, 0);
+  if (!perception::predefinedDictionary(info.dictionary).ok() && fs::is_regular_file(info.dictionary, ec)) {
+    const fs::path copy = fs::path(dir) / fs::path(info.dictionary).filename();
+    if (!fs::equivalent(info.dictionary, copy, ec)) {
+      fs::copy_file(info.dictionary, copy, fs::copy_options::overwrite_existing, ec);
+      if (ec) return makeError(copy.string() + ": cannot copy the dictionary (" + ec.message() + ")");
+    }
+    w.dictionary_given_ = info.dictionary;
+    w.info_.dictionary = copy.filename().string();
+  }
+  const DatasetInfo& recorded = w.info_;
+  auto yaml = writeDatasetYaml((fs::path(dir) / kDatasetYaml).string(), recorded, 0);
   if (!yaml) return yaml.error();
-  if (info.camera) {
+  if (recorded.camera) {
     vpXmlParserCamera xml;
     const std::string path = (fs::path(dir) / "camera.xml").string();
     fs::remove(path, ec);  // vpXmlParserCamera will not save a camera name the file holds
-    if (xml.save(info.camera->intrinsics, path, "camera", info.camera->width,
-                 info.camera->height) != vpXmlParserCamera::SEQUENCE_OK)
+    if (xml.save(recorded.camera->intrinsics, path, "camera", recorded.camera->width,
+                 recorded.camera->height) != vpXmlParserCamera::SEQUENCE_OK)
       return makeError(path + ": cannot write");
   }
   w.truth_ = std::make_unique<std::ofstream>(fs::path(dir) / kGroundTruthFile);
@@ -123,7 +133,15 @@ Status DatasetWriter::add(const vpImage<unsigned char>& image, const FrameTruth&
   } catch (const cv::Exception& e) {
     return makeError(path + ": cannot write (" + e.what() + ")");
   }
-  nlohmann::json j = toJson(truth);
+  nlohmann::json j;
+  if (dictionary_given_.empty()) {
+    j = toJson(truth);
+  } else {  // the markers of the custom dictionary name its copy
+    FrameTruth recorded = truth;
+    for (MarkerTruth& m : recorded.markers)
+      if (m.dictionary == dictionary_given_) m.dictionary = info_.dictionary;
+    j = toJson(recorded);
+  }
   j["frame"] = frames_;
   j["image"] = name;
   *truth_ << j.dump() << '\n';
@@ -246,7 +264,16 @@ Result<Dataset> readAirgroundDataset(const std::string& dir) {
   if (markers && !markers.IsMap()) return makeError(at(file, markers) + ": field 'markers' must be a map");
   if (!markers || !markers["dictionary"])
     return makeError(file + ": field 'markers.dictionary' is missing");
-  d.info.dictionary = markers["dictionary"].as<std::string>("");
+  // A dictionary file is named relative to the dataset folder (DatasetWriter copies it there).
+  auto resolve = [&dir](const std::string& name) {
+    std::error_code ec;
+    const fs::path in_dataset = fs::path(dir) / name;
+    return !name.empty() && !perception::predefinedDictionary(name).ok() && fs::path(name).is_relative() &&
+                   fs::is_regular_file(in_dataset, ec)
+               ? in_dataset.string()
+               : name;
+  };
+  d.info.dictionary = resolve(markers["dictionary"].as<std::string>(""));
   if (!isKnownDictionary(d.info.dictionary))
     return makeError(at(file, markers["dictionary"]) + ": field 'markers.dictionary': unknown dictionary '" +
                      d.info.dictionary + "'");
@@ -289,12 +316,14 @@ Result<Dataset> readAirgroundDataset(const std::string& dir) {
       continue;
     }
     bool bad_dictionary = false;
-    for (const MarkerTruth& m : truth->markers)
+    for (MarkerTruth& m : truth->markers) {
+      m.dictionary = resolve(m.dictionary);
       if (!m.dictionary.empty() && !isKnownDictionary(m.dictionary)) {
         d.skipped.push_back({where + ": unknown dictionary '" + m.dictionary + "'"});
         bad_dictionary = true;
         break;
       }
+    }
     if (bad_dictionary) continue;
     const std::string image = (fs::path(dir) / j["image"].get<std::string>()).string();
     if (!fs::exists(image)) {

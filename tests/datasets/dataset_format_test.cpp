@@ -5,6 +5,8 @@
 #include <random>
 #include <string>
 
+#include <opencv2/aruco.hpp>
+
 #include "process_temp_dir.h"
 #include "visp_images.h"
 #include "airground/datasets/dataset_format.h"
@@ -268,6 +270,43 @@ TEST(DatasetLoader, PlainFolderOfImagesHasNoTruth) {
   EXPECT_EQ(d->info.layout, "images");
   ASSERT_EQ(d->frames.size(), 2u);
   EXPECT_FALSE(d->frames[0].truth);
+}
+
+TEST(DatasetFormat, ACustomDictionaryFileIsCopiedSoTheFolderReadsOnItsOwn) {
+  TempDir tmp;
+  // A custom dictionary file: OpenCV's 5X5_50, written as OpenCV writes dictionaries.
+  const std::string custom = tmp.str("my_dictionary.yml");
+  {
+    cv::Ptr<cv::FileStorage> fs = cv::makePtr<cv::FileStorage>(custom, cv::FileStorage::WRITE);
+    cv::aruco::getPredefinedDictionary(cv::aruco::DICT_5X5_50)->writeDictionary(fs);
+  }
+  PresetParams params = presetParams(Preset::Clean);
+  params.dictionary = custom;
+  auto gen = SyntheticFrameGenerator::create(params, 5);
+  ASSERT_TRUE(gen.ok()) << gen.error().message;
+  DatasetInfo info;
+  info.camera = DatasetCamera{gen->camera(), 320, 240};
+  info.dictionary = custom;
+  info.marker_side_m = 0.1;
+  {
+    auto w = DatasetWriter::create(tmp.str("d"), info);
+    ASSERT_TRUE(w.ok()) << w.error().message;
+    const RenderedFrame f = gen->frame(0).render();
+    ASSERT_FALSE(f.truth.markers.empty());
+    ASSERT_TRUE(w->add(f.image, f.truth).ok());
+    ASSERT_TRUE(w->finish().ok());
+  }
+  fs::remove(custom);  // the dataset must not need the file it was made from
+  auto d = readAirgroundDataset(tmp.str("d"));
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  EXPECT_TRUE(d->skipped.empty()) << d->skipped.front().what;
+  EXPECT_EQ(d->info.dictionary, tmp.str("d/my_dictionary.yml"));
+  ASSERT_EQ(d->frames.size(), 1u);
+  ASSERT_TRUE(d->frames[0].truth);
+  for (const MarkerTruth& m : d->frames[0].truth->markers) EXPECT_EQ(m.dictionary, d->info.dictionary);
+  std::ifstream yaml(tmp.str("d/dataset.yaml"));
+  const std::string text((std::istreambuf_iterator<char>(yaml)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("dictionary: my_dictionary.yml"), std::string::npos) << text;
 }
 
 TEST(DatasetLoader, EmptyFolderIsAnErrorNamingWhatEachLayoutNeeds) {

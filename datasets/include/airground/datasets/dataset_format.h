@@ -25,7 +25,10 @@ inline constexpr const char* kImagesFolder = "images";
 class DatasetWriter {
 public:
   /// Creates dir (and dir/images), writes dataset.yaml and camera.xml, opens the ground
-  /// truth. Fails if dir holds a dataset already or cannot be written.
+  /// truth. Fails if dir holds a dataset already or cannot be written. A custom dictionary
+  /// file (info.dictionary a path, not a predefined name) is copied into dir and recorded
+  /// by its file name, in dataset.yaml and in each marker's truth, so that the dataset
+  /// folder holds all it needs wherever it is read from.
   static Result<DatasetWriter> create(const std::string& dir, const DatasetInfo& info);
 
   /// Appends one frame: images/NNNNNN.png and its line of ground truth.
@@ -41,6 +44,7 @@ private:
   DatasetWriter(std::string dir, DatasetInfo info);
   std::string dir_;
   DatasetInfo info_;
+  std::string dictionary_given_;  ///< a custom dictionary's path as given; empty otherwise
   std::unique_ptr<std::ofstream> truth_;
   std::size_t frames_ = 0;
 };
