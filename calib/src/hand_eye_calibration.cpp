@@ -210,7 +210,7 @@ Result<HandEyeCalibration> calibrateHandEye(const std::vector<HandEyePair>& pair
         std::snprintf(note, sizeof note,
                       "%d of the %d relative body motions turn by %.0f deg or more (largest %.1f deg), where "
                       "OpenCV 4.6 gives the body's and the camera's motion quaternions opposite signs "
-                      "(opencv/opencv#24871, fixed in 4.10)",
+                      "(opencv/opencv#24871, fixed upstream after 4.6 by opencv/opencv#24897)",
                       result.wide_motions, result.motions, kOpenCvQuaternionSignLimitDeg, result.largest_motion_deg);
       } else {
         std::snprintf(note, sizeof note,

@@ -43,7 +43,7 @@ struct HandEyeParams {
 /// diagonal element instead, separately for the body's and the camera's motion, and the two
 /// come out with opposite signs as soon as BTC permutes the axes (a downward camera does).
 /// Tsai's and Daniilidis' equations for such a motion then contradict the others: one such
-/// motion out of 45 moves Tsai's BTC by ~0.7 m (opencv/opencv#24871, fixed in 4.10).
+/// motion out of 45 moves Tsai's BTC by ~0.7 m (opencv/opencv#24871, fixed upstream after 4.6 by opencv/opencv#24897).
 constexpr double kOpenCvQuaternionSignLimitDeg = 120.0;
 
 /// How far one pair is from the consensus: ITB·BTC·CTO against the mean ITO.
