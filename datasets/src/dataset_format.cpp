@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -264,17 +265,24 @@ Result<Dataset> readAirgroundDataset(const std::string& dir) {
   if (markers && !markers.IsMap()) return makeError(at(file, markers) + ": field 'markers' must be a map");
   if (!markers || !markers["dictionary"])
     return makeError(file + ": field 'markers.dictionary' is missing");
-  // A dictionary file is named relative to the dataset folder (DatasetWriter copies it there).
-  auto resolve = [&dir](const std::string& name) {
+  // A dictionary name as recorded -> (the name to use, whether it is known). A dictionary file
+  // is named relative to the dataset folder (DatasetWriter copies it there). Every marker of
+  // every frame names its dictionary, nearly always the same one: each name is looked up once.
+  std::map<std::string, std::pair<std::string, bool>> dictionaries;
+  auto lookUp = [&dir, &dictionaries](const std::string& name) -> const std::pair<std::string, bool>& {
+    auto it = dictionaries.find(name);
+    if (it != dictionaries.end()) return it->second;
     std::error_code ec;
     const fs::path in_dataset = fs::path(dir) / name;
-    return !name.empty() && !perception::predefinedDictionary(name).ok() && fs::path(name).is_relative() &&
-                   fs::is_regular_file(in_dataset, ec)
-               ? in_dataset.string()
-               : name;
+    const std::string used = !name.empty() && !perception::predefinedDictionary(name).ok() &&
+                                     fs::path(name).is_relative() && fs::is_regular_file(in_dataset, ec)
+                                 ? in_dataset.string()
+                                 : name;
+    return dictionaries.emplace(name, std::make_pair(used, isKnownDictionary(used))).first->second;
   };
-  d.info.dictionary = resolve(markers["dictionary"].as<std::string>(""));
-  if (!isKnownDictionary(d.info.dictionary))
+  const auto& dataset_dictionary = lookUp(markers["dictionary"].as<std::string>(""));
+  d.info.dictionary = dataset_dictionary.first;
+  if (!dataset_dictionary.second)
     return makeError(at(file, markers["dictionary"]) + ": field 'markers.dictionary': unknown dictionary '" +
                      d.info.dictionary + "'");
   auto side = yamlFiniteNumber(markers, "side_m", file, "markers.", /*positive=*/true);
@@ -317,8 +325,9 @@ Result<Dataset> readAirgroundDataset(const std::string& dir) {
     }
     bool bad_dictionary = false;
     for (MarkerTruth& m : truth->markers) {
-      m.dictionary = resolve(m.dictionary);
-      if (!m.dictionary.empty() && !isKnownDictionary(m.dictionary)) {
+      const auto& [used, known] = lookUp(m.dictionary);
+      m.dictionary = used;
+      if (!m.dictionary.empty() && !known) {
         d.skipped.push_back({where + ": unknown dictionary '" + m.dictionary + "'"});
         bad_dictionary = true;
         break;

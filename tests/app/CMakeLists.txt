@@ -8,7 +8,7 @@ function(app_error_test name expect_rc expect)
   endforeach()
   add_test(NAME App.${name}
            COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" "-DEXPECT_RC=${expect_rc}"
-                   "-DEXPECT=${expect}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_one_line_error.cmake)
+                   "-DEXPECT=${expect}" -DONE_LINE=ON -P ${AIRGROUND_EXPECT_ERROR})
 endfunction()
 set(out ${CMAKE_CURRENT_BINARY_DIR}/unwritten)
 app_error_test(UnknownOptionIsOneLineNamingTheCommandAndTheOption 2

@@ -16,7 +16,7 @@ set(live_data ${CMAKE_CURRENT_SOURCE_DIR}/data)
 function(live_match_error_test name truth live expect)
   add_test(NAME LiveMatch.${name}
            COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:airground_live_match>;${live_data}/${truth};${live_data}/${live}"
-                   "-DEXPECT=${expect}" -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_error.cmake)
+                   "-DEXPECT=${expect}" -P ${AIRGROUND_EXPECT_ERROR})
 endfunction()
 live_match_error_test(LineWithoutFrameIsAnErrorNamingTheLine truth_one_frame.jsonl live_without_frame.jsonl
                       "live_without_frame.jsonl:1: [^\n]*'frame' not found")

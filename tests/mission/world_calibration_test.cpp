@@ -60,6 +60,21 @@ World calibratedWorld(const std::filesystem::path& dir) {
   return world.ok() ? *world : World{};
 }
 
+/// The default world as given inline, and the same world reading calibration files of its
+/// camera (focal length times focal_scale) and of its true BTC, written into a fresh folder.
+struct InlineAndCalibrated {
+  World inline_world, calibrated;
+};
+InlineAndCalibrated defaultWorldWithCalibrationFiles(double focal_scale = 1.0) {
+  const auto dir = freshFolder();
+  InlineAndCalibrated worlds;
+  worlds.inline_world = loadWorldFile(std::string(AIRGROUND_WORLDS_DIR) + "/default.yaml").value();
+  writeCameraFile(dir / "camera.xml", worlds.inline_world, focal_scale);
+  writeExtrinsicsFile(dir / "extrinsics.yaml", worlds.inline_world);
+  worlds.calibrated = calibratedWorld(dir);
+  return worlds;
+}
+
 /// Every marker of the world located from one hover pose beside it, with the twin's true
 /// camera rendering and `locator_world`'s believed camera estimating.
 std::vector<Eigen::Vector3d> locateEveryMarker(const World& truth, const World& locator_world) {
@@ -89,11 +104,7 @@ double meanError(const World& world, const std::vector<Eigen::Vector3d>& positio
 }
 
 TEST(WorldCalibration, ReadsTheCalibrationFilesRelativeToTheWorldFile) {
-  const auto dir = freshFolder();
-  const World inline_world = loadWorldFile(std::string(AIRGROUND_WORLDS_DIR) + "/default.yaml").value();
-  writeCameraFile(dir / "camera.xml", inline_world);
-  writeExtrinsicsFile(dir / "extrinsics.yaml", inline_world);
-  const World world = calibratedWorld(dir);
+  const auto [inline_world, world] = defaultWorldWithCalibrationFiles();
   ASSERT_TRUE(world.calibration.has_value());
   EXPECT_EQ(world.calibration->camera_file, "camera.xml");
   ASSERT_TRUE(world.calibration->camera.has_value());
@@ -103,11 +114,7 @@ TEST(WorldCalibration, ReadsTheCalibrationFilesRelativeToTheWorldFile) {
 }
 
 TEST(WorldCalibration, CalibrationFilesOfTheTrueCameraGiveTheInlineCamerasEstimates) {
-  const auto dir = freshFolder();
-  const World inline_world = loadWorldFile(std::string(AIRGROUND_WORLDS_DIR) + "/default.yaml").value();
-  writeCameraFile(dir / "camera.xml", inline_world);
-  writeExtrinsicsFile(dir / "extrinsics.yaml", inline_world);
-  const World world = calibratedWorld(dir);
+  const auto [inline_world, world] = defaultWorldWithCalibrationFiles();
   const auto expected = locateEveryMarker(inline_world, inline_world);
   const auto calibrated = locateEveryMarker(world, world);
   ASSERT_EQ(calibrated.size(), expected.size());
@@ -118,11 +125,7 @@ TEST(WorldCalibration, CalibrationFilesOfTheTrueCameraGiveTheInlineCamerasEstima
 // A focal length 1% too long puts every marker 1% too far along its ray: below the floor
 // and further from the truth than with the true camera.
 TEST(WorldCalibration, ACameraFileWithAOnePercentFocalErrorGivesLargerEstimateErrors) {
-  const auto dir = freshFolder();
-  const World inline_world = loadWorldFile(std::string(AIRGROUND_WORLDS_DIR) + "/default.yaml").value();
-  writeCameraFile(dir / "camera.xml", inline_world, 1.01);
-  writeExtrinsicsFile(dir / "extrinsics.yaml", inline_world);
-  const World world = calibratedWorld(dir);
+  const auto [inline_world, world] = defaultWorldWithCalibrationFiles(1.01);
   const auto exact = locateEveryMarker(inline_world, inline_world);
   const auto miscalibrated = locateEveryMarker(world, world);
   ASSERT_EQ(miscalibrated.size(), exact.size());
