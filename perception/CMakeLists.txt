@@ -6,6 +6,7 @@ add_library(airground_perception
   src/image_file.cpp
   src/marker_detector.cpp
   src/candidate_detector.cpp
+  src/contour_candidates.cpp
   src/corner_refiner.cpp
   src/marker_decoder.cpp
   src/marker_detector_factory.cpp

@@ -19,7 +19,7 @@ void addDatasetsCommands(CLI::App& app, CLI::App& bench, int& exit_code) {
   CLI::App* generate = dataset->add_subcommand(
       "generate", "Render a synthetic dataset (images + exact ground truth) into a folder");
   generate->add_option("--out", generate_options->out, "Output folder (created)")->required();
-  generate->add_option("--preset", generate_options->preset, "paper | stress | clean")
+  generate->add_option("--preset", generate_options->preset, "paper | stress | clean | oblique | strokes")
       ->capture_default_str();
   generate->add_option("--frames", generate_options->frames, "Number of frames")
       ->capture_default_str()->check(CLI::Range(1, std::numeric_limits<int>::max()));

@@ -38,6 +38,12 @@ std::string bandName(double lo, double band) {
   return b;
 }
 
+std::string sectionTitle(const std::string& section) {
+  if (section == "distance_m") return "distance (m)";
+  if (section == "view_angle_deg") return "view angle (deg from head-on)";
+  return section;
+}
+
 /// The breakdown groups: (section, key, predicate).
 struct Group {
   std::string section, key;
@@ -53,6 +59,18 @@ std::vector<Group> groups(const EvaluationResult& result, const EvaluationParams
     g.push_back({"distance_m", bandName(lo, band), [lo, band](const MarkerRecord& r) {
                    return r.distance_m >= lo && r.distance_m < lo + band;
                  }});
+  }
+  // By view angle only where the views differ (an oblique set); a downward set has one band.
+  const std::vector<double> angles = viewAngleBands(result, params.view_angle_band_deg);
+  if (angles.size() > 1) {
+    for (double lo : angles) {
+      const double band = params.view_angle_band_deg;
+      char key[32];
+      std::snprintf(key, sizeof key, "%.0f-%.0f", lo, lo + band);
+      g.push_back({"view_angle_deg", key, [lo, band](const MarkerRecord& r) {
+                     return r.view_angle_deg >= lo && r.view_angle_deg < lo + band;
+                   }});
+    }
   }
   return g;
 }
@@ -210,7 +228,7 @@ std::string evaluationTable(const EvaluationResult& result, const EvaluationPara
   for (const Group& g : groups(result, params)) {
     if (g.section != section) {
       section = g.section;
-      out << "\nby " << (section == "distance_m" ? "distance (m)" : section)
+      out << "\nby " << sectionTitle(section)
           << ": recall, wrong ids, corner RMS median px, translation error median %\n";
     }
     const auto first = select(result, result.detectors.front(), g.keep);
@@ -248,7 +266,7 @@ std::string evaluationMarkdown(const EvaluationResult& result, const EvaluationP
   for (const Group& g : groups(result, params)) {
     if (g.section != section) {
       section = g.section;
-      out << "\n## By " << (section == "distance_m" ? "distance (m)" : section)
+      out << "\n## By " << sectionTitle(section)
           << "\n\nrecall · wrong ids · corner RMS median (px) · translation error median (%)\n\n| group |";
       for (const std::string& d : result.detectors) out << " " << d << " |";
       out << "\n|---|";

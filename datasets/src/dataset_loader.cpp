@@ -7,6 +7,7 @@
 #include <map>
 
 #include "airground/datasets/dataset_format.h"
+#include "airground/perception/apriltag_detector.h"
 
 namespace airground::datasets {
 namespace fs = std::filesystem;
@@ -97,7 +98,10 @@ Result<Dataset> readVispAprilTagBenchmark(const std::string& dir) {
       m.dictionary = fam.dictionary;
       m.side_m = (id >= 3 ? 0.5 : 1.0) * kBenchmarkTagSide * fam.black_fraction;
       // ViSP lists BL, BR, TR, TL of the tag (whose frame is ours); ours run TL, TR, BR, BL.
-      for (int c = 0; c < 4; ++c) m.corners[c].set_uv(uv[2 * (3 - c)], uv[2 * (3 - c) + 1]);
+      // In AprilTag's pixel convention (perception/apriltag_detector.h): shifted to ours.
+      for (int c = 0; c < 4; ++c)
+        m.corners[c].set_uv(uv[2 * (3 - c)] - perception::kAprilTagPixelCentre,
+                            uv[2 * (3 - c) + 1] - perception::kAprilTagPixelCentre);
       m.cTm = poses[id];
       m.iTm = poses[id];
       m.fully_visible = true;

@@ -231,6 +231,7 @@ Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const Evaluat
         r.frame = f;
         r.id = m.id;
         r.distance_m = m.cTm[2][3];
+        r.view_angle_deg = viewAngleDeg(m.cTm);
         r.side_px = meanSidePx(m.corners);
         r.perturbations = m.perturbations;
         r.fully_visible = m.fully_visible;
@@ -394,6 +395,21 @@ std::vector<std::string> perturbationGroups(const EvaluationResult& result) {
   if (!result.markers.empty()) groups.push_back("clean");  // no records, no breakdown
   groups.insert(groups.end(), seen.begin(), seen.end());
   return groups;
+}
+
+double viewAngleDeg(const vpHomogeneousMatrix& cTm) {
+  const vpColVector normal = cTm.getRotationMatrix().getCol(2);
+  const vpColVector to_camera{-cTm[0][3], -cTm[1][3], -cTm[2][3]};
+  const double n = to_camera.frobeniusNorm();
+  if (!(n > 0.0)) return 0.0;
+  const double c = std::clamp(std::abs(vpColVector::dotProd(normal, to_camera)) / n, 0.0, 1.0);
+  return std::acos(c) * 180.0 / M_PI;
+}
+
+std::vector<double> viewAngleBands(const EvaluationResult& result, double band_deg) {
+  std::set<double> bands;
+  for (const MarkerRecord& r : result.markers) bands.insert(std::floor(r.view_angle_deg / band_deg) * band_deg);
+  return {bands.begin(), bands.end()};
 }
 
 std::vector<double> distanceBands(const EvaluationResult& result, double band_m) {

@@ -56,19 +56,36 @@ bool projectsInside(const vpHomogeneousMatrix& cTi, const vpCameraParameters& ca
   return u >= border && v >= border && u <= w - 1 - border && v <= h - 1 - border;
 }
 
-/// 1–3 dark curves from inside the black border out across the white margin (paper Fig. 6).
+/// 1–3 dark curves from inside the black border out across the white margin (paper Fig. 6);
+/// with the strokes preset's chances, some end on a corner of the border, and some run
+/// along the margin from one side round the corner to the next.
 std::vector<MarginStroke> makeStrokes(std::mt19937_64& rng, const PresetParams& p, double side,
                                       double module) {
   std::vector<MarginStroke> strokes;
   const int count = uniformInt(rng, p.strokes_min, p.strokes_max);
   const double half = 0.5 * side, margin = p.margin_modules * module;
   for (int k = 0; k < count; ++k) {
-    // Work on the right side (x = +half), then rotate to a random side.
-    const double along = uniform(rng, -half + module, half - module);
-    const double inside = uniform(rng, 0.15, 0.5) * module;  // starts within the border
-    const cv::Point2d p0(half - inside, along);
-    const cv::Point2d p2(half + margin + module, along + uniform(rng, -1.5, 1.5) * module);
-    const cv::Point2d p1(half + 0.5 * margin, 0.5 * (p0.y + p2.y) + uniform(rng, -1.0, 1.0) * margin);
+    // Work on the right side (x = +half), then rotate to a random side. The draws of the
+    // paper preset's strokes come in the same order as before the two kinds were added.
+    const bool two_sides = chance(rng, p.stroke_two_sides_probability);
+    const bool on_corner = !two_sides && chance(rng, p.stroke_corner_probability);
+    cv::Point2d p0, p1, p2;
+    if (two_sides) {
+      // From the right side, out into the margin, round the corner (+half, +half) and back
+      // onto the top side: it touches two sides of the square.
+      const double inside = uniform(rng, 0.15, 0.5) * module;
+      p0 = {half - inside, uniform(rng, 0.0, half - module)};
+      p2 = {uniform(rng, 0.0, half - module), half - inside};
+      p1 = {half + uniform(rng, 0.4, 1.0) * margin, half + uniform(rng, 0.4, 1.0) * margin};
+    } else {
+      double along = on_corner ? 0.0 : uniform(rng, -half + module, half - module);
+      const double inside = uniform(rng, 0.15, 0.5) * module;  // starts within the border
+      // On a corner: it starts at the corner itself and leaves along the side or diagonally.
+      if (on_corner) along = half - inside;
+      p0 = {half - inside, along};
+      p2 = {half + margin + module, along + uniform(rng, -1.5, on_corner ? 2.5 : 1.5) * module};
+      p1 = {half + 0.5 * margin, 0.5 * (p0.y + p2.y) + uniform(rng, -1.0, 1.0) * margin};
+    }
     const double angle = uniformInt(rng, 0, 3) * CV_PI / 2;
     const double c = std::cos(angle), s = std::sin(angle);
     MarginStroke stroke;
@@ -91,7 +108,9 @@ Result<Preset> parsePreset(const std::string& name) {
   if (name == "paper") return Preset::Paper;
   if (name == "stress") return Preset::Stress;
   if (name == "clean") return Preset::Clean;
-  return makeError("unknown preset '" + name + "' (expected paper, stress or clean)");
+  if (name == "oblique") return Preset::Oblique;
+  if (name == "strokes") return Preset::Strokes;
+  return makeError("unknown preset '" + name + "' (expected paper, stress, clean, oblique or strokes)");
 }
 
 std::string presetName(Preset preset) {
@@ -99,6 +118,8 @@ std::string presetName(Preset preset) {
     case Preset::Paper: return "paper";
     case Preset::Stress: return "stress";
     case Preset::Clean: return "clean";
+    case Preset::Oblique: return "oblique";
+    case Preset::Strokes: return "strokes";
   }
   return "paper";
 }
@@ -127,6 +148,24 @@ PresetParams presetParams(Preset preset) {
     p.blobs_per_m2 = 0.0;
     p.blur_sigma_px = {0.4, 0.4};
     p.noise_sigma = {1.0, 1.0};
+  } else if (preset == Preset::Oblique) {
+    p.width = 640;
+    p.height = 480;
+    p.focal_px = 520.0;
+    p.view_tilt_deg = {0.0, 70.0};
+    p.view_distance_m = {0.3, 5.0};
+    p.markers_max = 5;
+    p.stroke_probability = 0.0;
+    p.blobs_per_m2 = 10.0;
+    p.texels_per_pixel = 2.0;
+    p.blur_sigma_px = {0.4, 0.8};
+    p.noise_sigma = {1.0, 3.0};
+  } else if (preset == Preset::Strokes) {
+    p.tilt_max_deg = 25.0;
+    p.strokes_min = 1;
+    p.strokes_max = 4;
+    p.stroke_corner_probability = 0.35;
+    p.stroke_two_sides_probability = 0.2;
   }
   return p;
 }
@@ -174,25 +213,44 @@ SyntheticFrame SyntheticFrameGenerator::frame(std::uint64_t index) const {
   f.height = p.height;
   f.render_params.supersampling = p.supersampling;
 
-  // Camera: looking down (x_C = x_I, y_C = −y_I, z_C = −z_I), then yaw and a small tilt.
-  const double altitude = uniform(rng, p.altitude_m);
-  const double tilt = p.tilt_max_deg * CV_PI / 180.0;
+  // Camera: looking down (x_C = x_I, y_C = −y_I, z_C = −z_I), then yaw and a small tilt;
+  // or, for oblique views, pitched about its x axis by the view tilt and placed so that its
+  // axis meets the floor at the drawn distance.
+  const bool oblique = p.view_tilt_deg.max > 0.0;
+  const double tilt = (oblique ? 0.0 : p.tilt_max_deg) * CV_PI / 180.0;
   const double roll = uniform(rng, -tilt, tilt), pitch = uniform(rng, -tilt, tilt);
   const double yaw = uniform(rng, -CV_PI, CV_PI);
+  const double view_tilt = oblique ? uniform(rng, p.view_tilt_deg) * CV_PI / 180.0 : 0.0;
+  const double view_distance = oblique ? uniform(rng, p.view_distance_m) : 0.0;
+  const double altitude = oblique ? view_distance * std::cos(view_tilt) : uniform(rng, p.altitude_m);
   const vpRotationMatrix iRc = vpRotationMatrix(vpRxyzVector(0, 0, yaw)) *
                                vpRotationMatrix(vpRxyzVector(CV_PI, 0, 0)) *
-                               vpRotationMatrix(vpRxyzVector(roll, pitch, 0));
+                               vpRotationMatrix(vpRxyzVector(roll - view_tilt, pitch, 0));
   const double x0 = uniform(rng, -5.0, 5.0), y0 = uniform(rng, -5.0, 5.0);
   f.iTc = vpHomogeneousMatrix(vpTranslationVector(x0, y0, altitude), iRc);
+  if (oblique) {
+    // Move the camera back along its axis so that the axis meets the floor at (x0, y0).
+    const vpColVector axis = iRc * vpColVector{0.0, 0.0, 1.0};
+    f.iTc = vpHomogeneousMatrix(
+        vpTranslationVector(x0 - view_distance * axis[0], y0 - view_distance * axis[1], altitude), iRc);
+  }
   const vpHomogeneousMatrix cTi = f.iTc.inverse();
 
   // Floor: the view's footprint (with a border for blur and motion) at texel_m.
   double xmin = 1e9, ymin = 1e9, xmax = -1e9, ymax = -1e9;
   const double bw = 0.08 * p.width, bh = 0.08 * p.height;
+  // An oblique view sees the floor up to the horizon: the floor (and the markers) stop
+  // one view distance from where the axis meets it, and beyond lies the outside grey.
+  const double reach = oblique ? view_distance : 1e9;
   for (double u : {-bw, 0.5 * p.width, p.width + bw})
     for (double v : {-bh, 0.5 * p.height, p.height + bh}) {
       double X, Y;
-      if (!floorPointAt(f.iTc, cam_, u, v, X, Y)) continue;
+      if (!floorPointAt(f.iTc, cam_, u, v, X, Y)) {
+        if (!oblique) continue;
+        X = x0, Y = y0;  // towards the horizon: clipped to the reach below
+      }
+      X = std::clamp(X, x0 - reach, x0 + reach);
+      Y = std::clamp(Y, y0 - reach, y0 + reach);
       xmin = std::min(xmin, X);
       xmax = std::max(xmax, X);
       ymin = std::min(ymin, Y);
@@ -203,7 +261,8 @@ SyntheticFrame SyntheticFrameGenerator::frame(std::uint64_t index) const {
   floor.y_min = ymin - 0.05;
   floor.x_max = xmax + 0.05;
   floor.y_max = ymax + 0.05;
-  floor.texel_m = altitude / f.cam.get_px() / p.texels_per_pixel;
+  // Texels per pixel where the axis meets the floor (the camera height for a downward view).
+  floor.texel_m = (oblique ? view_distance : altitude) / f.cam.get_px() / p.texels_per_pixel;
   floor.base_grey = uniform(rng, 110.0, 170.0);
   floor.outside_grey = floor.base_grey;
   floor.seed = rng();
@@ -228,6 +287,9 @@ SyntheticFrame SyntheticFrameGenerator::frame(std::uint64_t index) const {
       if (!cells) continue;
       m.cells = *cells;
       const double half = m.paperHalfSideM();
+      if (oblique && (m.x - half < floor.x_min || m.x + half > floor.x_max ||
+                      m.y - half < floor.y_min || m.y + half > floor.y_max))
+        continue;  // beyond the floor's reach
       bool ok = true;
       for (const SceneMarker& other : f.scene.markers)
         ok = ok && std::hypot(other.x - m.x, other.y - m.y) >

@@ -22,15 +22,17 @@ namespace airground::perception {
 namespace {
 
 struct BenchFrame {
-  std::string name;  ///< "320x240"
+  std::string name;  ///< "320x240", "640x480-oblique"
   vpImage<unsigned char> image;
-  double marker_side_px = 0.0;
+  double marker_side_px = 0.0;  ///< 0 when the sides vary (an oblique view): no known-a run
 };
 
 // A frame like the downward camera's: a textured floor, dark distractor blobs and a grid of
 // 4X4_50 markers with a white margin of 1.5 modules, slightly blurred and noisy. Markers are
 // 0.1 m seen from 1 m by a camera of focal 0.8·width px, so 25.6 px on 320×240.
-BenchFrame composeFrame(int width, int height, std::uint64_t seed) {
+// With oblique: the same frame seen as a plane tilted away from the camera, its far edge
+// 0.45 as wide as its near one (about 55 degrees), so marker sides vary across the frame.
+BenchFrame composeFrame(int width, int height, std::uint64_t seed, bool oblique = false) {
   std::mt19937_64 rng(seed);
   const double side = 0.08 * width;
   const double module = side / 6.0;  // 4 data bits + 2 border bits
@@ -64,6 +66,16 @@ BenchFrame composeFrame(int width, int height, std::uint64_t seed) {
       marker.copyTo(image(cv::Rect(x + margin_px, y + margin_px, side_px, side_px)));
     }
   }
+  if (oblique) {
+    const float w = static_cast<float>(width - 1), h = static_cast<float>(height - 1);
+    const cv::Point2f from[4] = {{0, 0}, {w, 0}, {w, h}, {0, h}};
+    const float inset = 0.5f * (1.0f - 0.45f) * w;
+    const cv::Point2f to[4] = {{inset, 0.15f * h}, {w - inset, 0.15f * h}, {w, h}, {0, h}};
+    cv::Mat tilted;
+    cv::warpPerspective(image, tilted, cv::getPerspectiveTransform(from, to), image.size(),
+                        cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(128));
+    image = tilted;
+  }
   cv::GaussianBlur(image, image, cv::Size(0, 0), 0.6);
   cv::Mat noise(image.size(), CV_16SC1);
   cv::randn(noise, 0, 2.0);
@@ -73,8 +85,8 @@ BenchFrame composeFrame(int width, int height, std::uint64_t seed) {
   noisy.convertTo(image, CV_8UC1);
 
   BenchFrame frame;
-  frame.name = std::to_string(width) + "x" + std::to_string(height);
-  frame.marker_side_px = side;
+  frame.name = std::to_string(width) + "x" + std::to_string(height) + (oblique ? "-oblique" : "");
+  frame.marker_side_px = oblique ? 0.0 : side;
   frame.image.resize(static_cast<unsigned>(height), static_cast<unsigned>(width));
   for (int r = 0; r < height; ++r)
     std::copy(image.ptr<unsigned char>(r), image.ptr<unsigned char>(r) + width,
@@ -112,8 +124,9 @@ int runBenchDetect(const BenchDetectOptions& options, std::ostream& out, std::os
         << ")\n";
     return 2;
   }
-  const std::vector<BenchFrame> frames = {composeFrame(320, 240, options.seed),
-                                          composeFrame(640, 480, options.seed + 1)};
+  const std::vector<BenchFrame> frames = {
+      composeFrame(320, 240, options.seed), composeFrame(640, 480, options.seed + 1),
+      composeFrame(1920, 1080, options.seed + 2), composeFrame(640, 480, options.seed + 3, true)};
   if (!options.save_frames.empty()) {
     for (const BenchFrame& frame : frames) {
       const std::string path = options.save_frames + "/" + frame.name + ".png";
@@ -143,8 +156,11 @@ int runBenchDetect(const BenchDetectOptions& options, std::ostream& out, std::os
                                          {"robust-range", "robust", false},
                                          {"opencv", "opencv", false}};
   std::vector<std::unique_ptr<MarkerDetector>> owned;
+  size_t expected = 0;
   for (const BenchFrame& frame : frames) {
     for (const Variant& variant : variants) {
+      if (variant.known_side && !(frame.marker_side_px > 0.0)) continue;
+      ++expected;
       DetectorChoice choice;
       choice.detector = variant.detector;
       choice.dictionary = "4X4_50";
@@ -191,8 +207,8 @@ int runBenchDetect(const BenchDetectOptions& options, std::ostream& out, std::os
     if (value) out << *value; else out << "n/a";
   };
   out << "\nCPU time per frame (ms), one thread; ratio = robust / opencv\n"
-      << "frame      opencv  robust-known-a  ratio  robust-range  ratio\n";
-  int status = owned.size() == frames.size() * variants.size() ? 0 : 1;
+      << "frame            opencv  robust-known-a  ratio  robust-range  ratio\n";
+  int status = owned.size() == expected ? 0 : 1;
   if (ran == 0) {
     err << "airground bench detect: --filter '" << options.filter << "' matches no benchmark\n";
     status = 1;
@@ -205,7 +221,7 @@ int runBenchDetect(const BenchDetectOptions& options, std::ostream& out, std::os
       if (!robust || !opencv) return std::nullopt;
       return *robust / *opencv;
     };
-    out << std::left << std::setw(10) << frame.name << std::right << std::fixed
+    out << std::left << std::setw(16) << frame.name << std::right << std::fixed
         << std::setprecision(3);
     cell(opencv, 7);
     cell(known, 16);
@@ -220,7 +236,7 @@ int runBenchDetect(const BenchDetectOptions& options, std::ostream& out, std::os
 void addBenchDetectCommand(CLI::App& bench, int& exit_code) {
   auto options = std::make_shared<BenchDetectOptions>();
   CLI::App* cmd = bench.add_subcommand(
-      "detect", "Time the robust detector (altitude known, and a range of sides) against opencv on 320x240 and 640x480 frames (one thread)");
+      "detect", "Time the robust detector (altitude known, and sides unknown) against opencv on 320x240, 640x480, 1920x1080 and an oblique 640x480 frame (one thread)");
   cmd->add_option("--min-time", options->min_time_s, "Minimum seconds per benchmark")
       ->capture_default_str();
   cmd->add_option("--seed", options->seed, "Seed of the composed frames")->capture_default_str();

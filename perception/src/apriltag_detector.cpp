@@ -71,8 +71,14 @@ std::vector<MarkerDetection> AprilTagMarkerDetector::detectMarkers(
   for (size_t k = 0; k < ids.size(); ++k) {
     detections[k].id = ids[k];
     // The AprilTag library gives BL, BR, TR, TL of the tag (its frame: x right, y up, ViSP's
-    // default tag frame and ours); ours run TL, TR, BR, BL.
-    for (size_t c = 0; c < 4; ++c) detections[k].corners[c] = corners[k][3 - c];
+    // default tag frame and ours); ours run TL, TR, BR, BL. It puts the centre of pixel
+    // (0,0) at (0.5, 0.5), and ViSP passes its corners on as they are; ours is at (0,0)
+    // (DESIGN.md): on this project's renders its corners were √0.5 px RMS from the truth,
+    // (+0.5, +0.5) each, before this shift.
+    for (size_t c = 0; c < 4; ++c) {
+      const vpImagePoint& p = corners[k][3 - c];
+      detections[k].corners[c] = vpImagePoint(p.get_i() - kAprilTagPixelCentre, p.get_j() - kAprilTagPixelCentre);
+    }
   }
   return detections;
 }

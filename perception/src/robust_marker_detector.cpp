@@ -4,6 +4,8 @@
 #include <cmath>
 #include <utility>
 
+#include <opencv2/imgproc.hpp>
+
 namespace airground::perception {
 
 Status validate(const RobustMarkerDetectorParams& params) {
@@ -20,8 +22,9 @@ Status validate(const RobustMarkerDetectorParams& params) {
       return makeError("robust detector: marker size must be > 0 m and finite");
     }
     if (!positive(params.focal_px)) return makeError("robust detector: focal length must be > 0 px and finite");
-  } else if (!positive(params.side_range_px.min_px) || !positive(params.side_range_px.max_px) ||
-             !(params.side_range_px.max_px >= params.side_range_px.min_px)) {
+  } else if (params.side_range_px &&
+             (!positive(params.side_range_px->min_px) || !positive(params.side_range_px->max_px) ||
+              !(params.side_range_px->max_px >= params.side_range_px->min_px))) {
     return makeError("robust detector: marker side range must satisfy 0 < min <= max pixels, finite");
   }
   const double t = params.candidates.side_tolerance;
@@ -29,18 +32,42 @@ Status validate(const RobustMarkerDetectorParams& params) {
   return okStatus();
 }
 
-MarkerSideRange searchedSideRange(const RobustMarkerDetectorParams& params) {
+MarkerSideRange imageSideRange(cv::Size image_size) {
+  const double larger = std::max(image_size.width, image_size.height);
+  const double smaller = std::min(image_size.width, image_size.height);
+  const double min_px = std::max(10.0, ContourCandidateParams{}.min_perimeter_rate * larger / 4.0);
+  return {min_px, std::max(min_px, smaller)};
+}
+
+MarkerSideRange searchedSideRange(const RobustMarkerDetectorParams& params, cv::Size image_size) {
   if (params.altitude_m) {
     const double a = expectedMarkerSidePx(params.focal_px, params.marker_side_m, *params.altitude_m);
     return {a, a};
   }
-  return params.side_range_px;
+  if (params.side_range_px) return *params.side_range_px;
+  return imageSideRange(image_size);
+}
+
+std::vector<SearchOctave> searchOctaves(const MarkerSideRange& sides, double octave_ratio) {
+  if (!(sides.max_px > sides.min_px) || !(octave_ratio >= 2.0)) return {{sides, 1}};
+  std::vector<SearchOctave> octaves;
+  int factor = 1;
+  for (double lo = sides.min_px; lo < sides.max_px; lo *= 2.0, factor *= 2) {
+    // The last octave runs to the range's end when what would be left is short.
+    const double hi = lo * octave_ratio >= sides.max_px ? sides.max_px : lo * 2.0;
+    octaves.push_back({{lo, hi}, factor});
+    if (hi >= sides.max_px) break;
+  }
+  return octaves;
 }
 
 RobustMarkerDetector::RobustMarkerDetector(RobustMarkerDetectorParams params)
     : params_(std::move(params)), candidate_params_(params_.candidates) {
-  candidate_params_.side_px = searchedSideRange(params_);
   candidate_params_.marker_bits = params_.dictionary->markerSize + 2 * params_.decoder.border_bits;
+  refiner_params_ = params_.refiner;
+  refiner_params_.search_half_width_fraction =
+      std::min(refiner_params_.search_half_width_fraction,
+               params_.refiner_search_max_modules / candidate_params_.marker_bits);
 }
 
 Result<RobustMarkerDetector> RobustMarkerDetector::create(RobustMarkerDetectorParams params) {
@@ -90,9 +117,12 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
     // Refine before decoding: the refined outline samples the cells better than the
     // candidate's, whose corners the opening rounded off.
     const std::optional<std::array<cv::Point2f, 4>> refined =
-        refineMarkerCorners(grey, candidate.corners, params_.refiner);
-    const std::optional<DecodedMarker> marker = decodeMarker(
+        refineMarkerCorners(grey, candidate.corners, refiner_params_);
+    std::optional<DecodedMarker> marker = decodeMarker(
         grey, refined ? *refined : candidate.corners, *params_.dictionary, params_.decoder);
+    // A refinement that locked onto something beside an edge (a line drawn along it, a
+    // shadow) samples the cells askew: the candidate's own corners may still read.
+    if (!marker && refined) marker = decodeMarker(grey, candidate.corners, *params_.dictionary, params_.decoder);
     if (!marker) {
       unread.push_back(candidate.corners);
       return false;
@@ -101,10 +131,53 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
     read.emplace_back(c, side);
     return true;
   };
-  // Clean markers are read while the candidates are searched, so that nothing inside them
-  // is searched; the other candidates after.
-  for (const MarkerCandidate& candidate : detectCandidates(grey, candidate_params_, readCandidate)) {
-    readCandidate(candidate);
+  // Markers do not nest: a candidate whose centre lies inside a marker already read is one
+  // of its code cells or the inside of its border.
+  auto insideARead = [&](const MarkerCandidate& candidate) {
+    const cv::Point2f c = centre(candidate.corners);
+    return std::any_of(found.begin(), found.end(), [&](const Found& f) {
+      const std::vector<cv::Point2f> quad(f.marker.corners.begin(), f.marker.corners.end());
+      return cv::pointPolygonTest(quad, c, false) > 0.0;
+    });
+  };
+  // 1. The classic pass: every quad outline of the classic pipeline, largest first.
+  RobustCandidateParams candidate_params = candidate_params_;
+  candidate_params.side_px = searchedSideRange(params_, grey.size());
+  const bool size_known = candidate_params.side_px.min_px == candidate_params.side_px.max_px;
+  if (params_.contour_pass && (!size_known || params_.contour_pass_with_known_size)) {
+    for (const MarkerCandidate& candidate : findContourCandidates(grey, params_.contours)) {
+      if (!insideARead(candidate)) readCandidate(candidate);
+    }
+  }
+  // 2. The size-aware pass. Clean markers are read while its candidates are searched, so
+  // that nothing inside them is searched (an outline the classic pass read counts as read);
+  // the other candidates after. A range of sides is searched one octave at a time, each on
+  // the image halved as often as needed to bring the octave's sides back to the range's
+  // smallest (searchOctaves): the threshold window, the disks and the components then have
+  // the sizes they have for the smallest markers, and a marker of 500 px costs what one of
+  // 15 px does. Candidates come back in full-resolution pixels and are refined there.
+  cv::Mat level = grey;
+  int factor = 1;
+  for (const SearchOctave& octave : searchOctaves(candidate_params.side_px, params_.octave_ratio)) {
+    while (factor < octave.factor) {
+      cv::Mat half;
+      cv::pyrDown(level, half);
+      level = half;
+      factor *= 2;
+    }
+    RobustCandidateParams at_level = candidate_params;
+    at_level.side_px = {octave.sides.min_px / factor, octave.sides.max_px / factor};
+    // pyrDown's pixel x is the centre of its 5-tap kernel at 2x: full-resolution x = factor·x.
+    auto toFull = [factor](MarkerCandidate c) {
+      for (cv::Point2f& p : c.corners) p *= static_cast<float>(factor);
+      c.side_px *= factor;
+      return c;
+    };
+    auto readAtLevel = [&](const MarkerCandidate& c) { return readCandidate(toFull(c)); };
+    for (const MarkerCandidate& candidate : detectCandidates(level, at_level, readAtLevel)) {
+      const MarkerCandidate full = toFull(candidate);
+      if (!insideARead(full)) readCandidate(full);
+    }
   }
 
   // One marker may come out twice (two scales, or an outline found twice): keep the read

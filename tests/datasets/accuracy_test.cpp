@@ -26,9 +26,17 @@ namespace fs = std::filesystem;
 /// for the whole suite, and removes the folder.
 class PresetEvaluation {
 public:
-  PresetEvaluation(Preset preset, std::uint64_t seed, int n, std::vector<std::string> detectors) {
+  PresetEvaluation(Preset preset, std::uint64_t seed, int n, std::vector<std::string> detectors,
+                   bool known_altitude = true, unsigned width = 0, unsigned height = 0) {
     dir_ = airground::test::uniqueTempDir("accuracy");
-    auto gen = SyntheticFrameGenerator::create(presetParams(preset), seed);
+    PresetParams params = presetParams(preset);
+    if (width > 0) {
+      // The same optics at another resolution: the focal length scales with the width.
+      params.focal_px *= static_cast<double>(width) / params.width;
+      params.width = width;
+      params.height = height;
+    }
+    auto gen = SyntheticFrameGenerator::create(params, seed);
     DatasetInfo info;
     info.camera = DatasetCamera{gen->camera(), gen->params().width, gen->params().height};
     info.dictionary = gen->params().dictionary;
@@ -42,6 +50,7 @@ public:
     auto d = readAirgroundDataset(dir_.string());
     EvaluationParams p;
     p.detectors = std::move(detectors);
+    p.known_altitude = known_altitude;
     result_ = *evaluateDetectors(*d, p);
   }
   ~PresetEvaluation() { fs::remove_all(dir_); }
@@ -58,6 +67,26 @@ const EvaluationResult& paper() {
 }
 const EvaluationResult& stress() {
   static const PresetEvaluation e(Preset::Stress, 2027, 40, {"robust", "opencv"});
+  return e.result();
+}
+
+// Any view (issue 12): tilts 0-70 degrees, 0.3-5 m, with the marker side unknown to the
+// robust detector, at 640×480 and 1920×1080.
+const EvaluationResult& oblique() {
+  static const PresetEvaluation e(Preset::Oblique, 2028, 60, {"robust", "opencv"}, false);
+  return e.result();
+}
+const EvaluationResult& obliqueHd() {
+  static const PresetEvaluation e(Preset::Oblique, 2029, 25, {"robust", "opencv"}, false, 1920, 1080);
+  return e.result();
+}
+// The harder strokes (issue 12), with the altitude known and unknown.
+const EvaluationResult& strokesKnown() {
+  static const PresetEvaluation e(Preset::Strokes, 2030, 80, {"robust"}, true);
+  return e.result();
+}
+const EvaluationResult& strokesUnknown() {
+  static const PresetEvaluation e(Preset::Strokes, 2030, 80, {"robust"}, false);
   return e.result();
 }
 
@@ -135,6 +164,74 @@ TEST(AccuracyStress, RobustPoseWithinOnePercentOfDistance) {
 TEST(AccuracyStress, NoDetectorReadsAWrongId) {
   EXPECT_EQ(summarize(select(stress(), "robust")).wrong_ids, 0u);
   EXPECT_EQ(summarize(select(stress(), "opencv")).wrong_ids, 0u);
+}
+
+double cornerRms(const EvaluationResult& result, const std::string& detector) {
+  double sum = 0.0;
+  std::size_t n = 0;
+  for (const MarkerRecord* r : select(result, detector))
+    if (r->detected) {
+      sum += r->corner_rms_px * r->corner_rms_px;
+      ++n;
+    }
+  return n ? std::sqrt(sum / n) : 1e9;
+}
+
+bool visible(const MarkerRecord& r) { return r.fully_visible; }
+
+void expectRobustNotBelowOpenCvAtAnyViewAngle(const EvaluationResult& result) {
+  std::size_t bands = 0;
+  for (double lo : viewAngleBands(result, 10.0)) {
+    auto inBand = [lo](const MarkerRecord& r) {
+      return r.fully_visible && r.view_angle_deg >= lo && r.view_angle_deg < lo + 10.0;
+    };
+    const DetectorSummary robust = summarize(select(result, "robust", inBand));
+    const DetectorSummary opencv = summarize(select(result, "opencv", inBand));
+    EXPECT_GE(robust.recall, opencv.recall) << "view angle " << lo << "-" << lo + 10 << " deg, "
+                                            << robust.markers << " markers";
+    if (lo + 10.0 <= 60.0) {
+      EXPECT_GE(robust.recall, 0.99) << "view angle " << lo << "-" << lo + 10 << " deg, "
+                                     << robust.detected << "/" << robust.markers;
+    }
+    ++bands;
+  }
+  EXPECT_GE(bands, 6u);  // the set spans 0-60 degrees and more
+}
+
+TEST(AccuracyOblique, RobustRecallAtEveryViewAngleAtLeastOpenCvsAndAllUpTo60Degrees) {
+  expectRobustNotBelowOpenCvAtAnyViewAngle(oblique());
+}
+
+TEST(AccuracyOblique, At1920x1080TooRobustRecallAtEveryViewAngleAtLeastOpenCvs) {
+  expectRobustNotBelowOpenCvAtAnyViewAngle(obliqueHd());
+}
+
+TEST(AccuracyOblique, RobustReadsNoWrongIdAndCornersWithinAFifthOfAPixelRms) {
+  for (const EvaluationResult* r : {&oblique(), &obliqueHd()}) {
+    EXPECT_EQ(summarize(select(*r, "robust")).wrong_ids, 0u);
+    for (const FalseDetection& f : r->false_detections) EXPECT_NE(f.detector, "robust") << "frame " << f.frame;
+    EXPECT_LE(cornerRms(*r, "robust"), 0.2);
+  }
+}
+
+TEST(AccuracyStrokes, StrokedRecallWithTheAltitudeKnownAndUnknown) {
+  for (const EvaluationResult* r : {&strokesKnown(), &strokesUnknown()}) {
+    const DetectorSummary s = summarize(select(*r, "robust", [](const MarkerRecord& m) { return m.fully_visible && withStrokes(m); }));
+    EXPECT_GE(s.markers, 80u);
+    EXPECT_GE(s.recall, 0.99) << s.detected << "/" << s.markers
+                              << (r == &strokesKnown() ? " (altitude known)" : " (altitude unknown)");
+  }
+}
+
+TEST(AccuracyStrokes, CleanRecallNoWrongIdCornersAndPose) {
+  for (const EvaluationResult* r : {&strokesKnown(), &strokesUnknown()}) {
+    const char* mode = r == &strokesKnown() ? " (altitude known)" : " (altitude unknown)";
+    const DetectorSummary c = summarize(select(*r, "robust", [](const MarkerRecord& m) { return m.fully_visible && clean(m); }));
+    EXPECT_GE(c.recall, 0.995) << c.detected << "/" << c.markers << mode;
+    EXPECT_EQ(summarize(select(*r, "robust")).wrong_ids, 0u) << mode;
+    EXPECT_LE(cornerRms(*r, "robust"), 0.2) << mode;
+    EXPECT_LE(summarize(select(*r, "robust", visible)).translation_error_pct.median, 0.5) << mode;
+  }
 }
 
 TEST(AccuracyViSPBenchmark, AprilTagPosesMeetViSPsTolerances) {

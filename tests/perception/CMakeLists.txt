@@ -15,6 +15,7 @@ add_executable(test_perception
   marker_pose_test.cpp
   opencv_aruco_detector_test.cpp
   pose_accuracy_test.cpp
+  real_photos_test.cpp
   robust_marker_detector_test.cpp
   robust_detector_paper_frames_test.cpp
 )

@@ -63,7 +63,9 @@ TEST(AprilTagMarkerDetector, RealImageMatchesViSPsRegressionGroundTruth) {
     double v[4], u[4];
     while (file >> message >> v[0] >> u[0] >> v[1] >> u[1] >> v[2] >> u[2] >> v[3] >> u[3]) {
       const int id = std::stoi(message.substr(message.rfind('_') + 1));
-      for (size_t k = 0; k < 4; ++k) corners_truth[id][k] = vpImagePoint(v[k], u[k]);
+      // ViSP's truth is in AprilTag's pixel convention: shifted to ours, as the detector's corners.
+      for (size_t k = 0; k < 4; ++k)
+        corners_truth[id][k] = vpImagePoint(v[k] - kAprilTagPixelCentre, u[k] - kAprilTagPixelCentre);
     }
   }
   std::map<int, vpPoseVector> poses_truth;
@@ -127,7 +129,8 @@ TEST_P(AprilTagBenchmark, RenderedTagsMeetViSPsPoseAndCornerTolerances) {
     int id = 0;
     double x[4], y[4];
     while (file >> id >> x[0] >> y[0] >> x[1] >> y[1] >> x[2] >> y[2] >> x[3] >> y[3]) {
-      for (size_t k = 0; k < 4; ++k) corners_truth[id][k] = vpImagePoint(y[k], x[k]);
+      for (size_t k = 0; k < 4; ++k)
+        corners_truth[id][k] = vpImagePoint(y[k] - kAprilTagPixelCentre, x[k] - kAprilTagPixelCentre);
     }
   }
   // ViSP's thresholds per tag id: RMS translation error (m) and RMS θu error (rad).

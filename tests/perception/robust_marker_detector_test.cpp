@@ -250,9 +250,37 @@ TEST(RobustMarkerDetector, CreateNamesTheBadParameter) {
 }
 
 TEST(SearchedSideRange, IsFocalTimesSideOverAltitudeWhenTheAltitudeIsKnown) {
-  const MarkerSideRange r = searchedSideRange(defaultParams());
+  const MarkerSideRange r = searchedSideRange(defaultParams(), {320, 240});
   EXPECT_DOUBLE_EQ(r.min_px, 25.6);
   EXPECT_DOUBLE_EQ(r.max_px, 25.6);
+}
+
+TEST(SearchedSideRange, FollowsTheImageWhenNothingTellsTheSize) {
+  RobustMarkerDetectorParams p = defaultParams();
+  p.altitude_m.reset();
+  // From 10 px (or OpenCV's smallest perimeter, 3% of the larger side, over 4) to the smaller side.
+  const MarkerSideRange small = searchedSideRange(p, {320, 240});
+  EXPECT_DOUBLE_EQ(small.min_px, 10.0);
+  EXPECT_DOUBLE_EQ(small.max_px, 240.0);
+  const MarkerSideRange uhd = searchedSideRange(p, {3840, 2160});
+  EXPECT_DOUBLE_EQ(uhd.min_px, 0.03 * 3840 / 4);
+  EXPECT_DOUBLE_EQ(uhd.max_px, 2160.0);
+  p.side_range_px = MarkerSideRange{12.0, 120.0};
+  EXPECT_DOUBLE_EQ(searchedSideRange(p, {3840, 2160}).max_px, 120.0);
+}
+
+TEST(SearchOctaves, HalveTheImageOnceForEachDoublingOfTheSide) {
+  const std::vector<SearchOctave> octaves = searchOctaves({10.0, 240.0}, 3.0);
+  ASSERT_EQ(octaves.size(), 4u);  // 10-20, 20-40, 40-80, 80-240 (the last may span 3×)
+  for (size_t k = 0; k < octaves.size(); ++k) {
+    EXPECT_EQ(octaves[k].factor, 1 << k);
+    EXPECT_DOUBLE_EQ(octaves[k].sides.min_px, 10.0 * (1 << k));
+  }
+  EXPECT_DOUBLE_EQ(octaves.back().sides.max_px, 240.0);
+  // A single side is searched at full resolution.
+  const std::vector<SearchOctave> one = searchOctaves({25.6, 25.6}, 3.0);
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0].factor, 1);
 }
 
 }  // namespace

@@ -40,6 +40,8 @@ struct EvaluationParams {
   double match_fraction_of_side = 0.5;
   /// Width of the distance bands of the breakdown (metres, camera-to-marker depth).
   double distance_band_m = 0.2;
+  /// Width of the view-angle bands of the breakdown (degrees from head-on).
+  double view_angle_band_deg = 10.0;
 };
 
 /// One true marker in one frame, as one detector saw it.
@@ -48,6 +50,8 @@ struct MarkerRecord {
   std::size_t frame = 0;
   int id = -1;
   double distance_m = 0.0;  ///< depth of the marker in the camera frame
+  /// Angle between the marker's normal and its line of sight (0: seen head-on), degrees.
+  double view_angle_deg = 0.0;
   double side_px = 0.0;     ///< mean side of its true corners in the image
   std::vector<std::string> perturbations;
   bool fully_visible = false;
@@ -113,6 +117,13 @@ double altitudeErrorFactor(const EvaluationParams& params, std::size_t frame);
 /// truth give detections and latency only; without a camera, no poses.
 Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const EvaluationParams& params,
                                            const EvaluationProgress& progress = {});
+
+/// The angle, in degrees, between the normal of a marker at pose cTm and the line of sight
+/// from the camera to its centre (0 when the camera sees it head-on).
+double viewAngleDeg(const vpHomogeneousMatrix& cTm);
+
+/// The lower ends of the view-angle bands the records fall in, ascending.
+std::vector<double> viewAngleBands(const EvaluationResult& result, double band_deg);
 
 /// MarkerRecord::corner_offset_px: the mean over the four corners of (detected − true)
 /// along the unit vector from the true corners' centroid to the true corner.

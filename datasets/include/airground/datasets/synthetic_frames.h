@@ -11,6 +11,13 @@
 //   stress — wider altitude, tilt, blur, noise; lighting gradients, vignetting, soft
 //            shadows, occluders, motion blur, lens distortion, markers cut by the image edge.
 //   clean  — the paper camera and markers without strokes, blobs or heavy optics.
+//   oblique — any view: a 640×480 camera (f = 520 px) aimed at the floor 0–70° from the
+//            vertical, 0.3–5 m along its axis, markers anywhere in view (issue 12's
+//            any-view check; give a 1920×1080 camera for the large frames).
+//   strokes — the paper camera with the altitude unknown to the detector's caller and a
+//            harder margin: every other marker stroked 1–4 times, 0.3–0.8 module wide,
+//            curved, some ending on a corner of the black border, some crossing two sides;
+//            markers tilted up to 25°.
 
 #include <cstdint>
 #include <string>
@@ -24,7 +31,7 @@
 
 namespace airground::datasets {
 
-enum class Preset { Paper, Stress, Clean };
+enum class Preset { Paper, Stress, Clean, Oblique, Strokes };
 
 Result<Preset> parsePreset(const std::string& name);
 std::string presetName(Preset preset);
@@ -43,6 +50,11 @@ struct PresetParams {
   // Camera pose.
   Range altitude_m{0.8, 1.6};
   double tilt_max_deg = 4.0;         ///< roll and pitch each uniform in ±this
+  /// Oblique views (when view_tilt_deg.max > 0, instead of the altitude and tilt above):
+  /// the optical axis makes an angle uniform in this range with the vertical and meets
+  /// the floor this far (metres, along the axis) from the camera.
+  Range view_tilt_deg{0.0, 0.0};
+  Range view_distance_m{0.0, 0.0};
   // Markers.
   std::string dictionary = "4X4_50";
   double marker_side_m = 0.10;
@@ -53,6 +65,10 @@ struct PresetParams {
   double stroke_probability = 0.5;   ///< fraction of markers with strokes
   int strokes_min = 1, strokes_max = 3;
   Range stroke_thickness_modules{0.3, 0.8};
+  /// Chance that a stroke ends on a corner of the black border (where the corner refiner
+  /// and the quad fit have the least clean edge), and that one stroke crosses two sides.
+  double stroke_corner_probability = 0.0;
+  double stroke_two_sides_probability = 0.0;
   // Floor.
   int supersampling = 2;             ///< RenderParams::supersampling of the frames
   double texels_per_pixel = 3.0;     ///< floor texture resolution, per pixel footprint

@@ -15,6 +15,11 @@ namespace airground::perception {
 /// for 25h9, 16h5, circle21h7, 36h10, 25h7 (and the big families when ViSP has them).
 Result<vpDetectorAprilTag::vpAprilTagFamily> aprilTagFamily(const std::string& name);
 
+/// Where the AprilTag library (and ViSP's AprilTag ground truth) puts the centre of pixel
+/// (0,0): at (0.5, 0.5). AprilTagMarkerDetector converts its corners to this project's
+/// convention (centre at (0,0)) by subtracting it; so must a reader of ViSP's truth files.
+inline constexpr double kAprilTagPixelCentre = 0.5;
+
 struct AprilTagDetectorParams {
   /// Quad detection on an image decimated by this factor (1: full resolution, ViSP's
   /// default, best corners).

@@ -3,6 +3,11 @@
 // candidate pipeline (candidate_detector.h), sub-pixel corners from the outer edges
 // (corner_refiner.h) and decoding against an ArUco dictionary (marker_decoder.h).
 //
+// It finds every marker the classic pipeline finds and more: the classic contour pass
+// (contour_candidates.h: every convex quad outline, any size, any view) runs first, then the
+// paper's size-aware morphology on the components no marker was read from, for the markers
+// whose white margin a dark object touches. Each physical outline is decoded once.
+//
 // Use it like vpDetectorAprilTag:
 //   RobustMarkerDetectorParams p;
 //   p.dictionary = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
@@ -22,6 +27,7 @@
 
 #include "airground/core/result.h"
 #include "airground/perception/candidate_detector.h"
+#include "airground/perception/contour_candidates.h"
 #include "airground/perception/corner_refiner.h"
 #include "airground/perception/marker_decoder.h"
 #include "airground/perception/marker_detector.h"
@@ -38,14 +44,33 @@ struct RobustMarkerDetectorParams {
   double focal_px = 256.0;
   /// Camera altitude z above the ground, in metres; when set, a = f·d/z (paper, III.A.3).
   std::optional<double> altitude_m;
-  /// Used when altitude_m is not set: the range of marker sides searched, in pixels.
-  MarkerSideRange side_range_px{12.0, 120.0};
+  /// Used when altitude_m is not set: the range of marker sides the size-aware pass
+  /// searches, in pixels. Unset, it follows each image (imageSideRange).
+  std::optional<MarkerSideRange> side_range_px;
+
+  /// Run the classic contour pass before the size-aware one (see the header comment)
+  /// when the marker side is not known (no altitude, no single side)…
+  bool contour_pass = true;
+  /// …and also when it is. Off by default: with the side known (the paper's downward
+  /// camera, `--altitude`, `--marker-px`) the size-aware pass takes every clean quad of that
+  /// side as it is, which is what the classic pass would add, at half the cost.
+  bool contour_pass_with_known_size = false;
+  ContourCandidateParams contours;
+
+  /// A range of sides is searched in octaves (searchOctaves), the last of which may span
+  /// up to this ratio rather than leave a short one.
+  double octave_ratio = 3.0;
 
   /// The candidate pipeline's knobs; its side_px and marker_bits are set from the fields
   /// above and the dictionary.
   RobustCandidateParams candidates;
   MarkerDecoderParams decoder;
   CornerRefinerParams refiner;
+  /// The refiner's search along each side's normal reaches at most this many modules
+  /// (side / b) from the candidate's edge, whatever refiner.search_half_width_fraction says:
+  /// past a marker's white margin (often one module) it meets the floor's edges, which on
+  /// ViSP's 1920×1080 benchmark pulled a corner 30 px away at 1.6 modules.
+  double refiner_search_max_modules = 1.0;
   /// A candidate whose centre and mean side are both within this fraction of the side of
   /// an outline already decoded is that outline found at another scale: it is skipped
   /// (refining and decoding it again would cost as much and read the same marker).
@@ -59,8 +84,26 @@ struct RobustMarkerDetectorParams {
 /// the field.
 Status validate(const RobustMarkerDetectorParams& params);
 
-/// The side range a detector with these parameters searches: [a, a] for a known altitude.
-MarkerSideRange searchedSideRange(const RobustMarkerDetectorParams& params);
+/// Marker sides searched in an image of this size when nothing tells the size: from
+/// max(10 px, OpenCV's smallest perimeter, 3% of the larger side, over 4) to the smaller
+/// side of the image.
+MarkerSideRange imageSideRange(cv::Size image_size);
+
+/// The side range a detector with these parameters searches in an image of this size:
+/// [a, a] for a known altitude, side_range_px when set, else imageSideRange(image_size).
+MarkerSideRange searchedSideRange(const RobustMarkerDetectorParams& params, cv::Size image_size);
+
+/// One octave of a searched range: sides [min, max] in full-resolution pixels, searched on
+/// the image reduced `factor` times (a power of two, by cv::pyrDown).
+struct SearchOctave {
+  MarkerSideRange sides;
+  int factor = 1;
+};
+
+/// The octaves of a range: [lo, 2lo] on the full image, [2lo, 4lo] on the image halved, …,
+/// the last up to octave_ratio·lo so that none is shorter than an octave. One octave for a
+/// single side (a known altitude), at full resolution.
+std::vector<SearchOctave> searchOctaves(const MarkerSideRange& sides, double octave_ratio);
 
 class RobustMarkerDetector : public MarkerDetector {
 public:
@@ -78,7 +121,8 @@ protected:
 
 private:
   RobustMarkerDetectorParams params_;
-  RobustCandidateParams candidate_params_;  // with side_px and marker_bits filled in
+  RobustCandidateParams candidate_params_;  // with marker_bits filled in
+  CornerRefinerParams refiner_params_;      // with the search capped in modules
 };
 
 }  // namespace airground::perception

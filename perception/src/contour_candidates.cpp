@@ -1,0 +1,98 @@
+#include "airground/perception/contour_candidates.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+namespace airground::perception {
+
+std::vector<int> contourThresholdWindows(const ContourCandidateParams& params) {
+  std::vector<int> windows;
+  const int step = std::max(1, params.window_step_px);
+  for (int w = std::max(3, params.window_min_px); w <= std::max(3, params.window_max_px); w += step) {
+    windows.push_back(w | 1);  // adaptiveThreshold needs an odd window
+  }
+  return windows;
+}
+
+namespace {
+
+double perimeter(const std::array<cv::Point2f, 4>& q) {
+  double p = 0.0;
+  for (int i = 0; i < 4; ++i) p += cv::norm(q[(i + 1) % 4] - q[i]);
+  return p;
+}
+
+// Mean distance between corresponding corners, at the best of the four cyclic shifts.
+double meanCornerDistance(const std::array<cv::Point2f, 4>& a, const std::array<cv::Point2f, 4>& b) {
+  double best = 1e30;
+  for (int shift = 0; shift < 4; ++shift) {
+    double sum = 0.0;
+    for (int i = 0; i < 4; ++i) sum += cv::norm(a[i] - b[(i + shift) % 4]);
+    best = std::min(best, sum / 4.0);
+  }
+  return best;
+}
+
+}  // namespace
+
+std::vector<MarkerCandidate> quadOutlines(const cv::Mat& dark, cv::Size image_size,
+                                          const ContourCandidateParams& params) {
+  const double larger_side = std::max(image_size.width, image_size.height);
+  const double min_perimeter = params.min_perimeter_rate * larger_side;
+  const double max_perimeter = params.max_perimeter_rate * larger_side;
+  std::vector<std::vector<cv::Point>> contours;
+  // Every level: a marker's outline can sit inside another dark region's hole.
+  cv::findContours(dark, contours, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);
+  std::vector<MarkerCandidate> quads;
+  std::vector<cv::Point> polygon;
+  for (const std::vector<cv::Point>& contour : contours) {
+    // As OpenCV, the number of contour pixels stands for the perimeter.
+    const double length = static_cast<double>(contour.size());
+    if (length < min_perimeter || length > max_perimeter) continue;
+    cv::approxPolyDP(contour, polygon, length * params.polygon_accuracy_rate, true);
+    if (polygon.size() != 4 || !cv::isContourConvex(polygon)) continue;
+    const double min_side = length * params.min_corner_distance_rate;
+    bool ok = true;
+    for (int i = 0; i < 4 && ok; ++i) ok = cv::norm(polygon[(i + 1) % 4] - polygon[i]) >= min_side;
+    if (!ok) continue;
+    MarkerCandidate candidate;
+    for (int i = 0; i < 4; ++i) candidate.corners[i] = cv::Point2f(polygon[i]);
+    if (!insideImageBorder(candidate.corners, image_size, params.min_border_distance_px)) continue;
+    // Clockwise in the image (y down), as the decoder expects.
+    const cv::Point2f d1 = candidate.corners[1] - candidate.corners[0];
+    const cv::Point2f d2 = candidate.corners[2] - candidate.corners[0];
+    if (d1.x * d2.y - d1.y * d2.x < 0) std::swap(candidate.corners[1], candidate.corners[3]);
+    candidate.side_px = perimeter(candidate.corners) / 4.0;
+    quads.push_back(candidate);
+  }
+  return quads;
+}
+
+std::vector<MarkerCandidate> findContourCandidates(const cv::Mat& grey,
+                                                   const ContourCandidateParams& params) {
+  std::vector<MarkerCandidate> all;
+  cv::Mat dark;
+  for (const int window : contourThresholdWindows(params)) {
+    cv::adaptiveThreshold(grey, dark, 255, cv::ADAPTIVE_THRESH_MEAN_C, cv::THRESH_BINARY_INV,
+                          window, params.threshold_offset);
+    std::vector<MarkerCandidate> quads = quadOutlines(dark, grey.size(), params);
+    all.insert(all.end(), quads.begin(), quads.end());
+  }
+  // Largest first, so that of one outline seen by several thresholds the outermost stays,
+  // and a marker is read before the squares inside it.
+  std::stable_sort(all.begin(), all.end(),
+                   [](const MarkerCandidate& l, const MarkerCandidate& r) { return l.side_px > r.side_px; });
+  std::vector<MarkerCandidate> kept;
+  for (const MarkerCandidate& c : all) {
+    const double limit = params.same_outline_rate * 4.0 * c.side_px;
+    const bool seen = std::any_of(kept.begin(), kept.end(), [&](const MarkerCandidate& k) {
+      return meanCornerDistance(c.corners, k.corners) < limit;
+    });
+    if (!seen) kept.push_back(c);
+  }
+  return kept;
+}
+
+}  // namespace airground::perception
