@@ -55,7 +55,11 @@ Result<Dataset> readVispAprilTagBenchmark(const std::string& dir) {
   d.root = dir;
   d.info.layout = "visp-apriltag-benchmark";
   DatasetCamera cam;
-  cam.intrinsics.initPersProjWithoutDistortion(700.0, 700.0, 320.0, 240.0);
+  // ViSP's test renders with u0 = 320, v0 = 240 in the AprilTag/vpImageSimulator pixel
+  // convention (the centre of pixel (0,0) at (0.5, 0.5)); in ours, half a pixel less, as
+  // the corners below (their file agrees with this projection to 0.15 px on average).
+  cam.intrinsics.initPersProjWithoutDistortion(700.0, 700.0, 320.0 - perception::kAprilTagPixelCentre,
+                                               240.0 - perception::kAprilTagPixelCentre);
   cam.width = 640;
   cam.height = 480;
   d.info.camera = cam;

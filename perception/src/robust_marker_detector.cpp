@@ -144,8 +144,18 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
   RobustCandidateParams candidate_params = candidate_params_;
   candidate_params.side_px = searchedSideRange(params_, grey.size());
   const bool size_known = candidate_params.side_px.min_px == candidate_params.side_px.max_px;
-  if (params_.contour_pass && (!size_known || params_.contour_pass_with_known_size)) {
-    for (const MarkerCandidate& candidate : findContourCandidates(grey, params_.contours)) {
+  if (params_.contour_pass) {
+    ContourCandidateParams contours = params_.contours;
+    if (size_known) {
+      const double a = candidate_params.side_px.min_px;
+      const int window = std::max(3, oddKernelSize(candidate_params.threshold_window_modules * a /
+                                                   candidate_params.marker_bits));
+      contours.window_min_px = contours.window_max_px = window;
+      const double larger = std::max(grey.cols, grey.rows);
+      contours.min_perimeter_rate = params_.known_size_perimeter_range.min_px * 4.0 * a / larger;
+      contours.max_perimeter_rate = params_.known_size_perimeter_range.max_px * 4.0 * a / larger;
+    }
+    for (const MarkerCandidate& candidate : findContourCandidates(grey, contours)) {
       if (!insideARead(candidate)) readCandidate(candidate);
     }
   }

@@ -255,8 +255,9 @@ TEST(DatasetLoader, ReadsTheViSPAprilTagBenchmark) {
       const double xm[4] = {-h, h, h, -h}, ym[4] = {h, h, -h, -h};
       for (int c = 0; c < 4; ++c) {
         const vpColVector X = m.cTm * vpColVector{xm[c], ym[c], 0.0, 1.0};
-        EXPECT_NEAR(m.corners[c].get_u(), 320.0 + 700.0 * X[0] / X[2], 1.5) << f.image << " id " << m.id;
-        EXPECT_NEAR(m.corners[c].get_v(), 240.0 + 700.0 * X[1] / X[2], 1.5) << f.image << " id " << m.id;
+        // In this project's pixel convention the benchmark's principal point is (319.5, 239.5).
+        EXPECT_NEAR(m.corners[c].get_u(), 319.5 + 700.0 * X[0] / X[2], 1.5) << f.image << " id " << m.id;
+        EXPECT_NEAR(m.corners[c].get_v(), 239.5 + 700.0 * X[1] / X[2], 1.5) << f.image << " id " << m.id;
       }
     }
   }

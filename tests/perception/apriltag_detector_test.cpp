@@ -138,7 +138,7 @@ TEST_P(AprilTagBenchmark, RenderedTagsMeetViSPsPoseAndCornerTolerances) {
                                                     {3, 0.13},  {4, 0.09}};
   const std::map<int, double> rotation_thresh = {{0, 0.04}, {1, 0.075}, {2, 0.07},
                                                  {3, 0.18}, {4, 0.13}};
-  const CameraModel camera = pinholeCamera(700.0, 700.0, 320.0, 240.0, 640, 480);
+  const CameraModel camera = pinholeCamera(700.0, 700.0, 320.0 - kAprilTagPixelCentre, 240.0 - kAprilTagPixelCentre, 640, 480);  // our pixel convention
 
   AprilTagMarkerDetector detector(f.family);
   ASSERT_TRUE(detector.detect(I));

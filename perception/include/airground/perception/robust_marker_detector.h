@@ -48,13 +48,14 @@ struct RobustMarkerDetectorParams {
   /// searches, in pixels. Unset, it follows each image (imageSideRange).
   std::optional<MarkerSideRange> side_range_px;
 
-  /// Run the classic contour pass before the size-aware one (see the header comment)
-  /// when the marker side is not known (no altitude, no single side)…
+  /// Run the classic contour pass before the size-aware one (see the header comment). With
+  /// the side a known (the paper's downward camera, `--altitude`, `--marker-px`) it runs at
+  /// one threshold window, the size-aware pass's (threshold_window_modules of a), and keeps
+  /// outlines whose perimeter lies within known_size_perimeter_range of 4a: a tilted view
+  /// or an altitude error puts a clean marker outside the size-aware pass's side window
+  /// (on the strokes preset, 25° of tilt: 81% of clean markers read without it).
   bool contour_pass = true;
-  /// …and also when it is. Off by default: with the side known (the paper's downward
-  /// camera, `--altitude`, `--marker-px`) the size-aware pass takes every clean quad of that
-  /// side as it is, which is what the classic pass would add, at half the cost.
-  bool contour_pass_with_known_size = false;
+  MarkerSideRange known_size_perimeter_range{0.5, 1.6};
   ContourCandidateParams contours;
 
   /// A range of sides is searched in octaves (searchOctaves), the last of which may span
