@@ -1,3 +1,3 @@
-add_executable(test_core input_file_test.cpp result_test.cpp run_program_test.cpp signal_watch_test.cpp)
+add_executable(test_core input_file_test.cpp result_test.cpp run_program_test.cpp signal_watch_test.cpp yaml_reader_test.cpp)
 target_link_libraries(test_core PRIVATE airground_core GTest::gtest_main airground_warnings)
 gtest_discover_tests(test_core DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
