@@ -1,5 +1,6 @@
 #include "airground/core/yaml_reader.h"
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -155,10 +156,12 @@ std::string YamlNode::shown() const {
 double YamlNode::number() const {
   if (!node_.IsScalar()) fail("must be a number, got " + shown());
   const std::string& s = node_.Scalar();
-  static const std::set<std::string> non_finite = {".nan", ".NaN", ".NAN", "nan", "NaN", "NAN",
-                                                   ".inf", ".Inf", ".INF", "+.inf", "+.Inf", "+.INF",
-                                                   "-.inf", "-.Inf", "-.INF", "inf", "-inf", "+inf", "Inf", "-Inf"};
-  if (non_finite.count(s)) fail("must be a finite number, got " + shown());
+  // YAML's .nan/.inf in any case (OpenCV writes .Nan, .Inf), and C's nan/inf/infinity.
+  std::string folded;
+  for (const char c : s) folded += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  static const std::set<std::string> non_finite = {".nan", "nan", ".inf", "+.inf", "-.inf", "inf", "+inf", "-inf",
+                                                   "infinity", "+infinity", "-infinity"};
+  if (non_finite.count(folded)) fail("must be a finite number, got " + shown());
   // Decimal notation only: strtod would also take hex floats and "infinity".
   const bool decimal = !s.empty() && s.find_first_not_of("0123456789+-.eE") == std::string::npos &&
                        s.find_first_of("0123456789") != std::string::npos;
