@@ -55,6 +55,11 @@ int runMissionCommand(const MissionCommandOptions& o) {
     return 2;
   }
   if (o.seed >= 0) world->seed = static_cast<std::uint64_t>(o.seed);
+  // Before the run: a folder that cannot be written would otherwise lose the whole run.
+  if (const Status folder = prepareReportFolder(o.out); !folder) {
+    std::fprintf(stderr, "airground mission: %s\n", folder.error().message.c_str());
+    return 2;
+  }
   auto camera = makeTwinCamera(*world);
   if (!camera) {
     std::fprintf(stderr, "airground mission: %s\n", camera.error().message.c_str());
@@ -69,6 +74,7 @@ int runMissionCommand(const MissionCommandOptions& o) {
   const bool progress = !o.quiet && isatty(fileno(stderr));
   if (progress) options.progress = printProgress;
   options.interrupt = &interrupt;
+  options.wall_limit_s = o.max_wall_s;
   auto result = runMission(*world, options, std::move(*camera));
   if (progress) std::fprintf(stderr, "\n");
   if (!result) {

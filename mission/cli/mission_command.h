@@ -15,6 +15,7 @@ struct MissionCommandOptions {
   std::int64_t seed = -1;  ///< ≥ 0 overrides the world's seed
   bool realtime = false;
   bool quiet = false;      ///< no progress line
+  double max_wall_s = 3600.0;  ///< wall-clock limit of the run (docs/mission.md)
 };
 
 int runMissionCommand(const MissionCommandOptions& options);

@@ -17,7 +17,11 @@ void addMissionCommands(CLI::App& app, CLI::App& bench, int& exit_code) {
       ->check(CLI::IsMember({"gd-dwa", "dwa"}))->capture_default_str();
   run->add_option("--allocator", mission->allocator, "Task allocation")
       ->check(CLI::IsMember({"greedy", "hungarian"}))->capture_default_str();
-  run->add_option("--seed", mission->seed, "Overrides the world's seed")->check(CLI::NonNegativeNumber);
+  run->add_option("--seed", mission->seed, "Overrides the world's seed")
+      ->check(CLI::Range(std::int64_t{0}, std::numeric_limits<std::int64_t>::max()));
+  run->add_option("--max-wall", mission->max_wall_s,
+                  "Wall-clock seconds after which the run ends (its report still written, exit 1)")
+      ->check(CLI::Range(1.0, 1e6))->capture_default_str();
   run->add_flag("--realtime", mission->realtime, "Pace the simulation to the wall clock");
   run->add_flag("--quiet", mission->quiet, "No progress line");
   run->callback([mission, &exit_code] { exit_code = runMissionCommand(*mission); });

@@ -1,10 +1,15 @@
 #include "airground/mission/mission_report.h"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include <unistd.h>
+
+#include "airground/core/input_file.h"
 #include "airground/core/run_program.h"
 
 namespace airground::mission {
@@ -31,12 +36,7 @@ private:
   std::ofstream out_;
 };
 
-Status writeText(const fs::path& path, const std::string& text) {
-  std::ofstream out(path);
-  out << text;
-  if (!out) return makeError(path.string() + ": cannot write");
-  return okStatus();
-}
+Status writeText(const fs::path& path, const std::string& text) { return writeFileAtomically(path.string(), text); }
 
 Status writeLogs(const fs::path& dir, const MissionRecord& r, const World& world) {
   std::vector<Status> results;
@@ -193,12 +193,20 @@ std::string reportHtml(const fs::path& dir, const MissionSummary& s, const std::
 
 }  // namespace
 
+Status prepareReportFolder(const std::string& directory) {
+  std::error_code ec;
+  fs::create_directories(directory, ec);
+  if (ec) return makeError("--out " + directory + ": cannot create the folder (" + ec.message() + ")");
+  if (!fs::is_directory(directory, ec)) return makeError("--out " + directory + ": is not a folder");
+  if (::access(directory.c_str(), W_OK | X_OK) != 0)
+    return makeError("--out " + directory + ": the folder is not writable (" + std::strerror(errno) + ")");
+  return okStatus();
+}
+
 Status writeMissionReport(const std::string& directory, const MissionRecord& record, const World& world,
                           const MissionSummary& summary, const ReportParams& params) {
   const fs::path dir(directory);
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) return makeError("--out " + directory + ": cannot create the folder (" + ec.message() + ")");
+  if (Status folder = prepareReportFolder(directory); !folder) return folder;
   const std::string json = summaryJson(summary, record);
   if (Status s = writeText(dir / "summary.json", json); !s) return s;
   if (Status s = writeLogs(dir, record, world); !s) return s;

@@ -81,8 +81,10 @@ Result<MissionResult> runMission(const World& world, const MissionOptions& optio
   const TimeNs limit = static_cast<TimeNs>(std::llround(world.mission.time_limit * 1e9));
   const TimeNs chunk = std::max<TimeNs>(1, static_cast<TimeNs>(std::llround(options.progress_period * 1e9)));
   auto interrupted = [&] { return options.interrupt && options.interrupt->load(); };
+  bool out_of_wall_time = false;
   auto stop = [&] {
-    return (*uav)->phase() == Phase::kDone || (*sim)->failure().has_value() || interrupted();
+    if (options.wall_limit_s > 0.0 && !out_of_wall_time) out_of_wall_time = wall() > options.wall_limit_s;
+    return (*uav)->phase() == Phase::kDone || (*sim)->failure().has_value() || interrupted() || out_of_wall_time;
   };
   TimeNs now = 0;
   while (!stop() && now < limit) {
@@ -107,7 +109,10 @@ Result<MissionResult> runMission(const World& world, const MissionOptions& optio
     int reached = 0;
     for (const auto& e : record.task_ends) reached += e.outcome == TaskOutcome::kReached;
     char limit_text[64];
-    std::snprintf(limit_text, sizeof limit_text, "time limit %.0f s", world.mission.time_limit);
+    if (out_of_wall_time)
+      std::snprintf(limit_text, sizeof limit_text, "wall-clock limit %.0f s", options.wall_limit_s);
+    else
+      std::snprintf(limit_text, sizeof limit_text, "time limit %.0f s", world.mission.time_limit);
     char reason[192];
     std::snprintf(reason, sizeof reason, "%s (in phase %s, %zu targets found, %d reached)",
                   interrupted() ? "interrupted" : limit_text, phaseName((*uav)->phase()),

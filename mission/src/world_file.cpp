@@ -2,27 +2,21 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
+#include <limits>
 #include <map>
 #include <optional>
 #include <regex>
 #include <set>
-#include <sstream>
 
-#include <yaml-cpp/yaml.h>
-
+#include "airground/core/yaml_reader.h"
 #include "airground/calib/extrinsics_file.h"
 #include "airground/datasets/lens_distortion.h"
+#include "airground/mission/twin_scene.h"
 #include "airground/mission/visp_conversions.h"
 #include "airground/perception/camera_file.h"
 
 namespace airground::mission {
 namespace {
-
-// Thrown inside the parser only; parseWorld turns it into an Error.
-struct FieldError {
-  std::string message;
-};
 
 std::string format2(const Eigen::Vector2d& p) {
   char buffer[64];
@@ -30,15 +24,19 @@ std::string format2(const Eigen::Vector2d& p) {
   return buffer;
 }
 
+// The ranges of docs/mission.md ("Ranges"): wide enough for any world the twin can run,
+// narrow enough that no rate overflows the scheduler's nanosecond ticks, no size asks for
+// more memory than kMaxWorldBytes and no name makes a log line megabytes long.
+constexpr double kCoordinate = 1000.0;  // m, any position or vertex
+constexpr double kAngle = 100.0;        // rad, any yaw or rpy angle
+constexpr std::size_t kMaxName = 64;
+constexpr long long kMaxMarkers = 1000, kMaxObstacles = 1000, kMaxUgvs = 100, kMaxVertices = 1000;
+
+/// What the world file's reader needs beyond the YAML: where relative paths start.
 class Context {
 public:
   explicit Context(std::string source) : source_(std::move(source)) {}
-  [[noreturn]] void fail(const YAML::Node& at, const std::string& path, const std::string& problem) const {
-    std::string where = source_;
-    if (at.IsDefined() && at.Mark().line >= 0) where += ":" + std::to_string(at.Mark().line + 1);
-    throw FieldError{where + ": field '" + path + "' " + problem};
-  }
-
+  const std::string& source() const { return source_; }
   /// A path the world file names, relative to the world file's folder unless absolute.
   std::string resolve(const std::string& path) const {
     const std::filesystem::path p(path);
@@ -50,219 +48,136 @@ private:
   std::string source_;
 };
 
-std::string shown(const YAML::Node& node) {
-  if (node.IsScalar()) return "'" + node.Scalar() + "'";
-  if (node.IsSequence()) return "a list";
-  if (node.IsMap()) return "a map";
-  return "nothing";
+Eigen::VectorXd vector(const YamlNode& node, std::size_t size, double lo = -kCoordinate, double hi = kCoordinate) {
+  const std::vector<double> v = node.numbers(size, lo, hi);
+  return Eigen::Map<const Eigen::VectorXd>(v.data(), static_cast<Eigen::Index>(v.size()));
 }
 
-template <class T>
-struct Kind;
-template <> struct Kind<double> { static constexpr const char* name = "a number"; };
-template <> struct Kind<int> { static constexpr const char* name = "an integer"; };
-template <> struct Kind<std::uint64_t> { static constexpr const char* name = "a non-negative integer"; };
-template <> struct Kind<bool> { static constexpr const char* name = "true or false"; };
-template <> struct Kind<std::string> { static constexpr const char* name = "a string"; };
-
-template <class T>
-T scalar(const Context& ctx, const YAML::Node& node, const std::string& path) {
-  T value{};
-  if (!node.IsScalar() || !YAML::convert<T>::decode(node, value))
-    ctx.fail(node, path, std::string("must be ") + Kind<T>::name + ", got " + shown(node));
-  if constexpr (std::is_same_v<T, double>)
-    if (!std::isfinite(value)) ctx.fail(node, path, "must be a finite number, got " + shown(node));
-  return value;
-}
-
-Eigen::VectorXd vector(const Context& ctx, const YAML::Node& node, const std::string& path, std::size_t size) {
-  if (!node.IsSequence() || node.size() != size)
-    ctx.fail(node, path, "must be a list of " + std::to_string(size) + " numbers, got " + shown(node));
-  Eigen::VectorXd v(static_cast<Eigen::Index>(size));
-  for (std::size_t i = 0; i < size; ++i)
-    v(static_cast<Eigen::Index>(i)) = scalar<double>(ctx, node[i], path + "[" + std::to_string(i) + "]");
-  return v;
-}
-
-Polygon polygon(const Context& ctx, const YAML::Node& node, const std::string& path) {
-  if (!node.IsSequence() || node.size() < 3)
-    ctx.fail(node, path, "must be a list of at least 3 [x, y] vertices, got " + shown(node));
+Polygon polygon(const YamlNode& node) {
   Polygon p;
-  for (std::size_t i = 0; i < node.size(); ++i) p.push_back(vector(ctx, node[i], path + "[" + std::to_string(i) + "]", 2));
+  for (const YamlNode& vertex : node.list(3, kMaxVertices)) p.push_back(vector(vertex, 2));
   return p;
 }
 
-/// A YAML map read field by field; `finish()` refuses the keys nobody read.
-class MapReader {
-public:
-  MapReader(const Context& ctx, YAML::Node node, std::string path) : ctx_(ctx), node_(std::move(node)), path_(std::move(path)) {
-    if (!node_.IsMap()) ctx_.fail(node_, path_.empty() ? "(top level)" : path_, "must be a map, got " + shown(node_));
-  }
+std::vector<YamlMap> maps(const YamlNode& node, std::size_t min_size, std::size_t max_size) {
+  std::vector<YamlMap> items;
+  for (const YamlNode& item : node.list(min_size, max_size)) items.emplace_back(item);
+  return items;
+}
 
-  std::string pathOf(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
-  bool has(const std::string& key) const { return static_cast<bool>(node_[key]); }
-
-  const Context& context() const { return ctx_; }
-
-  YAML::Node get(const std::string& key) {
-    read_.insert(key);
-    const YAML::Node child = node_[key];
-    if (!child) ctx_.fail(node_, pathOf(key), "is missing");
-    return child;
-  }
-  template <class T>
-  T read(const std::string& key) { return scalar<T>(ctx_, get(key), pathOf(key)); }
-  template <class T>
-  T read(const std::string& key, T fallback) { return has(key) ? read<T>(key) : fallback; }
-  Eigen::VectorXd vec(const std::string& key, std::size_t size) { return vector(ctx_, get(key), pathOf(key), size); }
-  Eigen::VectorXd vec(const std::string& key, const Eigen::VectorXd& fallback) {
-    return has(key) ? vec(key, static_cast<std::size_t>(fallback.size())) : fallback;
-  }
-  Polygon poly(const std::string& key) { return polygon(ctx_, get(key), pathOf(key)); }
-  MapReader map(const std::string& key) { return MapReader(ctx_, get(key), pathOf(key)); }
-  std::optional<MapReader> optionalMap(const std::string& key) {
-    if (!has(key)) return std::nullopt;
-    return map(key);
-  }
-  /// Each element of a required list, as a map.
-  std::vector<MapReader> list(const std::string& key) {
-    const YAML::Node seq = get(key);
-    if (!seq.IsSequence()) ctx_.fail(seq, pathOf(key), "must be a list, got " + shown(seq));
-    std::vector<MapReader> items;
-    for (std::size_t i = 0; i < seq.size(); ++i) items.emplace_back(ctx_, seq[i], pathOf(key) + "[" + std::to_string(i) + "]");
-    return items;
-  }
-  /// Refuses the value of a field that was read, pointing at its line.
-  [[noreturn]] void fail(const std::string& key, const std::string& problem) const {
-    const YAML::Node& node = node_;
-    ctx_.fail(node[key], pathOf(key), problem);
-  }
-  void finish() const {
-    for (const auto& kv : node_) {
-      const std::string key = kv.first.as<std::string>();
-      if (!read_.count(key)) ctx_.fail(kv.first, pathOf(key), "is not a known field");
-    }
-  }
-
-private:
-  const Context& ctx_;
-  YAML::Node node_;
-  std::string path_;
-  std::set<std::string> read_;
-};
-
-SearchArea readArea(MapReader r) {
+SearchArea readArea(YamlMap r) {
   SearchArea area;
-  const std::string type = r.read<std::string>("type");
+  const std::string type = r.string("type", kMaxName);
   if (type == "rectangle") {
-    const Eigen::Vector2d lo = r.vec("min", 2);
-    const Eigen::Vector2d hi = r.vec("max", 2);
+    const Eigen::Vector2d lo = vector(r.get("min"), 2);
+    const Eigen::Vector2d hi = vector(r.get("max"), 2);
     area.boundary = {lo, {hi.x(), lo.y()}, hi, {lo.x(), hi.y()}};
     area.is_rectangle = true;
   } else if (type == "polygon") {
-    area.boundary = r.poly("vertices");
+    area.boundary = polygon(r.get("vertices"));
   } else {
-    r.fail("type", "must be rectangle or polygon, got '" + type + "'");
+    r.fail("type", "must be rectangle or polygon, got " + quotedValue(type));
   }
   r.finish();
   return area;
 }
 
-MarkerSpec readMarker(MapReader r) {
+MarkerSpec readMarker(YamlMap r) {
   MarkerSpec m;
-  m.id = r.read<int>("id");
-  m.position = r.vec("position", 2);
-  m.yaw = r.read<double>("yaw", m.yaw);
-  m.size = r.read<double>("size");
-  m.margin = r.read<double>("margin", m.size / 4.0);
-  m.strokes = r.read<int>("strokes", m.strokes);
+  m.id = static_cast<int>(r.integer("id", 0, 1023));
+  m.position = vector(r.get("position"), 2);
+  m.yaw = r.number("yaw", -kAngle, kAngle, m.yaw);
+  m.size = r.number("size", 0.01, 1.0);
+  m.margin = r.number("margin", 0.0, 1.0, m.size / 4.0);
+  m.strokes = static_cast<int>(r.integer("strokes", 0, 20, m.strokes));
   r.finish();
   return m;
 }
 
-Obstacle readObstacle(MapReader r) {
+Obstacle readObstacle(YamlMap r) {
   Obstacle o;
-  const std::string shape = r.read<std::string>("shape");
+  const std::string shape = r.string("shape", kMaxName);
   if (shape == "circle") {
     o.shape = Obstacle::Shape::kCircle;
-    o.center = r.vec("center", 2);
-    o.radius = r.read<double>("radius");
+    o.center = vector(r.get("center"), 2);
+    o.radius = r.number("radius", 0.001, kCoordinate);
   } else if (shape == "box") {
     o.shape = Obstacle::Shape::kBox;
-    o.center = r.vec("center", 2);
-    o.size = r.vec("size", 2);
-    o.yaw = r.read<double>("yaw", 0.0);
+    o.center = vector(r.get("center"), 2);
+    o.size = vector(r.get("size"), 2, 0.001, 2 * kCoordinate);
+    o.yaw = r.number("yaw", -kAngle, kAngle, 0.0);
   } else if (shape == "polygon") {
     o.shape = Obstacle::Shape::kPolygon;
-    o.vertices = r.poly("vertices");
+    o.vertices = polygon(r.get("vertices"));
   } else {
-    r.fail("shape", "must be circle, box or polygon, got '" + shape + "'");
+    r.fail("shape", "must be circle, box or polygon, got " + quotedValue(shape));
   }
-  o.height = r.read<double>("height", o.height);
+  o.height = r.number("height", 0.01, 100.0, o.height);
   r.finish();
   return o;
 }
 
-UavSpec readUav(MapReader r) {
+UavSpec readUav(YamlMap r) {
   UavSpec u;
-  u.name = r.read<std::string>("name", u.name);
-  const Eigen::Vector4d start = r.vec("start", 4);  // x, y, z, yaw
-  u.start = start.head<3>();
-  u.start_yaw = start(3);
-  u.mass = r.read<double>("mass", u.mass);
-  u.inertia = r.vec("inertia", Eigen::VectorXd(u.inertia));
-  u.max_thrust = r.read<double>("max_thrust", u.max_thrust);
-  u.radius = r.read<double>("radius", u.radius);
-  u.coverage_altitude = r.read<double>("coverage_altitude", u.coverage_altitude);
-  u.coverage_speed = r.read<double>("coverage_speed", u.coverage_speed);
-  u.lane_spacing = r.read<double>("lane_spacing", u.lane_spacing);
+  u.name = r.string("name", u.name, kMaxName);
+  const YamlNode start_node = r.get("start");
+  const std::vector<YamlNode> start = start_node.list(4, 4);  // x, y, z, yaw
+  u.start = {start[0].number(-kCoordinate, kCoordinate), start[1].number(-kCoordinate, kCoordinate),
+             start[2].number(0.0, 100.0)};  // z: on or above the floor
+  u.start_yaw = start[3].number(-kAngle, kAngle);
+  u.mass = r.number("mass", 0.01, 100.0, u.mass);
+  if (r.has("inertia")) u.inertia = vector(r.get("inertia"), 3, 1e-6, 100.0);
+  u.max_thrust = r.number("max_thrust", 0.01, 10000.0, u.max_thrust);
+  u.radius = r.number("radius", 0.01, 10.0, u.radius);
+  u.coverage_altitude = r.number("coverage_altitude", 0.1, 100.0, u.coverage_altitude);
+  u.coverage_speed = r.number("coverage_speed", 0.01, 20.0, u.coverage_speed);
+  u.lane_spacing = r.number("lane_spacing", 0.01, 100.0, u.lane_spacing);
   r.finish();
   return u;
 }
 
-UgvSpec readUgv(MapReader r) {
+UgvSpec readUgv(YamlMap r) {
   UgvSpec g;
-  g.name = r.read<std::string>("name");
-  g.start = r.vec("start", 3);
-  g.radius = r.read<double>("radius", g.radius);
-  g.max_linear_speed = r.read<double>("max_linear_speed", g.max_linear_speed);
-  g.max_angular_speed = r.read<double>("max_angular_speed", g.max_angular_speed);
-  g.max_linear_accel = r.read<double>("max_linear_accel", g.max_linear_accel);
-  g.max_angular_accel = r.read<double>("max_angular_accel", g.max_angular_accel);
+  g.name = r.string("name", kMaxName);
+  const std::vector<YamlNode> start = r.get("start").list(3, 3);  // x, y, yaw
+  g.start = {start[0].number(-kCoordinate, kCoordinate), start[1].number(-kCoordinate, kCoordinate),
+             start[2].number(-kAngle, kAngle)};
+  g.radius = r.number("radius", 0.01, 10.0, g.radius);
+  g.max_linear_speed = r.number("max_linear_speed", 0.001, 100.0, g.max_linear_speed);
+  g.max_angular_speed = r.number("max_angular_speed", 0.001, 100.0, g.max_angular_speed);
+  g.max_linear_accel = r.number("max_linear_accel", 0.001, 1000.0, g.max_linear_accel);
+  g.max_angular_accel = r.number("max_angular_accel", 0.001, 1000.0, g.max_angular_accel);
   r.finish();
   return g;
 }
 
-CameraSpec readCamera(MapReader r) {
+CameraSpec readCamera(YamlMap r) {
   CameraSpec c;
-  c.width = r.read<int>("width");
-  c.height = r.read<int>("height");
-  MapReader k = r.map("intrinsics");
-  c.px = k.read<double>("px");
-  c.py = k.read<double>("py");
-  c.u0 = k.read<double>("u0");
-  c.v0 = k.read<double>("v0");
+  c.width = static_cast<int>(r.integer("width", 16, 4096));
+  c.height = static_cast<int>(r.integer("height", 16, 4096));
+  YamlMap k = r.map("intrinsics");
+  c.px = k.number("px", 1.0, 1e5);
+  c.py = k.number("py", 1.0, 1e5);
+  c.u0 = k.number("u0", 0.0, c.width);
+  c.v0 = k.number("v0", 0.0, c.height);
   k.finish();
   if (auto d = r.optionalMap("distortion")) {
-    c.kud = d->read<double>("kud", 0.0);
+    c.kud = d->number("kud", -10.0, 10.0, 0.0);
     // Without kdu, the best inverse of kud over the image: the twin renders with kud's
     // exact inverse, and the UAV undistorts its detections through ViSP with kdu.
-    // (A camera the validation refuses later gets 0.)
-    const bool valid = c.width > 0 && c.height > 0 && c.px > 0.0 && c.py > 0.0;
-    c.kdu = d->read<double>("kdu", valid ? datasets::fitInverseKdu(c.px, c.py, c.u0, c.v0, c.kud,
-                                                                   static_cast<unsigned>(c.width),
-                                                                   static_cast<unsigned>(c.height))
-                                         : 0.0);
+    c.kdu = d->has("kdu") ? d->number("kdu", -10.0, 10.0)
+                          : datasets::fitInverseKdu(c.px, c.py, c.u0, c.v0, c.kud, static_cast<unsigned>(c.width),
+                                                    static_cast<unsigned>(c.height));
     d->finish();
   }
   c.body_T_camera = downwardCameraPose();
   if (auto e = r.optionalMap("extrinsics")) {
-    c.body_T_camera.translation() = e->vec("translation", 3);
-    c.body_T_camera.linear() = rotationFromRpy(e->vec("rpy", 3));
+    c.body_T_camera.translation() = vector(e->get("translation"), 3, -10.0, 10.0);
+    c.body_T_camera.linear() = rotationFromRpy(vector(e->get("rpy"), 3, -kAngle, kAngle));
     e->finish();
   }
-  c.frame_rate = r.read<double>("frame_rate");
-  c.exposure = r.read<double>("exposure", c.exposure);
+  c.frame_rate = r.number("frame_rate", 0.1, 240.0);
+  c.exposure = r.number("exposure", 0.0, 1.0, c.exposure);
   r.finish();
   return c;
 }
@@ -270,68 +185,65 @@ CameraSpec readCamera(MapReader r) {
 /// The calibration files the UAV believes (intrinsics + distortion in the camera file that
 /// `airground detect --camera` reads, BTC in the extrinsics file of `airground calib
 /// extrinsics`); a file that cannot be read fails naming the field and the file.
-CameraCalibration readCalibration(MapReader r, const CameraSpec& truth) {
+CameraCalibration readCalibration(YamlMap r, const Context& ctx, const CameraSpec& truth) {
   CameraCalibration c;
-  const Context& ctx = r.context();
-  if (r.has("camera")) {
-    const YAML::Node node = r.get("camera");
-    c.camera_file = scalar<std::string>(ctx, node, r.pathOf("camera"));
+  if (auto node = r.optional("camera")) {
+    c.camera_file = node->string();
     auto camera = perception::readCameraFile(ctx.resolve(c.camera_file), "", static_cast<unsigned>(truth.width),
                                              static_cast<unsigned>(truth.height));
-    if (!camera) ctx.fail(node, r.pathOf("camera"), "cannot be used: " + camera.error().message);
+    if (!camera) node->fail("cannot be used: " + camera.error().message);
     if (camera->width == 0 || camera->height == 0) {
       camera->width = static_cast<unsigned>(truth.width);
       camera->height = static_cast<unsigned>(truth.height);
     }
     c.camera = *camera;
   }
-  if (r.has("extrinsics")) {
-    const YAML::Node node = r.get("extrinsics");
-    c.extrinsics_file = scalar<std::string>(ctx, node, r.pathOf("extrinsics"));
+  if (auto node = r.optional("extrinsics")) {
+    c.extrinsics_file = node->string();
     auto extrinsics = calib::readExtrinsicsFile(ctx.resolve(c.extrinsics_file));
-    if (!extrinsics) ctx.fail(node, r.pathOf("extrinsics"), "cannot be used: " + extrinsics.error().message);
+    if (!extrinsics) node->fail("cannot be used: " + extrinsics.error().message);
     c.body_T_camera = toEigen(extrinsics->bTc);
   }
-  if (!c.camera && !c.body_T_camera) ctx.fail(YAML::Node(), "calibration", "must name a camera file, an extrinsics file or both");
+  if (!c.camera && !c.body_T_camera) r.node().fail("must name a camera file, an extrinsics file or both");
   r.finish();
   return c;
 }
 
-World readWorld(MapReader top) {
+World readWorld(YamlMap top, const Context& ctx) {
   World w;
-  w.version = top.read<int>("version");
+  const YamlNode version = top.get("version");
+  w.version = static_cast<int>(version.integer());
   if (w.version != kWorldFileVersion)
-    throw FieldError{"field 'version' is " + std::to_string(w.version) + ", this airground reads version " +
-                     std::to_string(kWorldFileVersion)};
-  w.seed = top.read<std::uint64_t>("seed");
-  w.marker_dictionary = top.read<std::string>("marker_dictionary", w.marker_dictionary);
+    version.fail("is " + std::to_string(w.version) + ", this airground reads version " + std::to_string(kWorldFileVersion));
+  w.seed = top.get("seed").unsignedInteger();
+  w.marker_dictionary = top.string("marker_dictionary", w.marker_dictionary, kMaxName);
   w.area = readArea(top.map("area"));
-  for (auto& m : top.list("markers")) w.markers.push_back(readMarker(std::move(m)));
-  if (top.has("obstacles"))
-    for (auto& o : top.list("obstacles")) w.obstacles.push_back(readObstacle(std::move(o)));
+  for (auto& m : maps(top.get("markers"), 0, kMaxMarkers)) w.markers.push_back(readMarker(std::move(m)));
+  if (auto obstacles = top.optional("obstacles"))
+    for (auto& o : maps(*obstacles, 0, kMaxObstacles)) w.obstacles.push_back(readObstacle(std::move(o)));
   w.uav = readUav(top.map("uav"));
-  for (auto& g : top.list("ugvs")) w.ugvs.push_back(readUgv(std::move(g)));
+  for (auto& g : maps(top.get("ugvs"), 0, kMaxUgvs)) w.ugvs.push_back(readUgv(std::move(g)));
   w.camera = readCamera(top.map("camera"));
-  if (top.has("calibration")) w.calibration = readCalibration(top.map("calibration"), w.camera);
+  if (top.has("calibration")) w.calibration = readCalibration(top.map("calibration"), ctx, w.camera);
   if (auto m = top.optionalMap("motion_capture")) {
-    w.motion_capture.rate = m->read<double>("rate", w.motion_capture.rate);
-    w.motion_capture.position_noise = m->read<double>("position_noise", w.motion_capture.position_noise);
-    w.motion_capture.orientation_noise = m->read<double>("orientation_noise", w.motion_capture.orientation_noise);
+    w.motion_capture.rate = m->number("rate", 1.0, 1000.0, w.motion_capture.rate);
+    w.motion_capture.position_noise = m->number("position_noise", 0.0, 1.0, w.motion_capture.position_noise);
+    w.motion_capture.orientation_noise = m->number("orientation_noise", 0.0, 1.0, w.motion_capture.orientation_noise);
     m->finish();
   }
   if (auto l = top.optionalMap("lidar")) {
-    w.lidar.rays = l->read<int>("rays", w.lidar.rays);
-    w.lidar.range_min = l->read<double>("range_min", w.lidar.range_min);
-    w.lidar.range_max = l->read<double>("range_max", w.lidar.range_max);
-    w.lidar.rate = l->read<double>("rate", w.lidar.rate);
-    w.lidar.range_noise = l->read<double>("range_noise", w.lidar.range_noise);
+    w.lidar.rays = static_cast<int>(l->integer("rays", 3, 100000, w.lidar.rays));
+    w.lidar.range_min = l->number("range_min", 0.01, 100.0, w.lidar.range_min);
+    w.lidar.range_max = l->number("range_max", 0.01, 1000.0, w.lidar.range_max);
+    w.lidar.rate = l->number("rate", 0.1, 1000.0, w.lidar.rate);
+    w.lidar.range_noise = l->number("range_noise", 0.0, 10.0, w.lidar.range_noise);
     l->finish();
   }
   if (auto m = top.optionalMap("mission")) {
-    w.mission.reach_radius = m->read<double>("reach_radius", w.mission.reach_radius);
-    w.mission.time_limit = m->read<double>("time_limit", w.mission.time_limit);
-    w.mission.dynamics_rate = m->read<double>("dynamics_rate", w.mission.dynamics_rate);
-    w.mission.planner_rate = m->read<double>("planner_rate", w.mission.planner_rate);
+    w.mission.reach_radius = m->number("reach_radius", 0.01, 10.0, w.mission.reach_radius);
+    w.mission.time_limit = m->number("time_limit", 1.0, 86400.0, w.mission.time_limit);
+    w.mission.dynamics_rate = m->number("dynamics_rate", 500.0, 10000.0, w.mission.dynamics_rate);
+    w.mission.planner_rate = m->number("planner_rate", 0.1, 1000.0, w.mission.planner_rate);
     m->finish();
   }
   top.finish();
@@ -349,6 +261,20 @@ int dictionarySize(const std::string& name) {
 
 }  // namespace
 
+std::uint64_t estimatedWorldMemory(const World& w) {
+  const TwinSceneParams scene;
+  Eigen::Vector2d lo = w.area.boundary.empty() ? Eigen::Vector2d::Zero() : w.area.boundary.front(), hi = lo;
+  for (const auto& p : w.area.boundary) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const Eigen::Vector2d extent = (hi - lo).array() + 2.0 * scene.floor_border;
+  // The floor is built as 32-bit floats with a float scratch copy, then kept as 8-bit mip
+  // levels (4/3 of the base): about 12 bytes per texel at the peak.
+  const double texels = (extent.x() / scene.texel_m + 1.0) * (extent.y() / scene.texel_m + 1.0);
+  // Each camera frame: float radiance, exposure pose and noise buffers, and the 8-bit image.
+  const double pixels = static_cast<double>(std::max(w.camera.width, 0)) * std::max(w.camera.height, 0);
+  const double bytes = 12.0 * texels + 16.0 * pixels + 64.0 * std::max(w.lidar.rays, 0);
+  return bytes >= 1.8e19 ? std::numeric_limits<std::uint64_t>::max() : static_cast<std::uint64_t>(bytes);
+}
+
 Status validateWorld(const World& w, const std::string& source) {
   auto fail = [&](const std::string& field, const std::string& problem) {
     return Status(makeError(source + ": field '" + field + "': " + problem));
@@ -358,6 +284,12 @@ Status validateWorld(const World& w, const std::string& source) {
   if (w.area.boundary.size() < 3) return fail("area", "needs at least 3 vertices");
   if (w.area.is_rectangle && !(w.area.boundary[2].x() > w.area.boundary[0].x() && w.area.boundary[2].y() > w.area.boundary[0].y()))
     return fail("area.max", "must be greater than area.min on both axes");
+  if (const std::uint64_t bytes = estimatedWorldMemory(w); bytes > kMaxWorldMemoryBytes) {
+    char buffer[200];
+    std::snprintf(buffer, sizeof buffer, "the twin would need about %.1f GiB (floor texture and camera images), more than the limit of %.0f GiB",
+                  static_cast<double>(bytes) / (1ull << 30), static_cast<double>(kMaxWorldMemoryBytes) / (1ull << 30));
+    return fail("area", buffer);
+  }
   const int ids = dictionarySize(w.marker_dictionary);
   if (ids == 0) return fail("marker_dictionary", "'" + w.marker_dictionary + "' is not an ArUco dictionary such as DICT_4X4_50");
   if (w.markers.empty()) return fail("markers", "must list at least one marker");
@@ -478,25 +410,18 @@ Status validateWorld(const World& w, const std::string& source) {
 
 Result<World> parseWorld(const std::string& yaml_text, const std::string& source) {
   const Context ctx(source);
-  World world;
-  try {
-    world = readWorld(MapReader(ctx, YAML::Load(yaml_text), ""));
-  } catch (const FieldError& e) {
-    // Errors thrown without a location (enumerations) get the source in front here.
-    return makeError(e.message.rfind(source, 0) == 0 ? e.message : source + ": " + e.message);
-  } catch (const YAML::Exception& e) {
-    return makeError(source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
-  }
-  if (Status s = validateWorld(world, source); !s) return s.error();
+  auto document = YamlDocument::parse(yaml_text, source);
+  if (!document) return document.error();
+  auto world = readYaml<World>([&] { return readWorld(YamlMap(document->root()), ctx); });
+  if (!world) return world;
+  if (Status s = validateWorld(*world, source); !s) return s.error();
   return world;
 }
 
 Result<World> loadWorldFile(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return makeError(path + ": cannot open the world file");
-  std::stringstream text;
-  text << in.rdbuf();
-  return parseWorld(text.str(), path);
+  auto text = readInputFile(path);
+  if (!text) return text.error();
+  return parseWorld(*text, path);
 }
 
 }  // namespace airground::mission

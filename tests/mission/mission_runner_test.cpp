@@ -128,6 +128,28 @@ TEST(MissionRunner, AnInterruptEndsTheRunWhereItIsAndKeepsTheRecord) {
   EXPECT_FALSE(result->record.uav.empty());
 }
 
+TEST(MissionRunner, TheWallClockLimitEndsTheRunWithThatReasonAndKeepsTheRecord) {
+  MissionOptions options;
+  options.wall_limit_s = 1e-9;  // passed by the first step, however fast the machine
+  const World world = defaultWorld();
+  auto camera = makeTwinCamera(world);
+  ASSERT_TRUE(camera.ok());
+  auto result = runMission(world, options, std::move(*camera));
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  EXPECT_EQ(result->summary.run.end_reason.rfind("wall-clock limit 0 s (in phase ", 0), 0u) << result->summary.run.end_reason;
+  EXPECT_FALSE(result->summary.success);
+  EXPECT_LT(result->summary.run.simulated_s, 1.0);
+}
+
+TEST(MissionReport, RefusesAnOutputFolderThatIsAFileBeforeTheRun) {
+  const std::filesystem::path file = airground::test::processTempDir() / "a_file";
+  std::ofstream(file) << "x";
+  const Status s = prepareReportFolder(file.string());
+  ASSERT_FALSE(s.ok());
+  EXPECT_EQ(s.error().message.rfind("--out " + file.string() + ": ", 0), 0u) << s.error().message;
+  EXPECT_TRUE(prepareReportFolder((airground::test::processTempDir() / "new" / "folder").string()).ok());
+}
+
 TEST(MissionRunner, RefusesAnUnknownPlannerNamingTheOption) {
   MissionOptions options;
   options.planner = "astar";

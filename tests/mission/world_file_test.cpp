@@ -203,7 +203,84 @@ TEST(WorldFile, RefusesTextThatIsNotYaml) {
 TEST(WorldFile, RefusesAFileThatCannotBeOpenedNamingIt) {
   const auto world = loadWorldFile("/nonexistent/world.yaml");
   ASSERT_FALSE(world.ok());
-  EXPECT_EQ(world.error().message, "/nonexistent/world.yaml: cannot open the world file");
+  EXPECT_EQ(world.error().message, "/nonexistent/world.yaml: no such file");
+}
+
+// Issue 16: every rate, duration, count and size has a range that names the field and
+// its line (F05-F09), before anything is allocated or scheduled.
+TEST(WorldFile, RefusesRatesOutsideTheirRangesNamingTheRange) {
+  const std::string lidar = errorOf(kMinimalWorld + "lidar: {rate: 1e-12}\n");  // F05: the scheduler's tick overflowed
+  EXPECT_EQ(lidar, "w.yaml:16: field 'lidar.rate' must be in [0.1, 1000], got '1e-12'");
+  const std::string dynamics = errorOf(kMinimalWorld + "mission: {dynamics_rate: 1e12}\n");  // F06
+  EXPECT_NE(dynamics.find("field 'mission.dynamics_rate' must be in [500, 10000], got '1e12'"), std::string::npos) << dynamics;
+  const std::string camera = errorOf(replaced(kMinimalWorld, "frame_rate: 15", "frame_rate: 1e9"));
+  EXPECT_NE(camera.find("field 'camera.frame_rate' must be in [0.1, 240]"), std::string::npos) << camera;
+  const std::string mocap = errorOf(kMinimalWorld + "motion_capture: {rate: 1e9}\n");
+  EXPECT_NE(mocap.find("field 'motion_capture.rate' must be in [1, 1000]"), std::string::npos) << mocap;
+}
+
+TEST(WorldFile, RefusesATimeLimitOutsideItsRange) {  // F07: ended at t = 0
+  const std::string e = errorOf(kMinimalWorld + "mission: {time_limit: 1e10}\n");
+  EXPECT_NE(e.find("w.yaml:16: field 'mission.time_limit' must be in [1, 86400], got '1e10'"), std::string::npos) << e;
+}
+
+TEST(WorldFile, RefusesSizesThatWouldExhaustMemory) {  // F08a-e
+  const std::string area = errorOf(replaced(kMinimalWorld, "max: [4, 3]", "max: [10000, 10000]"));
+  EXPECT_NE(area.find("w.yaml:3: field 'area.max[0]' must be in [-1000, 1000], got '10000'"), std::string::npos) << area;
+  const std::string marker = errorOf(replaced(kMinimalWorld, "size: 0.1}\n  - {id: 2", "size: 1e-6}\n  - {id: 2"));
+  EXPECT_NE(marker.find("field 'markers[0].size' must be in [0.01, 1], got '1e-6'"), std::string::npos) << marker;
+  const std::string width = errorOf(replaced(kMinimalWorld, "width: 320", "width: 2000000000"));
+  EXPECT_NE(width.find("w.yaml:12: field 'camera.width' must be an integer in [16, 4096], got '2000000000'"), std::string::npos) << width;
+  const std::string rays = errorOf(kMinimalWorld + "lidar: {rays: 1000000000}\n");
+  EXPECT_NE(rays.find("field 'lidar.rays' must be an integer in [3, 100000]"), std::string::npos) << rays;
+}
+
+TEST(WorldFile, RefusesAWorldWhoseTwinNeedsMoreThanTheMemoryLimit) {
+  // 100 m x 100 m inside the coordinate range: a floor texture of ~1.6e9 texels.
+  std::string big = replaced(kMinimalWorld, "max: [4, 3]", "max: [100, 100]");
+  const std::string e = errorOf(big);
+  EXPECT_NE(e.find("w.yaml: field 'area': the twin would need about"), std::string::npos) << e;
+  EXPECT_NE(e.find("more than the limit of 2 GiB"), std::string::npos) << e;
+  const auto world = parseWorld(kMinimalWorld, "w.yaml");
+  ASSERT_TRUE(world.ok());
+  EXPECT_LT(estimatedWorldMemory(*world), kMaxWorldMemoryBytes / 10);
+}
+
+TEST(WorldFile, RefusesAVeryLongNameQuotingNoneOfIt) {  // F09: a 1 MB name took > 120 s
+  const std::string e = errorOf(replaced(kMinimalWorld, "{name: ugv0,", "{name: " + std::string(1000000, 'n') + ","));
+  EXPECT_EQ(e, "w.yaml:9: field 'ugvs[0].name' must be at most 64 characters, got 1000000");
+}
+
+TEST(WorldFile, RefusesADuplicatedKeyNamingBothLines) {  // F21: the second silently won
+  const std::string e = errorOf(kMinimalWorld + "seed: 8\n");
+  EXPECT_EQ(e, "w.yaml:16: field 'seed' is given twice (first on line 2)");
+  const std::string nested = errorOf(replaced(kMinimalWorld, "  frame_rate: 15\n", "  frame_rate: 15\n  frame_rate: 30\n"));
+  EXPECT_EQ(nested, "w.yaml:16: field 'camera.frame_rate' is given twice (first on line 15)");
+}
+
+TEST(WorldFile, QuotesAMultiLineValueOnOneLine) {  // F22
+  const std::string e = errorOf(replaced(kMinimalWorld, "{type: rectangle,", "{type: \"line one\\nline two\",") );
+  EXPECT_NE(e.find("got 'line one\\nline two'"), std::string::npos) << e;
+}
+
+TEST(WorldFile, RefusesASecondDocument) {
+  const std::string e = errorOf(kMinimalWorld + "---\nseed: 9\n");
+  EXPECT_EQ(e, "w.yaml:17: a second YAML document (after '---'); a file holds one");
+}
+
+TEST(WorldFile, RefusesAUavStartingBelowTheFloor) {
+  const std::string e = errorOf(replaced(kMinimalWorld, "start: [0.5, 2.5, 0.0, 0.0]", "start: [0.5, 2.5, -5.0, 0.0]"));
+  EXPECT_EQ(e, "w.yaml:7: field 'uav.start[2]' must be in [0, 100], got '-5.0'");
+}
+
+TEST(WorldFile, ReportsAKeyWithoutAValueAtItsOwnLine) {
+  const std::string e = errorOf(replaced(kMinimalWorld, "camera:\n  width: 320\n  height: 240\n  intrinsics: {px: 320, py: 320, u0: 159.5, v0: 119.5}\n  frame_rate: 15\n", "camera:\nmotion_capture: {rate: 100}\n"));
+  EXPECT_EQ(e, "w.yaml:11: field 'camera' must be a map, got nothing");
+}
+
+TEST(WorldFile, RefusesAMarkerIdBeyondAnyDictionaryWithoutWrapping) {
+  const std::string e = errorOf(replaced(kMinimalWorld, "{id: 2,", "{id: 4294967298,"));
+  EXPECT_NE(e.find("field 'markers[1].id' must be an integer in [0, 1023], got '4294967298'"), std::string::npos) << e;
 }
 
 TEST(WorldGeometry, GivesSignedDistancesToEachShape) {

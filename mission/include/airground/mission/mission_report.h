@@ -22,6 +22,12 @@ struct ReportParams {
   bool plots = true;                ///< false: summary and CSV logs only
 };
 
+/// Creates `directory` if needed and checks that files can be written in it, so that a run
+/// is refused before it starts rather than lost after it ends ("--out DIR: ...").
+Status prepareReportFolder(const std::string& directory);
+
+/// summary.json and report.html are written atomically (temporary name, then rename): a
+/// run killed while writing never leaves one that looks complete.
 Status writeMissionReport(const std::string& directory, const MissionRecord& record, const World& world,
                           const MissionSummary& summary, const ReportParams& params = {});
 

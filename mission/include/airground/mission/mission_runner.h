@@ -36,6 +36,9 @@ struct MissionOptions {
   /// When set and it becomes true (Ctrl-C, see SignalWatch), the run ends at the next
   /// scheduler step with the reason "interrupted (...)"; the record so far is returned.
   const std::atomic<bool>* interrupt = nullptr;
+  /// Wall-clock seconds after which the run ends with the reason "wall-clock limit S s
+  /// (...)" and the record so far, whatever the simulated time; 0: no limit.
+  double wall_limit_s = 0.0;
 };
 
 struct MissionResult {
