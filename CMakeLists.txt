@@ -17,6 +17,7 @@ find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs calib3d video
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 2.1 REQUIRED)
 find_package(yaml-cpp 0.7 REQUIRED)
+find_package(pugixml 1.13 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(benchmark 1.6 REQUIRED)
 find_package(Threads REQUIRED)

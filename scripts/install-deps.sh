@@ -7,7 +7,7 @@ packages=(
   cmake ninja-build g++ pkg-config
   libvisp-dev visp-images-data
   libopencv-dev libopencv-contrib-dev
-  libeigen3-dev libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
+  libeigen3-dev libcli11-dev libyaml-cpp-dev nlohmann-json3-dev libpugixml-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
 )

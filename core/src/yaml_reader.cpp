@@ -332,6 +332,18 @@ Result<YamlDocument> YamlDocument::parse(const std::string& text, const std::str
     return makeError(source + ": not valid YAML: " + oneLine(e.what()));
   }
   if (documents.empty()) return makeError(source + ": empty file");
+  if (documents.size() > 1 && limits.merge_documents) {
+    YAML::Node merged(YAML::NodeType::Map);
+    for (const YAML::Node& document : documents) {
+      if (!document.IsMap()) {
+        const int line = document.Mark().line;
+        return makeError(source + (line >= 0 ? ":" + std::to_string(line + 1) : std::string()) +
+                         ": a document that is not a map");
+      }
+      for (const auto& kv : document) merged.force_insert(kv.first, kv.second);  // keeps their lines
+    }
+    documents = {merged};
+  }
   if (documents.size() > 1) {
     const int line = documents[1].Mark().line;
     return makeError(source + (line >= 0 ? ":" + std::to_string(line + 1) : std::string()) +

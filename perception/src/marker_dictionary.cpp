@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cctype>
-#include <fstream>
+#include <filesystem>
+#include <string>
 #include <utility>
 
 #include <opencv2/core.hpp>
+
+#include "airground/core/yaml_reader.h"
 
 namespace airground::perception {
 namespace {
@@ -51,13 +54,28 @@ bool endsWith(const std::string& s, const std::string& suffix) {
          upper(s.substr(s.size() - suffix.size())) == upper(suffix);
 }
 
-Result<int> readPositiveInt(const cv::FileStorage& fs, const std::string& path,
-                            const std::string& field) {
-  const cv::FileNode node = fs[field];
-  if (node.empty()) return makeError(path + ": missing field '" + field + "'");
-  if (!node.isInt() || static_cast<int>(node) < 0)
-    return makeError(path + ": field '" + field + "' is not a non-negative integer");
-  return static_cast<int>(node);
+// The ranges of docs/perception.md: OpenCV's predefined dictionaries go up to 7x7 bits and
+// 1024 markers; a custom one may be larger, within these.
+constexpr long long kMaxMarkers = 100000, kMaxMarkerBits = 16;
+
+cv::Ptr<cv::aruco::Dictionary> readDictionary(YamlMap top) {
+  const long long count = top.integer("nmarkers", 1, kMaxMarkers);
+  const int side = static_cast<int>(top.integer("markersize", 1, kMaxMarkerBits));
+  const int correction = static_cast<int>(top.integer("maxCorrectionBits", 0, side * side));
+  const int bits = side * side;
+  cv::Mat bytes;
+  for (long long i = 0; i < count; ++i) {
+    const std::string field = "marker_" + std::to_string(i);
+    const YamlNode node = top.get(field);
+    const std::string code = node.string();
+    if (static_cast<int>(code.size()) != bits || code.find_first_not_of("01") != std::string::npos)
+      node.fail("must hold " + std::to_string(bits) + " characters 0/1");
+    cv::Mat marker(side, side, CV_8UC1);
+    for (int k = 0; k < bits; ++k) marker.at<uchar>(k / side, k % side) = code[static_cast<std::size_t>(k)] == '1';
+    bytes.push_back(cv::aruco::Dictionary::getByteListFromBits(marker));
+  }
+  top.finish();  // a marker_N beyond nmarkers or a misspelt field
+  return cv::makePtr<cv::aruco::Dictionary>(bytes, side, correction);
 }
 
 }  // namespace
@@ -79,44 +97,14 @@ Result<cv::Ptr<cv::aruco::Dictionary>> predefinedDictionary(const std::string& n
 }
 
 Result<cv::Ptr<cv::aruco::Dictionary>> readDictionaryFile(const std::string& path) {
-  if (!std::ifstream(path).good()) return makeError(path + ": cannot open dictionary file");
-  cv::FileStorage fs;
-  try {
-    if (!fs.open(path, cv::FileStorage::READ | cv::FileStorage::FORMAT_AUTO))
-      return makeError(path + ": not a readable YAML dictionary file");
-  } catch (const cv::Exception&) {
-    return makeError(path + ": malformed dictionary file (YAML syntax)");
-  }
-  const Result<int> count = readPositiveInt(fs, path, "nmarkers");
-  if (!count) return count.error();
-  const Result<int> side = readPositiveInt(fs, path, "markersize");
-  if (!side) return side.error();
-  const Result<int> correction = readPositiveInt(fs, path, "maxCorrectionBits");
-  if (!correction) return correction.error();
-  if (*count == 0 || *side == 0)
-    return makeError(path + ": fields 'nmarkers' and 'markersize' must be positive");
-
-  const int bits = *side * *side;
-  cv::Mat bytes;
-  for (int i = 0; i < *count; ++i) {
-    const std::string field = "marker_" + std::to_string(i);
-    const cv::FileNode node = fs[field];
-    if (node.empty()) return makeError(path + ": missing field '" + field + "'");
-    if (!node.isString()) return makeError(path + ": field '" + field + "' is not a bit string");
-    const std::string code = static_cast<std::string>(node);
-    if (static_cast<int>(code.size()) != bits ||
-        code.find_first_not_of("01") != std::string::npos)
-      return makeError(path + ": field '" + field + "' must hold " + std::to_string(bits) +
-                       " characters 0/1");
-    cv::Mat marker(*side, *side, CV_8UC1);
-    for (int k = 0; k < bits; ++k) marker.at<uchar>(k / *side, k % *side) = code[k] == '1';
-    bytes.push_back(cv::aruco::Dictionary::getByteListFromBits(marker));
-  }
-  return cv::makePtr<cv::aruco::Dictionary>(bytes, *side, *correction);
+  YamlLimits opencv_limits;
+  opencv_limits.merge_documents = true;  // as cv::FileStorage reads an appended file
+  return readYamlFile<cv::Ptr<cv::aruco::Dictionary>>(path, [](YamlMap& top) { return readDictionary(top); },
+                                                      opencv_limits);
 }
 
 Result<cv::Ptr<cv::aruco::Dictionary>> loadDictionary(const std::string& spec) {
-  if (endsWith(spec, ".yml") || endsWith(spec, ".yaml") || std::ifstream(spec).good())
+  if (endsWith(spec, ".yml") || endsWith(spec, ".yaml") || std::filesystem::exists(spec))
     return readDictionaryFile(spec);
   return predefinedDictionary(spec);
 }

@@ -88,6 +88,22 @@ TEST(YamlReader, RefusesASecondDocument) {
   EXPECT_EQ(parseError("a: 1\n---\nb: 2\n"), "f.yaml:3: a second YAML document (after '---'); a file holds one");
 }
 
+TEST(YamlReader, MergesDocumentsWhenAskedAsOpenCvReadsThem) {  // FileStorage's APPEND adds a document
+  YamlLimits opencv;
+  opencv.merge_documents = true;
+  auto document = YamlDocument::parse("%YAML:1.0\n---\na: 1\n...\n---\nb: 2\n", "f.yaml", opencv);
+  ASSERT_TRUE(document.ok()) << document.error().message;
+  const auto b = readYaml<long long>([&] {
+    YamlMap top(document->root());
+    return top.integer("a", 0, 5) + top.integer("b", 0, 5);
+  });
+  ASSERT_TRUE(b.ok()) << b.error().message;
+  EXPECT_EQ(*b, 3);
+  const auto twice = YamlDocument::parse("a: 1\n---\na: 2\n", "f.yaml", opencv);
+  ASSERT_FALSE(twice.ok());
+  EXPECT_EQ(twice.error().message, "f.yaml:3: field 'a' is given twice (first on line 1)");
+}
+
 TEST(YamlReader, AcceptsOpenCvsDirectiveAndTags) {
   auto document = YamlDocument::parse("%YAML:1.0\n---\nK: !!opencv-matrix\n   rows: 1\n   cols: 2\n   dt: d\n   data: [ 1., 2.5e+02 ]\n", "f.yaml");
   ASSERT_TRUE(document.ok()) << document.error().message;

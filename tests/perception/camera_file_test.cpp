@@ -212,5 +212,110 @@ TEST(CameraFile, EmptyAndMissingFilesAreErrorsNamingThem) {
   EXPECT_NE(b.error().message.find("/nonexistent/camera.xml"), std::string::npos);
 }
 
+// Issue 16: camera files a careless or hostile user can give.
+const char* kOneCameraXml = R"(<?xml version="1.0"?>
+<root>
+  <camera>
+    <name>camera</name>
+    <image_width>320</image_width>
+    <image_height>240</image_height>
+    <model>
+      <type>perspectiveProjWithoutDistortion</type>
+      <px>PX</px>
+      <py>256</py>
+      <u0>159.5</u0>
+      <v0>119.5</v0>
+    </model>
+  </camera>
+</root>
+)";
+
+std::string cameraXml(const std::string& px) {
+  std::string xml(kOneCameraXml);
+  xml.replace(xml.find("PX"), 2, px);
+  return xml;
+}
+
+TEST(CameraFile, ReadsAVispXmlWithALongCommentBeforeTheName) {  // F01: SIGSEGV in vpXmlParserCamera
+  std::string xml = cameraXml("256");
+  xml.insert(xml.find("<camera>") + 8, "<!--" + std::string(60000, 'c') + "-->");
+  const auto camera = readCameraFile(writeTempFile("long_comment.xml", xml));
+  ASSERT_TRUE(camera) << camera.error().message;
+  EXPECT_DOUBLE_EQ(camera->intrinsics.get_px(), 256);
+  std::string spaces = cameraXml("256");  // F01b: the name padded with 60 KB of spaces
+  spaces.replace(spaces.find("<name>camera"), 12, "<name>" + std::string(60000, ' ') + "camera");
+  const auto padded = readCameraFile(writeTempFile("name_spaces.xml", spaces), "camera");
+  ASSERT_TRUE(padded) << padded.error().message;
+}
+
+TEST(CameraFile, RefusesANonFiniteFocalLengthNamingTheLine) {  // F17: nan gave no poses, exit 0
+  const std::string path = writeTempFile("px_nan.xml", cameraXml("nan"));
+  const auto camera = readCameraFile(path);
+  ASSERT_FALSE(camera);
+  EXPECT_EQ(camera.error().message, path + ":9: <px> must be a finite number, got 'nan'");
+}
+
+TEST(CameraFile, RefusesAFocalLengthOutsideItsRangeNamingTheLine) {  // F20: "Camera parameter px = 0"
+  const std::string path = writeTempFile("px_tiny.xml", cameraXml("1e-300"));
+  const auto camera = readCameraFile(path);
+  ASSERT_FALSE(camera);
+  EXPECT_EQ(camera.error().message, path + ":9: <px> must be in [1, 1e+06], got '1e-300'");
+}
+
+TEST(CameraFile, RefusesAPrincipalPointOutsideTheImage) {
+  std::string xml = cameraXml("256");
+  xml.replace(xml.find("159.5"), 5, "1000");
+  const std::string path = writeTempFile("u0_out.xml", xml);
+  const auto camera = readCameraFile(path);
+  ASSERT_FALSE(camera);
+  EXPECT_EQ(camera.error().message, path + ":11: <u0> must be in [0, 320], got '1000'");
+}
+
+TEST(CameraFile, RefusesAnImageLargerThanTheLimit) {
+  std::string xml = cameraXml("256");
+  xml.replace(xml.find("<image_width>320"), 16, "<image_width>40000");
+  const std::string path = writeTempFile("wide.xml", xml);
+  const auto camera = readCameraFile(path);
+  ASSERT_FALSE(camera);
+  EXPECT_EQ(camera.error().message, path + ":5: <image_width> must be in [1, 32767], got '40000'");
+}
+
+TEST(CameraFile, RefusesDeeplyNestedOpenCvYamlBeforeParsing) {  // F02: SIGSEGV in cv::FileStorage
+  const std::string path = writeTempFile("deep.yml", "%YAML:1.0\n---\na: " + std::string(100000, '[') + "\n");
+  const auto camera = readCameraFile(path);
+  ASSERT_FALSE(camera);
+  EXPECT_EQ(camera.error().message, path + ": lists and maps nested deeper than 64 levels");
+}
+
+TEST(CameraFile, RefusesAnEmptyKeyInOpenCvYamlNamingTheLine) {  // F24: "basic_string::_M_create"
+  const std::string path = writeTempFile("emptykey.yml",
+                                         "%YAML:1.0\n---\ncamera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n   : [ 1 ]\n");
+  const auto camera = readCameraFile(path);
+  ASSERT_FALSE(camera);
+  EXPECT_EQ(camera.error().message, path + ":7: a key in 'camera_matrix' is empty or not a name");
+}
+
+TEST(CameraFile, RefusesNanInAnOpenCvMatrixNamingTheField) {
+  const std::string path = writeTempFile("nan.yml",
+                                         "%YAML:1.0\n---\ncamera_matrix: !!opencv-matrix\n   rows: 3\n   cols: 3\n   dt: d\n"
+                                         "   data: [ .Nan, 0., 160., 0., 256., 120., 0., 0., 1. ]\n");
+  const auto camera = readCameraFile(path);
+  ASSERT_FALSE(camera);
+  EXPECT_EQ(camera.error().message, path + ":7: field 'camera_matrix.data[0]' must be a finite number, got '.Nan'");
+}
+
+TEST(CameraFile, RefusesADuplicatedKeyInOpenCvYaml) {
+  const std::string path = writeTempFile("dup.yml", "%YAML:1.0\n---\nimage_width: 320\nimage_width: 640\n");
+  const auto camera = readCameraFile(path);
+  ASSERT_FALSE(camera);
+  EXPECT_EQ(camera.error().message, path + ":4: field 'image_width' is given twice (first on line 3)");
+}
+
+TEST(CameraFile, RefusesADeviceOrFolderNamingIt) {
+  const auto device = readCameraFile("/dev/zero");
+  ASSERT_FALSE(device);
+  EXPECT_EQ(device.error().message, "/dev/zero: is not a regular file (a fifo, device or socket)");
+}
+
 }  // namespace
 }  // namespace airground::perception

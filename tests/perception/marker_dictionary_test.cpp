@@ -85,5 +85,30 @@ TEST(MarkerDictionary, MissingCustomFileIsAnErrorNamingIt) {
   EXPECT_NE(d.error().message.find("/nonexistent/dictionary.yml"), std::string::npos);
 }
 
+TEST(MarkerDictionary, RefusesDeeplyNestedYamlBeforeParsing) {  // F02: SIGSEGV in cv::FileStorage
+  const std::string path = writeTempFile("dict_deep.yml", "%YAML:1.0\n---\na: " + std::string(100000, '[') + "\n");
+  const auto d = loadDictionary(path);
+  ASSERT_FALSE(d);
+  EXPECT_EQ(d.error().message, path + ": lists and maps nested deeper than 64 levels");
+}
+
+TEST(MarkerDictionary, RefusesADuplicatedMarkerNamingBothLines) {  // F21
+  const std::string path = writeTempFile("dict_dup.yml",
+                                         "%YAML:1.0\nnmarkers: 1\nmarkersize: 2\nmaxCorrectionBits: 0\n"
+                                         "marker_0: \"1010\"\nmarker_0: \"0101\"\n");
+  const auto d = loadDictionary(path);
+  ASSERT_FALSE(d);
+  EXPECT_EQ(d.error().message, path + ":6: field 'marker_0' is given twice (first on line 5)");
+}
+
+TEST(MarkerDictionary, RefusesAMarkerBeyondNmarkers) {
+  const std::string path = writeTempFile("dict_extra.yml",
+                                         "%YAML:1.0\nnmarkers: 1\nmarkersize: 2\nmaxCorrectionBits: 0\n"
+                                         "marker_0: \"1010\"\nmarker_1: \"0101\"\n");
+  const auto d = loadDictionary(path);
+  ASSERT_FALSE(d);
+  EXPECT_EQ(d.error().message, path + ":6: field 'marker_1' is not a known field");
+}
+
 }  // namespace
 }  // namespace airground::perception

@@ -35,6 +35,10 @@ struct YamlLimits {
   int max_depth = 64;
   /// Longest string value accepted by YamlNode::string() unless a field says otherwise.
   std::size_t max_string = 4096;
+  /// Read every document and merge their top-level maps, as cv::FileStorage does (its APPEND
+  /// mode writes each append as a new document); a key in two documents is a duplicate.
+  /// Otherwise a second document is refused.
+  bool merge_documents = false;
 };
 
 /// The error a reader throws; readYaml turns it into an Error. Only thrown inside readYaml.
