@@ -13,6 +13,9 @@
 #include <visp3/core/vpXmlParserCamera.h>
 #include <yaml-cpp/yaml.h>
 
+#include "airground/core/input_file.h"
+#include "airground/core/yaml_reader.h"
+
 #include "airground/perception/apriltag_detector.h"
 #include "airground/perception/marker_dictionary.h"
 #include "airground/datasets/dataset_loader.h"
@@ -51,6 +54,16 @@ bool isKnownDictionary(const std::string& name) {
 }
 
 Status writeDatasetYaml(const std::string& path, const DatasetInfo& info, std::size_t frames) {
+  // JSON, through which the numbers are formatted, writes NaN as null: refuse it here rather
+  // than write a file its own reader refuses.
+  std::vector<std::pair<const char*, double>> numbers = {{"markers.side_m", info.marker_side_m}};
+  if (info.camera) {
+    const vpCameraParameters& c = info.camera->intrinsics;
+    numbers.insert(numbers.end(), {{"camera.px", c.get_px()}, {"camera.py", c.get_py()}, {"camera.u0", c.get_u0()},
+                                   {"camera.v0", c.get_v0()}, {"camera.kud", c.get_kud()}, {"camera.kdu", c.get_kdu()}});
+  }
+  for (const auto& [field, value] : numbers)
+    if (!std::isfinite(value)) return makeError(path + ": cannot write field '" + field + "': not a finite number");
   YAML::Emitter out;
   out << YAML::BeginMap;
   out << YAML::Key << "format" << YAML::Value << "airground-dataset";
@@ -83,10 +96,7 @@ Status writeDatasetYaml(const std::string& path, const DatasetInfo& info, std::s
   out << YAML::Key << "images" << YAML::Value << kImagesFolder;
   out << YAML::Key << "ground_truth" << YAML::Value << (info.has_ground_truth ? kGroundTruthFile : "none");
   out << YAML::EndMap;
-  std::ofstream f(path);
-  f << "# airground dataset (docs/datasets.md)\n" << out.c_str() << "\n";
-  if (!f) return makeError(path + ": cannot write");
-  return okStatus();
+  return writeFileAtomically(path, std::string("# airground dataset (docs/datasets.md)\n") + out.c_str() + "\n");
 }
 
 DatasetWriter::DatasetWriter(std::string dir, DatasetInfo info)
@@ -159,48 +169,62 @@ Status DatasetWriter::finish() {
 
 namespace {
 
-std::string at(const std::string& file, const YAML::Node& n) {
-  return file + ":" + std::to_string(n.Mark().line + 1);
-}
+// The ranges of docs/datasets.md: those of the camera files (docs/perception.md).
+constexpr double kMinFocal = 1.0, kMaxFocal = 1e6, kMaxDistortion = 10.0;
+constexpr long long kMaxImageSide = 32767, kMaxFrames = 100000000;
 
-Result<double> yamlNumber(const YAML::Node& map, const char* key, const std::string& file,
-                          const std::string& section) {
-  const YAML::Node n = map[key];
-  if (!n) return makeError(at(file, map) + ": field '" + section + key + "' is missing");
-  try {
-    return n.as<double>();
-  } catch (const YAML::Exception&) {
-    return makeError(at(file, n) + ": field '" + section + key + "' is not a number");
+/// What dataset.yaml says (inside readYaml: throws YamlFailure naming file, line, field).
+struct DatasetYaml {
+  DatasetInfo info;
+  std::string dictionary;  ///< as recorded
+  int dictionary_line = 0;
+  std::size_t frames = 0;
+  std::string images = kImagesFolder;
+  std::string ground_truth = kGroundTruthFile;
+};
+
+DatasetYaml readDatasetYaml(YamlMap top) {
+  DatasetYaml y;
+  const YamlNode format = top.get("format");
+  if (format.string(64) != "airground-dataset") format.fail("must be 'airground-dataset', got " + format.shown());
+  const YamlNode version = top.get("version");
+  y.info.version = static_cast<int>(version.integer(-1000000, 1000000));
+  if (y.info.version != kDatasetFormatVersion)
+    throw YamlFailure{version.where() + ": format version " + std::to_string(y.info.version) +
+                      " is not supported (this airground reads version " + std::to_string(kDatasetFormatVersion) + ")"};
+  if (auto c = top.optionalMap("camera")) {
+    DatasetCamera cam;
+    cam.width = static_cast<unsigned>(c->integer("width", 1, kMaxImageSide));
+    cam.height = static_cast<unsigned>(c->integer("height", 1, kMaxImageSide));
+    const double px = c->number("px", kMinFocal, kMaxFocal), py = c->number("py", kMinFocal, kMaxFocal);
+    const double u0 = c->number("u0", 0.0, cam.width), v0 = c->number("v0", 0.0, cam.height);
+    const YamlNode model = c->optional("model").value_or(c->node());
+    const std::string name = c->string("model", "pinhole", 64);
+    if (name == "visp_kud") {
+      const double kud = c->number("kud", -kMaxDistortion, kMaxDistortion);
+      const double kdu = c->number("kdu", -kMaxDistortion, kMaxDistortion);
+      cam.intrinsics.initPersProjWithDistortion(px, py, u0, v0, kud, kdu);
+    } else if (name == "pinhole") {
+      cam.intrinsics.initPersProjWithoutDistortion(px, py, u0, v0);
+    } else {
+      model.fail("unknown model " + quotedValue(name) + " (expected pinhole or visp_kud)");
+    }
+    c->finish();
+    y.info.camera = cam;
   }
-}
-
-/// A number that must be finite and, with `positive`, greater than zero: a zero focal length
-/// or marker side would only fail later, far from the file.
-Result<double> yamlFiniteNumber(const YAML::Node& map, const char* key, const std::string& file,
-                                const std::string& section, bool positive) {
-  auto x = yamlNumber(map, key, file, section);
-  if (!x) return x;
-  if (!std::isfinite(*x) || (positive && *x <= 0.0))
-    return makeError(at(file, map[key]) + ": field '" + section + key + "': must be " +
-                     (positive ? "a positive " : "a ") + "finite number (got " + map[key].as<std::string>("?") + ")");
-  return x;
-}
-
-/// An image dimension: an integer greater than zero.
-Result<unsigned> yamlImageSize(const YAML::Node& map, const char* key, const std::string& file,
-                               const std::string& section) {
-  const YAML::Node n = map[key];
-  if (!n) return makeError(at(file, map) + ": field '" + section + key + "' is missing");
-  long long v = 0;
-  try {
-    v = n.as<long long>();
-  } catch (const YAML::Exception&) {
-    return makeError(at(file, n) + ": field '" + section + key + "' is not an integer");
-  }
-  if (v <= 0 || v > 1000000)
-    return makeError(at(file, n) + ": field '" + section + key + "': must be a positive number of pixels (got " +
-                     std::to_string(v) + ")");
-  return static_cast<unsigned>(v);
+  YamlMap markers = top.map("markers");
+  const YamlNode dictionary = markers.get("dictionary");
+  y.dictionary = dictionary.string(4096);
+  y.dictionary_line = dictionary.line();
+  y.info.marker_side_m = markers.number("side_m", 1e-4, 100.0);
+  markers.finish();
+  if (auto m = top.optionalMap("made_by"))
+    for (const std::string& key : m->keys()) y.info.made_by.emplace_back(key, m->get(key).string());
+  y.frames = static_cast<std::size_t>(top.integer("frames", 0, kMaxFrames, 0));
+  y.images = top.string("images", y.images);
+  y.ground_truth = top.string("ground_truth", y.ground_truth);
+  top.finish();
+  return y;
 }
 
 }  // namespace
@@ -208,63 +232,13 @@ Result<unsigned> yamlImageSize(const YAML::Node& map, const char* key, const std
 Result<Dataset> readAirgroundDataset(const std::string& dir) {
   const std::string file = (fs::path(dir) / kDatasetYaml).string();
   if (!fs::exists(file)) return makeError(file + ": missing (not an airground dataset)");
-  YAML::Node y;
-  try {
-    y = YAML::LoadFile(file);
-  } catch (const YAML::Exception& e) {
-    return makeError(file + ":" + std::to_string(e.mark.line + 1) + ": " + e.msg);
-  }
-  if (!y.IsMap()) return makeError(file + ": not a YAML map");
-  if (!y["format"] || y["format"].as<std::string>("") != "airground-dataset")
-    return makeError(file + ": field 'format' must be 'airground-dataset'");
+  auto document = YamlDocument::load(file);
+  if (!document) return document.error();
+  auto yaml = readYaml<DatasetYaml>([&] { return readDatasetYaml(YamlMap(document->root())); });
+  if (!yaml) return yaml.error();
   Dataset d;
   d.root = dir;
-  int version = -1;
-  try {
-    version = y["version"].as<int>();
-  } catch (const YAML::Exception&) {
-    return makeError(file + ": field 'version' is missing or not an integer");
-  }
-  if (version != kDatasetFormatVersion)
-    return makeError(at(file, y["version"]) + ": format version " + std::to_string(version) +
-                     " is not supported (this airground reads version " +
-                     std::to_string(kDatasetFormatVersion) + ")");
-  d.info.version = version;
-  if (const YAML::Node c = y["camera"]) {
-    if (!c.IsMap()) return makeError(at(file, c) + ": field 'camera' must be a map");
-    DatasetCamera cam;
-    double v[6] = {0, 0, 0, 0, 0, 0};
-    const char* keys[] = {"px", "py", "u0", "v0"};
-    for (int k = 0; k < 4; ++k) {
-      auto x = yamlFiniteNumber(c, keys[k], file, "camera.", /*positive=*/k < 2);  // px, py > 0
-      if (!x) return x.error();
-      v[k] = *x;
-    }
-    auto width = yamlImageSize(c, "width", file, "camera.");
-    if (!width) return width.error();
-    auto height = yamlImageSize(c, "height", file, "camera.");
-    if (!height) return height.error();
-    cam.width = *width;
-    cam.height = *height;
-    const std::string model = c["model"].as<std::string>("pinhole");
-    if (model == "visp_kud") {
-      auto kud = yamlFiniteNumber(c, "kud", file, "camera.", false);
-      auto kdu = yamlFiniteNumber(c, "kdu", file, "camera.", false);
-      if (!kud) return kud.error();
-      if (!kdu) return kdu.error();
-      cam.intrinsics.initPersProjWithDistortion(v[0], v[1], v[2], v[3], *kud, *kdu);
-    } else if (model == "pinhole") {
-      cam.intrinsics.initPersProjWithoutDistortion(v[0], v[1], v[2], v[3]);
-    } else {
-      return makeError(at(file, c["model"]) + ": field 'camera.model': unknown model '" + model +
-                       "' (expected pinhole or visp_kud)");
-    }
-    d.info.camera = cam;
-  }
-  const YAML::Node markers = y["markers"];
-  if (markers && !markers.IsMap()) return makeError(at(file, markers) + ": field 'markers' must be a map");
-  if (!markers || !markers["dictionary"])
-    return makeError(file + ": field 'markers.dictionary' is missing");
+  d.info = yaml->info;
   // A dictionary name as recorded -> (the name to use, whether it is known). A dictionary file
   // is named relative to the dataset folder (DatasetWriter copies it there). Every marker of
   // every frame names its dictionary, nearly always the same one: each name is looked up once.
@@ -280,21 +254,13 @@ Result<Dataset> readAirgroundDataset(const std::string& dir) {
                                  : name;
     return dictionaries.emplace(name, std::make_pair(used, isKnownDictionary(used))).first->second;
   };
-  const auto& dataset_dictionary = lookUp(markers["dictionary"].as<std::string>(""));
+  const auto& dataset_dictionary = lookUp(yaml->dictionary);
   d.info.dictionary = dataset_dictionary.first;
   if (!dataset_dictionary.second)
-    return makeError(at(file, markers["dictionary"]) + ": field 'markers.dictionary': unknown dictionary '" +
+    return makeError(file + ":" + std::to_string(yaml->dictionary_line) + ": field 'markers.dictionary': unknown dictionary '" +
                      d.info.dictionary + "'");
-  auto side = yamlFiniteNumber(markers, "side_m", file, "markers.", /*positive=*/true);
-  if (!side) return side.error();
-  d.info.marker_side_m = *side;
-  if (const YAML::Node m = y["made_by"]) {
-    if (!m.IsMap()) return makeError(at(file, m) + ": field 'made_by' must be a map");
-    for (const auto& kv : m)
-      d.info.made_by.emplace_back(kv.first.as<std::string>(""), kv.second.as<std::string>(""));
-  }
 
-  if (y["ground_truth"] && y["ground_truth"].as<std::string>("") == "none") {
+  if (yaml->ground_truth == "none") {
     // A recording: its images, in name order, without ground truth.
     d.info.has_ground_truth = false;
     auto images = listImages((fs::path(dir) / kImagesFolder).string());

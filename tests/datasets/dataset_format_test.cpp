@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -182,7 +183,7 @@ TEST(DatasetFormat, ASectionThatIsNotAMapIsAnErrorNamingTheField) {
 }
 
 /// Replaces `from` (a whole "key: value" line of dataset.yaml) by `to` and expects the reader
-/// to refuse it with "dataset.yaml:<that line>: field '<field>': ...".
+/// to refuse it with "dataset.yaml:<that line>: field '<field>' must ...".
 void expectYamlFieldError(const std::string& from, const std::string& to, const std::string& field) {
   TempDir tmp;
   writeDataset(tmp.str("d"), 1);
@@ -198,7 +199,7 @@ void expectYamlFieldError(const std::string& from, const std::string& to, const 
   replaceInFile(yaml, from, to);
   auto d = readAirgroundDataset(tmp.str("d"));
   ASSERT_FALSE(d.ok()) << to;
-  EXPECT_NE(d.error().message.find("dataset.yaml:" + std::to_string(line) + ": field '" + field + "': "),
+  EXPECT_NE(d.error().message.find("dataset.yaml:" + std::to_string(line) + ": field '" + field + "' must "),
             std::string::npos)
       << d.error().message;
 }
@@ -219,6 +220,38 @@ TEST(DatasetFormat, NonFiniteMarkerSideIsAnErrorNamingFileLineAndField) {
 TEST(DatasetFormat, NonPositiveFocalLengthIsAnErrorNamingFileLineAndField) {
   expectYamlFieldError("px: 256", "px: 0", "camera.px");
   expectYamlFieldError("py: 256", "py: -256", "camera.py");
+}
+
+TEST(DatasetFormat, ATinyFocalLengthIsAnErrorNamingFileLineAndField) {  // F20: "Camera parameter px = 0"
+  expectYamlFieldError("px: 256", "px: 1e-300", "camera.px");
+}
+
+TEST(DatasetFormat, ANegativeFrameCountIsAnErrorNamingFileLineAndField) {
+  expectYamlFieldError("frames: 1", "frames: -3", "frames");
+}
+
+TEST(DatasetFormat, ADuplicatedKeyIsAnErrorNamingBothLines) {  // F21
+  TempDir tmp;
+  writeDataset(tmp.str("d"), 1);
+  std::ofstream(tmp.str("d/dataset.yaml"), std::ios::app) << "frames: 7\n";
+  auto d = readAirgroundDataset(tmp.str("d"));
+  ASSERT_FALSE(d.ok());
+  EXPECT_NE(d.error().message.find("field 'frames' is given twice (first on line"), std::string::npos) << d.error().message;
+}
+
+TEST(DatasetFormat, ANonFiniteCameraIsNotWritten) {  // F26: px: "null" written, exit 0
+  TempDir tmp;
+  DatasetInfo info;
+  info.dictionary = "4X4_50";
+  info.marker_side_m = 0.1;
+  DatasetCamera camera;
+  camera.width = 320;
+  camera.height = 240;
+  camera.intrinsics.initPersProjWithoutDistortion(std::nan(""), 256, 160, 120);
+  info.camera = camera;
+  const Status written = writeDatasetYaml(tmp.str("dataset.yaml"), info, 0);
+  ASSERT_FALSE(written.ok());
+  EXPECT_NE(written.error().message.find("field 'camera.px': not a finite number"), std::string::npos) << written.error().message;
 }
 
 TEST(DatasetFormat, NonPositiveImageSizeIsAnErrorNamingFileLineAndField) {
