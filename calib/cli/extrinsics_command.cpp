@@ -14,6 +14,7 @@
 #include <visp3/core/vpRxyzVector.h>
 
 #include "airground/calib/extrinsics_file.h"
+#include "airground/core/input_file.h"
 #include "airground/calib/hand_eye_calibration.h"
 #include "airground/calib/pattern_detector.h"
 #include "airground/calib/pose_pairs_file.h"
@@ -32,15 +33,26 @@ struct ExtrinsicsOptions {
   bool force = false;
 };
 
+/// Smallest image a target is looked for in, px a side.
+constexpr int kMinTargetImageSide = 16;
+/// Largest image file read, bytes (a 32767 x 32767 PNG of noise is ~1 GiB).
+constexpr std::uintmax_t kMaxImageBytes = std::uintmax_t{1} << 30;
+
 /// CTO of the target seen in an image (pattern points, solvePnP with the intrinsics).
 Result<vpHomogeneousMatrix> targetPoseFromImage(const std::string& image, const PatternSpec& target,
                                                 const PinholeCamera& camera) {
-  const cv::Mat grey = cv::imread(image, cv::IMREAD_GRAYSCALE);
-  if (grey.empty()) return makeError(image + ": cannot read the image");
-  const PatternObservation observation = detectPattern(grey, target);
-  if (!observation.found) return makeError(image + ": " + observation.reason);
+  if (Status readable = checkInputFile(image, kMaxImageBytes); !readable) return readable.error();
   cv::Vec3d rvec, tvec;
   try {
+    const cv::Mat grey = cv::imread(image, cv::IMREAD_GRAYSCALE);
+    if (grey.empty()) return makeError(image + ": cannot read the image");
+    // Smaller than any target can be found in (OpenCV's detectors assert on a 1x1 image).
+    if (grey.cols < kMinTargetImageSide || grey.rows < kMinTargetImageSide)
+      return makeError(image + ": image " + std::to_string(grey.cols) + "x" + std::to_string(grey.rows) +
+                       " is smaller than " + std::to_string(kMinTargetImageSide) + "x" + std::to_string(kMinTargetImageSide) +
+                       " px, too small to find a target in");
+    const PatternObservation observation = detectPattern(grey, target);
+    if (!observation.found) return makeError(image + ": " + observation.reason);
     if (!cv::solvePnP(observation.object_points, observation.image_points, camera.K, camera.distortion, rvec, tvec,
                       false, cv::SOLVEPNP_IPPE)) {
       return makeError(image + ": the target's pose could not be estimated");
@@ -48,8 +60,8 @@ Result<vpHomogeneousMatrix> targetPoseFromImage(const std::string& image, const 
     cv::solvePnPRefineLM(observation.object_points, observation.image_points, camera.K, camera.distortion, rvec,
                          tvec);
   } catch (const cv::Exception& e) {
-    // Degenerate input (collinear points, a singular camera matrix) makes OpenCV throw.
-    return makeError(image + ": the target's pose could not be estimated (" + e.err + ")");
+    // Degenerate input (collinear points, a singular camera matrix, an odd image) makes OpenCV throw.
+    return makeError(image + ": the target's pose could not be estimated (" + oneLine(e.err) + ")");
   }
   return poseFromRvecTvec(rvec, tvec);
 }
@@ -99,7 +111,9 @@ int runExtrinsics(const ExtrinsicsOptions& o) {
 
   auto result = calibrateHandEye(pairs);
   if (!result) {
-    std::cerr << "calib extrinsics: " << o.pairs_path << ": " << result.error().message << "\n";
+    // Say why pairs are missing: the skipped ones were listed on stdout, this line is the error.
+    const std::string why = skipped.empty() ? "" : " (" + std::to_string(skipped.size()) + " skipped, first " + skipped.front() + ")";
+    std::cerr << "calib extrinsics: " << o.pairs_path << ": " << result.error().message << why << "\n";
     return 1;
   }
   std::cout << "pair  translation residual (mm)  rotation residual (deg)\n";

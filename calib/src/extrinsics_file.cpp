@@ -1,6 +1,8 @@
 #include "airground/calib/extrinsics_file.h"
 
-#include <fstream>
+
+#include "airground/core/input_file.h"
+#include "airground/core/yaml_reader.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -34,48 +36,34 @@ Status writeExtrinsicsFile(const std::string& path, const CameraExtrinsics& extr
     out << YAML::EndMap;
   }
   out << YAML::EndMap;
-  std::ofstream file(path);
-  if (!file) return makeError(path + ": cannot open for writing");
-  file << out.c_str() << "\n";
-  if (!file) return makeError(path + ": write failed");
-  return okStatus();
+  return writeFileAtomically(path, std::string(out.c_str()) + "\n");
 }
 
-Result<CameraExtrinsics> readExtrinsicsFile(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    return makeError(path + ": cannot open extrinsics file");
-  } catch (const YAML::Exception& e) {
-    return makeError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
-  }
-  if (!root.IsMap()) return makeError(path + ": not an extrinsics file (expected a YAML map)");
-  if (!root["format"] || root["format"].Scalar() != kFormat) {
-    return makeError(path + ": field 'format' must be '" + std::string(kFormat) + "'");
-  }
-  if (!root["version"] || root["version"].Scalar() != std::to_string(kVersion)) {
-    return makeError(path + ": field 'version' must be " + std::to_string(kVersion));
-  }
+namespace {
+
+CameraExtrinsics readExtrinsics(YamlMap& top) {
+  checkFormat(top, kFormat, kVersion);
   CameraExtrinsics extrinsics;
-  if (root["parent_frame"]) extrinsics.parent_frame = root["parent_frame"].Scalar();
-  if (root["child_frame"]) extrinsics.child_frame = root["child_frame"].Scalar();
-  auto bTc = readPose(root["BTC"], path, "BTC");
-  if (!bTc) return bTc.error();
-  extrinsics.bTc = *bTc;
-  if (const YAML::Node c = root["calibration"]; c && c.IsMap()) {
+  extrinsics.parent_frame = top.string("parent_frame", extrinsics.parent_frame, 256);
+  extrinsics.child_frame = top.string("child_frame", extrinsics.child_frame, 256);
+  extrinsics.bTc = readPose(top.get("BTC"));
+  if (auto c = top.optionalMap("calibration")) {
     ExtrinsicsProvenance p;
-    try {
-      if (c["method"]) p.method = c["method"].Scalar();
-      if (c["pairs"]) p.pairs = c["pairs"].as<int>();
-      if (c["rms_translation_m"]) p.rms_translation_m = c["rms_translation_m"].as<double>();
-      if (c["rms_rotation_deg"]) p.rms_rotation_deg = c["rms_rotation_deg"].as<double>();
-    } catch (const YAML::Exception&) {
-      return makeError(path + ": field 'calibration' holds a value of the wrong type");
-    }
+    p.method = c->string("method", p.method, 256);
+    p.pairs = static_cast<int>(c->integer("pairs", 0, 1000000, p.pairs));
+    p.rms_translation_m = c->number("rms_translation_m", 0.0, 1e6, p.rms_translation_m);
+    p.rms_rotation_deg = c->number("rms_rotation_deg", 0.0, 360.0, p.rms_rotation_deg);
+    c->finish();
     extrinsics.provenance = p;
   }
+  top.finish();
   return extrinsics;
+}
+
+}  // namespace
+
+Result<CameraExtrinsics> readExtrinsicsFile(const std::string& path) {
+  return readYamlFile<CameraExtrinsics>(path, readExtrinsics);
 }
 
 }  // namespace airground::calib

@@ -136,6 +136,10 @@ Result<HandEyeCalibration> calibrateHandEye(const std::vector<HandEyePair>& pair
     return makeError("fewer pose pairs than needed: " + std::to_string(pairs.size()) + " given, at least " +
                      std::to_string(params.min_pairs) + " are needed");
   }
+  if (static_cast<int>(pairs.size()) > kMaxHandEyePairs) {
+    return makeError(std::to_string(pairs.size()) + " pose pairs, more than the " + std::to_string(kMaxHandEyePairs) +
+                     " calibrated at once (ViSP's solver time grows as the fourth power of the count)");
+  }
   std::vector<vpHomogeneousMatrix> cTo, iTb;
   for (const HandEyePair& pair : pairs) {
     cTo.push_back(pair.cTo);

@@ -1,7 +1,9 @@
 #include "airground/calib/pose_pairs_file.h"
 
 #include <filesystem>
-#include <fstream>
+
+#include "airground/core/input_file.h"
+#include "airground/core/yaml_reader.h"
 
 #include <yaml-cpp/yaml.h>
 
@@ -19,79 +21,56 @@ std::string resolved(const std::string& base_dir, const std::string& path) {
   return (std::filesystem::path(base_dir) / path).lexically_normal().string();
 }
 
-Result<PatternSpec> readTarget(const YAML::Node& node, const std::string& path) {
+PatternSpec readTarget(YamlMap target) {
   PatternSpec spec;
-  try {
-    if (!node["pattern"]) return makeError(path + ": field 'target.pattern' is missing");
-    auto kind = parsePatternKind(node["pattern"].Scalar());
-    if (!kind) return makeError(path + ": field 'target.pattern': " + kind.error().message);
-    spec.kind = *kind;
-    if (!node["cols"] || !node["rows"] || !node["square"]) {
-      return makeError(path + ": field 'target' needs cols, rows and square");
-    }
-    spec.cols = node["cols"].as<int>();
-    spec.rows = node["rows"].as<int>();
-    spec.square_m = node["square"].as<double>();
-    if (node["marker"]) spec.marker_m = node["marker"].as<double>();
-    if (node["dict"]) spec.dictionary = node["dict"].Scalar();
-  } catch (const YAML::Exception&) {
-    return makeError(path + ": field 'target' holds a value of the wrong type");
-  }
-  if (Status valid = validatePattern(spec); !valid) return makeError(path + ": target: " + valid.error().message);
+  const YamlNode pattern = target.get("pattern");
+  auto kind = parsePatternKind(pattern.string(64));
+  if (!kind) pattern.fail(kind.error().message);
+  spec.kind = *kind;
+  spec.cols = static_cast<int>(target.integer("cols", 2, 1000));
+  spec.rows = static_cast<int>(target.integer("rows", 2, 1000));
+  spec.square_m = target.number("square", 1e-4, 10.0);
+  spec.marker_m = target.number("marker", 1e-4, 10.0, spec.marker_m);
+  spec.dictionary = target.string("dict", spec.dictionary, 256);
+  target.finish();
+  if (Status valid = validatePattern(spec); !valid) target.node().fail(valid.error().message);
   return spec;
+}
+
+PosePairsFile readPairs(YamlMap& top, const std::string& path) {
+  checkFormat(top, kFormat, kVersion);
+  const std::string base = std::filesystem::path(path).parent_path().string();
+  PosePairsFile file;
+  if (auto camera = top.optional("camera")) file.camera = resolved(base, camera->string());
+  if (auto target = top.optionalMap("target")) file.target = readTarget(*target);
+  const std::vector<YamlNode> pairs = top.get("pairs").list(0, kMaxPosePairs);
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    const YamlNode& node = pairs[i];
+    if (!node.isMap()) node.fail("must be a map with ITB and CTO or image, got " + node.shown());
+    YamlMap item(node);
+    PosePairEntry entry;
+    entry.name = item.string("name", "pair " + std::to_string(i), 256);
+    entry.iTb = readPose(item.get("ITB"));
+    if (item.has("CTO")) {
+      entry.cTo = readPose(item.get("CTO"));
+    } else if (item.has("image")) {
+      const YamlNode image = item.get("image");
+      entry.image = resolved(base, image.string());
+      if (file.camera.empty() || !file.target) image.fail("needs the file's 'camera' and 'target' fields");
+    } else {
+      node.fail("needs field 'CTO' or field 'image'");
+    }
+    item.finish();
+    file.pairs.push_back(entry);
+  }
+  top.finish();
+  return file;
 }
 
 }  // namespace
 
 Result<PosePairsFile> readPosePairsFile(const std::string& path) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    return makeError(path + ": cannot open pose-pairs file");
-  } catch (const YAML::Exception& e) {
-    return makeError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
-  }
-  if (!root.IsMap() || !root["format"] || root["format"].Scalar() != kFormat) {
-    return makeError(path + ": field 'format' must be '" + std::string(kFormat) + "'");
-  }
-  if (!root["version"] || root["version"].Scalar() != std::to_string(kVersion)) {
-    return makeError(path + ": field 'version' must be " + std::to_string(kVersion));
-  }
-  const std::string base = std::filesystem::path(path).parent_path().string();
-  PosePairsFile file;
-  if (root["camera"]) file.camera = resolved(base, root["camera"].Scalar());
-  if (root["target"]) {
-    auto target = readTarget(root["target"], path);
-    if (!target) return target.error();
-    file.target = *target;
-  }
-  const YAML::Node pairs = root["pairs"];
-  if (!pairs || !pairs.IsSequence()) return makeError(path + ": field 'pairs' must be a list");
-  for (size_t i = 0; i < pairs.size(); ++i) {
-    const std::string where = path + ": pairs[" + std::to_string(i) + "]";
-    const YAML::Node item = pairs[i];
-    if (!item.IsMap()) return makeError(where + ": must be a map with ITB and CTO or image");
-    PosePairEntry entry;
-    entry.name = item["name"] ? item["name"].Scalar() : "pair " + std::to_string(i);
-    auto iTb = readPose(item["ITB"], where, "ITB");
-    if (!iTb) return iTb.error();
-    entry.iTb = *iTb;
-    if (item["CTO"]) {
-      auto cTo = readPose(item["CTO"], where, "CTO");
-      if (!cTo) return cTo.error();
-      entry.cTo = *cTo;
-    } else if (item["image"]) {
-      entry.image = resolved(base, item["image"].Scalar());
-      if (file.camera.empty() || !file.target) {
-        return makeError(where + ": an image pair needs the file's 'camera' and 'target' fields");
-      }
-    } else {
-      return makeError(where + ": needs field 'CTO' or field 'image'");
-    }
-    file.pairs.push_back(entry);
-  }
-  return file;
+  return readYamlFile<PosePairsFile>(path, [&](YamlMap& top) { return readPairs(top, path); });
 }
 
 Status writePosePairsFile(const std::string& path, const PosePairsFile& file) {
@@ -129,10 +108,7 @@ Status writePosePairsFile(const std::string& path, const PosePairsFile& file) {
     out << YAML::EndMap;
   }
   out << YAML::EndSeq << YAML::EndMap;
-  std::ofstream stream(path);
-  if (!stream) return makeError(path + ": cannot open for writing");
-  stream << out.c_str() << "\n";
-  return stream ? okStatus() : Status(makeError(path + ": write failed"));
+  return writeFileAtomically(path, std::string(out.c_str()) + "\n");
 }
 
 }  // namespace airground::calib

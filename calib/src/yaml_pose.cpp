@@ -21,51 +21,37 @@ void emitPose(YAML::Emitter& out, const vpHomogeneousMatrix& T) {
   out << YAML::EndMap;
 }
 
-Result<std::vector<double>> readNumbers(const YAML::Node& node, size_t n, const std::string& where,
-                                        const std::string& field) {
-  if (!node || !node.IsSequence() || node.size() != n) {
-    return makeError(where + ": field '" + field + "' must be a list of " + std::to_string(n) + " numbers");
-  }
-  std::vector<double> values;
-  for (const YAML::Node& item : node) {
-    try {
-      values.push_back(item.as<double>());
-    } catch (const YAML::Exception&) {
-      return makeError(where + ": field '" + field + "' holds '" + item.Scalar() + "', not a number");
-    }
-  }
-  return values;
+void checkFormat(YamlMap& top, const char* format, int version) {
+  const YamlNode f = top.get("format");
+  if (f.string(64) != format) f.fail("must be '" + std::string(format) + "', got " + f.shown());
+  const YamlNode v = top.get("version");
+  if (v.integer() != version) v.fail("must be " + std::to_string(version) + ", got " + v.shown());
 }
 
-Result<vpHomogeneousMatrix> readPose(const YAML::Node& node, const std::string& where,
-                                     const std::string& field) {
-  if (!node || !node.IsMap()) {
-    return makeError(where + ": field '" + field + "' must be a pose (matrix, or translation_m and quaternion_wxyz)");
-  }
+vpHomogeneousMatrix readPose(const YamlNode& node) {
+  if (!node.isMap()) node.fail("must be a pose (matrix, or translation_m and quaternion_wxyz), got " + node.shown());
+  YamlMap pose(node);
   vpHomogeneousMatrix T;
-  if (node["matrix"]) {
-    auto m = readNumbers(node["matrix"], 12, where, field + ".matrix");
-    if (!m) return m.error();
+  if (pose.has("matrix")) {
+    const YamlNode matrix = pose.get("matrix");
+    const std::vector<double> m = matrix.numbers(12, -kMaxTranslationM, kMaxTranslationM);
     for (unsigned r = 0; r < 3; ++r) {
-      for (unsigned c = 0; c < 4; ++c) T[r][c] = (*m)[r * 4 + c];
+      for (unsigned c = 0; c < 4; ++c) T[r][c] = m[r * 4 + c];
     }
-    if (!T.getRotationMatrix().isARotationMatrix(1e-6)) {
-      return makeError(where + ": field '" + field + ".matrix' does not hold a rotation");
-    }
+    if (!T.getRotationMatrix().isARotationMatrix(1e-6)) matrix.fail("does not hold a rotation");
+    // The people's fields repeat the matrix; it is authoritative.
+    (void)pose.optional("translation_m");
+    (void)pose.optional("quaternion_wxyz");
+    pose.finish();
     return T;
   }
-  auto t = readNumbers(node["translation_m"], 3, where, field + ".translation_m");
-  if (!t) return t.error();
-  auto q = readNumbers(node["quaternion_wxyz"], 4, where, field + ".quaternion_wxyz");
-  if (!q) return q.error();
-  const std::vector<double>& w = *q;
+  const std::vector<double> t = pose.get("translation_m").numbers(3, -kMaxTranslationM, kMaxTranslationM);
+  const YamlNode quaternion = pose.get("quaternion_wxyz");
+  const std::vector<double> w = quaternion.numbers(4, -2.0, 2.0);
   const double norm = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2] + w[3] * w[3]);
-  if (std::abs(norm - 1.0) > 1e-6) {
-    return makeError(where + ": field '" + field + ".quaternion_wxyz' is not a unit quaternion (norm " +
-                     std::to_string(norm) + ")");
-  }
-  T.buildFrom(vpTranslationVector((*t)[0], (*t)[1], (*t)[2]),
-              vpRotationMatrix(vpQuaternionVector(w[1], w[2], w[3], w[0])));
+  if (!(std::abs(norm - 1.0) <= 1e-6)) quaternion.fail("is not a unit quaternion (norm " + std::to_string(norm) + ")");
+  pose.finish();
+  T.buildFrom(vpTranslationVector(t[0], t[1], t[2]), vpRotationMatrix(vpQuaternionVector(w[1], w[2], w[3], w[0])));
   return T;
 }
 

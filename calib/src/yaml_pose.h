@@ -11,18 +11,23 @@
 #include <visp3/core/vpHomogeneousMatrix.h>
 
 #include "airground/core/result.h"
+#include "airground/core/yaml_reader.h"
 
 namespace airground::calib {
 
 /// Emits the pose as a map (the emitter must use 17-digit doubles).
 void emitPose(YAML::Emitter& out, const vpHomogeneousMatrix& pose);
 
-/// Reads a pose map; errors are "<where>: field '<field>.<key>' ...".
-Result<vpHomogeneousMatrix> readPose(const YAML::Node& node, const std::string& where,
-                                     const std::string& field);
+/// Largest translation a pose may hold, m: far beyond any calibration rig, small enough
+/// that the hand-eye least squares stay well conditioned (1e300 m made GSL's SVD abort).
+inline constexpr double kMaxTranslationM = 1000.0;
 
-/// A list of n numbers, or an error naming where and field.
-Result<std::vector<double>> readNumbers(const YAML::Node& node, size_t n, const std::string& where,
-                                        const std::string& field);
+/// Reads a pose map (inside readYaml: throws YamlFailure naming the file, line and field,
+/// e.g. "pairs.yaml:7: field 'pairs[0].CTO.translation_m' ..."). Every number finite, the
+/// translation within ±kMaxTranslationM, the rotation a rotation (unit quaternion).
+vpHomogeneousMatrix readPose(const YamlNode& node);
+
+/// Refuses a file whose `format` and `version` are not this project's (inside readYaml).
+void checkFormat(YamlMap& top, const char* format, int version);
 
 }  // namespace airground::calib

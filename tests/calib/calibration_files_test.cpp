@@ -131,5 +131,64 @@ TEST(ExtrinsicsFile, TheDocumentedExampleIsRead) {
   ASSERT_TRUE(read.ok()) << read.error().message;
 }
 
+// Issue 16: non-finite and absurd numbers, duplicated keys (F03, F17, F21).
+TEST(ExtrinsicsFile, RefusesANanQuaternionNamingTheLine) {  // F17: NaN passed the unit-norm check
+  const std::string path = writeText("extrinsics_nan.yaml",
+                                     "format: airground-extrinsics\nversion: 1\nBTC:\n"
+                                     "  translation_m: [0.1, 0.2, 0.3]\n  quaternion_wxyz: [.nan, 0, 0, 0]\n");
+  const auto read = readExtrinsicsFile(path);
+  ASSERT_FALSE(read.ok());
+  EXPECT_EQ(read.error().message, path + ":5: field 'BTC.quaternion_wxyz[0]' must be a finite number, got '.nan'");
+}
+
+TEST(ExtrinsicsFile, RefusesANanTranslationNamingTheLine) {
+  const std::string path = writeText("extrinsics_nan_t.yaml",
+                                     "format: airground-extrinsics\nversion: 1\nBTC:\n"
+                                     "  translation_m: [nan, 0.2, 0.3]\n  quaternion_wxyz: [1, 0, 0, 0]\n");
+  const auto read = readExtrinsicsFile(path);
+  ASSERT_FALSE(read.ok());
+  EXPECT_EQ(read.error().message, path + ":4: field 'BTC.translation_m[0]' must be a finite number, got 'nan'");
+}
+
+TEST(ExtrinsicsFile, RefusesADuplicatedKey) {
+  const std::string path = writeText("extrinsics_dup.yaml",
+                                     "format: airground-extrinsics\nversion: 1\nBTC:\n"
+                                     "  translation_m: [0.1, 0.2, 0.3]\n  quaternion_wxyz: [1, 0, 0, 0]\nversion: 2\n");
+  const auto read = readExtrinsicsFile(path);
+  ASSERT_FALSE(read.ok());
+  EXPECT_EQ(read.error().message, path + ":6: field 'version' is given twice (first on line 2)");
+}
+
+TEST(PosePairsFile, RefusesAHugeTranslationNamingThePairAndRange) {  // F03: GSL's SVD aborted
+  const std::string path = writeText("pairs_huge.yaml",
+                                     "format: airground-pose-pairs\nversion: 1\npairs:\n"
+                                     "  - ITB: {translation_m: [1e300, 0, 1], quaternion_wxyz: [1, 0, 0, 0]}\n"
+                                     "    CTO: {translation_m: [0, 0, 1], quaternion_wxyz: [1, 0, 0, 0]}\n");
+  const auto read = readPosePairsFile(path);
+  ASSERT_FALSE(read.ok());
+  EXPECT_EQ(read.error().message, path + ":4: field 'pairs[0].ITB.translation_m[0]' must be in [-1000, 1000], got '1e300'");
+}
+
+TEST(PosePairsFile, RefusesANanQuaternion) {  // F17
+  const std::string path = writeText("pairs_nan.yaml",
+                                     "format: airground-pose-pairs\nversion: 1\npairs:\n"
+                                     "  - ITB: {translation_m: [0, 0, 1], quaternion_wxyz: [1, 0, 0, 0]}\n"
+                                     "    CTO: {translation_m: [0, 0, 1], quaternion_wxyz: [nan, nan, nan, nan]}\n");
+  const auto read = readPosePairsFile(path);
+  ASSERT_FALSE(read.ok());
+  EXPECT_EQ(read.error().message, path + ":5: field 'pairs[0].CTO.quaternion_wxyz[0]' must be a finite number, got 'nan'");
+}
+
+TEST(PosePairsFile, RefusesMorePairsThanTheLimit) {
+  std::string text = "format: airground-pose-pairs\nversion: 1\npairs:\n";
+  for (std::size_t i = 0; i <= kMaxPosePairs; ++i)
+    text += "  - {ITB: {translation_m: [0, 0, 1], quaternion_wxyz: [1, 0, 0, 0]}, CTO: {translation_m: [0, 0, 1], quaternion_wxyz: [1, 0, 0, 0]}}\n";
+  const std::string path = writeText("pairs_many.yaml", text);
+  const auto read = readPosePairsFile(path);
+  ASSERT_FALSE(read.ok());
+  EXPECT_EQ(read.error().message, path + ":4: field 'pairs' must be a list of 0 to " + std::to_string(kMaxPosePairs) +
+                                      " elements, got " + std::to_string(kMaxPosePairs + 1));
+}
+
 }  // namespace
 }  // namespace airground::calib

@@ -46,6 +46,13 @@ struct HandEyeParams {
 /// motion out of 45 moves Tsai's BTC by ~0.7 m (opencv/opencv#24871, fixed upstream after 4.6 by opencv/opencv#24897).
 constexpr double kOpenCvQuaternionSignLimitDeg = 120.0;
 
+/// Most pose pairs calibrated at once. ViSP 3.5's vpHandEyeCalibration appends one block per
+/// motion between every two pairs to its matrices with vpMatrix::stack, which copies the
+/// whole matrix each time, so its time grows as the fourth power of the pair count (perf:
+/// 78% of the time in vpMatrix::stack's memmove and page faults). Measured (CPU): 50 pairs
+/// 0.4 s, 80 pairs 1.5 s, 100 pairs 10 s plus 6 s of page faults, 200 pairs over 120 s.
+constexpr int kMaxHandEyePairs = 80;
+
 /// How far one pair is from the consensus: ITB·BTC·CTO against the mean ITO.
 struct PairResidual {
   std::string name;

@@ -4,6 +4,7 @@
 // CTO with the camera's intrinsics). YAML, format "airground-pose-pairs", version 1; see
 // docs/calibration.md. Relative paths are relative to the pairs file's folder.
 
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,9 +12,13 @@
 #include <visp3/core/vpHomogeneousMatrix.h>
 
 #include "airground/calib/calibration_pattern.h"
+#include "airground/calib/hand_eye_calibration.h"
 #include "airground/core/result.h"
 
 namespace airground::calib {
+
+/// Most pairs a file may hold (docs/calibration.md): those calibrated at once.
+inline constexpr std::size_t kMaxPosePairs = kMaxHandEyePairs;
 
 struct PosePairEntry {
   std::string name;                        ///< given, or "pair N"
@@ -28,7 +33,7 @@ struct PosePairsFile {
   std::vector<PosePairEntry> pairs;
 };
 
-/// Errors name the file, the pair and the field ("pairs.yaml: pairs[3]: field 'ITB' ...").
+/// Errors name the file, the line and the field ("pairs.yaml:12: field 'pairs[3].ITB' ...").
 Result<PosePairsFile> readPosePairsFile(const std::string& path);
 
 /// Writes the file; paths are written as given.
