@@ -35,7 +35,7 @@ void checkKeys(const YAML::Node& node, const std::string& source, const std::str
       throw YamlFailure{at + (path.empty() ? std::string("a key") : "a key in '" + path + "'") +
                         " is empty or not a name"};
     const std::string key = kv.first.Scalar();
-    const std::string full = path.empty() ? key : path + "." + key;
+    const std::string full = path.empty() ? escapedText(key) : path + "." + escapedText(key);
     if (auto [it, fresh] = seen.emplace(key, line); !fresh)
       throw YamlFailure{at + "field '" + full + "' is given twice (first on line " +
                         std::to_string(it->second + 1) + ")"};
@@ -46,7 +46,11 @@ void checkKeys(const YAML::Node& node, const std::string& source, const std::str
 }  // namespace
 
 std::string quotedValue(const std::string& text, std::size_t max_chars) {
-  std::string out = "'";
+  return "'" + escapedText(text, max_chars) + "'";
+}
+
+std::string escapedText(const std::string& text, std::size_t max_chars) {
+  std::string out;
   std::size_t shown = 0;
   for (const char c : text) {
     if (shown == max_chars) {
@@ -68,7 +72,7 @@ std::string quotedValue(const std::string& text, std::size_t max_chars) {
     }
     ++shown;
   }
-  return out + "'";
+  return out;
 }
 
 int yamlNestingDepth(const std::string& text, int stop_at) {
@@ -253,7 +257,8 @@ YamlMap::YamlMap(const YamlNode& node) : node_(node) {
 }
 
 std::string YamlMap::pathOf(const std::string& key) const {
-  return node_.path().empty() ? key : node_.path() + "." + key;
+  // A key the user wrote (an unknown one) may hold anything, a carriage return included.
+  return node_.path().empty() ? escapedText(key) : node_.path() + "." + escapedText(key);
 }
 
 bool YamlMap::has(const std::string& key) const {
@@ -327,9 +332,10 @@ Result<YamlDocument> YamlDocument::parse(const std::string& text, const std::str
   try {
     documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
-    return makeError(source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + oneLine(e.msg));
+    // yaml-cpp's message may quote the offending raw character (a newline, \x01 ...).
+    return makeError(source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + escapedText(e.msg, 200));
   } catch (const std::exception& e) {  // e.g. bad_alloc on a hostile text
-    return makeError(source + ": not valid YAML: " + oneLine(e.what()));
+    return makeError(source + ": not valid YAML: " + escapedText(e.what(), 200));
   }
   if (documents.empty()) return makeError(source + ": empty file");
   if (documents.size() > 1 && limits.merge_documents) {

@@ -132,6 +132,18 @@ TEST(YamlReader, QuotesAMultiLineOrLongValueOnOneLine) {  // F22, F09
   EXPECT_NE(e.find("xxx...'"), std::string::npos) << e;
 }
 
+TEST(YamlReader, EscapesControlCharactersInKeysAndParserMessages) {  // FINDINGS L1, L4
+  EXPECT_EQ(errorOf("a: 1\n\"b\\rc\": 2\n", [](YamlMap& m) {
+              m.integer("a", 0, 5);
+              m.finish();
+            }),
+            "f.yaml:2: field 'b\\rc' is not a known field");
+  // yaml-cpp's "unknown escape character: " quotes the raw character after the backslash.
+  const std::string e = parseError(std::string("a: \"\\") + '\x01' + "\"\n");
+  EXPECT_NE(e.find("not valid YAML: unknown escape character: \\x01"), std::string::npos) << e;
+  EXPECT_EQ(e.find('\x01'), std::string::npos) << e;
+}
+
 TEST(YamlReader, RefusesAStringLongerThanItsLimit) {
   const std::string e = errorOf("name: " + std::string(1000, 'n') + "\n", [](YamlMap& m) { m.string("name", 64); });
   EXPECT_EQ(e, "f.yaml:1: field 'name' must be at most 64 characters, got 1000");

@@ -46,8 +46,11 @@ struct YamlFailure {
   std::string message;
 };
 
-/// A value as it was written, for error messages: quoted on one line (newlines and other
-/// control characters escaped), at most `max_chars` characters ("…" when cut).
+/// Text of the user's or a library's for an error message: on one line (newlines and other
+/// control characters escaped as \n, \xNN), at most `max_chars` characters ("..." when cut).
+std::string escapedText(const std::string& text, std::size_t max_chars = 60);
+
+/// escapedText in single quotes: a value as it was written.
 std::string quotedValue(const std::string& text, std::size_t max_chars = 60);
 
 class YamlMap;
