@@ -39,9 +39,9 @@ vpHomogeneousMatrix readPose(const YamlNode& node) {
       for (unsigned c = 0; c < 4; ++c) T[r][c] = m[r * 4 + c];
     }
     if (!T.getRotationMatrix().isARotationMatrix(1e-6)) matrix.fail("does not hold a rotation");
-    // The people's fields repeat the matrix; it is authoritative.
-    (void)pose.optional("translation_m");
-    (void)pose.optional("quaternion_wxyz");
+    // The people's fields repeat the matrix, which is authoritative; they must still be numbers.
+    if (auto t = pose.optional("translation_m")) (void)t->numbers(3, -kMaxTranslationM, kMaxTranslationM);
+    if (auto q = pose.optional("quaternion_wxyz")) (void)q->numbers(4, -2.0, 2.0);
     pose.finish();
     return T;
   }

@@ -159,6 +159,23 @@ TEST(ExtrinsicsFile, RefusesADuplicatedKey) {
   EXPECT_EQ(read.error().message, path + ":6: field 'version' is given twice (first on line 2)");
 }
 
+TEST(ExtrinsicsFile, RefusesAFolderNamingIt) {  // F11: "basic_filebuf::underflow ... Is a directory"
+  const std::string folder = tempPath("a_folder");
+  std::filesystem::create_directories(folder);
+  const auto read = readExtrinsicsFile(folder);
+  ASSERT_FALSE(read.ok());
+  EXPECT_EQ(read.error().message, folder + ": is a folder, not a file");
+}
+
+TEST(ExtrinsicsFile, ChecksThePeoplesFieldsNextToTheMatrix) {  // FINDINGS: {} or .nan next to a matrix passed
+  const std::string path = writeText("extrinsics_matrix_nan.yaml",
+                                     "format: airground-extrinsics\nversion: 1\nBTC:\n"
+                                     "  matrix: [1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0]\n  translation_m: [.nan, 0, 0]\n");
+  const auto read = readExtrinsicsFile(path);
+  ASSERT_FALSE(read.ok());
+  EXPECT_EQ(read.error().message, path + ":5: field 'BTC.translation_m[0]' must be a finite number, got '.nan'");
+}
+
 TEST(PosePairsFile, RefusesAHugeTranslationNamingThePairAndRange) {  // F03: GSL's SVD aborted
   const std::string path = writeText("pairs_huge.yaml",
                                      "format: airground-pose-pairs\nversion: 1\npairs:\n"

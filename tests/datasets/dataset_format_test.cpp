@@ -239,6 +239,14 @@ TEST(DatasetFormat, ADuplicatedKeyIsAnErrorNamingBothLines) {  // F21
   EXPECT_NE(d.error().message.find("field 'frames' is given twice (first on line"), std::string::npos) << d.error().message;
 }
 
+TEST(DatasetFormat, ADatasetYamlThatIsAFolderIsAnErrorNamingIt) {  // F11: "basic_filebuf::underflow"
+  TempDir tmp;
+  std::filesystem::create_directories(tmp.str("d/dataset.yaml"));
+  auto d = readAirgroundDataset(tmp.str("d"));
+  ASSERT_FALSE(d.ok());
+  EXPECT_EQ(d.error().message, tmp.str("d/dataset.yaml") + ": is a folder, not a file");
+}
+
 TEST(DatasetFormat, ANonFiniteCameraIsNotWritten) {  // F26: px: "null" written, exit 0
   TempDir tmp;
   DatasetInfo info;

@@ -2,7 +2,11 @@
 
 #include <string>
 
+#include <sys/stat.h>
+
 #include <gtest/gtest.h>
+
+#include "process_temp_dir.h"
 
 #include "airground/datasets/lens_distortion.h"
 
@@ -281,6 +285,17 @@ TEST(WorldFile, ReportsAKeyWithoutAValueAtItsOwnLine) {
 TEST(WorldFile, RefusesAMarkerIdBeyondAnyDictionaryWithoutWrapping) {
   const std::string e = errorOf(replaced(kMinimalWorld, "{id: 2,", "{id: 4294967298,"));
   EXPECT_NE(e.find("field 'markers[1].id' must be an integer in [0, 1023], got '4294967298'"), std::string::npos) << e;
+}
+
+TEST(WorldFile, RefusesAFifoOrDeviceInsteadOfReadingForEver) {  // F10
+  const std::string fifo = (airground::test::processTempDir() / "world.fifo").string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const auto from_fifo = loadWorldFile(fifo);
+  ASSERT_FALSE(from_fifo.ok());
+  EXPECT_EQ(from_fifo.error().message, fifo + ": is not a regular file (a fifo, device or socket)");
+  const auto from_device = loadWorldFile("/dev/zero");
+  ASSERT_FALSE(from_device.ok());
+  EXPECT_EQ(from_device.error().message, "/dev/zero: is not a regular file (a fifo, device or socket)");
 }
 
 TEST(WorldGeometry, GivesSignedDistancesToEachShape) {
