@@ -87,7 +87,7 @@ public:
     } catch (const Error& e) {
       return e;
     }
-    std::string which = camera_name.empty() ? "a <camera>" : "<camera> named '" + camera_name + "'";
+    std::string which = camera_name.empty() ? "a <camera>" : "<camera> named " + quotedValue(camera_name);
     if (width != 0 || height != 0) which += " of size " + std::to_string(width) + "x" + std::to_string(height);
     return makeError(path_ + ": not a ViSP camera XML with " + which + " holding a <model> (type, px, py, u0, v0)");
   }

@@ -311,6 +311,14 @@ TEST(CameraFile, RefusesADuplicatedKeyInOpenCvYaml) {
   EXPECT_EQ(camera.error().message, path + ":4: field 'image_width' is given twice (first on line 3)");
 }
 
+TEST(CameraFile, QuotesAnUnknownCameraNameOnOneLine) {  // FINDINGS L6
+  const std::string path = writeTempFile("two_names.xml", kTwoCamerasXml);
+  const auto camera = readCameraFile(path, std::string("dow\n") + '\0' + "n");
+  ASSERT_FALSE(camera);
+  EXPECT_EQ(camera.error().message.find('\n'), std::string::npos) << camera.error().message;
+  EXPECT_NE(camera.error().message.find("named 'dow\\n\\x00n'"), std::string::npos) << camera.error().message;
+}
+
 TEST(CameraFile, RefusesADeviceOrFolderNamingIt) {
   const auto device = readCameraFile("/dev/zero");
   ASSERT_FALSE(device);
