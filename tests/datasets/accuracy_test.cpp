@@ -77,7 +77,7 @@ const EvaluationResult& oblique() {
   return e.result();
 }
 const EvaluationResult& obliqueHd() {
-  static const PresetEvaluation e(Preset::Oblique, 2029, 12, {"robust", "opencv"}, false, 1920, 1080);
+  static const PresetEvaluation e(Preset::Oblique, 2029, 8, {"robust", "opencv"}, false, 1920, 1080);
   return e.result();
 }
 // The harder strokes (issue 12), with the altitude known and unknown.
