@@ -11,6 +11,27 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(AIRGROUND_BUILD_TESTS "Build the test suite" ON)
+# Issue 16's tools against bad input (README, Tests): a sanitizer build runs the suite with
+# every report fatal; the fuzz build (clang only) adds the libFuzzer targets of tests/fuzz.
+set(AIRGROUND_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (empty: none)")
+option(AIRGROUND_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; implies address,undefined)" OFF)
+# Tests of bad inputs whose fixes are on other branches of issue 16: registered but disabled
+# until the fixes are merged, so that every commit's suite passes.
+option(AIRGROUND_PENDING_FIXES "Enable the bad-input tests that need issue 16's parser fixes" OFF)
+
+if(AIRGROUND_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "AIRGROUND_FUZZ needs clang (libFuzzer): -DCMAKE_CXX_COMPILER=clang++")
+  endif()
+  # The libraries get coverage instrumentation; only the fuzz targets link libFuzzer's main.
+  set(AIRGROUND_SANITIZE "address,undefined")
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(AIRGROUND_SANITIZE)
+  # Any report fails the run (no recovery), with stacks that keep their frames.
+  add_compile_options(-fsanitize=${AIRGROUND_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${AIRGROUND_SANITIZE})
+endif()
 
 find_package(VISP 3.5 REQUIRED COMPONENTS visp_core visp_vision visp_detection visp_io visp_sensor visp_ar visp_robot)
 find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio highgui aruco)
@@ -42,7 +63,7 @@ add_subdirectory(live)
 add_subdirectory(calib)
 add_subdirectory(mission)
 
-if(AIRGROUND_BUILD_TESTS)
+if(AIRGROUND_BUILD_TESTS OR AIRGROUND_FUZZ)
   enable_testing()
   find_package(GTest REQUIRED)
   include(GoogleTest)

@@ -10,6 +10,8 @@ packages=(
   libeigen3-dev libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
+  python3                    # tests/probe/bad_input_probe.py (standard library only)
+  clang libclang-rt-14-dev   # the libFuzzer targets (scripts/fuzz.sh)
 )
 
 missing=()

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Builds everything with AddressSanitizer and UndefinedBehaviorSanitizer (gcc, -O1, into
+# build-asan/) and runs the test suite under them; any sanitizer report fails its test. The
+# tests labelled `long` (the accuracy suites and the full missions, which take most of the
+# normal run's time and exercise no code the rest does not) are left out to keep CI within
+# its budget: run them too with `bash scripts/sanitize.sh --all`.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=Release "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -g1" \
+  -DAIRGROUND_SANITIZE=address,undefined >/dev/null
+cmake --build build-asan
+# halt_on_error with -fno-sanitize-recover: the first report ends the test as a failure.
+# detect_leaks=0: ViSP, OpenCV and GLib keep static caches that LeakSanitizer reports.
+export ASAN_OPTIONS=halt_on_error=1:abort_on_error=1:detect_leaks=0:strict_string_checks=1
+export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+exclude=(-LE long)
+[[ ${1:-} == --all ]] && exclude=()
+ctest --test-dir build-asan --output-on-failure -j2 "${exclude[@]}"

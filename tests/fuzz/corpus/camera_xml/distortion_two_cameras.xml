@@ -1,0 +1,29 @@
+<?xml version="1.0"?>
+<root>
+  <camera>
+    <name>down</name>
+    <image_width>640</image_width>
+    <image_height>480</image_height>
+    <model>
+      <type>perspectiveProjWithDistortion</type>
+      <px>600.5</px>
+      <py>601.25</py>
+      <u0>319.5</u0>
+      <v0>239.5</v0>
+      <kud>-0.12</kud>
+      <kdu>0.125</kdu>
+    </model>
+  </camera>
+  <camera>
+    <name>front</name>
+    <image_width>320</image_width>
+    <image_height>240</image_height>
+    <model>
+      <type>perspectiveProjWithoutDistortion</type>
+      <px>256</px>
+      <py>256</py>
+      <u0>159.5</u0>
+      <v0>119.5</v0>
+    </model>
+  </camera>
+</root>

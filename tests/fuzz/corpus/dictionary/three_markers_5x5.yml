@@ -1,0 +1,7 @@
+%YAML:1.0
+nmarkers: 3
+markersize: 5
+maxCorrectionBits: 2
+marker_0: "1011010001011100101101000"
+marker_1: "0100101110100011010010111"
+marker_2: "1110001110001110001110001"

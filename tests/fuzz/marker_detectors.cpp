@@ -1,0 +1,31 @@
+#include "marker_detectors.h"
+
+#include <cstdio>
+#include <cstdlib>
+
+#include "airground/perception/camera_model.h"
+#include "airground/perception/marker_detector_factory.h"
+
+namespace airground::fuzz {
+
+MarkerDetectors::MarkerDetectors() {
+  for (const char* name : perception::kDetectorNames) {
+    auto detector = perception::makeMarkerDetector(perception::DetectorChoice{name, "", std::nullopt});
+    if (!detector) {
+      std::fprintf(stderr, "fuzz: detector %s: %s\n", name, detector.error().message.c_str());
+      std::abort();
+    }
+    detectors_.push_back(std::move(*detector));
+  }
+}
+
+void MarkerDetectors::detectAll(const vpImage<unsigned char>& image) {
+  const double w = image.getWidth(), h = image.getHeight();
+  const auto camera = perception::pinholeCamera(w, w, (w - 1) / 2, (h - 1) / 2, image.getWidth(), image.getHeight());
+  for (auto& detector : detectors_) {
+    detector->setPoseEstimation(camera, 0.1);
+    detector->detect(image);
+  }
+}
+
+}  // namespace airground::fuzz
