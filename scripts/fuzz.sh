@@ -5,6 +5,8 @@
 # A crash, timeout or OOM stops the target and leaves the input as build-fuzz/fuzz-artifacts/
 # TARGET/crash-*; put it in tests/fuzz/regressions/TARGET/ to keep it found.
 #   usage: scripts/fuzz.sh [TARGET|all] [SECONDS]      (scripts/fuzz.sh list: the targets)
+# FUZZ_FLAGS adds libFuzzer flags, e.g. FUZZ_FLAGS="-fork=1 -ignore_crashes=1" to go on after
+# a finding (each is still saved) and count crashes, timeouts and OOMs at the end.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 target=${1:-all}
@@ -37,6 +39,6 @@ for t in $targets; do
   [[ $t == detector_* ]] && max_len=262144
   echo "fuzz.sh: $t for ${seconds} s" >&2
   build-fuzz/fuzz/fuzz_$t "$corpus" tests/fuzz/regressions/$t -max_total_time="$seconds" -timeout=10 \
-    -rss_limit_mb=2048 -max_len=$max_len -print_final_stats=1 -artifact_prefix="$artifacts/" || status=1
+    -rss_limit_mb=2048 -max_len=$max_len -print_final_stats=1 -artifact_prefix="$artifacts/" ${FUZZ_FLAGS:-} || status=1
 done
 exit $status

@@ -23,7 +23,17 @@ std::string writeInputFile(const std::string& name, const std::uint8_t* data, st
 void expectOneLineError(const Error& error, const char* what) {
   const std::string& m = error.message;
   if (!m.empty() && m.find('\n') == std::string::npos && m.find('\r') == std::string::npos) return;
-  std::fprintf(stderr, "fuzz: %s: the error is not one non-empty line: [%s]\n", what, m.c_str());
+  std::string shown;  // control characters escaped, so the report shows where the line breaks
+  for (const char c : m) {
+    if (static_cast<unsigned char>(c) < 0x20) {
+      char escaped[8];
+      std::snprintf(escaped, sizeof escaped, "\\x%02x", static_cast<unsigned char>(c));
+      shown += escaped;
+    } else {
+      shown += c;
+    }
+  }
+  std::fprintf(stderr, "fuzz: %s: the error is not one non-empty line: [%s]\n", what, shown.c_str());
   std::abort();
 }
 

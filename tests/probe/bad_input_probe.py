@@ -57,6 +57,8 @@ def value_numbers(data, kind, skip_line=None):
         body = line
         if kind in ("yaml", "csv"):
             body = line.split(b"#", 1)[0]
+            if body.startswith(b"%"):  # a directive such as OpenCV's %YAML:1.0
+                body = b""
         if skip_line is not None and skip_line(line):
             body = b""
         if kind == "xml":
@@ -176,7 +178,9 @@ def mutate_png(data, rng, case):
 
 FORMAT_NAMES = ["world", "camera_xml", "camera_yaml", "dictionary", "pose_pairs", "extrinsics", "body_poses",
                 "dataset_yaml", "ground_truth", "image"]
-SPECIALS = ["fifo", "devzero", "folder", "missing"]
+# what is there instead of the file
+SPECIALS = {"fifo": "a fifo no one writes", "devzero": "a link to /dev/zero", "folder": "a folder",
+            "missing": "no such file"}
 
 # --------------------------------------------------------------------------- formats
 
@@ -283,7 +287,8 @@ class Probe:
     def mutation(self, fmt, rng, i):
         case = fmt.cases[i % len(fmt.cases)]
         if case == "special":
-            return Mutation(SPECIALS[(i // len(fmt.cases)) % len(SPECIALS)], "special file", invalid=True)
+            special = list(SPECIALS)[(i // len(fmt.cases)) % len(SPECIALS)]
+            return Mutation(special, SPECIALS[special], special=special, invalid=True)
         data = open(fmt.valid, "rb").read()
         if fmt.kind == "png":
             return mutate_png(data, rng, case)
@@ -322,13 +327,13 @@ class Probe:
         failures = []
         for i in range(self.args.count):
             m = self.mutation(fmt, rng, i)
-            if m.case in SPECIALS:
-                m.special, m.what = m.case, {"fifo": "a fifo no one writes", "devzero": "a link to /dev/zero",
-                                             "folder": "a folder", "missing": "no such file"}[m.case]
             given, out, target = self.materialise(fmt, m, i)
             variant = fmt.variants[(i // len(fmt.cases)) % len(fmt.variants)]
             cls, code, err = run(fmt.command(given, out) + variant, self.args.timeout, os.path.dirname(out))
-            lines = err.decode(errors="replace").splitlines()
+            # a line ends at \n or \r only (str.splitlines would also split at \x1c-\x1e, \x85, ...)
+            lines = re.split(r"\r\n|\n|\r", err.decode(errors="replace")) if err else []
+            if lines and lines[-1] == "":
+                lines.pop()
             if cls == "hang":
                 verdict = "FAIL hang: %s" % code
             elif cls == "signal":
