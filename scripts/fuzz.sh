@@ -11,20 +11,20 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 target=${1:-all}
 seconds=${2:-60}
+# One seed folder per target (tests/fuzz/CMakeLists.txt lists the same names).
+targets=$(ls tests/fuzz/corpus)
+if [[ $target == list ]]; then echo "$targets"; exit 0; fi
+if [[ $target != all ]]; then
+  if [[ ! -d tests/fuzz/corpus/$target ]]; then
+    echo "fuzz.sh: unknown target '$target' (scripts/fuzz.sh list)" >&2
+    exit 2
+  fi
+  targets=$target
+fi
 bash scripts/install-deps.sh
 cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ \
   "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -gline-tables-only" -DAIRGROUND_FUZZ=ON >/dev/null
-targets=$(sed -n '/^set(AIRGROUND_FUZZ_TARGETS/,/)/p' tests/fuzz/CMakeLists.txt | tr -d '()' |
-          sed 's/set AIRGROUND_FUZZ_TARGETS//' | xargs)
-if [[ $target == list ]]; then echo "$targets" | tr ' ' '\n'; exit 0; fi
-[[ $target == all ]] || targets=$target
-for t in $targets; do
-  if [[ ! -d tests/fuzz/corpus/$t ]]; then
-    echo "fuzz.sh: unknown target '$t' (scripts/fuzz.sh list)" >&2
-    exit 2
-  fi
-  cmake --build build-fuzz --target "fuzz_$t"
-done
+cmake --build build-fuzz --target $(printf 'fuzz_%s ' $targets)
 # A report of either sanitizer ends the run with the input saved; leaks in ViSP's and
 # OpenCV's static caches are not ours.
 export ASAN_OPTIONS=${ASAN_OPTIONS:-halt_on_error=1:detect_leaks=0:abort_on_error=1}
@@ -38,7 +38,7 @@ for t in $targets; do
   max_len=65536
   [[ $t == detector_* ]] && max_len=262144
   echo "fuzz.sh: $t for ${seconds} s" >&2
-  build-fuzz/fuzz/fuzz_$t "$corpus" tests/fuzz/regressions/$t -max_total_time="$seconds" -timeout=10 \
+  build-fuzz/fuzz/fuzz_$t "$corpus" -max_total_time="$seconds" -timeout=10 \
     -rss_limit_mb=2048 -max_len=$max_len -print_final_stats=1 -artifact_prefix="$artifacts/" ${FUZZ_FLAGS:-} || status=1
 done
 exit $status
