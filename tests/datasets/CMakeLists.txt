@@ -16,4 +16,4 @@ add_executable(test_datasets_accuracy accuracy_test.cpp)
 target_link_libraries(test_datasets_accuracy PRIVATE airground_datasets GTest::gtest_main airground_warnings)
 # One process for the whole suite, so that each dataset is rendered and evaluated once.
 add_test(NAME datasets_accuracy COMMAND test_datasets_accuracy)
-set_tests_properties(datasets_accuracy PROPERTIES LABELS accuracy TIMEOUT 900)
+set_tests_properties(datasets_accuracy PROPERTIES LABELS "accuracy;long" TIMEOUT 900)

@@ -13,8 +13,12 @@ foreach(f IN LISTS probe_formats)
                    --airground $<TARGET_FILE:airground> --corpus ${CMAKE_SOURCE_DIR}/tests/fuzz/corpus
                    --format ${f} --count 52 --seed 16 --timeout 10)
   set_tests_properties(Probe.${f} PROPERTIES LABELS probe TIMEOUT 1200)
+  if(f STREQUAL world)
+    # 52 missions of about 3 s: under the sanitizers they come near the 10 s timeout.
+    set_tests_properties(Probe.${f} PROPERTIES LABELS "probe;long")
+  endif()
   if(f IN_LIST probe_pending)
-    set_tests_properties(Probe.${f} PROPERTIES LABELS "probe;pending")
+    set_property(TEST Probe.${f} APPEND PROPERTY LABELS pending)
     if(NOT AIRGROUND_PENDING_FIXES)
       set_tests_properties(Probe.${f} PROPERTIES DISABLED ON)
     endif()
