@@ -353,7 +353,8 @@ class Probe:
                                                        m.case, m.what[:80], " ".join([""] + variant), verdict[5:], tail),
                   flush=True)
             if verdict.startswith("FAIL"):
-                failures.append((fmt.name, m.case, verdict[5:].split(":")[0].split(" with ")[0]))
+                why = verdict[5:].split(":")[0]
+                failures.append((fmt.name, m.case, "not one line" if " lines on stderr" in why else why))
                 if self.args.keep and m.data is not None:
                     os.makedirs(self.args.keep, exist_ok=True)
                     keep = os.path.join(self.args.keep, "%s_%03d_%s%s" % (fmt.name, i, m.case, os.path.splitext(target)[1]))
