@@ -10,7 +10,9 @@ packages=(
   libeigen3-dev libcli11-dev libyaml-cpp-dev nlohmann-json3-dev libpugixml-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
-  opencv-doc
+  opencv-doc                 # real test photos (tests/perception/real_photos_test.cpp)
+  python3                    # tests/probe/bad_input_probe.py (standard library only)
+  clang libclang-rt-14-dev   # the libFuzzer targets (scripts/fuzz.sh)
 )
 
 missing=()
