@@ -20,6 +20,13 @@ find_package(yaml-cpp 0.7 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(benchmark 1.6 REQUIRED)
 find_package(Threads REQUIRED)
+# Image headers are read before decoding (perception/image_file.h): stb_image, libtiff;
+# PNGs and JPEGs are decoded with libpng and libjpeg to keep their messages off stderr.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(TIFF REQUIRED)
+find_package(JPEG REQUIRED)
+find_package(PNG REQUIRED)
 
 # Warnings for our own targets only (third-party headers are system includes).
 add_library(airground_warnings INTERFACE)

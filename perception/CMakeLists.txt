@@ -18,7 +18,7 @@ add_library(airground_perception
 target_include_directories(airground_perception PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(airground_perception
   PUBLIC airground_core airground_visp airground_opencv Eigen3::Eigen
-  PRIVATE airground_warnings)
+  PRIVATE airground_warnings PkgConfig::STB TIFF::TIFF JPEG::JPEG PNG::PNG)
 
 # The `airground detect` and `airground bench detect` subcommands.
 add_library(airground_perception_cli

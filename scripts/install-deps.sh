@@ -10,6 +10,8 @@ packages=(
   libeigen3-dev libcli11-dev libyaml-cpp-dev nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
+  libstb-dev libtiff-dev libjpeg-dev libpng-dev
+  opencv-doc
 )
 
 missing=()

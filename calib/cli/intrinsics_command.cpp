@@ -1,6 +1,7 @@
 // `airground calib intrinsics`: detect the pattern in every image, calibrate with ViSP's
 // and/or OpenCV's model, report per view and globally, write the camera files.
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,9 @@
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <visp3/core/vpImageConvert.h>
+
+#include "airground/perception/image_file.h"
 
 #include "calib_cli.h"
 
@@ -140,19 +144,17 @@ int runIntrinsics(const IntrinsicsOptions& o) {
 
   std::vector<DetectedImage> detected;
   std::vector<CalibrationView> views;
-  cv::Size size;
+  std::vector<std::pair<cv::Size, size_t>> view_sizes;  // per view: its image's size and its row in detected
   for (size_t i = 0; i < o.images.size(); ++i) {
     const std::string& path = o.images[i];
     showProgress(i, o.images.size(), "detecting " + path);
     DetectedImage d{path, false, "", 0};
-    const cv::Mat grey = cv::imread(path, cv::IMREAD_GRAYSCALE);
-    if (grey.empty()) {
-      d.reason = "cannot decode the image";
-    } else if (!size.empty() && grey.size() != size) {
-      d.reason = "image is " + std::to_string(grey.cols) + "x" + std::to_string(grey.rows) + ", the first was " +
-                 std::to_string(size.width) + "x" + std::to_string(size.height);
+    const Result<vpImage<unsigned char>> image = perception::readGreyImage(path);
+    if (!image) {
+      d.reason = image.error().message;
     } else {
-      size = grey.size();
+      cv::Mat grey;
+      vpImageConvert::convert(*image, grey);
       PatternObservation observation = detectPattern(grey, *spec);
       d.found = observation.found;
       d.reason = observation.reason;
@@ -168,10 +170,39 @@ int runIntrinsics(const IntrinsicsOptions& o) {
         }
         if (!written) std::cerr << "calib intrinsics: --annotate: " << annotated << ": cannot write\n";
       }
-      if (observation.found) views.push_back({path, std::move(observation)});
+      if (observation.found) {
+        views.push_back({path, std::move(observation)});
+        view_sizes.emplace_back(grey.size(), detected.size());
+      }
     }
     detected.push_back(d);
   }
+  // The image size is that of most views where the pattern was found (the first on a tie), so
+  // that an odd image (another size, no pattern) does not decide it; views of another size
+  // are left out with their reason.
+  cv::Size size;
+  size_t most = 0;
+  for (const auto& [candidate, row] : view_sizes) {
+    const size_t n = static_cast<size_t>(std::count_if(view_sizes.begin(), view_sizes.end(),
+                                                       [&](const auto& v) { return v.first == candidate; }));
+    if (n > most) {
+      most = n;
+      size = candidate;
+    }
+  }
+  std::vector<CalibrationView> same_size;
+  for (size_t k = 0; k < views.size(); ++k) {
+    const auto& [view_size, row] = view_sizes[k];
+    if (view_size == size) {
+      same_size.push_back(std::move(views[k]));
+      continue;
+    }
+    detected[row].found = false;
+    detected[row].reason = "image is " + std::to_string(view_size.width) + "x" + std::to_string(view_size.height) +
+                           ", the other views with the pattern are " + std::to_string(size.width) + "x" +
+                           std::to_string(size.height);
+  }
+  views = std::move(same_size);
   showProgress(o.images.size(), o.images.size(), "");
 
   std::cout << "view  found  points  reason\n";

@@ -8,6 +8,7 @@
 #include <functional>
 #include <sstream>
 
+#include "airground/core/input_file.h"
 #include "airground/core/run_program.h"
 
 namespace airground::datasets {
@@ -280,8 +281,14 @@ Status writeEvaluationReport(const std::string& dir, const EvaluationResult& res
   fs::create_directories(dir, ec);
   if (ec) return makeError(dir + ": cannot create (" + ec.message() + ")");
   auto file = [&](const std::string& name) { return (fs::path(dir) / name).string(); };
+  // Each file is written whole or not at all (a temporary name, then a rename).
+  std::string write_error;
+  auto put = [&](const std::string& name, const std::ostringstream& content) {
+    const Status written = writeFileAtomically(file(name), content.str());
+    if (!written && write_error.empty()) write_error = written.error().message;
+  };
   {
-    std::ofstream f(file("summary.csv"));
+    std::ostringstream f;
     f << "detector,section,group,markers,detected,recall,wrong_ids,corner_rms_px_mean,corner_rms_px_median,"
          "corner_rms_px_p95,corner_offset_px_mean,corner_offset_px_median,translation_error_mm_mean,translation_error_mm_median,translation_error_mm_p95,"
          "translation_error_pct_median,rotation_error_deg_mean,rotation_error_deg_median,rotation_error_deg_p95\n";
@@ -299,10 +306,10 @@ Status writeEvaluationReport(const std::string& dir, const EvaluationResult& res
       row(d, "overall", "partial", o.partial);
       for (const Group& g : groups(result, params)) row(d, g.section, g.key, summarize(select(result, d, g.keep)));
     }
-    if (!f) return makeError(file("summary.csv") + ": cannot write");
+    put("summary.csv", f);
   }
   {
-    std::ofstream f(file("markers.csv"));
+    std::ostringstream f;
     f << "detector,frame,id,distance_m,side_px,perturbations,fully_visible,detected,wrong_id,corner_rms_px,"
          "corner_offset_px,translation_error_m,translation_error_pct,rotation_error_deg\n";
     for (const MarkerRecord& r : result.markers) {
@@ -312,9 +319,10 @@ Status writeEvaluationReport(const std::string& dir, const EvaluationResult& res
         << r.fully_visible << "," << r.detected << "," << r.wrong_id << "," << r.corner_rms_px << ","
         << r.corner_offset_px << "," << r.translation_error_m << "," << r.translation_error_pct << "," << r.rotation_error_deg << "\n";
     }
+    put("markers.csv", f);
   }
   {
-    std::ofstream f(file("frames.csv"));
+    std::ostringstream f;
     f << "detector,frame,detect_ms,detections,has_truth,ids\n";
     for (const FrameRecord& r : result.frames) {
       std::string ids;
@@ -322,9 +330,15 @@ Status writeEvaluationReport(const std::string& dir, const EvaluationResult& res
       f << r.detector << "," << r.frame << "," << r.detect_ms << "," << r.detections << "," << r.has_truth << ","
         << ids << "\n";
     }
+    put("frames.csv", f);
   }
-  std::ofstream(file("report.md")) << evaluationMarkdown(result, params);
-  std::ofstream(file("report.json")) << evaluationJson(result, params).dump(2) << "\n";
+  {
+    std::ostringstream md, js;
+    md << evaluationMarkdown(result, params);
+    js << evaluationJson(result, params).dump(2) << "\n";
+    put("report.md", md);
+    put("report.json", js);
+  }
 
   // Plot data: recall per distance band, and sorted errors (empirical CDFs) per detector.
   // Plotted: detectors that ran on frames with ground truth (a recording has none).
@@ -332,7 +346,7 @@ Status writeEvaluationReport(const std::string& dir, const EvaluationResult& res
   for (const std::string& d : result.detectors)
     if (ran(result, d) && !select(result, d).empty()) ran_detectors.push_back(d);
   {
-    std::ofstream f(file("recall_vs_distance.dat"));
+    std::ostringstream f;
     f << "# distance_m";
     for (const std::string& d : ran_detectors) f << " " << d;
     f << "\n";
@@ -344,7 +358,10 @@ Status writeEvaluationReport(const std::string& dir, const EvaluationResult& res
                    })).recall * 100.0;
       f << "\n";
     }
+    put("recall_vs_distance.dat", f);
   }
+  // A detector that found nothing has no error to plot (gnuplot refuses an empty data file).
+  std::vector<std::string> corner_detectors, pose_detectors;
   for (const std::string& d : ran_detectors) {
     std::vector<double> c, t;
     for (const MarkerRecord* r : select(result, d)) {
@@ -353,12 +370,16 @@ Status writeEvaluationReport(const std::string& dir, const EvaluationResult& res
     }
     std::sort(c.begin(), c.end());
     std::sort(t.begin(), t.end());
-    std::ofstream fc(file("corner_error_" + d + ".dat")), ft(file("pose_error_" + d + ".dat"));
+    std::ostringstream fc, ft;
     for (std::size_t k = 0; k < c.size(); ++k) fc << c[k] << " " << 100.0 * (k + 1) / c.size() << "\n";
     for (std::size_t k = 0; k < t.size(); ++k) ft << t[k] << " " << 100.0 * (k + 1) / t.size() << "\n";
+    put("corner_error_" + d + ".dat", fc);
+    put("pose_error_" + d + ".dat", ft);
+    if (!c.empty()) corner_detectors.push_back(d);
+    if (!t.empty()) pose_detectors.push_back(d);
   }
   {
-    std::ofstream g(file("plots.gp"));
+    std::ostringstream g;
     g << "# gnuplot script written by airground dataset eval; run: gnuplot plots.gp\n";
     for (const char* term : {"pngcairo size 800,500", "svg size 800,500"}) {
       const std::string ext = std::string(term).rfind("png", 0) == 0 ? "png" : "svg";
@@ -373,25 +394,31 @@ Status writeEvaluationReport(const std::string& dir, const EvaluationResult& res
       g << "\nset yrange [0:100]\nset key bottom right\n";
       g << "set output 'corner_error." << ext << "'\nset title 'Corner RMS error (cumulative)'\n"
         << "set xlabel 'corner RMS error (px)'\nset ylabel 'detected markers (%)'\nset logscale x\nplot ";
-      for (std::size_t k = 0; k < ran_detectors.size(); ++k)
-        g << (k ? ", " : "") << "'corner_error_" << ran_detectors[k] << ".dat' using 1:2 with lines title '"
-          << ran_detectors[k] << "'";
-      if (ran_detectors.empty()) g << "1 notitle";
+      for (std::size_t k = 0; k < corner_detectors.size(); ++k)
+        g << (k ? ", " : "") << "'corner_error_" << corner_detectors[k] << ".dat' using 1:2 with lines title '"
+          << corner_detectors[k] << "'";
+      if (corner_detectors.empty()) g << "[0.1:10] 1/0 title 'nothing detected'";
       g << "\nset output 'pose_error." << ext << "'\nset title 'Pose translation error (cumulative)'\n"
         << "set xlabel 'translation error (% of distance)'\nplot ";
-      for (std::size_t k = 0; k < ran_detectors.size(); ++k)
-        g << (k ? ", " : "") << "'pose_error_" << ran_detectors[k] << ".dat' using 1:2 with lines title '"
-          << ran_detectors[k] << "'";
-      if (ran_detectors.empty()) g << "1 notitle";
+      for (std::size_t k = 0; k < pose_detectors.size(); ++k)
+        g << (k ? ", " : "") << "'pose_error_" << pose_detectors[k] << ".dat' using 1:2 with lines title '"
+          << pose_detectors[k] << "'";
+      if (pose_detectors.empty()) g << "[0.1:10] 1/0 title 'no pose estimated'";
       g << "\nunset logscale x\n";
     }
+    put("plots.gp", g);
   }
+  if (!write_error.empty()) return makeError(write_error);
   // Empty data files make gnuplot warn; its messages go to plots.log, its exit status judges.
   const auto plotted = runProgram({"gnuplot", {"plots.gp"}, dir, file("plots.log")});
-  if (!plotted || *plotted != 0)
+  if (!plotted || *plotted != 0) {
+    // gnuplot opens each output before it plots: what it left would look like a plot.
+    for (const char* plot : {"recall_vs_distance", "corner_error", "pose_error"})
+      for (const char* ext : {".png", ".svg"}) fs::remove(file(std::string(plot) + ext), ec);
     return makeError(file("plots.gp") + ": gnuplot failed (" +
                      (plotted ? "see plots.log" : plotted.error().message + "; is gnuplot installed?") +
                      "); CSV and Markdown are written");
+  }
   return okStatus();
 }
 

@@ -8,6 +8,7 @@
 #include "airground/datasets/scene_renderer.h"
 #include "airground/datasets/synthetic_frames.h"
 #include "airground/perception/camera_file.h"
+#include "airground/perception/image_file.h"
 #include "progress_bar.h"
 
 namespace airground::datasets {
@@ -29,6 +30,9 @@ Result<DatasetCamera> readCamera(const std::string& path) {
   c.width = model->width;
   c.height = model->height;
   if (c.width == 0 || c.height == 0) return makeError(path + ": the camera has no image size");
+  // Every frame is rendered at this size (and supersampled): refused before any allocation.
+  if (const Status size = perception::checkImageSize(path + ": field image_width x image_height", c.width, c.height); !size)
+    return size.error();
   if (model->opencv_distortion) {
     const auto& k = *model->opencv_distortion;
     if (k[1] != 0.0 || k[2] != 0.0 || k[3] != 0.0 || k[4] != 0.0)
@@ -84,7 +88,7 @@ int runGenerate(const GenerateOptions& o) {
     auto added = writer->add(r.image, r.truth);
     if (!added) {
       bar.finish();
-      writer->finish();
+      writer->abandon();
       return fail(added.error().message);
     }
     bar.update(k + 1);

@@ -6,6 +6,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <map>
+#include <sstream>
+
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -13,6 +16,7 @@
 #include <visp3/core/vpXmlParserCamera.h>
 #include <yaml-cpp/yaml.h>
 
+#include "airground/core/input_file.h"
 #include "airground/perception/apriltag_detector.h"
 #include "airground/perception/marker_dictionary.h"
 #include "airground/datasets/dataset_loader.h"
@@ -83,43 +87,45 @@ Status writeDatasetYaml(const std::string& path, const DatasetInfo& info, std::s
   out << YAML::Key << "images" << YAML::Value << kImagesFolder;
   out << YAML::Key << "ground_truth" << YAML::Value << (info.has_ground_truth ? kGroundTruthFile : "none");
   out << YAML::EndMap;
-  std::ofstream f(path);
-  f << "# airground dataset (docs/datasets.md)\n" << out.c_str() << "\n";
-  if (!f) return makeError(path + ": cannot write");
-  return okStatus();
+  return writeFileAtomically(path, "# airground dataset (docs/datasets.md)\n" + std::string(out.c_str()) + "\n");
 }
 
-DatasetWriter::DatasetWriter(std::string dir, DatasetInfo info)
-    : dir_(std::move(dir)), info_(std::move(info)) {}
+DatasetWriter::DatasetWriter(std::string dir, std::string staging, DatasetInfo info)
+    : dir_(std::move(dir)), staging_(std::move(staging)), info_(std::move(info)) {}
 
 Result<DatasetWriter> DatasetWriter::create(const std::string& dir, const DatasetInfo& info) {
   std::error_code ec;
-  if (fs::exists(fs::path(dir) / kDatasetYaml))
+  if (fs::exists(fs::path(dir) / kDatasetYaml, ec))
     return makeError(dir + ": holds a dataset already (remove it or choose another --out)");
-  fs::create_directories(fs::path(dir) / kImagesFolder, ec);
+  if (fs::exists(dir, ec) && !(fs::is_directory(dir, ec) && fs::is_empty(dir, ec)))
+    return makeError(dir + ": exists and is not an empty folder (choose another --out)");
+  // Written in a hidden folder beside dir, renamed to dir by finish(): a run killed or
+  // failed halfway leaves no folder that looks like a dataset.
+  const fs::path target = fs::path(dir).lexically_normal();
+  const fs::path name = target.has_filename() ? target.filename() : target.parent_path().filename();
+  const fs::path parent = target.has_filename() ? target.parent_path() : target.parent_path().parent_path();
+  const fs::path staging = (parent.empty() ? fs::path(".") : parent) /
+                           ("." + name.string() + ".partial-" + std::to_string(::getpid()));
+  fs::remove_all(staging, ec);
+  fs::create_directories(staging / kImagesFolder, ec);
   if (ec) return makeError(dir + ": cannot create (" + ec.message() + ")");
-  DatasetWriter w(dir, info);
+  DatasetWriter w(dir, staging.string(), info);
   if (!perception::predefinedDictionary(info.dictionary).ok() && fs::is_regular_file(info.dictionary, ec)) {
-    const fs::path copy = fs::path(dir) / fs::path(info.dictionary).filename();
-    if (!fs::equivalent(info.dictionary, copy, ec)) {
-      fs::copy_file(info.dictionary, copy, fs::copy_options::overwrite_existing, ec);
-      if (ec) return makeError(copy.string() + ": cannot copy the dictionary (" + ec.message() + ")");
-    }
+    const fs::path copy = staging / fs::path(info.dictionary).filename();
+    fs::copy_file(info.dictionary, copy, fs::copy_options::overwrite_existing, ec);
+    if (ec) return makeError(copy.string() + ": cannot copy the dictionary (" + ec.message() + ")");
     w.dictionary_given_ = info.dictionary;
     w.info_.dictionary = copy.filename().string();
   }
   const DatasetInfo& recorded = w.info_;
-  auto yaml = writeDatasetYaml((fs::path(dir) / kDatasetYaml).string(), recorded, 0);
-  if (!yaml) return yaml.error();
   if (recorded.camera) {
     vpXmlParserCamera xml;
-    const std::string path = (fs::path(dir) / "camera.xml").string();
-    fs::remove(path, ec);  // vpXmlParserCamera will not save a camera name the file holds
+    const std::string path = (staging / "camera.xml").string();
     if (xml.save(recorded.camera->intrinsics, path, "camera", recorded.camera->width,
                  recorded.camera->height) != vpXmlParserCamera::SEQUENCE_OK)
       return makeError(path + ": cannot write");
   }
-  w.truth_ = std::make_unique<std::ofstream>(fs::path(dir) / kGroundTruthFile);
+  w.truth_ = std::make_unique<std::ofstream>(staging / kGroundTruthFile);
   if (!*w.truth_) return makeError(dir + "/" + kGroundTruthFile + ": cannot write");
   return w;
 }
@@ -128,7 +134,7 @@ Status DatasetWriter::add(const vpImage<unsigned char>& image, const FrameTruth&
   const std::string name = imageName(frames_);
   cv::Mat m;
   vpImageConvert::convert(image, m);
-  const std::string path = (fs::path(dir_) / name).string();
+  const std::string path = (fs::path(staging_) / name).string();
   try {
     if (!cv::imwrite(path, m)) return makeError(path + ": cannot write");
   } catch (const cv::Exception& e) {
@@ -154,7 +160,19 @@ Status DatasetWriter::add(const vpImage<unsigned char>& image, const FrameTruth&
 
 Status DatasetWriter::finish() {
   truth_->close();
-  return writeDatasetYaml((fs::path(dir_) / kDatasetYaml).string(), info_, frames_);
+  if (!*truth_) return makeError(dir_ + "/" + kGroundTruthFile + ": cannot write");
+  const Status yaml = writeDatasetYaml((fs::path(staging_) / kDatasetYaml).string(), info_, frames_);
+  if (!yaml) return yaml;
+  std::error_code ec;
+  fs::rename(staging_, dir_, ec);  // replaces an empty folder
+  if (ec) return makeError(dir_ + ": cannot move the finished dataset into place (" + ec.message() + "); it is in " + staging_);
+  return okStatus();
+}
+
+void DatasetWriter::abandon() {
+  if (truth_) truth_->close();
+  std::error_code ec;
+  fs::remove_all(staging_, ec);
 }
 
 namespace {
@@ -201,6 +219,41 @@ Result<unsigned> yamlImageSize(const YAML::Node& map, const char* key, const std
     return makeError(at(file, n) + ": field '" + section + key + "': must be a positive number of pixels (got " +
                      std::to_string(v) + ")");
   return static_cast<unsigned>(v);
+}
+
+/// The frame count dataset.yaml records (DatasetWriter writes it last, with the count).
+Result<std::size_t> yamlFrameCount(const YAML::Node& y, const std::string& file) {
+  const YAML::Node n = y["frames"];
+  if (!n) return makeError(file + ": field 'frames' is missing");
+  long long v = -1;
+  try {
+    v = n.as<long long>();
+  } catch (const YAML::Exception&) {
+    return makeError(at(file, n) + ": field 'frames' is not an integer");
+  }
+  if (v < 0) return makeError(at(file, n) + ": field 'frames': must be 0 or more (got " + std::to_string(v) + ")");
+  return static_cast<std::size_t>(v);
+}
+
+Error incompleteDataset(const std::string& file, const YAML::Node& y, std::size_t recorded, std::size_t found,
+                        const std::string& what) {
+  return makeError(at(file, y["frames"]) + ": field 'frames' is " + std::to_string(recorded) + " but there are " +
+                   std::to_string(found) + " " + what + " (an incomplete or cut dataset)");
+}
+
+/// root/name when name is a relative path that stays inside root once '..' and links are
+/// resolved; a dataset's truth must not make eval read files elsewhere.
+Result<std::string> pathInside(const std::string& dir, const fs::path& root, const std::string& name) {
+  const fs::path p(name);
+  if (name.empty() || p.is_absolute()) return makeError("'" + name + "' is not a path inside the dataset folder");
+  for (const fs::path& part : p.lexically_normal())
+    if (part == "..") return makeError("'" + name + "' is not a path inside the dataset folder");
+  std::error_code ec;
+  const fs::path resolved = fs::weakly_canonical(root / p, ec);
+  if (ec) return makeError("'" + name + "': " + ec.message());
+  const auto [end, _] = std::mismatch(root.begin(), root.end(), resolved.begin(), resolved.end());
+  if (end != root.end()) return makeError("'" + name + "' leads outside the dataset folder (a link?)");
+  return (fs::path(dir) / p).string();
 }
 
 }  // namespace
@@ -294,20 +347,38 @@ Result<Dataset> readAirgroundDataset(const std::string& dir) {
       d.info.made_by.emplace_back(kv.first.as<std::string>(""), kv.second.as<std::string>(""));
   }
 
-  if (y["ground_truth"] && y["ground_truth"].as<std::string>("") == "none") {
+  const std::string images_field = y["images"] ? y["images"].as<std::string>("") : kImagesFolder;
+  if (images_field != kImagesFolder)
+    return makeError(at(file, y["images"]) + ": field 'images': must be '" + kImagesFolder + "' (got '" +
+                     images_field + "')");
+  const std::string truth_field = y["ground_truth"] ? y["ground_truth"].as<std::string>("") : kGroundTruthFile;
+  if (truth_field != kGroundTruthFile && truth_field != "none")
+    return makeError(at(file, y["ground_truth"]) + ": field 'ground_truth': must be '" + kGroundTruthFile +
+                     "' or 'none' (got '" + truth_field + "')");
+  auto frames_field = yamlFrameCount(y, file);
+  if (!frames_field) return frames_field.error();
+
+  if (truth_field == "none") {
     // A recording: its images, in name order, without ground truth.
     d.info.has_ground_truth = false;
     auto images = listImages((fs::path(dir) / kImagesFolder).string());
     if (!images) return images.error();
+    if (images->size() != *frames_field)
+      return incompleteDataset(file, y, *frames_field, images->size(), "images in " + std::string(kImagesFolder) + "/");
     for (std::string& image : *images) d.frames.push_back({std::move(image), std::nullopt});
     return d;
   }
   const std::string truth_file = (fs::path(dir) / kGroundTruthFile).string();
-  std::ifstream in(truth_file);
-  if (!in) return makeError(truth_file + ": missing or unreadable");
+  auto content = readInputFile(truth_file);  // a folder, a fifo or /dev/zero is refused by name
+  if (!content) return content.error();
+  std::error_code ec;
+  const fs::path root = fs::weakly_canonical(fs::absolute(dir), ec);
+  std::size_t lines = 0;
+  std::istringstream in(*content);
   std::string line;
   for (std::size_t n = 1; std::getline(in, line); ++n) {
     if (line.empty()) continue;
+    ++lines;
     const std::string where = truth_file + ":" + std::to_string(n);
     nlohmann::json j = nlohmann::json::parse(line, nullptr, false);
     if (j.is_discarded()) {
@@ -318,6 +389,8 @@ Result<Dataset> readAirgroundDataset(const std::string& dir) {
       d.skipped.push_back({where + ": field 'image' is missing or not a string"});
       continue;
     }
+    auto image = pathInside(dir, root, j["image"].get<std::string>());
+    if (!image) return makeError(where + ": field 'image': " + image.error().message);
     auto truth = frameTruthFromJson(j);
     if (!truth) {
       d.skipped.push_back({where + ": " + truth.error().message});
@@ -334,13 +407,14 @@ Result<Dataset> readAirgroundDataset(const std::string& dir) {
       }
     }
     if (bad_dictionary) continue;
-    const std::string image = (fs::path(dir) / j["image"].get<std::string>()).string();
-    if (!fs::exists(image)) {
-      d.skipped.push_back({image + ": missing (" + where + ")"});
+    if (!fs::exists(*image, ec)) {
+      d.skipped.push_back({*image + ": missing (" + where + ")"});
       continue;
     }
-    d.frames.push_back({image, std::move(*truth)});
+    d.frames.push_back({*image, std::move(*truth)});
   }
+  if (lines != *frames_field)
+    return incompleteDataset(file, y, *frames_field, lines, "lines in " + truth_file);
   return d;
 }
 

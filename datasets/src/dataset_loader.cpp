@@ -143,6 +143,11 @@ Result<Dataset> loadDataset(const std::string& dir) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) return makeError(dir + ": not a folder");
   if (fs::exists(fs::path(dir) / kDatasetYaml)) return readAirgroundDataset(dir);
+  // dataset generate and live --record write dataset.yaml last: without it, they did not finish.
+  for (const char* partial : {kGroundTruthFile, "detections.jsonl"})
+    if (fs::exists(fs::path(dir) / partial, ec))
+      return makeError((fs::path(dir) / kDatasetYaml).string() + ": missing beside " + partial +
+                       ": an incomplete dataset (its generate or record did not finish)");
   if (fs::exists(fs::path(dir) / "cMo_0.txt")) return readVispAprilTagBenchmark(dir);
   Result<Dataset> images = readImageFolder(dir);
   // A folder that is none of the three: name what each layout needs.

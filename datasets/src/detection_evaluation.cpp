@@ -193,6 +193,12 @@ Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const Evaluat
       fr.has_truth = frame.truth.has_value();
       fr.altitude_given = per_frame != nullptr;
       if (detector) {
+        if (const Status takes = detector->checkImage(I.getWidth(), I.getHeight()); !takes) {
+          result.skipped.push_back(frame.image + ": " + name + ": " + takes.error().message);
+          continue;
+        }
+      }
+      if (detector) {
         // A detector's first detection also pays one-time set-up (OpenCV's thread pool,
         // first allocations): it runs once untimed, so that latency is the detection alone.
         if (warmed_up.insert(name).second) detector->detect(I);

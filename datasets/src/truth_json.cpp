@@ -1,5 +1,8 @@
 #include "airground/datasets/truth_json.h"
 
+#include <cstdint>
+#include <limits>
+
 namespace airground::datasets {
 
 using nlohmann::json;
@@ -86,7 +89,14 @@ Result<FrameTruth> frameTruthFromJson(const json& j) {
     MarkerTruth mt;
     if (!m.contains("id") || !m["id"].is_number_integer())
       return makeError("field '" + where + "id': missing or not an integer");
-    mt.id = m["id"].get<int>();
+    // Read wide: get<int>() would wrap 4294967298 to 2.
+    const bool is_unsigned = m["id"].is_number_unsigned();
+    const std::int64_t id = is_unsigned ? -1 : m["id"].get<std::int64_t>();
+    if (is_unsigned ? m["id"].get<std::uint64_t>() > std::uint64_t(std::numeric_limits<int>::max())
+                    : id < 0 || id > std::numeric_limits<int>::max())
+      return makeError("field '" + where + "id': must be an integer from 0 to " +
+                       std::to_string(std::numeric_limits<int>::max()) + " (got " + m["id"].dump() + ")");
+    mt.id = static_cast<int>(is_unsigned ? m["id"].get<std::uint64_t>() : static_cast<std::uint64_t>(id));
     if (m.contains("dictionary")) {
       if (!m["dictionary"].is_string()) return makeError("field '" + where + "dictionary': not a string");
       mt.dictionary = m["dictionary"].get<std::string>();

@@ -1,11 +1,14 @@
 #include "live_run.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <mutex>
 #include <ostream>
+#include <thread>
 
 #include <opencv2/core/utility.hpp>
+#include <opencv2/core/utils/logger.hpp>
 
 #include "airground/calib/extrinsics_file.h"
 #include "airground/live/detection_display.h"
@@ -52,8 +55,13 @@ int runLive(const LiveOptions& o, LiveParts parts, std::ostream& out, std::ostre
     return 1;
   };
 
-  if (o.opencv_threads < 1) return fail("argument --opencv-threads: must be at least 1");
-  cv::setNumThreads(o.opencv_threads);
+  if (o.opencv_threads < 1 || o.opencv_threads > kMaxOpenCvThreads)
+    return fail("argument --opencv-threads: must be from 1 to " + std::to_string(kMaxOpenCvThreads) + " (got " +
+                std::to_string(o.opencv_threads) + ")");
+  // More threads than cores gains nothing and makes TBB print its own warning on stderr.
+  cv::setNumThreads(std::min(o.opencv_threads, static_cast<int>(std::max(1u, std::thread::hardware_concurrency()))));
+  // Our one line says what failed; OpenCV's own log lines would break that rule.
+  cv::utils::logging::setLogLevel(cv::utils::logging::LOG_LEVEL_SILENT);
   // Everything that can be checked before the first frame is, so bad input costs nothing.
   std::optional<perception::CameraModel> camera;
   if (!o.camera_file.empty()) {
@@ -63,6 +71,9 @@ int runLive(const LiveOptions& o, LiveParts parts, std::ostream& out, std::ostre
   }
   if (o.marker_size_m < 0.0) return fail("argument --marker-size: must be positive");
   if (o.altitude_m < 0.0) return fail("argument --altitude: must be positive");
+  // A recording is a dataset: dataset eval needs its marker side.
+  if (!o.record_dir.empty() && !(o.marker_size_m > 0.0))
+    return fail("argument --record: needs --marker-size (the recording's dataset.yaml records the marker side)");
   std::optional<vpHomogeneousMatrix> bTc;
   if (!o.extrinsics_file.empty()) {
     Result<calib::CameraExtrinsics> e = calib::readExtrinsicsFile(o.extrinsics_file);
@@ -127,6 +138,10 @@ int runLive(const LiveOptions& o, LiveParts parts, std::ostream& out, std::ostre
       return makeError("camera file '" + o.camera_file + "' is calibrated for " + std::to_string(camera->width) +
                        "x" + std::to_string(camera->height) + " but source '" + source_name + "' delivers " +
                        std::to_string(frame.image.getWidth()) + "x" + std::to_string(frame.image.getHeight()));
+    // An image the detector cannot take (the AprilTag library crashes on some) ends the run.
+    if (const Status takes = parts.detector->checkImage(frame.image.getWidth(), frame.image.getHeight()); !takes)
+      return makeError("source '" + source_name + "', frame " + std::to_string(frame.index) + ": " +
+                       takes.error().message);
     const FrameReport report = processor.process(frame);
     nlohmann::json json = toJson(report, 0.0);
     const double latency_s = secondsSince(frame.captured);
@@ -143,7 +158,7 @@ int runLive(const LiveOptions& o, LiveParts parts, std::ostream& out, std::ostre
   if (poses) pipeline.setStatisticsNote([&] { return describe(poses->counts(), poses->name()); });
   const Status ran = pipeline.run(stop);
   const Status recorded = recorder ? recorder->finish() : okStatus();
-  if (publisher) publisher->flush();
+  if (publisher) publisher->close();  // bounded; what it could not send counts as dropped
   if (pipeline.started()) {
     log(describe(pipeline.totals()));
     log("live: " + parts.source->describeStamps());

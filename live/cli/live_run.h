@@ -15,6 +15,9 @@
 
 namespace airground::live {
 
+/// Most threads --opencv-threads may ask for (OpenCV crashed at exit with 100 000).
+inline constexpr int kMaxOpenCvThreads = 256;
+
 struct LiveOptions {
   std::string source;
   std::string camera_file;
@@ -30,7 +33,7 @@ struct LiveOptions {
   /// Threads OpenCV may use inside one detection. 1 by default: the pipeline already runs
   /// capture and processing on two threads, and OpenCV's OpenMP workers spin between
   /// parallel regions, which on a small on-board computer costs more than they save.
-  int opencv_threads = 1;
+  int opencv_threads = 1;  ///< 1 to kMaxOpenCvThreads
   FrameSourceParams source_params;
   LivePipelineParams pipeline;
 };

@@ -1,15 +1,18 @@
 #include "airground/live/body_pose_file.h"
 
 #include <algorithm>
-#include <fstream>
+#include <sstream>
+
+#include "airground/core/input_file.h"
 
 #include "airground/live/body_pose_interpolation.h"
 
 namespace airground::live {
 
 Result<BodyPoseFile> BodyPoseFile::read(const std::string& path, double max_extrapolation_s) {
-  std::ifstream in(path);
-  if (!in) return makeError("pose file '" + path + "': cannot open");
+  Result<std::string> content = readInputFile(path);  // refuses a folder, a fifo, /dev/zero
+  if (!content) return makeError("argument --pose-source: " + content.error().message);
+  std::istringstream in(*content);
   BodyPoseFile file;
   file.path_ = path;
   file.max_extrapolation_s_ = max_extrapolation_s;

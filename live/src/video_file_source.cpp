@@ -1,5 +1,7 @@
 #include "airground/live/video_file_source.h"
 
+#include <cstdlib>
+
 
 namespace airground::live {
 
@@ -7,6 +9,9 @@ VideoFileSource::VideoFileSource(std::string path) : path_(std::move(path)) {}
 
 Status VideoFileSource::open() {
   capture_.release();
+  // FFmpeg logs its errors ("moov atom not found") on stderr; our error is the one line.
+  // OpenCV reads this variable when it first opens a file with FFmpeg (a user's value wins).
+  ::setenv("OPENCV_FFMPEG_LOGLEVEL", "-8", 0);  // AV_LOG_QUIET
   // FFmpeg only: OpenCV's image-sequence back-end would take a lone picture for a video.
   if (!capture_.open(path_, cv::CAP_FFMPEG))
     return makeError("source '" + path_ + "': not a video file FFmpeg can decode");

@@ -100,6 +100,11 @@ int runDetect(const DetectOptions& options, std::ostream& out, std::ostream& err
       status = 1;
       continue;
     }
+    if (const Status takes = (*detector)->checkImage(image->getWidth(), image->getHeight()); !takes) {
+      err << prefix << path << ": " << takes.error().message << "\n";
+      status = 1;
+      continue;
+    }
     std::chrono::steady_clock::time_point start, stop;
     std::vector<MarkerDetection> detections;
     try {  // a library failure on one image (OpenCV, ViSP) must not lose the others

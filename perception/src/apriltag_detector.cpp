@@ -56,10 +56,24 @@ Result<vpDetectorAprilTag::vpAprilTagFamily> aprilTagFamily(const std::string& n
 
 AprilTagMarkerDetector::AprilTagMarkerDetector(vpDetectorAprilTag::vpAprilTagFamily family,
                                                const AprilTagDetectorParams& params)
-    : detector_(family) {
+    : detector_(family), quad_decimate_(std::max(1.0f, params.quad_decimate)) {
   detector_.setAprilTagQuadDecimate(params.quad_decimate);
   detector_.setAprilTagQuadSigma(params.quad_sigma);
   detector_.setAprilTagNbThreads(params.threads);
+}
+
+Status AprilTagMarkerDetector::checkImage(unsigned width, unsigned height) const {
+  if (const Status base = MarkerDetector::checkImage(width, height); !base) return base;
+  // The library's quad detection runs on the image decimated by quad_decimate.
+  const auto decimated = [this](unsigned n) { return static_cast<unsigned>(static_cast<float>(n) / quad_decimate_); };
+  const unsigned min_side = kAprilTagMinSide, max_side = kAprilTagMaxSide;
+  if (decimated(width) < min_side || decimated(height) < min_side || decimated(width) > max_side ||
+      decimated(height) > max_side)
+    return makeError("the AprilTag detector takes images of " + std::to_string(min_side) + " to " +
+                     std::to_string(max_side) + " pixels a side" +
+                     (quad_decimate_ > 1.0f ? " after decimation" : "") + " (this one is " +
+                     std::to_string(width) + "x" + std::to_string(height) + ")");
+  return okStatus();
 }
 
 std::vector<MarkerDetection> AprilTagMarkerDetector::detectMarkers(

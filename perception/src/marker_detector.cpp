@@ -4,8 +4,15 @@
 
 namespace airground::perception {
 
+Status MarkerDetector::checkImage(unsigned width, unsigned height) const {
+  if (width == 0 || height == 0)
+    return makeError("an image of " + std::to_string(width) + "x" + std::to_string(height) + " pixels holds no marker");
+  return okStatus();
+}
+
 bool MarkerDetector::detect(const vpImage<unsigned char>& I) {
-  detections_ = detectMarkers(I);
+  if (checkImage(I.getWidth(), I.getHeight())) detections_ = detectMarkers(I);
+  else detections_.clear();
   if (pose_) addMarkerPoses(detections_, pose_->marker_side_m, pose_->camera, pose_->params);
   m_polygon.clear();
   m_message.clear();

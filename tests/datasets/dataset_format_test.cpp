@@ -323,7 +323,9 @@ TEST(DatasetLoader, DatasetFolderWithoutItsYamlNamesTheYaml) {
   fs::remove(tmp.str("d/dataset.yaml"));
   auto d = loadDataset(tmp.str("d"));  // its images are one level down
   ASSERT_FALSE(d.ok());
-  EXPECT_NE(d.error().message.find(tmp.str("d") + ": no dataset.yaml"), std::string::npos) << d.error().message;
+  // A ground truth without its dataset.yaml: a generate or record that did not finish.
+  EXPECT_EQ(d.error().message, tmp.str("d") + "/dataset.yaml: missing beside ground_truth.jsonl: an incomplete "
+                                               "dataset (its generate or record did not finish)");
 }
 
 }  // namespace

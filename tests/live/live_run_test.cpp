@@ -128,6 +128,7 @@ TEST(LiveRun, RecordKeepsFramesAndJsonLines) {
   source->live = false;
   LiveOptions options;
   options.record_dir = (dir / "rec").string();
+  options.marker_size_m = 0.1;  // a recording records it (dataset eval needs it)
   const Outcome o = run(options, std::move(source));
   ASSERT_EQ(o.exit_code, 0) << o.err;
   std::ifstream jsonl(dir / "rec" / "detections.jsonl");
@@ -165,6 +166,7 @@ TEST(LiveRun, RecordRefusesAFolderThatHoldsADataset) {
   LiveOptions options;
   options.source = (dir / "img_%04d.png").string();
   options.record_dir = dir.string();
+  options.marker_size_m = 0.1;
   const Outcome o = run(options, std::make_unique<testing::ScriptedFrameSource>());
   EXPECT_NE(o.exit_code, 0);
   EXPECT_NE(o.err.find("argument --record: '" + dir.string() + "' already holds a recording or a dataset"),

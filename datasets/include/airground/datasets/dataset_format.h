@@ -24,25 +24,29 @@ inline constexpr const char* kImagesFolder = "images";
 
 class DatasetWriter {
 public:
-  /// Creates dir (and dir/images), writes dataset.yaml and camera.xml, opens the ground
-  /// truth. Fails if dir holds a dataset already or cannot be written. A custom dictionary
-  /// file (info.dictionary a path, not a predefined name) is copied into dir and recorded
-  /// by its file name, in dataset.yaml and in each marker's truth, so that the dataset
-  /// folder holds all it needs wherever it is read from.
+  /// Prepares dir: fails if dir holds a dataset already or is a file or a folder that is not
+  /// empty. The dataset is written into a hidden folder beside it (".NAME.partial-PID": its
+  /// camera.xml, images and ground truth) that finish() renames to dir, so that a run killed
+  /// or failed halfway never leaves a folder that looks like a dataset. A custom dictionary
+  /// file (info.dictionary a path, not a predefined name) is copied into the dataset and
+  /// recorded by its file name, in dataset.yaml and in each marker's truth, so that the
+  /// dataset folder holds all it needs wherever it is read from.
   static Result<DatasetWriter> create(const std::string& dir, const DatasetInfo& info);
 
   /// Appends one frame: images/NNNNNN.png and its line of ground truth.
   Status add(const vpImage<unsigned char>& image, const FrameTruth& truth);
 
-  /// Writes the final frame count into dataset.yaml. Frames already added stay on disk
-  /// even if this is never called (the reader counts the lines).
+  /// Writes dataset.yaml with the frame count, then moves the dataset into place.
   Status finish();
+  /// Removes what was written (a failed run leaves nothing).
+  void abandon();
 
   std::size_t frames() const { return frames_; }
 
 private:
-  DatasetWriter(std::string dir, DatasetInfo info);
+  DatasetWriter(std::string dir, std::string staging, DatasetInfo info);
   std::string dir_;
+  std::string staging_;  ///< the hidden folder written until finish()
   DatasetInfo info_;
   std::string dictionary_given_;  ///< a custom dictionary's path as given; empty otherwise
   std::unique_ptr<std::ofstream> truth_;
@@ -53,8 +57,10 @@ private:
 Status writeDatasetYaml(const std::string& path, const DatasetInfo& info, std::size_t frames);
 
 /// Reads an airground dataset. Errors that make the whole dataset unusable (no or malformed
-/// dataset.yaml, wrong format version, unknown dictionary) fail; a missing image or a
-/// malformed ground-truth line skips that frame (Dataset::skipped, naming file and line).
+/// dataset.yaml, wrong format version, unknown dictionary, a ground truth that is not a
+/// regular file, a line count other than `frames:`, an image path that leads outside the
+/// folder) fail; a missing image or a malformed ground-truth line skips that frame
+/// (Dataset::skipped, naming file and line).
 Result<Dataset> readAirgroundDataset(const std::string& dir);
 
 /// Whether a dictionary name is one the datasets know (OpenCV's predefined ArUco ones and

@@ -15,6 +15,11 @@ namespace airground::perception {
 /// for 25h9, 16h5, circle21h7, 36h10, 25h7 (and the big families when ViSP has them).
 Result<vpDetectorAprilTag::vpAprilTagFamily> aprilTagFamily(const std::string& name);
 
+/// The sides, in pixels, of the quad-detection image the AprilTag library takes without
+/// crashing (checked by AprilTagMarkerDetector::checkImage).
+inline constexpr unsigned kAprilTagMinSide = 3;
+inline constexpr unsigned kAprilTagMaxSide = 32767;
+
 struct AprilTagDetectorParams {
   /// Quad detection on an image decimated by this factor (1: full resolution, ViSP's
   /// default, best corners).
@@ -30,11 +35,17 @@ public:
   explicit AprilTagMarkerDetector(vpDetectorAprilTag::vpAprilTagFamily family,
                                   const AprilTagDetectorParams& params = {});
 
+  /// The AprilTag library (ViSP 3.5's copy) crashes on an image whose quad-detection
+  /// image (the image decimated by quad_decimate) is 2 px or less in height (SIGSEGV) or
+  /// 32768 px or more in width (an assertion aborts): such images are refused.
+  Status checkImage(unsigned width, unsigned height) const override;
+
 protected:
   std::vector<MarkerDetection> detectMarkers(const vpImage<unsigned char>& I) override;
 
 private:
   vpDetectorAprilTag detector_;
+  float quad_decimate_;
 };
 
 }  // namespace airground::perception

@@ -11,6 +11,8 @@
 #include <visp3/core/vpImage.h>
 #include <visp3/detection/vpDetectorBase.h>
 
+#include "airground/core/result.h"
+
 #include "airground/perception/camera_model.h"
 #include "airground/perception/marker_detection.h"
 #include "airground/perception/marker_pose.h"
@@ -23,7 +25,13 @@ public:
 
   /// Detects markers in a grey image; returns true when at least one was found.
   /// Fills vpDetectorBase's polygons (corners as vpImagePoint), messages ("id N") and count.
+  /// An image checkImage refuses gives no detection and never reaches the library.
   bool detect(const vpImage<unsigned char>& I) override;
+
+  /// Ok when this detector can take an image of width × height pixels; else why not, in
+  /// words that name the detector (e.g. the AprilTag library crashes on images 2 px high).
+  /// Callers that must say why a frame gave nothing ask before detect().
+  virtual Status checkImage(unsigned width, unsigned height) const;
 
   /// The detections of the last detect() call.
   const std::vector<MarkerDetection>& detections() const { return detections_; }
