@@ -36,7 +36,11 @@ int runEval(const EvalOptions& o) {
     std::fprintf(stderr, "airground dataset eval: %s\n", result.error().message.c_str());
     return 2;
   }
-  for (const std::string& s : result->skipped) std::fprintf(stderr, "skipped: %s\n", s.c_str());
+  // One line on stderr however many frames were skipped; the table and the JSON list them all.
+  if (result->skipped.size() == 1) std::fprintf(stderr, "skipped: %s\n", result->skipped.front().c_str());
+  if (result->skipped.size() > 1)
+    std::fprintf(stderr, "skipped: %s (and %zu more skipped frame(s), listed with the results)\n", result->skipped.front().c_str(),
+                 result->skipped.size() - 1);
   if (o.json)
     std::cout << evaluationJson(*result, params).dump() << "\n";
   else

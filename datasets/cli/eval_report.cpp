@@ -227,7 +227,7 @@ std::string evaluationTable(const EvaluationResult& result, const EvaluationPara
     out << "\n";
   }
   for (const std::string& n : result.notes) out << "note: " << n << "\n";
-  if (!result.skipped.empty()) out << "skipped " << result.skipped.size() << " frame(s), see stderr\n";
+  for (const std::string& s : result.skipped) out << "skipped: " << s << "\n";
   return out.str();
 }
 

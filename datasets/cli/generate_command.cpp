@@ -1,6 +1,7 @@
 #include "generate_command.h"
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 
 #include "airground/datasets/dataset_format.h"
@@ -13,6 +14,10 @@
 
 namespace airground::datasets {
 namespace {
+
+/// Largest camera image `dataset generate` renders: 16 megapixels (2^24, e.g. 4096×4096),
+/// about 400 MiB of rays and buffers.
+constexpr std::uint64_t kMaxRenderedPixels = std::uint64_t{1} << 24;
 
 int fail(const std::string& message) {
   std::fprintf(stderr, "airground dataset generate: %s\n", message.c_str());
@@ -30,8 +35,10 @@ Result<DatasetCamera> readCamera(const std::string& path) {
   c.width = model->width;
   c.height = model->height;
   if (c.width == 0 || c.height == 0) return makeError(path + ": the camera has no image size");
-  // Every frame is rendered at this size (and supersampled): refused before any allocation.
-  if (const Status size = perception::checkImageSize(path + ": field image_width x image_height", c.width, c.height); !size)
+  // The renderer keeps a ray per pixel (16 bytes) and a float image: refused before any allocation.
+  if (const Status size = perception::checkImageSize(path + ": field image_width x image_height", c.width, c.height,
+                                                     kMaxRenderedPixels);
+      !size)
     return size.error();
   if (model->opencv_distortion) {
     const auto& k = *model->opencv_distortion;

@@ -222,11 +222,11 @@ Result<ImageHeader> readImageHeader(const std::string& path) {
   return ImageHeader{formatName(head), static_cast<std::uint64_t>(width), static_cast<std::uint64_t>(height)};
 }
 
-Status checkImageSize(const std::string& what, std::uint64_t width, std::uint64_t height) {
+Status checkImageSize(const std::string& what, std::uint64_t width, std::uint64_t height, std::uint64_t max_pixels) {
   if (width == 0 || height == 0) return makeError(what + ": image of " + std::to_string(width) + "x" + std::to_string(height) + " pixels");
-  if (width > kMaxImagePixels || height > kMaxImagePixels || width * height > kMaxImagePixels)
+  if (width > max_pixels || height > max_pixels || width * height > max_pixels)
     return makeError(what + ": image of " + std::to_string(width) + "x" + std::to_string(height) +
-                     " pixels, more than the limit of " + std::to_string(kMaxImagePixels) + " pixels");
+                     " pixels, more than the limit of " + std::to_string(max_pixels) + " pixels");
   return okStatus();
 }
 

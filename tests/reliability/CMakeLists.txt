@@ -35,6 +35,9 @@ image_error_test(ImageFromDevZeroIsRefusedByName 1 "^airground detect: /dev/zero
 image_error_test(DataGenerateWithA30000x30000CameraIsRefusedNamingTheField 1
                  "data_camera_30000x30000.yaml: field image_width x image_height: image of 30000x30000 pixels, more than the limit"
                  dataset generate --out ${work}/unwritten_dataset --frames 1 --no-progress --camera ${cases}/data_camera_30000x30000.yaml)
+image_error_test(LiveVideoWithoutMoovAtomIsOneLineWithoutFfmpegsOwn 1
+                 "^airground live: source '[^']*live_moov_missing.mp4': not a video file FFmpeg can decode\n$"
+                 live --source ${cases}/live_moov_missing.mp4 --stats-period 0)
 image_error_test(LiveOpenCvThreadsOutsideItsRangeIsRefused 1
                  "^airground live: argument --opencv-threads: must be from 1 to 256 \\(got 100000\\)"
                  live --source ${cases} --max-frames 3 --opencv-threads 100000)

@@ -32,9 +32,10 @@ struct ImageHeader {
 /// corrupt header.
 Result<ImageHeader> readImageHeader(const std::string& path);
 
-/// Ok when an image of width × height pixels is within kMaxImagePixels; else one line
-/// naming `what` (a path or a field) and the limit.
-Status checkImageSize(const std::string& what, std::uint64_t width, std::uint64_t height);
+/// Ok when an image of width × height pixels is within max_pixels; else one line naming
+/// `what` (a path or a field) and the limit.
+Status checkImageSize(const std::string& what, std::uint64_t width, std::uint64_t height,
+                      std::uint64_t max_pixels = kMaxImagePixels);
 
 /// Reads path (its header first, see readImageHeader, and its size checked) as an 8-bit grey
 /// image: a PNG with libpng, a JPEG with libjpeg, others with OpenCV. libpng's and libjpeg's
