@@ -1,5 +1,6 @@
 #include "airground/live/body_pose_source.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <sstream>
@@ -24,8 +25,12 @@ Result<TimedBodyPose> parseBodyPoseLine(const std::string& line, const std::stri
     char* end = nullptr;
     const double x = std::strtod(cell.c_str(), &end);
     while (end && (*end == ' ' || *end == '\t' || *end == '\r')) ++end;
-    if (end == cell.c_str() || (end && *end != '\0') || !std::isfinite(x))
-      return makeError(where + ": field '" + kFields[v.size()] + "' is not a number: '" + cell + "'");
+    if (end == cell.c_str() || (end && *end != '\0') || !std::isfinite(x)) {
+      // The text is quoted only when printable: a NUL or CR quoted raw would break the line.
+      const bool printable = std::all_of(cell.begin(), cell.end(), [](unsigned char c) { return c >= 0x20 && c < 0x7f; });
+      return makeError(where + ": field '" + kFields[v.size()] + "' is not a number" +
+                       (printable && cell.size() <= 64 ? ": '" + cell + "'" : std::string()));
+    }
     v.push_back(x);
   }
   if (v.size() != 8) return makeError(where + ": expected 8 fields t,x,y,z,qw,qx,qy,qz, got " + std::to_string(v.size()));

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "airground/live/body_pose_file.h"
+#include "airground/live/body_pose_source.h"
 #include "airground/live/stream_publisher.h"
 
 namespace airground::live {
@@ -105,6 +106,15 @@ TEST(ReliabilityLive, PoseSourceThatIsADeviceIsRefusedByName) {
   const auto poses = BodyPoseFile::read("/dev/zero", 0.1);
   ASSERT_FALSE(poses);
   EXPECT_EQ(poses.error().message, "argument --pose-source: /dev/zero: is not a regular file (a fifo, device or socket)");
+}
+
+
+TEST(ReliabilityLive, PoseLineWithControlCharactersIsOneLineWithoutThem) {
+  const auto pose = parseBodyPoseLine(std::string("\0y\rairgro8u,1,2,3,1,0,0,0", 23), "poses.csv:3");
+  ASSERT_FALSE(pose);
+  EXPECT_EQ(pose.error().message, "poses.csv:3: field 't' is not a number");
+  EXPECT_EQ(parseBodyPoseLine("abc,1,2,3,1,0,0,0", "poses.csv:4").error().message,
+            "poses.csv:4: field 't' is not a number: 'abc'");
 }
 
 }  // namespace
