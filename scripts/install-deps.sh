@@ -10,6 +10,7 @@ packages=(
   libeigen3-dev libcli11-dev libyaml-cpp-dev nlohmann-json3-dev libpugixml-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
+  libstb-dev libtiff-dev libjpeg-dev libpng-dev   # image headers read before decoding
   opencv-doc                 # real test photos (tests/perception/real_photos_test.cpp)
   python3                    # tests/probe/bad_input_probe.py (standard library only)
   clang libclang-rt-14-dev   # the libFuzzer targets (scripts/fuzz.sh)

@@ -79,9 +79,12 @@ void expectRobustFindsWhatOpenCvFinds(const Photo& photo, int at_least, bool com
     const double rms = cornerRmsDistance(*same, c.corners);
     std::printf("%s id %d: corner RMS distance robust-opencv %.2f px (largest %.2f)\n", photo.path.c_str(), c.id,
                 rms, largestCornerDistance(*same, c.corners));
-    if (compare_corners) EXPECT_LT(rms, 1.0) << photo.path << " id " << c.id;
+    if (compare_corners) {
+      EXPECT_LT(rms, 1.0) << photo.path << " id " << c.id;
+    }
   }
-  // No id the classic detector did not read, either (false positives).
+  // No id the classic detector did not read, either: in these photos OpenCV reads every
+  // marker there is, so another id would be a false positive.
   for (const MarkerDetection& r : robust) {
     EXPECT_TRUE(std::any_of(classic.begin(), classic.end(), [&](const MarkerDetection& c) { return c.id == r.id; }))
         << photo.path << ": robust reads id " << r.id << ", which OpenCV does not";
