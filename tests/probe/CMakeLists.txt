@@ -6,7 +6,9 @@
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 set(probe_formats world camera_xml camera_yaml dictionary pose_pairs extrinsics body_poses
     dataset_yaml ground_truth image)
-set(probe_pending ${probe_formats})
+# Every format passes since issue 16's fixes were merged; a format added before its reader
+# is fixed goes here.
+set(probe_pending "")
 foreach(f IN LISTS probe_formats)
   add_test(NAME Probe.${f}
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_probe.py
