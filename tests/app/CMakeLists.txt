@@ -2,13 +2,7 @@
 # argument, and a non-zero exit (2 for arguments the parser refuses), never CLI11's
 # two-line message and its own exit codes.
 function(app_error_test name expect_rc expect)
-  set(cmd "$<TARGET_FILE:airground>")
-  foreach(arg IN LISTS ARGN)
-    string(APPEND cmd ";${arg}")
-  endforeach()
-  add_test(NAME App.${name}
-           COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" "-DEXPECT_RC=${expect_rc}"
-                   "-DEXPECT=${expect}" -DONE_LINE=ON -P ${AIRGROUND_EXPECT_ERROR})
+  airground_error_test(App.${name} ${expect_rc} "${expect}" ${ARGN})
 endfunction()
 set(out ${CMAKE_CURRENT_BINARY_DIR}/unwritten)
 app_error_test(UnknownOptionIsOneLineNamingTheCommandAndTheOption 2

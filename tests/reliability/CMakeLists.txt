@@ -114,13 +114,7 @@ gtest_discover_tests(test_reliability_data DISCOVERY_MODE PRE_TEST DISCOVERY_TIM
 
 # The program on one bad input: exit code, one line on stderr that matches.
 function(image_error_test name expect_rc expect)
-  set(cmd "$<TARGET_FILE:airground>")
-  foreach(arg IN LISTS ARGN)
-    string(APPEND cmd ";${arg}")
-  endforeach()
-  add_test(NAME Reliability.${name}
-           COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" "-DEXPECT_RC=${expect_rc}" "-DEXPECT=${expect}" -DONE_LINE=ON
-                   -P ${AIRGROUND_EXPECT_ERROR})
+  airground_error_test(Reliability.${name} ${expect_rc} "${expect}" ${ARGN})
 endfunction()
 set(april_limit "the AprilTag detector takes images of 3 to 32767 pixels a side")
 image_error_test(ImageTwoPixelsHighIsRefusedByTheAprilTagDetector 1 "image_F25_320x2.png: ${april_limit} \\(this one is 320x2\\)"
