@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 #include <opencv2/calib3d.hpp>
-#include <opencv2/imgcodecs.hpp>
+#include <visp3/core/vpImageConvert.h>
 
 #include <visp3/core/vpMath.h>
 #include <visp3/core/vpQuaternionVector.h>
@@ -18,6 +18,7 @@
 #include "airground/calib/hand_eye_calibration.h"
 #include "airground/calib/pattern_detector.h"
 #include "airground/calib/pose_pairs_file.h"
+#include "airground/perception/image_file.h"
 #include "calib_cli.h"
 
 namespace airground::calib {
@@ -42,10 +43,13 @@ constexpr std::uintmax_t kMaxImageBytes = std::uintmax_t{1} << 30;
 Result<vpHomogeneousMatrix> targetPoseFromImage(const std::string& image, const PatternSpec& target,
                                                 const PinholeCamera& camera) {
   if (Status readable = checkInputFile(image, kMaxImageBytes); !readable) return readable.error();
+  // The header is checked (format, size limit) before any pixel is decoded.
+  const Result<vpImage<unsigned char>> decoded = perception::readGreyImage(image);
+  if (!decoded) return decoded.error();
   cv::Vec3d rvec, tvec;
   try {
-    const cv::Mat grey = cv::imread(image, cv::IMREAD_GRAYSCALE);
-    if (grey.empty()) return makeError(image + ": cannot read the image");
+    cv::Mat grey;
+    vpImageConvert::convert(*decoded, grey);
     // Smaller than any target can be found in (OpenCV's detectors assert on a 1x1 image).
     if (grey.cols < kMinTargetImageSide || grey.rows < kMinTargetImageSide)
       return makeError(image + ": image " + std::to_string(grey.cols) + "x" + std::to_string(grey.rows) +

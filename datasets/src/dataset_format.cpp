@@ -2,12 +2,14 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <map>
 #include <sstream>
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
@@ -102,6 +104,28 @@ Status writeDatasetYaml(const std::string& path, const DatasetInfo& info, std::s
   return writeFileAtomically(path, std::string("# airground dataset (docs/datasets.md)\n") + out.c_str() + "\n");
 }
 
+namespace {
+
+/// Removes the staging folders `prefix`PID in folder whose process PID is gone: what a
+/// generate killed halfway (SIGKILL, a power cut) left behind. A staging folder of a
+/// generate still running (kill(PID, 0) succeeds or is refused) is left alone.
+void removeAbandonedStaging(const fs::path& folder, const std::string& prefix) {
+  std::error_code ec;
+  for (fs::directory_iterator it(folder, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string file = it->path().filename().string();
+    if (file.size() <= prefix.size() || file.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string digits = file.substr(prefix.size());
+    if (digits.size() > 9 || !std::all_of(digits.begin(), digits.end(), [](unsigned char c) { return std::isdigit(c); }))
+      continue;
+    const pid_t pid = static_cast<pid_t>(std::stol(digits));
+    if (pid == ::getpid() || (pid > 0 && (::kill(pid, 0) == 0 || errno == EPERM))) continue;
+    std::error_code remove_ec;
+    fs::remove_all(it->path(), remove_ec);
+  }
+}
+
+}  // namespace
+
 DatasetWriter::DatasetWriter(std::string dir, std::string staging, DatasetInfo info)
     : dir_(std::move(dir)), staging_(std::move(staging)), info_(std::move(info)) {}
 
@@ -116,8 +140,10 @@ Result<DatasetWriter> DatasetWriter::create(const std::string& dir, const Datase
   const fs::path target = fs::path(dir).lexically_normal();
   const fs::path name = target.has_filename() ? target.filename() : target.parent_path().filename();
   const fs::path parent = target.has_filename() ? target.parent_path() : target.parent_path().parent_path();
-  const fs::path staging = (parent.empty() ? fs::path(".") : parent) /
-                           ("." + name.string() + ".partial-" + std::to_string(::getpid()));
+  const fs::path folder = parent.empty() ? fs::path(".") : parent;
+  const std::string prefix = "." + name.string() + ".partial-";
+  const fs::path staging = folder / (prefix + std::to_string(::getpid()));
+  removeAbandonedStaging(folder, prefix);
   fs::remove_all(staging, ec);
   fs::create_directories(staging / kImagesFolder, ec);
   if (ec) return makeError(dir + ": cannot create (" + ec.message() + ")");

@@ -6,6 +6,9 @@
 #include <random>
 #include <string>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <opencv2/aruco.hpp>
 
 #include "process_temp_dir.h"
@@ -125,6 +128,27 @@ TEST(DatasetFormat, RefusesToOverwriteADataset) {
   auto again = DatasetWriter::create(tmp.str("d"), DatasetInfo{});
   ASSERT_FALSE(again.ok());
   EXPECT_NE(again.error().message.find("holds a dataset already"), std::string::npos);
+}
+
+TEST(DatasetFormat, AGenerateKilledHalfwayLeavesNoStagingFolderForTheNextOne) {
+  TempDir tmp;
+  // The staging folder of a process that is gone (a child that has exited and been reaped)
+  // and one of a process still running (this test's parent).
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ASSERT_GT(child, 0);
+  ASSERT_EQ(::waitpid(child, nullptr, 0), child);
+  const fs::path dead = fs::path(tmp.str()) / (".d.partial-" + std::to_string(child));
+  const fs::path alive = fs::path(tmp.str()) / (".d.partial-" + std::to_string(::getppid()));
+  const fs::path other = fs::path(tmp.str()) / (".e.partial-" + std::to_string(child));
+  for (const fs::path& p : {dead, alive, other}) fs::create_directories(p / "images");
+  auto w = DatasetWriter::create(tmp.str("d"), DatasetInfo{});
+  ASSERT_TRUE(w.ok()) << w.error().message;
+  ASSERT_TRUE(w->finish().ok());
+  EXPECT_FALSE(fs::exists(dead));
+  EXPECT_TRUE(fs::exists(alive));  // another generate may still be writing it
+  EXPECT_TRUE(fs::exists(other));  // another dataset's
+  EXPECT_TRUE(fs::exists(fs::path(tmp.str()) / "d" / "dataset.yaml"));
 }
 
 TEST(DatasetFormat, MissingImageIsSkippedAndNamed) {
