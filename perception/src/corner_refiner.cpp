@@ -47,8 +47,11 @@ std::optional<Line2> fitLineWeighted(const std::vector<cv::Point2d>& points,
 std::vector<cv::Point2d> sideEdgePoints(const cv::Mat& grey, const cv::Point2d& from,
                                         const cv::Point2d& to, const cv::Point2d& outward_normal,
                                         double search_half_width_px,
-                                        const CornerRefinerParams& params) {
+                                        const CornerRefinerParams& params,
+                                        std::vector<double>* along, std::vector<double>* sampled) {
   std::vector<cv::Point2d> points;
+  if (along) along->clear();
+  if (sampled) sampled->clear();
   const double length = cv::norm(to - from);
   if (length <= 0.0) return points;
   const double h = params.profile_step_px;
@@ -66,6 +69,7 @@ std::vector<cv::Point2d> sideEdgePoints(const cv::Mat& grey, const cv::Point2d& 
   for (int i = 0; i <= n; ++i) {
     const double t = t0 + (1.0 - 2.0 * t0) * i / n;
     const cv::Point2d base = from + t * (to - from);
+    if (sampled) sampled->push_back(t);
     // The profile is a segment: inside the image when both its ends are.
     const cv::Point2d first = base + ((-half - 1) * h) * outward_normal;
     const cv::Point2d step = h * outward_normal;
@@ -100,12 +104,13 @@ std::vector<cv::Point2d> sideEdgePoints(const cv::Mat& grey, const cv::Point2d& 
       moment += gradient[k] * (k - half - 0.5);
     }
     points.push_back(base + (moment / weight * h) * outward_normal);
+    if (along) along->push_back(t);
   }
   return points;
 }
 
 std::optional<Line2> fitLineRobust(const std::vector<cv::Point2d>& points,
-                                   const CornerRefinerParams& params) {
+                                   const CornerRefinerParams& params, std::vector<double>* final_weights) {
   const size_t min_points = static_cast<size_t>(std::max(2, params.min_points_per_side));
   if (points.size() < min_points) return std::nullopt;
   std::vector<double> residuals(points.size());
@@ -146,6 +151,17 @@ std::optional<Line2> fitLineRobust(const std::vector<cv::Point2d>& points,
     if (!refit) return std::nullopt;
     line = *refit;
   }
+  if (final_weights) {
+    // The weights of the line returned (the loop above left those of the one before it).
+    computeResiduals(line);
+    const double sigma = std::max(params.min_residual_sigma_px, 1.4826 * median(residuals));
+    const double c = params.tukey_c * sigma;
+    final_weights->resize(points.size());
+    for (size_t i = 0; i < points.size(); ++i) {
+      const double u = residuals[i] / c;
+      (*final_weights)[i] = u < 1.0 ? (1.0 - u * u) * (1.0 - u * u) : 0.0;
+    }
+  }
   return line;
 }
 
@@ -157,9 +173,28 @@ std::optional<cv::Point2d> intersect(const Line2& l1, const Line2& l2) {
   return l1.point + s * l1.direction;
 }
 
-std::optional<std::array<cv::Point2f, 4>> refineMarkerCorners(
-    const cv::Mat& grey, const std::array<cv::Point2f, 4>& corners,
-    const CornerRefinerParams& params) {
+namespace {
+
+/// Of the positions in `sampled` on the half of a side next to one end (near_start: t < 0.5),
+/// the fraction whose point (at `along`) kept a weight.
+float cleanFraction(const std::vector<double>& sampled, const std::vector<double>& along,
+                    const std::vector<double>& weights, bool near_start) {
+  auto near = [&](double t) { return near_start ? t < 0.5 : t >= 0.5; };
+  const auto searched = std::count_if(sampled.begin(), sampled.end(), near);
+  if (searched == 0) return 0.0f;
+  std::ptrdiff_t kept = 0;
+  for (size_t i = 0; i < along.size(); ++i) kept += near(along[i]) && weights[i] > 0.0 ? 1 : 0;
+  return static_cast<float>(kept) / static_cast<float>(searched);
+}
+
+}  // namespace
+
+std::optional<RefinedCorners> refineMarkerCorners(const cv::Mat& grey,
+                                                  const std::array<cv::Point2f, 4>& corners,
+                                                  const CornerRefinerParams& params) {
+  // Per side, of the last pass: where the side was searched, where it gave edge points,
+  // and their final weights (the per-corner confidence).
+  std::array<std::vector<double>, 4> sampled, along, weights;
   std::array<cv::Point2d, 4> current;
   double perimeter = 0.0;
   for (int i = 0; i < 4; ++i) {
@@ -191,8 +226,11 @@ std::optional<std::array<cv::Point2f, 4>> refineMarkerCorners(
         pass_params.max_points_per_side = std::max(2 * params.min_points_per_side,
                                                    params.max_points_per_side / 2);
       }
+      const bool last = pass + 1 == params.passes;
       const std::optional<Line2> line = fitLineRobust(
-          sideEdgePoints(grey, from, to, outward, half_width, pass_params), pass_params);
+          sideEdgePoints(grey, from, to, outward, half_width, pass_params, last ? &along[i] : nullptr,
+                         last ? &sampled[i] : nullptr),
+          pass_params, last ? &weights[i] : nullptr);
       if (!line) return std::nullopt;
       lines[i] = *line;
     }
@@ -204,10 +242,14 @@ std::optional<std::array<cv::Point2f, 4>> refineMarkerCorners(
     }
   }
 
-  std::array<cv::Point2f, 4> refined;
+  RefinedCorners refined;
   for (int i = 0; i < 4; ++i) {
     if (cv::norm(current[i] - cv::Point2d(corners[i])) > max_shift) return std::nullopt;
-    refined[i] = cv::Point2f(current[i]);
+    refined.corners[i] = cv::Point2f(current[i]);
+    // Corner i ends side i-1 (its far half) and starts side i (its near half).
+    const int before = (i + 3) % 4;
+    refined.confidence[i] = std::min(cleanFraction(sampled[before], along[before], weights[before], false),
+                                     cleanFraction(sampled[i], along[i], weights[i], true));
   }
   return refined;
 }

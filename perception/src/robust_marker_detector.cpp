@@ -94,6 +94,7 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
   struct Found {
     DecodedMarker marker;
     double side_px;
+    std::array<float, 4> confidence;  ///< per corner of marker.corners
   };
   std::vector<Found> found;
   // Outlines already read (centre, side): the same outline found at another scale is not
@@ -116,10 +117,11 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
     if (std::find(unread.begin(), unread.end(), candidate.corners) != unread.end()) return false;
     // Refine before decoding: the refined outline samples the cells better than the
     // candidate's, whose corners the opening rounded off.
-    const std::optional<std::array<cv::Point2f, 4>> refined =
-        refineMarkerCorners(grey, candidate.corners, refiner_params_);
+    const std::optional<RefinedCorners> refined = refineMarkerCorners(grey, candidate.corners, refiner_params_);
     std::optional<DecodedMarker> marker = decodeMarker(
-        grey, refined ? *refined : candidate.corners, *params_.dictionary, params_.decoder);
+        grey, refined ? refined->corners : candidate.corners, *params_.dictionary, params_.decoder);
+    std::array<float, 4> confidence{};  // 0: the candidate's own corners
+    if (marker && refined) confidence = refined->confidence;
     // A refinement that locked onto something beside an edge (a line drawn along it, a
     // shadow) samples the cells askew: the candidate's own corners may still read.
     if (!marker && refined) marker = decodeMarker(grey, candidate.corners, *params_.dictionary, params_.decoder);
@@ -127,7 +129,9 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
       unread.push_back(candidate.corners);
       return false;
     }
-    found.push_back({*marker, candidate.side_px});
+    std::array<float, 4> in_marker_order;  // as decodeMarker turns the corners
+    for (int i = 0; i < 4; ++i) in_marker_order[i] = confidence[(i + 4 - marker->rotation) % 4];
+    found.push_back({*marker, candidate.side_px, in_marker_order});
     read.emplace_back(c, side);
     return true;
   };
@@ -211,6 +215,7 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
     d.id = f.marker.id;
     d.bit_errors = f.marker.bit_errors;
     for (int i = 0; i < 4; ++i) d.corners[i] = vpImagePoint(f.marker.corners[i].y, f.marker.corners[i].x);
+    d.corner_confidence = f.confidence;
     detections.push_back(d);
     kept_centres.push_back(c);
     kept_sides.push_back(f.side_px);

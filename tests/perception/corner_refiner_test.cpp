@@ -93,7 +93,7 @@ TEST(CornerRefiner, RecoversSubPixelCornersOfRenderedSquares) {
     const auto refined = refineMarkerCorners(image, ordered);
     ASSERT_TRUE(refined.has_value()) << "trial " << trial;
     for (int i = 0; i < 4; ++i) {
-      sum_sq += std::pow(cv::norm((*refined)[i] - truth[i]), 2);
+      sum_sq += std::pow(cv::norm(refined->corners[i] - truth[i]), 2);
       ++n;
     }
   }
@@ -108,7 +108,7 @@ TEST(CornerRefiner, RemovesTheHalfPixelBiasOfContourCorners) {
   ASSERT_TRUE(refined.has_value());
   // Contour pixel centres sit inside the edge (and the opening rounds the corners).
   EXPECT_GT(cornerRms(ordered, truth), 0.4);
-  EXPECT_LT(cornerRms(*refined, truth), 0.05);
+  EXPECT_LT(cornerRms(refined->corners, truth), 0.05);
 }
 
 TEST(CornerRefiner, IgnoresADarkStrokeTouchingAnEdge) {
@@ -123,7 +123,35 @@ TEST(CornerRefiner, IgnoresADarkStrokeTouchingAnEdge) {
   for (int i = 0; i < 4; ++i) rough[i] = truth[i] + 0.6f * (cv::Point2f(80, 60) - truth[i]) / 16.0f;
   const auto refined = refineMarkerCorners(image, rough);
   ASSERT_TRUE(refined.has_value());
-  EXPECT_LT(cornerRms(*refined, truth), 0.1);
+  EXPECT_LT(cornerRms(refined->corners, truth), 0.1);
+}
+
+TEST(CornerRefiner, CleanEdgesGiveFullConfidenceAtEveryCorner) {
+  const auto truth = squareCorners({80.3f, 60.7f}, 30.0, 0.3);
+  const cv::Mat image = renderQuad(truth, 0.6);
+  const auto refined = refineMarkerCorners(image, startingNear(contourCorners(image, 30.0), truth[0]));
+  ASSERT_TRUE(refined.has_value());
+  for (int i = 0; i < 4; ++i) EXPECT_GE(refined->confidence[i], 0.9f) << "corner " << i;
+}
+
+TEST(CornerRefiner, AStrokeEndingOnACornerLowersThatCornersConfidenceOnly) {
+  const auto truth = squareCorners({80.0f, 60.0f}, 40.0, 0.1);
+  cv::Mat image = renderQuad(truth, 0.0);
+  // A dark blob of radius 9 px over corner 1 (a stroke's end) and a stroke leaving it: the
+  // edges next to that corner are hidden over a quarter of the side.
+  const cv::Point2f c1 = truth[1];
+  cv::circle(image, cv::Point(cvRound(c1.x), cvRound(c1.y)), 9, cv::Scalar(30), cv::FILLED);
+  cv::line(image, cv::Point(cvRound(c1.x), cvRound(c1.y)), cv::Point(cvRound(c1.x + 14), cvRound(c1.y - 14)),
+           cv::Scalar(30), 3);
+  cv::GaussianBlur(image, image, cv::Size(0, 0), 0.6);
+  std::array<cv::Point2f, 4> rough;
+  for (int i = 0; i < 4; ++i) rough[i] = truth[i] + 0.6f * (cv::Point2f(80, 60) - truth[i]) / 20.0f;
+  const auto refined = refineMarkerCorners(image, rough);
+  ASSERT_TRUE(refined.has_value());
+  EXPECT_LT(refined->confidence[1], 0.8f);
+  for (int i : {0, 2, 3}) EXPECT_GE(refined->confidence[i], 0.9f) << "corner " << i;
+  // The hidden corner comes from the clean parts of its two edges.
+  EXPECT_LT(cv::norm(refined->corners[1] - truth[1]), 0.3);
 }
 
 TEST(CornerRefiner, RefusesAQuadWithoutEdges) {

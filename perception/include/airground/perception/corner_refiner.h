@@ -68,24 +68,41 @@ struct Line2 {
 
 /// Sub-pixel points of the dark-to-bright edge along the side from `from` to `to`,
 /// searched along `outward_normal` (unit, pointing from the dark side to the bright side).
+/// With `along`, also where along the side each point lies (0 at `from`, 1 at `to`), and
+/// with `sampled` the positions searched (found or not), in the same units.
 std::vector<cv::Point2d> sideEdgePoints(const cv::Mat& grey, const cv::Point2d& from,
                                         const cv::Point2d& to, const cv::Point2d& outward_normal,
                                         double search_half_width_px,
-                                        const CornerRefinerParams& params);
+                                        const CornerRefinerParams& params,
+                                        std::vector<double>* along = nullptr,
+                                        std::vector<double>* sampled = nullptr);
 
 /// Robust total-least-squares line through points (Tukey-weighted IRLS from a Huber start).
-/// Empty when fewer than params.min_points_per_side points keep a weight.
+/// Empty when fewer than params.min_points_per_side points keep a weight. With `weights`,
+/// the final Tukey weight of each point (0: rejected as an outlier).
 std::optional<Line2> fitLineRobust(const std::vector<cv::Point2d>& points,
-                                   const CornerRefinerParams& params);
+                                   const CornerRefinerParams& params,
+                                   std::vector<double>* weights = nullptr);
 
 /// Intersection of two lines; empty when they are (nearly) parallel.
 std::optional<cv::Point2d> intersect(const Line2& l1, const Line2& l2);
 
+/// Refined corners and how much each is worth.
+struct RefinedCorners {
+  std::array<cv::Point2f, 4> corners;
+  /// Per corner, in [0, 1]: of the positions searched on the half of each of its two sides
+  /// next to it, the fraction whose edge point the robust line kept; the smaller of the two
+  /// sides. 1 where both edges are clean up to the corner; lower where a stroke, a shadow or
+  /// the image border hides the edge near it, so that the corner is extrapolated from the
+  /// clean part of the edges farther away.
+  std::array<float, 4> confidence{};
+};
+
 /// Refines the four corners of a dark square on a bright background, given in clockwise
 /// image order (y down). Returns the refined corners in the same order, or nothing when a
 /// side has too few edge points or a corner would move too far.
-std::optional<std::array<cv::Point2f, 4>> refineMarkerCorners(
-    const cv::Mat& grey, const std::array<cv::Point2f, 4>& corners,
-    const CornerRefinerParams& params = {});
+std::optional<RefinedCorners> refineMarkerCorners(const cv::Mat& grey,
+                                                  const std::array<cv::Point2f, 4>& corners,
+                                                  const CornerRefinerParams& params = {});
 
 }  // namespace airground::perception

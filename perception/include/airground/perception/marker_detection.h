@@ -17,6 +17,12 @@ struct MarkerDetection {
   std::array<vpImagePoint, 4> corners;
   /// Bits corrected while decoding (0 for a perfect read).
   int bit_errors = 0;
+  /// Per corner (same order), in [0, 1], from the robust detector's sub-pixel refinement:
+  /// the fraction of the two edges next to the corner that were clean and fitted (see
+  /// RefinedCorners). 1: both edges clean up to the corner; low: a stroke, shadow or the
+  /// image border hid them, the corner is extrapolated. Empty from the baseline detectors,
+  /// and where the refinement failed and the candidate's own corners were kept (then 0).
+  std::optional<std::array<float, 4>> corner_confidence;
   /// Pose of the marker in the camera frame (CTM), when a camera and marker size are set.
   std::optional<vpHomogeneousMatrix> cMo;
   /// RMS reprojection error of the four corners under cMo, in pixels.
