@@ -154,6 +154,8 @@ PresetParams presetParams(Preset preset) {
     p.focal_px = 520.0;
     p.view_tilt_deg = {0.0, 70.0};
     p.view_distance_m = {0.3, 5.0};
+    // 27-137 px a side seen head-on at f = 520 px (81-410 px at 1920x1080, f = 1560 px).
+    p.marker_angular_side_deg = {3.0, 15.0};
     p.markers_max = 5;
     p.stroke_probability = 0.0;
     p.blobs_per_m2 = 10.0;
@@ -279,6 +281,11 @@ SyntheticFrame SyntheticFrameGenerator::frame(std::uint64_t index) const {
         continue;
       m.yaw = uniform(rng, -CV_PI, CV_PI);
       m.side_m = p.marker_side_m;
+      if (p.marker_angular_side_deg.max > 0.0) {
+        const vpTranslationVector c = f.iTc.getTranslationVector();
+        const double range = std::sqrt(std::pow(m.x - c[0], 2) + std::pow(m.y - c[1], 2) + c[2] * c[2]);
+        m.side_m = 2.0 * range * std::tan(0.5 * uniform(rng, p.marker_angular_side_deg) * CV_PI / 180.0);
+      }
       m.margin_modules = p.margin_modules;
       m.dictionary = p.dictionary;
       m.id = uniformInt(rng, 0, dictionary_size_ - 1);

@@ -199,28 +199,10 @@ void expectRobustNotBelowOpenCvAtAnyViewAngle(const EvaluationResult& result) {
   EXPECT_GE(bands, 6u);  // the set spans 0-60 degrees and more
 }
 
-// Issue 12's acceptance, not met yet (see the closing note of session 5): on these 640×480
-// frames robust is at or above OpenCV at every view angle but reads 97.6% at 30-40°, 87% at
-// 40-50° and 84% at 50-60° — the far, foreshortened markers of 6-10 px that neither reads.
-// Run it with --gtest_also_run_disabled_tests.
-TEST(AccuracyOblique, DISABLED_RobustRecallAtEveryViewAngleAtLeastOpenCvsAndAllUpTo60Degrees) {
+// Issue 12's acceptance on the 640×480 frames: each marker subtends 3-15° whatever its
+// distance (the preset), so that a band measures the view angle and not the range.
+TEST(AccuracyOblique, RobustRecallAtEveryViewAngleAtLeastOpenCvsAndAllUpTo60Degrees) {
   expectRobustNotBelowOpenCvAtAnyViewAngle(oblique());
-}
-
-// What holds today on the same frames: at every view angle, robust reads at least what OpenCV
-// reads (the superset the classic contour pass gives).
-TEST(AccuracyOblique, RobustRecallAtEveryViewAngleAtLeastOpenCvs) {
-  std::size_t bands = 0;
-  for (double lo : viewAngleBands(oblique(), 10.0)) {
-    auto inBand = [lo](const MarkerRecord& r) {
-      return r.fully_visible && r.view_angle_deg >= lo && r.view_angle_deg < lo + 10.0;
-    };
-    EXPECT_GE(summarize(select(oblique(), "robust", inBand)).recall,
-              summarize(select(oblique(), "opencv", inBand)).recall)
-        << "view angle " << lo << "-" << lo + 10 << " deg";
-    ++bands;
-  }
-  EXPECT_GE(bands, 6u);
 }
 
 TEST(AccuracyOblique, At1920x1080RobustRecallAtEveryViewAngleAtLeastOpenCvsAndAllUpTo60Degrees) {

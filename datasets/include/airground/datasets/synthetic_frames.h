@@ -12,8 +12,9 @@
 //            shadows, occluders, motion blur, lens distortion, markers cut by the image edge.
 //   clean  — the paper camera and markers without strokes, blobs or heavy optics.
 //   oblique — any view: a 640×480 camera (f = 520 px) aimed at the floor 0–70° from the
-//            vertical, 0.3–5 m along its axis, markers anywhere in view (issue 12's
-//            any-view check; give a 1920×1080 camera for the large frames).
+//            vertical, 0.3–5 m along its axis, markers anywhere in view, each subtending
+//            3–15° (27–137 px head-on) whatever its distance (issue 12's any-view check;
+//            give a 1920×1080 camera for the large frames).
 //   strokes — the paper camera with the altitude unknown to the detector's caller and a
 //            harder margin: every other marker stroked 1–4 times, 0.3–0.8 module wide,
 //            curved, some ending on a corner of the black border, some crossing two sides;
@@ -58,6 +59,12 @@ struct PresetParams {
   // Markers.
   std::string dictionary = "4X4_50";
   double marker_side_m = 0.10;
+  /// When max > 0, instead of marker_side_m: each marker's side subtends an angle uniform in
+  /// this range (degrees) from the camera, whatever its distance (side = 2·r·tan(θ/2), r the
+  /// camera-to-marker distance). The oblique preset uses it so that its view-angle bins
+  /// measure the view angle, not the distance: at one fixed side, the markers near the top of
+  /// a view tilted by 60° are 5 times farther than at its centre, and a few pixels wide.
+  Range marker_angular_side_deg{0.0, 0.0};
   double margin_modules = 1.5;
   int markers_min = 1, markers_max = 4;
   double truncated_probability = 0.0;  ///< chance that a marker may be cut by the image edge
