@@ -2,6 +2,7 @@ add_library(airground_perception
   src/apriltag_detector.cpp
   src/camera_file.cpp
   src/camera_model.cpp
+  src/floor_view.cpp
   src/frames.cpp
   src/image_file.cpp
   src/marker_detector.cpp

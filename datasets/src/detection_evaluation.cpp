@@ -15,6 +15,7 @@
 
 #include "airground/datasets/dataset_format.h"
 #include "airground/perception/apriltag_detector.h"
+#include "airground/perception/floor_view.h"
 #include "airground/perception/image_file.h"
 #include "airground/perception/marker_detector_factory.h"
 #include "airground/perception/marker_dictionary.h"
@@ -63,6 +64,10 @@ std::optional<std::string> dictionaryFor(const std::string& detector, const std:
 
 /// The altitude a UAV would know: the camera's height over the floor, else the median
 /// depth of the markers (a camera pose given as identity, as in ViSP's benchmark).
+/// A floor side range narrower than this ratio is searched as its single side (the paper's
+/// mode): the detector's ±25% side tolerance covers it.
+constexpr double kSingleSideSpread = 1.1;
+
 double frameAltitude(const FrameTruth& t) {
   if (t.iTc[2][3] > 0.0) return t.iTc[2][3];
   std::vector<double> z;
@@ -172,6 +177,18 @@ Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const Evaluat
         const double altitude = frame.truth ? frameAltitude(truth) * altitudeErrorFactor(params, f) : 0.0;
         if (name == "robust" && camera && params.known_altitude && altitude > 0.0) {
           choice.expected_side_px = camera->intrinsics.get_px() * dataset.info.marker_side_m / altitude;
+          // A camera pose that tilts the view: the sides the floor in view allows (the
+          // paper's a = f·d/z at each floor depth), unless they are within 10% of one a.
+          if (truth.iTc[2][3] > 0.0) {
+            if (const auto range = perception::floorSideRange(camera->intrinsics, truth.iTc,
+                                                              dataset.info.marker_side_m,
+                                                              {static_cast<int>(I.getWidth()), static_cast<int>(I.getHeight())});
+                range && range->max_px > kSingleSideSpread * range->min_px) {
+              const double e = altitudeErrorFactor(params, f);
+              choice.expected_side_px.reset();
+              choice.side_range_px = perception::MarkerSideRange{range->min_px / e, range->max_px / e};
+            }
+          }
           auto made = perception::makeMarkerDetector(choice);
           if (!made) return makeError(name + ": " + made.error().message);
           per_frame = std::move(*made);

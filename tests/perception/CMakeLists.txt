@@ -8,6 +8,7 @@ add_executable(test_perception
   corner_refiner_test.cpp
   bench_detect_command_test.cpp
   detect_command_test.cpp
+  floor_view_test.cpp
   frames_test.cpp
   marker_decoder_test.cpp
   marker_dictionary_test.cpp
