@@ -62,12 +62,12 @@ std::optional<std::string> dictionaryFor(const std::string& detector, const std:
   return std::nullopt;
 }
 
+/// A floor side range narrower than this ratio (±11% around its middle) is searched as the
+/// single side a = f·d/h (the paper's mode): the detector's ±25% side tolerance covers it.
+constexpr double kSingleSideSpread = 1.25;
+
 /// The altitude a UAV would know: the camera's height over the floor, else the median
 /// depth of the markers (a camera pose given as identity, as in ViSP's benchmark).
-/// A floor side range narrower than this ratio is searched as its single side (the paper's
-/// mode): the detector's ±25% side tolerance covers it.
-constexpr double kSingleSideSpread = 1.1;
-
 double frameAltitude(const FrameTruth& t) {
   if (t.iTc[2][3] > 0.0) return t.iTc[2][3];
   std::vector<double> z;
@@ -178,7 +178,7 @@ Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const Evaluat
         if (name == "robust" && camera && params.known_altitude && altitude > 0.0) {
           choice.expected_side_px = camera->intrinsics.get_px() * dataset.info.marker_side_m / altitude;
           // A camera pose that tilts the view: the sides the floor in view allows (the
-          // paper's a = f·d/z at each floor depth), unless they are within 10% of one a.
+          // paper's a = f·d/z at each floor depth), unless one a covers them.
           if (truth.iTc[2][3] > 0.0) {
             if (const auto range = perception::floorSideRange(camera->intrinsics, truth.iTc,
                                                               dataset.info.marker_side_m,
