@@ -20,13 +20,9 @@ Result<cv::Mat> arucoMarkerCells(const std::string& dictionary, int id) {
   const int n = (*dict)->markerSize + 2;
   cv::Mat cells;
   (*dict)->drawMarker(id, n, cells, 1);  // one pixel per module, one-module black border
-  // OpenCV 4's AprilTag dictionaries draw each tag turned by 180° from the AprilTag images
-  // (fixed in OpenCV 5, opencv/opencv#28823): turn it back, so that the rendered tag is the
-  // real one and its corners TL, TR, BR, BL are AprilTag's own.
-  std::string key = dictionary;
-  std::transform(key.begin(), key.end(), key.begin(), [](unsigned char c) { return std::toupper(c); });
-  if (key.rfind("DICT_", 0) == 0) key = key.substr(5);
-  if (key.rfind("APRILTAG_", 0) == 0) cv::rotate(cells, cells, cv::ROTATE_180);
+  // perception's APRILTAG_* dictionaries hold AprilTag's own codes (OpenCV 4's are turned by
+  // 180°, see predefinedDictionary): the tag drawn is the real one, its corners TL, TR, BR,
+  // BL AprilTag's own.
   return cells;
 }
 

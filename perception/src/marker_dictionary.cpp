@@ -7,6 +7,7 @@
 #include <utility>
 
 #include <opencv2/core.hpp>
+#include <opencv2/core/version.hpp>
 
 #include "airground/core/yaml_reader.h"
 
@@ -90,7 +91,26 @@ Result<cv::Ptr<cv::aruco::Dictionary>> predefinedDictionary(const std::string& n
   std::string key = upper(name);
   if (key.rfind("DICT_", 0) == 0) key = key.substr(5);
   for (const NamedDictionary& d : kPredefined) {
-    if (upper(d.name) == key) return cv::aruco::getPredefinedDictionary(d.id);
+    if (upper(d.name) != key) continue;
+    cv::Ptr<cv::aruco::Dictionary> dictionary = cv::aruco::getPredefinedDictionary(d.id);
+#if CV_VERSION_MAJOR < 5
+    // OpenCV 4's AprilTag dictionaries hold each tag's code turned by 180° from AprilTag's own
+    // (fixed in OpenCV 5, opencv/opencv#28823): a real tag then reads with its corners and
+    // pose turned by 180°. Turn every code back, so that OpenCV's detector and ours report
+    // AprilTag's corners (TL, TR, BR, BL of the tag as AprilTag draws it) and drawMarker
+    // draws the real tag. Done once per call; the 587 codes of 36h11 take well under 1 ms.
+    if (key.rfind("APRILTAG_", 0) == 0) {
+      const cv::Ptr<cv::aruco::Dictionary> opencv = dictionary;
+      cv::Mat bytes;
+      for (int id = 0; id < opencv->bytesList.rows; ++id) {
+        cv::Mat bits = cv::aruco::Dictionary::getBitsFromByteList(opencv->bytesList.row(id), opencv->markerSize);
+        cv::rotate(bits, bits, cv::ROTATE_180);
+        bytes.push_back(cv::aruco::Dictionary::getByteListFromBits(bits));
+      }
+      dictionary = cv::makePtr<cv::aruco::Dictionary>(bytes, opencv->markerSize, opencv->maxCorrectionBits);
+    }
+#endif
+    return dictionary;
   }
   return makeError("unknown dictionary '" + name + "' (expected e.g. 4X4_50, ARUCO_ORIGINAL, "
                    "APRILTAG_36h11, or a dictionary file)");

@@ -291,5 +291,31 @@ TEST(AccuracyViSPBenchmark, AprilTagCornersWithinViSPsHalfPixel) {
     EXPECT_LT(r->corner_rms_px, 0.5) << d->frames[r->frame].image << " id " << r->id;
 }
 
+// The ArUco detectors read the benchmark's tags through perception's APRILTAG_* dictionaries,
+// whose codes are AprilTag's own (OpenCV 4's are turned by 180°): their corners come in
+// AprilTag's order and their poses are not turned. Robust's corners are within ViSP's half
+// pixel of the truth, in order; OpenCV's are a few tenths inside the edge (its corner offset).
+TEST(AccuracyViSPBenchmark, ArucoDetectorsReadTheTagsTheRightWayRound) {
+  const std::string dir = airground::test::vispImagesPath("AprilTag/benchmark/640x480");
+  AIRGROUND_REQUIRE_VISP_IMAGES(dir);
+  auto d = loadDataset(dir);
+  ASSERT_TRUE(d.ok());
+  EvaluationParams p;
+  p.detectors = {"robust", "opencv"};
+  p.known_altitude = false;
+  auto result = evaluateDetectors(*d, p);
+  ASSERT_TRUE(result.ok());
+  for (const std::string detector : {"robust", "opencv"}) {
+    const DetectorSummary s = summarize(select(*result, detector));
+    EXPECT_EQ(s.markers, 15u) << detector;
+    EXPECT_EQ(s.detected, s.markers) << detector;
+    EXPECT_LT(s.rotation_error_deg.median, 5.0) << detector;
+  }
+  for (const MarkerRecord* r : select(*result, "robust"))
+    EXPECT_LT(r->corner_rms_px, 0.5) << d->frames[r->frame].image << " id " << r->id;
+  for (const MarkerRecord* r : select(*result, "opencv"))
+    EXPECT_LT(r->corner_rms_px, 1.5) << d->frames[r->frame].image << " id " << r->id;
+}
+
 }  // namespace
 }  // namespace airground::datasets

@@ -81,7 +81,7 @@ TEST(SyntheticFrames, UnknownPresetIsAnError) {
 }
 
 TEST(MarkerCells, AprilTagFamiliesAreDrawnAsAprilTagDrawsThem) {
-  // OpenCV 4 draws its APRILTAG_* markers turned by 180°; the renderer turns them back.
+  // OpenCV 4 draws its APRILTAG_* markers turned by 180°; perception's dictionaries turn them back.
   auto april = arucoMarkerCells("APRILTAG_16h5", 3);
   ASSERT_TRUE(april.ok());
   cv::Mat drawn;

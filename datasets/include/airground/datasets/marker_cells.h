@@ -14,7 +14,7 @@ namespace airground::datasets {
 /// "APRILTAG_36h11", …) or a custom dictionary file (perception/marker_dictionary.h), one
 /// element per module, 0 black / 255 white, with a one-module black border. Errors name the
 /// dictionary or the id. AprilTag families are drawn as AprilTag draws them (OpenCV 4
-/// turns them by 180°).
+/// turns them by 180°; perception's APRILTAG_* dictionaries turn them back).
 Result<cv::Mat> arucoMarkerCells(const std::string& dictionary, int id);
 
 /// Number of markers in that dictionary.
