@@ -6,6 +6,8 @@ add_library(airground_perception
   src/image_file.cpp
   src/marker_detector.cpp
   src/candidate_detector.cpp
+  src/candidate_scales.cpp
+  src/component_mask.cpp
   src/contour_candidates.cpp
   src/corner_refiner.cpp
   src/marker_decoder.cpp
@@ -14,7 +16,9 @@ add_library(airground_perception
   src/marker_fusion.cpp
   src/marker_pose.cpp
   src/opencv_aruco_detector.cpp
+  src/quad_fit.cpp
   src/robust_marker_detector.cpp
+  src/threshold_components.cpp
 )
 target_include_directories(airground_perception PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(airground_perception

@@ -1,10 +1,13 @@
 #include "airground/perception/robust_marker_detector.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <utility>
 
 #include <opencv2/imgproc.hpp>
+
+#include "airground/perception/detection_debug.h"
 
 namespace airground::perception {
 
@@ -90,7 +93,14 @@ double meanSide(const std::array<cv::Point2f, 4>& corners) {
 
 }  // namespace
 
-std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& grey) const {
+std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& grey,
+                                                                RobustDetectionDebug* debug) const {
+  using Clock = std::chrono::steady_clock;
+  auto msSince = [](Clock::time_point start) {
+    return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+  };
+  Clock::time_point call_start, start;
+  if (debug) *debug = {}, call_start = start = Clock::now();
   struct Found {
     DecodedMarker marker;
     double side_px;
@@ -105,15 +115,15 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
              std::abs(side - r.second) < params_.same_outline_fraction * std::min(side, r.second);
     });
   };
-  // Candidates that did not decode, kept so that a clean quad checked during the search
-  // is not decoded again when it comes back with the other candidates.
+  // Candidates that did not decode, kept so that a quad met again is not decoded again.
   std::vector<std::array<cv::Point2f, 4>> unread;
-  // Refines and decodes a candidate, once per outline; true when it is a marker.
-  auto readCandidate = [&](const MarkerCandidate& candidate) {
+  enum class Read { kDecoded, kOutlineAlreadyRead, kFailedBefore, kNotDecoded };
+  // Refines and decodes a candidate, once per outline.
+  auto refineAndDecode = [&](const MarkerCandidate& candidate) {
     const cv::Point2f c = centre(candidate.corners);
     const double side = meanSide(candidate.corners);
-    if (alreadyRead(c, side)) return true;
-    if (std::find(unread.begin(), unread.end(), candidate.corners) != unread.end()) return false;
+    if (alreadyRead(c, side)) return Read::kOutlineAlreadyRead;
+    if (std::find(unread.begin(), unread.end(), candidate.corners) != unread.end()) return Read::kFailedBefore;
     // Refine before decoding: the refined outline samples the cells better than the
     // candidate's, whose corners the opening rounded off.
     const std::optional<std::array<cv::Point2f, 4>> refined =
@@ -125,11 +135,26 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
     if (!marker && refined) marker = decodeMarker(grey, candidate.corners, *params_.dictionary, params_.decoder);
     if (!marker) {
       unread.push_back(candidate.corners);
-      return false;
+      return Read::kNotDecoded;
     }
     found.push_back({*marker, candidate.side_px});
     read.emplace_back(c, side);
-    return true;
+    return Read::kDecoded;
+  };
+  // The decoding phase's entry: true when the candidate is a marker (read now or before).
+  auto readCandidate = [&](const MarkerCandidate& candidate, const char* pass, int octave) {
+    const Read outcome = refineAndDecode(candidate);
+    if (debug) {
+      static constexpr const char* kOutcome[] = {"decoded", "outline already read",
+                                                 "did not decode before", "did not decode"};
+      DecodeRecord record{candidate.corners, pass, octave, kOutcome[static_cast<int>(outcome)]};
+      if (outcome == Read::kDecoded) record.id = found.back().marker.id, record.bit_errors = found.back().marker.bit_errors;
+      debug->decodes.push_back(std::move(record));
+    }
+    return outcome == Read::kDecoded || outcome == Read::kOutlineAlreadyRead;
+  };
+  auto skipped = [&](const MarkerCandidate& candidate, const char* pass, int octave) {
+    if (debug) debug->decodes.push_back({candidate.corners, pass, octave, "inside a marker read"});
   };
   // Markers do not nest: a candidate whose centre lies inside a marker already read is one
   // of its code cells or the inside of its border.
@@ -155,26 +180,44 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
       contours.min_perimeter_rate = params_.known_size_perimeter_range.min_px * 4.0 * a / larger;
       contours.max_perimeter_rate = params_.known_size_perimeter_range.max_px * 4.0 * a / larger;
     }
-    for (const MarkerCandidate& candidate : findContourCandidates(grey, contours)) {
-      if (!insideARead(candidate)) readCandidate(candidate);
+    const std::vector<MarkerCandidate> candidates = findContourCandidates(grey, contours);
+    if (debug) debug->contour_ms = msSince(start), debug->contour_candidates = candidates, start = Clock::now();
+    for (const MarkerCandidate& candidate : candidates) {
+      if (!insideARead(candidate)) readCandidate(candidate, "contour", -1);
+      else skipped(candidate, "contour", -1);
     }
+    if (debug) debug->contour_decode_ms = msSince(start);
   }
-  // 2. The size-aware pass. Clean markers are read while its candidates are searched, so
-  // that nothing inside them is searched (an outline the classic pass read counts as read);
-  // the other candidates after. A range of sides is searched one octave at a time, each on
-  // the image halved as often as needed to bring the octave's sides back to the range's
-  // smallest (searchOctaves): the threshold window, the disks and the components then have
-  // the sizes they have for the smallest markers, and a marker of 500 px costs what one of
-  // 15 px does. Candidates come back in full-resolution pixels and are refined there.
+  // 2. The size-aware pass, in three phases per octave: its candidate components and the
+  // clean quads among them; decoding the clean quads, largest first, so that nothing
+  // inside a marker they read is searched (an outline the classic pass read counts as
+  // read); the search on what is left, and decoding its candidates. A range of sides is
+  // searched one octave at a time, each on the image halved as often as needed to bring
+  // the octave's sides back to the range's smallest (searchOctaves): the threshold window,
+  // the disks and the components then have the sizes they have for the smallest markers,
+  // and a marker of 500 px costs what one of 15 px does. Candidates come back in
+  // full-resolution pixels and are refined there.
   cv::Mat level = grey;
   int factor = 1;
   for (const SearchOctave& octave : searchOctaves(candidate_params.side_px, params_.octave_ratio)) {
+    if (debug) start = Clock::now();
     while (factor < octave.factor) {
       cv::Mat half;
       cv::pyrDown(level, half);
       level = half;
       factor *= 2;
     }
+    OctaveDebug* at_octave = nullptr;
+    CandidateDebug* stages = nullptr;
+    if (debug) {
+      at_octave = &debug->octaves.emplace_back();
+      at_octave->factor = factor;
+      at_octave->sides_px = octave.sides;
+      at_octave->grey = level;
+      at_octave->pyramid_ms = msSince(start);
+      stages = &at_octave->candidates;
+    }
+    const int index = debug ? static_cast<int>(debug->octaves.size()) - 1 : -1;
     RobustCandidateParams at_level = candidate_params;
     at_level.side_px = {octave.sides.min_px / factor, octave.sides.max_px / factor};
     // pyrDown's pixel x is the centre of its 5-tap kernel at 2x: full-resolution x = factor·x.
@@ -183,15 +226,31 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
       c.side_px *= factor;
       return c;
     };
-    auto readAtLevel = [&](const MarkerCandidate& c) { return readCandidate(toFull(c)); };
-    for (const MarkerCandidate& candidate : detectCandidates(level, at_level, readAtLevel)) {
-      const MarkerCandidate full = toFull(candidate);
-      if (!insideARead(full)) readCandidate(full);
+    CandidateComponents components = findCandidateComponents(level, at_level, stages);
+    if (debug) start = Clock::now();
+    std::vector<std::array<cv::Point2f, 4>> markers;  // clean quads read, in level pixels
+    for (const CandidateComponent& component : components.selected) {
+      if (!component.clean) continue;
+      if (liesInsideAMarker(component, markers)) {
+        skipped(toFull(*component.clean), "clean", index);
+        continue;
+      }
+      if (readCandidate(toFull(*component.clean), "clean", index)) markers.push_back(component.clean->corners);
     }
+    if (debug) at_octave->decode_clean_ms = msSince(start);
+    const std::vector<MarkerCandidate> candidates = searchCandidateComponents(components, markers, stages);
+    if (debug) start = Clock::now();
+    for (const MarkerCandidate& candidate : candidates) {
+      const MarkerCandidate full = toFull(candidate);
+      if (!insideARead(full)) readCandidate(full, "search", index);
+      else skipped(full, "search", index);
+    }
+    if (debug) at_octave->decode_ms = msSince(start);
   }
 
   // One marker may come out twice (two scales, or an outline found twice): keep the read
   // with the fewest bit errors.
+  if (debug) start = Clock::now();
   std::stable_sort(found.begin(), found.end(), [](const Found& l, const Found& r) {
     return l.marker.bit_errors < r.marker.bit_errors;
   });
@@ -214,6 +273,11 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
     detections.push_back(d);
     kept_centres.push_back(c);
     kept_sides.push_back(f.side_px);
+  }
+  if (debug) {
+    debug->duplicates_ms = msSince(start);
+    debug->total_ms = msSince(call_start);
+    debug->detections = detections;
   }
   return detections;
 }

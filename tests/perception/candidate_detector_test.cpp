@@ -262,6 +262,19 @@ TEST(IsMarkerQuad, AcceptsConvexQuadsOfTheExpectedSideOnly) {
   EXPECT_FALSE(isMarkerQuad(pentagon, 5, 40, 0.0));
 }
 
+TEST(QuadRejection, SaysWhyIsMarkerQuadRefusesAndNothingWhenItAccepts) {
+  const std::vector<cv::Point2f> square{{0, 0}, {30, 0}, {30, 30}, {0, 30}};
+  const std::vector<cv::Point2f> concave{{0, 0}, {30, 0}, {10, 10}, {0, 30}};
+  const std::vector<cv::Point2f> thin{{0, 0}, {30, 0}, {30, 8}, {0, 8}};
+  const std::vector<cv::Point2f> pentagon{{0, 0}, {30, 0}, {35, 15}, {30, 30}, {0, 30}};
+  EXPECT_EQ(quadRejection(square, {24, 36, 0.7}), "");
+  EXPECT_EQ(quadRejection(square, {32, 40, 0.7}), "side 30 px < 32");
+  EXPECT_EQ(quadRejection(square, {5, 20, 0.7}), "side 30 px > 20");
+  EXPECT_EQ(quadRejection(concave, {5, 40, 0.0}), "not convex");
+  EXPECT_EQ(quadRejection(thin, {5, 40, 0.7}), "sides 0.267 < 0.7");
+  EXPECT_EQ(quadRejection(pentagon, {5, 40, 0.0}), "5 vertices");
+}
+
 TEST(CandidateScales, TileTheSearchedRange) {
   EXPECT_EQ(candidateScales({20, 20}, 0.25), std::vector<double>{20});
   const std::vector<double> scales = candidateScales({12, 120}, 0.25);
@@ -331,7 +344,7 @@ TEST(DetectCandidates, SearchesARangeWhenTheAltitudeIsUnknown) {
   EXPECT_TRUE(large);
 }
 
-TEST(DetectCandidates, DoesNotSearchInsideAMarkerTheCheckConfirms) {
+TEST(SearchCandidateComponents, DoesNotSearchInsideAMarkerTheCallerRead) {
   // A large marker searched from the smallest scale of a range: a threshold window of a
   // few small modules reads only the edges of its wide black border, so its code cells and
   // the inner edge of the border come apart as smaller squares of their own.
@@ -339,21 +352,64 @@ TEST(DetectCandidates, DoesNotSearchInsideAMarkerTheCheckConfirms) {
   drawMarkerAt(grey, 4, 72, {60, 40});
   RobustCandidateParams params;
   params.side_px = {12, 120};
-  const size_t unchecked = detectCandidates(grey, params).size();
-  ASSERT_GT(unchecked, 1u);
-  int checked = 0;
-  const auto confirmed = detectCandidates(grey, params, [&](const MarkerCandidate&) {
-    ++checked;
-    return true;
-  });
-  EXPECT_EQ(checked, 1);  // the marker's outline, taken as it is
-  ASSERT_EQ(confirmed.size(), 1u);
-  const cv::Rect box =
-      cv::boundingRect(std::vector<cv::Point2f>(confirmed[0].corners.begin(), confirmed[0].corners.end()));
+  const size_t unread = detectCandidates(grey, params).size();
+  ASSERT_GT(unread, 1u);
+  // The robust detector's decoding phase, with every clean quad reading as a marker: the
+  // clean quads in order, except those inside a marker read.
+  CandidateComponents found = findCandidateComponents(grey, params);
+  std::vector<std::array<cv::Point2f, 4>> markers;
+  for (const CandidateComponent& c : found.selected) {
+    if (c.clean && !liesInsideAMarker(c, markers)) markers.push_back(c.clean->corners);
+  }
+  ASSERT_EQ(markers.size(), 1u);  // the marker's outline, taken as it is
+  const cv::Rect box = cv::boundingRect(std::vector<cv::Point2f>(markers[0].begin(), markers[0].end()));
   EXPECT_NEAR(box.width, 72, 3);
-  // A check that rejects the outline (it did not decode) leaves the inside searched.
-  EXPECT_EQ(detectCandidates(grey, params, [](const MarkerCandidate&) { return false; }).size(),
-            unchecked);
+  EXPECT_TRUE(searchCandidateComponents(found, markers).empty());
+  // A clean quad that does not read leaves the inside searched: the clean quads and the
+  // search's candidates are detectCandidates' (which runs without a decoder).
+  CandidateComponents unchecked = findCandidateComponents(grey, params);
+  size_t clean = 0;
+  for (const CandidateComponent& c : unchecked.selected) clean += c.clean ? 1 : 0;
+  EXPECT_EQ(clean + searchCandidateComponents(unchecked, {}).size(), unread);
+}
+
+TEST(FindCandidateComponents, TakesACleanMarkerAsItIsAndLeavesTheRestToTheSearch) {
+  cv::Mat grey(120, 160, CV_8U, cv::Scalar(180));
+  drawMarkerAt(grey, 7, 30, {60, 40});
+  CandidateComponents found = findCandidateComponents(grey, paramsForSide(30));
+  ASSERT_FALSE(found.selected.empty());
+  const CandidateComponent& largest = found.selected.front();
+  EXPECT_TRUE(largest.taken_as_is);
+  ASSERT_TRUE(largest.clean);
+  EXPECT_EQ(detectCandidates(grey, paramsForSide(30)).front().corners, largest.clean->corners);
+  for (size_t k = 1; k < found.selected.size(); ++k) {  // largest box first
+    EXPECT_GE(found.components.box(found.selected[k - 1].label).area(),
+              found.components.box(found.selected[k].label).area());
+  }
+}
+
+TEST(CandidateDebug, RecordsEachStageWithoutChangingTheCandidates) {
+  cv::Mat grey(200, 300, CV_8U, cv::Scalar(180));
+  drawMarkerAt(grey, 1, 18, {20, 20});
+  drawMarkerAt(grey, 2, 90, {150, 60});
+  cv::line(grey, {150, 100}, {120, 140}, cv::Scalar(30), 3);  // a stroke: the search runs
+  RobustCandidateParams params;
+  params.side_px = {12, 120};
+  CandidateDebug debug;
+  CandidateComponents quiet = findCandidateComponents(grey, params);
+  CandidateComponents recorded = findCandidateComponents(grey, params, &debug);
+  const std::vector<MarkerCandidate> without = searchCandidateComponents(quiet, {});
+  const std::vector<MarkerCandidate> with = searchCandidateComponents(recorded, {}, &debug);
+  ASSERT_EQ(with.size(), without.size());
+  for (size_t k = 0; k < with.size(); ++k) EXPECT_EQ(with[k].corners, without[k].corners);
+  EXPECT_EQ(debug.dark.size(), grey.size());
+  EXPECT_EQ(debug.components.labels.size(), grey.size());
+  EXPECT_EQ(debug.selected.size(), recorded.selected.size());
+  EXPECT_EQ(debug.scales_px.size(), recorded.scales.size());
+  EXPECT_FALSE(debug.masks.empty());
+  size_t candidates = 0;
+  for (const QuadRecord& q : debug.quads) candidates += !q.clean && q.rejected.empty() ? 1 : 0;
+  EXPECT_EQ(candidates, with.size());
 }
 
 TEST(DetectCandidates, ASideLongerThanTheImageFindsNothingWithoutBuildingItsDisk) {

@@ -1,5 +1,7 @@
 #include "airground/perception/robust_marker_detector.h"
 
+#include "airground/perception/detection_debug.h"
+
 #include <cmath>
 #include <limits>
 #include <random>
@@ -143,6 +145,33 @@ TEST(RobustMarkerDetector, FindsMarkersWhenOnlyASideRangeIsKnown) {
   const std::vector<MarkerDetection> found = detector.detectOnGrey(frame.image);
   ASSERT_EQ(found.size(), 1u);  // found at one scale or more, reported once
   EXPECT_EQ(found[0].id, 7);
+}
+
+TEST(RobustMarkerDetector, RecordsItsStagesWhenAskedAndDetectsTheSame) {
+  const Fig6Frame frame = renderFig6Marker(7, 3);
+  RobustMarkerDetectorParams params = defaultParams();
+  params.altitude_m.reset();
+  params.side_range_px = {12.0, 120.0};
+  const RobustMarkerDetector detector(params);
+  const std::vector<MarkerDetection> quiet = detector.detectOnGrey(frame.image);
+  RobustDetectionDebug debug;
+  const std::vector<MarkerDetection> recorded = detector.detectOnGrey(frame.image, &debug);
+  ASSERT_EQ(recorded.size(), quiet.size());
+  for (size_t k = 0; k < quiet.size(); ++k) {
+    EXPECT_EQ(recorded[k].id, quiet[k].id);
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(recorded[k].corners[i], quiet[k].corners[i]);
+  }
+  ASSERT_EQ(debug.detections.size(), quiet.size());
+  const std::vector<SearchOctave> octaves = searchOctaves({12.0, 120.0}, params.octave_ratio);
+  ASSERT_EQ(debug.octaves.size(), octaves.size());
+  for (size_t k = 0; k < octaves.size(); ++k) {
+    EXPECT_EQ(debug.octaves[k].factor, octaves[k].factor);
+    EXPECT_EQ(debug.octaves[k].grey.cols, (frame.image.cols + octaves[k].factor - 1) / octaves[k].factor);
+  }
+  EXPECT_FALSE(debug.octaves[0].candidates.dark.empty());
+  int decoded = 0;
+  for (const DecodeRecord& d : debug.decodes) decoded += d.outcome == "decoded" && d.id == 7 ? 1 : 0;
+  EXPECT_GE(decoded, 1);
 }
 
 TEST(RobustMarkerDetector, FindsAMarkerInsideADarkSquareFrameThatIsNoMarker) {

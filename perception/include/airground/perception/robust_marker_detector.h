@@ -34,6 +34,8 @@
 
 namespace airground::perception {
 
+struct RobustDetectionDebug;  // detection_debug.h
+
 /// Everything the robust detector needs, with its defaults.
 struct RobustMarkerDetectorParams {
   /// The ArUco dictionary to decode (predefined or custom). b = markerSize + 2·border_bits.
@@ -115,7 +117,10 @@ public:
   const RobustMarkerDetectorParams& params() const { return params_; }
 
   /// The detector on an OpenCV grey image (CV_8U): corners in OpenCV's order, refined.
-  std::vector<MarkerDetection> detectOnGrey(const cv::Mat& grey) const;
+  /// With `debug`, each stage's output and time are recorded there (detection_debug.h);
+  /// null, the default, records nothing.
+  std::vector<MarkerDetection> detectOnGrey(const cv::Mat& grey,
+                                            RobustDetectionDebug* debug = nullptr) const;
 
 protected:
   std::vector<MarkerDetection> detectMarkers(const vpImage<unsigned char>& I) override;
