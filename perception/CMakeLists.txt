@@ -29,6 +29,7 @@ target_link_libraries(airground_perception
 add_library(airground_perception_cli
   cli/bench_detect_command.cpp
   cli/detect_command.cpp
+  cli/detect_debug.cpp
   cli/perception_commands.cpp
 )
 target_include_directories(airground_perception_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)

@@ -2,15 +2,21 @@
 
 #include <chrono>
 #include <cmath>
-#include <utility>
+#include <filesystem>
+#include <iomanip>
 #include <memory>
+#include <sstream>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
 #include "airground/perception/camera_file.h"
+#include "airground/perception/detection_debug.h"
 #include "airground/perception/image_file.h"
 #include "airground/perception/marker_detector_factory.h"
 #include "airground/perception/marker_pose.h"
+#include "airground/perception/robust_marker_detector.h"
+#include "detect_debug.h"
 
 namespace airground::perception {
 namespace {
@@ -32,6 +38,15 @@ nlohmann::json detectionJson(const MarkerDetection& d) {
     j["reprojection_error_px"] = d.reprojection_error_px;
   }
   return j;
+}
+
+// The debug folder of the k-th image (0-based) of n: DIR itself for one image, else
+// DIR/<k+1, three digits>_<file name without extension>.
+std::string debugFolder(const std::string& dir, size_t k, size_t n, const std::string& path) {
+  if (n == 1) return dir;
+  std::ostringstream name;
+  name << std::setw(3) << std::setfill('0') << k + 1 << '_' << std::filesystem::path(path).stem().string();
+  return (std::filesystem::path(dir) / name.str()).string();
 }
 
 }  // namespace
@@ -75,10 +90,24 @@ int runDetect(const DetectOptions& options, std::ostream& out, std::ostream& err
     err << prefix << detector.error().message << "\n";
     return 2;
   }
+  // --debug records the robust detector's stages; the others have none to show.
+  const auto* robust = dynamic_cast<const RobustMarkerDetector*>(detector->get());
+  if (!options.debug_dir.empty()) {
+    if (!robust) {
+      err << prefix << "--debug: only the robust detector has stages to show, not --detector "
+          << options.detector << "\n";
+      return 2;
+    }
+    if (const Status ready = prepareDebugFolder(options.debug_dir); !ready) {
+      err << prefix << "--debug: " << ready.error().message << "\n";
+      return 2;
+    }
+  }
 
   int status = 0;
   bool warmed_up = false;
-  for (const std::string& path : options.images) {
+  for (size_t k = 0; k < options.images.size(); ++k) {
+    const std::string& path = options.images[k];
     const Result<vpImage<unsigned char>> image = readGreyImage(path);
     if (!image) {
       err << prefix << image.error().message << "\n";
@@ -117,6 +146,19 @@ int runDetect(const DetectOptions& options, std::ostream& out, std::ostream& err
       stop = std::chrono::steady_clock::now();
       detections = (*detector)->detections();
       if (camera && options.marker_size_m) addMarkerPoses(detections, *options.marker_size_m, *camera);
+      if (!options.debug_dir.empty()) {
+        // A run of its own, so that `ms` is the detection without the recording.
+        RobustDetectionDebug debug;
+        const cv::Mat grey(static_cast<int>(image->getHeight()), static_cast<int>(image->getWidth()),
+                           CV_8UC1, const_cast<unsigned char*>(image->bitmap));
+        robust->detectOnGrey(grey, &debug);
+        const Status written = writeDetectionDebug(
+            debugFolder(options.debug_dir, k, options.images.size(), path), grey, debug);
+        if (!written) {
+          err << prefix << path << ": --debug: " << written.error().message << "\n";
+          status = 1;
+        }
+      }
     } catch (const std::exception& e) {
       err << prefix << path << ": detection failed: " << oneLine(e.what()) << "\n";
       status = 1;
@@ -152,6 +194,8 @@ void addDetectCommand(CLI::App& app, int& exit_code) {
   auto* marker_px = cmd->add_option("--marker-px", options->marker_px,
                                     "Expected marker side in pixels (instead of --altitude)");
   altitude->excludes(marker_px);
+  cmd->add_option("--debug", options->debug_dir,
+                  "Folder for the robust detector's stages of each image (pictures, timings.json)");
   cmd->callback([options, &exit_code] { exit_code = runDetect(*options, std::cout, std::cerr); });
 }
 

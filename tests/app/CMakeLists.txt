@@ -19,3 +19,13 @@ app_error_test(NonPositiveMarkerSizeNamesTheOption 1 "^airground dataset generat
                dataset generate --out ${out}/d --frames 1 --marker-size 0)
 app_error_test(NonFiniteMarkerSizeNamesTheOption 1 "^airground dataset generate: --marker-size: must be positive"
                dataset generate --out ${out}/d --frames 1 --marker-size nan)
+# `detect --debug DIR` on a file, or on a folder that cannot be created (its parent is a
+# file): one line naming the option and the path, before any image is read.
+app_error_test(DetectDebugOnAFileNamesTheOptionAndThePath 2
+               "^airground detect: --debug: [^\n]*/CMakeLists.txt is not a folder"
+               detect frame.png --debug ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt)
+app_error_test(DetectDebugThatCannotBeCreatedNamesTheOptionAndThePath 2
+               "^airground detect: --debug: cannot create [^\n]*/CMakeLists.txt/sub"
+               detect frame.png --debug ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt/sub)
+app_error_test(DetectDebugWithAnotherDetectorNamesTheOption 2 "^airground detect: --debug: "
+               detect frame.png --detector opencv --debug ${out}/debug)

@@ -5,6 +5,7 @@
 #include "detect_command.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <utility>
@@ -186,6 +187,80 @@ TEST_F(DetectCommand, MarkerSideLongerThanTheImageIsNamedForEachImageWithoutAbor
   EXPECT_EQ(lineCount(err_.str()), 2u) << err_.str();
   EXPECT_NE(err_.str().find("--marker-px gives a marker side of"), std::string::npos) << err_.str();
   EXPECT_TRUE(out_.str().empty());
+}
+
+// --debug: the stages' pictures, timings.json and quads.json of each image.
+TEST_F(DetectCommand, DebugWritesEachStageOfTheRobustDetector) {
+  namespace fs = std::filesystem;
+  const fs::path dir = test::tempPath("detect_debug_one");
+  fs::remove_all(dir);
+  DetectOptions options;
+  options.images = {good_};
+  ASSERT_EQ(run(options), 0);
+  const std::vector<nlohmann::json> quiet = lines(out_.str());
+  options.debug_dir = dir.string();
+  ASSERT_EQ(run(options), 0) << err_.str();
+  EXPECT_TRUE(err_.str().empty());
+  const std::vector<nlohmann::json> recorded = lines(out_.str());
+  ASSERT_EQ(recorded.size(), 1u);
+  EXPECT_EQ(recorded[0]["detections"], quiet[0]["detections"]);  // the same detections
+  for (const char* name : {"01_threshold.png", "02_components.png", "03_contour_candidates.png",
+                           "04_masks.png", "05_quads.png", "06_decoded.png", "timings.json", "quads.json"}) {
+    EXPECT_TRUE(fs::is_regular_file(dir / name)) << name;
+  }
+  std::ifstream in(dir / "timings.json");
+  const nlohmann::json timings = nlohmann::json::parse(in);
+  EXPECT_EQ(timings["detections"], 2);
+  // No size given: the side range of the image, one octave per doubling, the later ones on
+  // the image halved (files _x2, _x4, ...).
+  ASSERT_GT(timings["octaves"].size(), 1u);
+  EXPECT_EQ(timings["octaves"][0]["factor"], 1);
+  EXPECT_EQ(timings["octaves"][1]["factor"], 2);
+  EXPECT_TRUE(fs::is_regular_file(dir / "05_quads_x2.png"));
+  for (const char* stage : {"threshold_ms", "components_ms", "isolate_ms", "masks_ms", "quads_ms", "decode_ms"}) {
+    EXPECT_GE(timings["octaves"][0][stage].get<double>(), 0.0) << stage;
+  }
+  const cv::Mat picture = cv::imread((dir / "06_decoded.png").string());
+  EXPECT_EQ(picture.size(), cv::Size(320, 240));
+}
+
+TEST_F(DetectCommand, DebugWritesOneFolderPerImageWhenThereAreSeveral) {
+  namespace fs = std::filesystem;
+  const fs::path dir = test::tempPath("detect_debug_two");
+  fs::remove_all(dir);
+  DetectOptions options;
+  options.images = {good_, good_};
+  options.marker_px = 64;
+  options.debug_dir = dir.string();
+  ASSERT_EQ(run(options), 0) << err_.str();
+  const std::string stem = fs::path(good_).stem().string();
+  EXPECT_TRUE(fs::is_regular_file(dir / ("001_" + stem) / "06_decoded.png"));
+  EXPECT_TRUE(fs::is_regular_file(dir / ("002_" + stem) / "timings.json"));
+  EXPECT_FALSE(fs::exists(dir / ("001_" + stem) / "01_threshold_x2.png"));  // one octave: the side is known
+}
+
+TEST_F(DetectCommand, DebugOnAFileOrAnUncreatableFolderIsAnErrorNamingTheOption) {
+  const std::string file = test::writeTempFile("debug_is_a_file", "x");
+  for (const std::string& dir : {file, file + "/sub"}) {
+    DetectOptions options;
+    options.images = {good_};
+    options.debug_dir = dir;
+    EXPECT_EQ(run(options), 2) << dir;
+    EXPECT_EQ(lineCount(err_.str()), 1u) << err_.str();
+    EXPECT_EQ(err_.str().rfind("airground detect: --debug: ", 0), 0u) << err_.str();
+    EXPECT_NE(err_.str().find(dir), std::string::npos) << err_.str();
+    EXPECT_TRUE(out_.str().empty());
+  }
+}
+
+TEST_F(DetectCommand, DebugWithAnotherDetectorIsAnErrorNamingTheOption) {
+  DetectOptions options;
+  options.images = {good_};
+  options.detector = "opencv";
+  options.debug_dir = test::tempPath("detect_debug_opencv");
+  EXPECT_EQ(run(options), 2);
+  EXPECT_EQ(lineCount(err_.str()), 1u) << err_.str();
+  EXPECT_NE(err_.str().find("--debug"), std::string::npos) << err_.str();
 }
 
 }  // namespace
