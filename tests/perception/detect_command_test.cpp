@@ -220,8 +220,10 @@ TEST_F(DetectCommand, DebugWritesEachStageOfTheRobustDetector) {
   for (const char* stage : {"threshold_ms", "components_ms", "isolate_ms", "masks_ms", "quads_ms", "decode_ms"}) {
     EXPECT_GE(timings["octaves"][0][stage].get<double>(), 0.0) << stage;
   }
+  // A 320×240 input is drawn 3 times larger, so that its quads and labels can be read.
+  EXPECT_EQ(timings["picture_zoom"], 3);
   const cv::Mat picture = cv::imread((dir / "06_decoded.png").string());
-  EXPECT_EQ(picture.size(), cv::Size(320, 240));
+  EXPECT_EQ(picture.size(), cv::Size(960, 720));
 }
 
 TEST_F(DetectCommand, DebugWritesOneFolderPerImageWhenThereAreSeveral) {
