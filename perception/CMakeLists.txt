@@ -7,6 +7,8 @@ add_library(airground_perception
   src/image_file.cpp
   src/marker_detector.cpp
   src/candidate_detector.cpp
+  src/candidate_scales.cpp
+  src/component_mask.cpp
   src/contour_candidates.cpp
   src/corner_refiner.cpp
   src/marker_decoder.cpp
@@ -15,7 +17,9 @@ add_library(airground_perception
   src/marker_fusion.cpp
   src/marker_pose.cpp
   src/opencv_aruco_detector.cpp
+  src/quad_fit.cpp
   src/robust_marker_detector.cpp
+  src/threshold_components.cpp
 )
 target_include_directories(airground_perception PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(airground_perception
@@ -26,6 +30,7 @@ target_link_libraries(airground_perception
 add_library(airground_perception_cli
   cli/bench_detect_command.cpp
   cli/detect_command.cpp
+  cli/detect_debug.cpp
   cli/perception_commands.cpp
 )
 target_include_directories(airground_perception_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
