@@ -175,8 +175,13 @@ CandidateComponents findCandidateComponents(const cv::Mat& grey,
     start = Clock::now();
   }
 
-  // Stages 1-2 do not depend on the scale: once per image.
-  const cv::Mat dark = thresholdDarkAdaptive(grey, thresholdWindowPx(params, scales.front().a),
+  // Stages 1-2 do not depend on the scale: once per image. The window is that of the
+  // scales' geometric middle: within an octave (sides a to 2a) it is off by at most √2 at
+  // either end. At the smallest scale's window, a marker at the top of the octave (module
+  // twice as large) came out as a hollow ring broken by its code, and was lost where a
+  // stroke touched it (strokes preset, seed 2030, side unknown: stroked recall 89.0% ->
+  // 93.4%; paper preset, 200 frames seed 1: 97.3% -> 99.5%).
+  const cv::Mat dark = thresholdDarkAdaptive(grey, thresholdWindowPx(params, std::sqrt(scales.front().a * scales.back().a)),
                                              params.threshold_offset);
   if (debug) debug->threshold_ms += msSince(start), debug->dark = dark, start = Clock::now();
   found.components = labelDarkComponents(dark);

@@ -52,9 +52,9 @@ std::vector<ScaleSettings> scaleSettings(const RobustCandidateParams& params, do
   return settings;
 }
 
-int thresholdWindowPx(const RobustCandidateParams& params, double smallest_side_px) {
-  const double smallest_module = smallest_side_px / params.marker_bits;
-  return std::max(3, oddKernelSize(params.threshold_window_modules * smallest_module));
+int thresholdWindowPx(const RobustCandidateParams& params, double side_px) {
+  const double module = side_px / params.marker_bits;
+  return std::max(3, oddKernelSize(params.threshold_window_modules * module));
 }
 
 }  // namespace airground::perception

@@ -253,14 +253,25 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
   }
 
   // One marker may come out twice (two scales, or an outline found twice): keep the read
-  // with the fewest bit errors.
+  // with the fewest bit errors, and of equal reads the larger outline. Markers neither nest
+  // nor overlap: a read whose centre lies inside a kept one's outline, or whose outline holds
+  // a kept one's centre, is a quad cut from that marker's cells (with a code that happens to
+  // be another id), and is dropped.
   if (debug) start = Clock::now();
-  std::stable_sort(found.begin(), found.end(), [](const Found& l, const Found& r) {
-    return l.marker.bit_errors < r.marker.bit_errors;
+  auto area = [](const Found& f) {
+    return std::abs(cv::contourArea(std::vector<cv::Point2f>(f.marker.corners.begin(), f.marker.corners.end())));
+  };
+  std::stable_sort(found.begin(), found.end(), [&](const Found& l, const Found& r) {
+    if (l.marker.bit_errors != r.marker.bit_errors) return l.marker.bit_errors < r.marker.bit_errors;
+    return area(l) > area(r);
   });
+  auto inside = [](const cv::Point2f& p, const std::array<cv::Point2f, 4>& quad) {
+    return cv::pointPolygonTest(std::vector<cv::Point2f>(quad.begin(), quad.end()), p, false) > 0.0;
+  };
   std::vector<MarkerDetection> detections;
   std::vector<cv::Point2f> kept_centres;
   std::vector<double> kept_sides;
+  std::vector<const Found*> kept;
   for (const Found& f : found) {
     const cv::Point2f c = centre(f.marker.corners);
     bool duplicate = false;
@@ -268,8 +279,10 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
       duplicate = detections[k].id == f.marker.id &&
                   cv::norm(c - kept_centres[k]) <
                       params_.duplicate_distance_fraction * std::min(f.side_px, kept_sides[k]);
+      duplicate = duplicate || inside(c, kept[k]->marker.corners) || inside(kept_centres[k], f.marker.corners);
     }
     if (duplicate) continue;
+    kept.push_back(&f);
     MarkerDetection d;
     d.id = f.marker.id;
     d.bit_errors = f.marker.bit_errors;

@@ -217,10 +217,10 @@ TEST(AccuracyOblique, RobustReadsNoWrongIdAndCornersWithinAFifthOfAPixelRms) {
   }
 }
 
-// Issue 12's acceptance on the harder strokes, not met yet (session 5's note): stroked recall
-// 71% with the altitude known and 89% unknown; clean 95% known (tilted views leave the
-// side window of a = f·d/z), 100% unknown; corner RMS 0.55-0.59 px (the corners next to a
-// stroke that ends on a corner). Run them with --gtest_also_run_disabled_tests.
+// Issue 12's acceptance on the harder strokes, not met yet (session 6's note): stroked recall
+// 93.4% with the camera pose known (the floor's side range) and unknown; clean 100% both;
+// corner RMS 0.28 px (the corners next to a stroke that ends on a corner). Run them with
+// --gtest_also_run_disabled_tests.
 TEST(AccuracyStrokes, DISABLED_StrokedRecallWithTheAltitudeKnownAndUnknown) {
   for (const EvaluationResult* r : {&strokesKnown(), &strokesUnknown()}) {
     const DetectorSummary s = summarize(select(*r, "robust", [](const MarkerRecord& m) { return m.fully_visible && withStrokes(m); }));

@@ -345,13 +345,14 @@ TEST(DetectCandidates, SearchesARangeWhenTheAltitudeIsUnknown) {
 }
 
 TEST(SearchCandidateComponents, DoesNotSearchInsideAMarkerTheCallerRead) {
-  // A large marker searched from the smallest scale of a range: a threshold window of a
-  // few small modules reads only the edges of its wide black border, so its code cells and
-  // the inner edge of the border come apart as smaller squares of their own.
+  // A large marker searched with a range whose middle (the threshold window's scale) is far
+  // below its side: a threshold window of a few small modules reads only the edges of its
+  // wide black border, so its code cells and the inner edge of the border come apart as
+  // smaller squares of their own.
   cv::Mat grey(160, 200, CV_8U, cv::Scalar(180));
   drawMarkerAt(grey, 4, 72, {60, 40});
   RobustCandidateParams params;
-  params.side_px = {12, 120};
+  params.side_px = {8, 80};
   const size_t unread = detectCandidates(grey, params).size();
   ASSERT_GT(unread, 1u);
   // The robust detector's decoding phase, with every clean quad reading as a marker: the

@@ -44,8 +44,9 @@ struct ScaleSettings {
 /// larger than the image. Empty when no scale fits.
 std::vector<ScaleSettings> scaleSettings(const RobustCandidateParams& params, double max_side_px);
 
-/// Stage 1's window: threshold_window_modules of the smallest scale's module (a/b), the odd
-/// number of pixels nearest, at least 3.
-int thresholdWindowPx(const RobustCandidateParams& params, double smallest_side_px);
+/// Stage 1's window for markers of side side_px: threshold_window_modules of their module
+/// (side_px/b), the odd number of pixels nearest, at least 3. The pipeline gives it the
+/// geometric middle of the scales it searches.
+int thresholdWindowPx(const RobustCandidateParams& params, double side_px);
 
 }  // namespace airground::perception
