@@ -24,8 +24,10 @@ std::string resolved(const std::string& base_dir, const std::string& path) {
 PatternSpec readTarget(YamlMap target) {
   PatternSpec spec;
   const YamlNode pattern = target.get("pattern");
-  auto kind = parsePatternKind(pattern.string(64));
-  if (!kind) pattern.fail(kind.error().message);
+  const std::string name = pattern.string(64);
+  auto kind = parsePatternKind(name);
+  // The file's value, escaped (it may hold any byte), not the option's message.
+  if (!kind) pattern.fail(quotedValue(name) + " is not one of chessboard, circles, charuco");
   spec.kind = *kind;
   spec.cols = static_cast<int>(target.integer("cols", 2, 1000));
   spec.rows = static_cast<int>(target.integer("rows", 2, 1000));

@@ -6,9 +6,27 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <sstream>
+
+#include <yaml-cpp/eventhandler.h>
+#include <yaml-cpp/parser.h>
 
 namespace airground {
 namespace {
+
+/// Parser events that are only counted: the documents of a text, without building them.
+class DocumentCounter final : public YAML::EventHandler {
+public:
+  void OnDocumentStart(const YAML::Mark&) override {}
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t, const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t, YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
 
 std::string numberText(double v) {
   char buffer[32];
@@ -330,6 +348,20 @@ Result<YamlDocument> YamlDocument::parse(const std::string& text, const std::str
     return makeError(source + ": lists and maps nested deeper than " + std::to_string(limits.max_depth) + " levels");
   std::vector<YAML::Node> documents;
   try {
+    // Count the documents first, with a handler that builds nothing, and stop past the
+    // limit: on some malformed texts yaml-cpp 0.7's parser returns one more empty document
+    // forever (fuzzing found it: a ViSP camera XML that starts with "%YAML").
+    {
+      std::istringstream stream(text);
+      YAML::Parser parser(stream);
+      DocumentCounter counter;
+      int count = 0;
+      while (parser.HandleNextDocument(counter)) {
+        if (++count > limits.max_documents)
+          return makeError(source + ": more than " + std::to_string(limits.max_documents) +
+                           " YAML documents, or a malformed directive (a line starting with '%')");
+      }
+    }
     documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
     // yaml-cpp's message may quote the offending raw character (a newline, \x01 ...).

@@ -78,6 +78,30 @@ TEST(YamlReader, RefusesNanAndInfinities) {
   EXPECT_NE(hex.find("must be a number"), std::string::npos) << hex;
 }
 
+// yaml-cpp 0.7's LoadAll never returns on this text (found by fuzzing a ViSP camera XML):
+// its parser yields one more empty document each call, until memory runs out.
+TEST(YamlReader, AMalformedDirectiveIsAnErrorNotAnEndlessRead) {
+  static const char bytes[] =
+      "\x25\x59\x41\x4d\x4c\x3c\x3f\x78\x6d\x6c\x01\x00\x00\x00\x00\x00\x00\x00\x20\x76\x65\x72\x3f\x73"
+      "\x69\x6f\x6e\x3d\xa8\xa8\xa8\x77\x6e\x22\x22\x22\x22\x22\x22\x22\x22\x22\x22\x22\x22\x22\x22\x22"
+      "\x22\x67\x29\x65\x5f\x77\x69\x64\x74\x68\x3e\x6f\x6f\x74\x3e\x0a\x20\x20\x2c";
+  const std::string text(bytes, sizeof bytes - 1);
+  const std::string message = parseError(text);
+  EXPECT_NE(message.find("YAML documents"), std::string::npos) << message;
+}
+
+TEST(YamlReader, ManyDocumentsAreCountedAgainstTheLimit) {
+  std::string text;
+  for (int i = 0; i < 70; ++i) text += "---\na" + std::to_string(i) + ": 1\n";
+  YamlLimits merge;
+  merge.merge_documents = true;
+  const Result<YamlDocument> many = YamlDocument::parse(text, "f.yaml", merge);
+  ASSERT_FALSE(many.ok());
+  EXPECT_NE(many.error().message.find("more than 64 YAML documents"), std::string::npos) << many.error().message;
+  merge.max_documents = 100;
+  EXPECT_TRUE(YamlDocument::parse(text, "f.yaml", merge).ok());
+}
+
 TEST(YamlReader, RefusesADuplicatedKeyNamingBothLines) {  // F21
   EXPECT_EQ(parseError("seed: 1\nmission:\n  time_limit: 3\nseed: 2\n"),
             "f.yaml:4: field 'seed' is given twice (first on line 1)");

@@ -39,6 +39,10 @@ struct YamlLimits {
   /// mode writes each append as a new document); a key in two documents is a duplicate.
   /// Otherwise a second document is refused.
   bool merge_documents = false;
+  /// Most documents a text may hold (counted before they are built): yaml-cpp 0.7's LoadAll
+  /// never ends on some malformed directives ("%YAML<?xml …"), producing empty documents
+  /// until memory runs out.
+  int max_documents = 64;
 };
 
 /// The error a reader throws; readYaml turns it into an Error. Only thrown inside readYaml.
