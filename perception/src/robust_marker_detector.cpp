@@ -42,7 +42,10 @@ MarkerSideRange imageSideRange(cv::Size image_size) {
   return {min_px, std::max(min_px, smaller)};
 }
 
-MarkerSideRange searchedSideRange(const RobustMarkerDetectorParams& params, cv::Size image_size) {
+MarkerSideRange searchedSideRange(const RobustMarkerDetectorParams& params, cv::Size image_size,
+                                  std::optional<double> expected_side_px) {
+  if (expected_side_px && std::isfinite(*expected_side_px) && *expected_side_px > 0.0)
+    return {*expected_side_px, *expected_side_px};
   if (params.altitude_m) {
     const double a = expectedMarkerSidePx(params.focal_px, params.marker_side_m, *params.altitude_m);
     return {a, a};
@@ -94,7 +97,8 @@ double meanSide(const std::array<cv::Point2f, 4>& corners) {
 }  // namespace
 
 std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& grey,
-                                                                RobustDetectionDebug* debug) const {
+                                                                RobustDetectionDebug* debug,
+                                                                std::optional<double> expected_side_px) const {
   using Clock = std::chrono::steady_clock;
   auto msSince = [](Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
@@ -171,7 +175,7 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
   };
   // 1. The classic pass: every quad outline of the classic pipeline, largest first.
   RobustCandidateParams candidate_params = candidate_params_;
-  candidate_params.side_px = searchedSideRange(params_, grey.size());
+  candidate_params.side_px = searchedSideRange(params_, grey.size(), expected_side_px);
   const bool size_known = candidate_params.side_px.min_px == candidate_params.side_px.max_px;
   if (params_.contour_pass) {
     ContourCandidateParams contours = params_.contours;
@@ -301,10 +305,15 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
 }
 
 std::vector<MarkerDetection> RobustMarkerDetector::detectMarkers(const vpImage<unsigned char>& I) {
+  return detectMarkersOfSide(I, std::nullopt);
+}
+
+std::vector<MarkerDetection> RobustMarkerDetector::detectMarkersOfSide(const vpImage<unsigned char>& I,
+                                                                       std::optional<double> expected_side_px) {
   // vpImage stores its rows contiguously: wrap it without a copy.
   const cv::Mat grey(static_cast<int>(I.getHeight()), static_cast<int>(I.getWidth()), CV_8UC1,
                      const_cast<unsigned char*>(I.bitmap));
-  return detectOnGrey(grey);
+  return detectOnGrey(grey, nullptr, expected_side_px);
 }
 
 }  // namespace airground::perception

@@ -284,6 +284,19 @@ TEST(SearchedSideRange, IsFocalTimesSideOverAltitudeWhenTheAltitudeIsKnown) {
   EXPECT_DOUBLE_EQ(r.max_px, 25.6);
 }
 
+TEST(SearchedSideRange, ASideGivenWithTheImageWinsOverTheAltitudeAndTheRange) {
+  RobustMarkerDetectorParams p = defaultParams();
+  const MarkerSideRange given = searchedSideRange(p, cv::Size(320, 240), 40.0);
+  EXPECT_DOUBLE_EQ(given.min_px, 40.0);
+  EXPECT_DOUBLE_EQ(given.max_px, 40.0);
+  p.altitude_m.reset();
+  p.side_range_px = MarkerSideRange{12.0, 120.0};
+  EXPECT_DOUBLE_EQ(searchedSideRange(p, cv::Size(320, 240), 40.0).max_px, 40.0);
+  // A side that is no side leaves the parameters' range.
+  EXPECT_DOUBLE_EQ(searchedSideRange(p, cv::Size(320, 240), 0.0).max_px, 120.0);
+  EXPECT_DOUBLE_EQ(searchedSideRange(p, cv::Size(320, 240), std::nan("")).max_px, 120.0);
+}
+
 TEST(SearchedSideRange, FollowsTheImageWhenNothingTellsTheSize) {
   RobustMarkerDetectorParams p = defaultParams();
   p.altitude_m.reset();

@@ -27,6 +27,11 @@ public:
   /// Fills vpDetectorBase's polygons (corners as vpImagePoint), messages ("id N") and count.
   /// An image checkImage refuses gives no detection and never reaches the library.
   bool detect(const vpImage<unsigned char>& I) override;
+  /// The same, for an image in which a marker's side is expected to be `expected_side_px`
+  /// pixels (a = f·d/z, paper III.A.3), like vpDetectorAprilTag::detect(I, tagSize, …): the
+  /// size is given per call, nothing is rebuilt. A detector that uses no size (the OpenCV
+  /// and AprilTag baselines) ignores it; nullopt is detect(I).
+  bool detect(const vpImage<unsigned char>& I, std::optional<double> expected_side_px);
 
   /// Ok when this detector can take an image of width × height pixels; else why not, in
   /// words that name the detector (e.g. the AprilTag library crashes on images 2 px high).
@@ -46,6 +51,10 @@ public:
 protected:
   /// The detector proper: called by detect() with the image; returns its detections.
   virtual std::vector<MarkerDetection> detectMarkers(const vpImage<unsigned char>& I) = 0;
+  /// Called by detect(I, expected_side_px); a detector that can use the size overrides it.
+  /// By default the size is ignored: detectMarkers(I).
+  virtual std::vector<MarkerDetection> detectMarkersOfSide(const vpImage<unsigned char>& I,
+                                                           std::optional<double> expected_side_px);
 
 private:
   struct PoseSetup {
