@@ -117,13 +117,51 @@ MarkerEstimate fuseRobust(const std::vector<MarkerObservation>& observations,
   return weightedEstimate(observations, weights, params);
 }
 
+void RunningMarkerMean::add(const Eigen::Vector3d& p) {
+  const Eigen::Vector3d before = position;
+  ++observations;
+  sum += p;
+  // Σp / n, as fuseByMean divides it: the running mean is the batch mean to the bit.
+  position = sum / static_cast<double>(observations);
+  // Welford: the scatter about the mean, without the cancellation of Σ|p|² − n|mean|².
+  if (observations > 1) scatter += (p - before) * (p - position).transpose();
+  spread_m = std::sqrt(std::max(0.0, scatter.trace() / static_cast<double>(observations)));
+}
+
+MarkerEstimate RunningMarkerMean::estimate(const MarkerFusionParams& params) const {
+  MarkerEstimate e;
+  e.observations = e.inliers = static_cast<int>(observations);
+  e.position = position;
+  if (observations < 2) {
+    if (observations == 1)
+      e.covariance = Eigen::Matrix3d::Identity() * params.single_observation_sigma_m * params.single_observation_sigma_m;
+    return e;
+  }
+  const double n = static_cast<double>(observations);
+  // As weightedEstimate with unit weights: the unbiased scatter over the count.
+  e.covariance = scatter / (n - 1.0) / n;
+  return e;
+}
+
+const RunningMarkerMean& MarkerFusion::add(int id, const MarkerObservation& observation) {
+  if (keep_ == Keep::kObservations) observations_[id].push_back(observation);
+  RunningMarkerMean& running = running_[id];
+  running.add(observation.position);
+  return running;
+}
+
 std::map<int, MarkerEstimate> MarkerFusion::meanEstimates() const {
   std::map<int, MarkerEstimate> out;
+  if (keep_ == Keep::kRunningMeansOnly) {
+    for (const auto& [id, running] : running_) out[id] = running.estimate(params_);
+    return out;
+  }
   for (const auto& [id, obs] : observations_) out[id] = fuseByMean(obs, params_);
   return out;
 }
 
 std::map<int, MarkerEstimate> MarkerFusion::robustEstimates() const {
+  if (keep_ == Keep::kRunningMeansOnly) return meanEstimates();
   std::map<int, MarkerEstimate> out;
   for (const auto& [id, obs] : observations_) out[id] = fuseRobust(obs, params_);
   return out;

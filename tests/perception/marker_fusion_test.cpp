@@ -1,5 +1,6 @@
 #include "airground/perception/marker_fusion.h"
 
+#include <cmath>
 #include <random>
 
 #include <gtest/gtest.h>
@@ -95,6 +96,52 @@ TEST(MarkerFusion, CollectsPerIdAndFusesEach) {
   EXPECT_EQ(robust.at(3).observations, 10);
   EXPECT_EQ(mean.at(7).observations, 6);
   EXPECT_LT((robust.at(7).position - Eigen::Vector3d(-2, 5, 0)).norm(), 0.02);
+}
+
+TEST(MarkerFusion, AddReturnsTheRunningMeanAndSpreadOfThatId) {
+  MarkerFusion fusion;
+  fusion.add(4, {{1.0, 2.0, 0.0}});
+  fusion.add(9, {{5.0, 5.0, 0.0}});
+  const RunningMarkerMean& f = fusion.add(4, {{1.2, 2.0, 0.0}});
+  EXPECT_EQ(f.observations, 2u);
+  EXPECT_NEAR(f.position.x(), 1.1, 1e-12);
+  EXPECT_NEAR(f.position.y(), 2.0, 1e-12);
+  EXPECT_NEAR(f.spread_m, 0.1, 1e-9);  // RMS distance to the mean
+  EXPECT_EQ(fusion.runningMeans().size(), 2u);
+  EXPECT_EQ(fusion.runningMeans().at(9).spread_m, 0.0);
+}
+
+TEST(MarkerFusion, RunningMeanIsTheBatchMean) {
+  MarkerFusion fusion;
+  const auto cloud = gaussianCloud({3, -1, 0.2}, 0.02, 40, 5);
+  for (const auto& o : cloud) fusion.add(1, o);
+  const MarkerEstimate batch = fuseByMean(cloud);
+  const RunningMarkerMean& running = fusion.runningMeans().at(1);
+  EXPECT_EQ(running.position, batch.position);  // the same sum, divided the same way
+  EXPECT_TRUE(running.estimate().covariance.isApprox(batch.covariance, 1e-9));
+  double sq = 0.0;
+  for (const auto& o : cloud) sq += (o.position - batch.position).squaredNorm();
+  EXPECT_NEAR(running.spread_m, std::sqrt(sq / cloud.size()), 1e-12);
+}
+
+TEST(MarkerFusion, RunningSpreadStaysExactFarFromTheOrigin) {
+  // 10 km from the origin, observations 1 mm apart: Σ|p|² − n|mean|² would lose the mm.
+  MarkerFusion fusion;
+  fusion.add(2, {{1e4, 1e4, 0.0}});
+  const RunningMarkerMean& f = fusion.add(2, {{1e4 + 0.002, 1e4, 0.0}});
+  EXPECT_NEAR(f.spread_m, 0.001, 1e-9);
+}
+
+TEST(MarkerFusion, KeepingOnlyTheRunningMeansStoresNoObservation) {
+  MarkerFusion fusion({}, MarkerFusion::Keep::kRunningMeansOnly);
+  const auto cloud = gaussianCloud({1, 1, 0}, 0.01, 10, 3);
+  for (const auto& o : cloud) fusion.add(3, o);
+  EXPECT_TRUE(fusion.observations().empty());
+  const auto mean = fusion.meanEstimates();
+  ASSERT_EQ(mean.size(), 1u);
+  EXPECT_EQ(mean.at(3).observations, 10);
+  EXPECT_EQ(mean.at(3).position, fuseByMean(cloud).position);
+  EXPECT_EQ(fusion.robustEstimates().at(3).position, mean.at(3).position);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 // large reprojection error and rejects outliers (Huber IRLS started from the median, with
 // the scale from the median absolute deviation).
 
+#include <cstdint>
 #include <map>
 #include <vector>
 
@@ -56,22 +57,53 @@ MarkerEstimate fuseByMean(const std::vector<MarkerObservation>& observations,
 MarkerEstimate fuseRobust(const std::vector<MarkerObservation>& observations,
                           const MarkerFusionParams& params = {});
 
-/// Collects observations per marker id and fuses them on request.
+/// The paper's mean of one id's observations so far, kept up to date in O(1) per observation
+/// (running sum, and Welford's update of the scatter): what a live run reports after each
+/// frame, with memory that stays flat however long it runs.
+struct RunningMarkerMean {
+  Eigen::Vector3d position = Eigen::Vector3d::Zero();  ///< mean of the observed positions, m
+  double spread_m = 0.0;          ///< RMS distance of the observations to the mean, m
+  std::uint64_t observations = 0;
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();  ///< Σ position
+  /// Σ (position − mean)(position − mean)ᵀ, m².
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+
+  void add(const Eigen::Vector3d& p);
+  /// As fuseByMean would give it: position, covariance of the mean, counts.
+  MarkerEstimate estimate(const MarkerFusionParams& params = {}) const;
+};
+
+/// Fuses observations per marker id: the running mean after each add(), and on request the
+/// paper's mean and the robust estimate of every id.
 class MarkerFusion {
 public:
-  explicit MarkerFusion(MarkerFusionParams params = {}) : params_(params) {}
+  /// What is kept besides the running means.
+  enum class Keep {
+    kObservations,      ///< every observation: robustEstimates() and meanEstimates() re-fuse them
+    kRunningMeansOnly,  ///< nothing more: memory stays flat over a long run (`airground live`)
+  };
 
-  void add(int id, const MarkerObservation& observation) {
-    observations_[id].push_back(observation);
-  }
-  const std::map<int, std::vector<MarkerObservation>>& observations() const {
-    return observations_;
-  }
+  explicit MarkerFusion(MarkerFusionParams params = {}, Keep keep = Keep::kObservations)
+      : params_(params), keep_(keep) {}
+
+  /// Adds one sighting of marker `id`; returns its running mean, this one included.
+  const RunningMarkerMean& add(int id, const MarkerObservation& observation);
+
+  /// The running mean of every id seen.
+  const std::map<int, RunningMarkerMean>& runningMeans() const { return running_; }
+  /// Every observation per id (empty with Keep::kRunningMeansOnly).
+  const std::map<int, std::vector<MarkerObservation>>& observations() const { return observations_; }
+
+  /// The paper's mean per id (fuseByMean); from the running means with kRunningMeansOnly.
   std::map<int, MarkerEstimate> meanEstimates() const;
+  /// The robust estimate per id (fuseRobust). Needs Keep::kObservations: with
+  /// kRunningMeansOnly there is nothing to reject outliers from, and it is meanEstimates().
   std::map<int, MarkerEstimate> robustEstimates() const;
 
 private:
   MarkerFusionParams params_;
+  Keep keep_;
+  std::map<int, RunningMarkerMean> running_;
   std::map<int, std::vector<MarkerObservation>> observations_;
 };
 
