@@ -15,6 +15,7 @@ add_library(airground_perception
   src/marker_detector_factory.cpp
   src/marker_dictionary.cpp
   src/marker_fusion.cpp
+  src/marker_localizer.cpp
   src/marker_pose.cpp
   src/opencv_aruco_detector.cpp
   src/quad_fit.cpp

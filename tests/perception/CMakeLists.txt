@@ -13,6 +13,7 @@ add_executable(test_perception
   marker_decoder_test.cpp
   marker_dictionary_test.cpp
   marker_fusion_test.cpp
+  marker_localizer_test.cpp
   marker_pose_test.cpp
   opencv_aruco_detector_test.cpp
   pose_accuracy_test.cpp
