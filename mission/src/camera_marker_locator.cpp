@@ -1,11 +1,9 @@
 #include "airground/mission/camera_marker_locator.h"
 
-#include <algorithm>
-#include <cmath>
 #include <cstring>
-#include <limits>
+#include <utility>
 
-#include "airground/perception/frames.h"
+#include "airground/perception/robust_marker_detector.h"
 #include "airground/perception/marker_dictionary.h"
 
 namespace airground::mission {
@@ -34,46 +32,33 @@ Result<std::unique_ptr<CameraMarkerLocator>> CameraMarkerLocator::create(const W
                                                                          CameraMarkerLocatorParams params) {
   auto dictionary = perception::predefinedDictionary(world.marker_dictionary);
   if (!dictionary) return makeError("world field 'marker_dictionary': " + dictionary.error().message);
-  if (!(params.min_altitude_m > 0.0) || !(params.altitude_update_fraction >= 0.0))
-    return makeError("camera marker locator: min_altitude_m must be > 0 and altitude_update_fraction >= 0");
+  if (!(params.min_altitude_m > 0.0))
+    return makeError("camera marker locator: min_altitude_m must be > 0");
   const BelievedCamera believed = believedCamera(world);
   perception::RobustMarkerDetectorParams p;
   p.dictionary = *dictionary;
   p.marker_side_m = world.markers.front().size;
   p.focal_px = 0.5 * (believed.model.intrinsics.get_px() + believed.model.intrinsics.get_py());
   // Checked at the camera's height over the floor while covering; from then on z of the
-  // paper's a = f·d/z is the height measured at each frame (locate()).
+  // paper's a = f·d/z is the height measured at each frame, given with it (locate()).
   p.altitude_m = world.uav.coverage_altitude + believed.body_T_camera.translation().z();
   auto detector = perception::RobustMarkerDetector::create(p);
   if (!detector) return makeError("world field 'camera': " + detector.error().message);
-  return std::unique_ptr<CameraMarkerLocator>(
-      new CameraMarkerLocator(std::move(p), world.markers.front().margin / world.markers.front().size, believed.model,
-                              believed.body_T_camera, params));
+  perception::MarkerLocalizerParams lp;
+  lp.camera = believed.model;
+  lp.marker_side_m = p.marker_side_m;
+  lp.focal_px = p.focal_px;
+  lp.bTc = toVisp(believed.body_T_camera);
+  lp.margin_over_side = world.markers.front().margin / world.markers.front().size;
+  lp.margin_inside_image = params.margin_inside_image;
+  auto localizer = perception::MarkerLocalizer::create(
+      std::make_unique<perception::RobustMarkerDetector>(std::move(*detector)), std::move(lp));
+  if (!localizer) return makeError("camera marker locator: " + localizer.error().message);
+  return std::unique_ptr<CameraMarkerLocator>(new CameraMarkerLocator(std::move(*localizer), params));
 }
 
-CameraMarkerLocator::CameraMarkerLocator(perception::RobustMarkerDetectorParams detector_params,
-                                         double margin_over_side, perception::CameraModel camera,
-                                         const Eigen::Isometry3d& b_T_c, CameraMarkerLocatorParams params)
-    : detector_params_(std::move(detector_params)), margin_over_side_(margin_over_side), camera_(std::move(camera)),
-      b_T_c_(toVisp(b_T_c)), params_(params) {
-  setDetectorAltitude(*detector_params_.altitude_m);
-}
-
-void CameraMarkerLocator::setDetectorAltitude(double altitude_m) {
-  detector_params_.altitude_m = altitude_m;
-  detector_ = std::make_unique<perception::RobustMarkerDetector>(detector_params_);  // stores parameters only
-  detector_->setPoseEstimation(camera_, detector_params_.marker_side_m);
-}
-
-bool CameraMarkerLocator::marginInsideImage(const perception::MarkerDetection& d) const {
-  double side = 0.0, border = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < 4; ++k) {
-    const vpImagePoint& c = d.corners[k];
-    side += vpImagePoint::distance(c, d.corners[(k + 1) % 4]) / 4.0;
-    border = std::min({border, c.get_u(), c.get_v(), camera_.width - 1.0 - c.get_u(), camera_.height - 1.0 - c.get_v()});
-  }
-  return border >= params_.margin_inside_image * margin_over_side_ * side;
-}
+CameraMarkerLocator::CameraMarkerLocator(perception::MarkerLocalizer localizer, CameraMarkerLocatorParams params)
+    : localizer_(std::move(localizer)), params_(params) {}
 
 std::vector<LocatedMarker> CameraMarkerLocator::locate(const CameraFrame& frame, const Eigen::Isometry3d& i_T_b) {
   std::vector<LocatedMarker> located;
@@ -81,24 +66,21 @@ std::vector<LocatedMarker> CameraMarkerLocator::locate(const CameraFrame& frame,
   image_.resize(frame.height, frame.width);
   for (std::uint32_t r = 0; r < frame.height; ++r)
     std::memcpy(image_[r], frame.data.data() + std::size_t(r) * frame.step, frame.width);
+  perception::FrameContext context;
+  context.iTb = toVisp(i_T_b);
   // a = f·d/z with z the camera's height over the floor (where the markers lie), measured.
-  const double altitude = (i_T_b * toEigen(b_T_c_)).translation().z();
-  if (altitude < params_.min_altitude_m) return located;
-  if (std::abs(altitude - *detector_params_.altitude_m) > params_.altitude_update_fraction * *detector_params_.altitude_m)
-    setDetectorAltitude(altitude);
-  detector_->detect(image_);
-  const vpHomogeneousMatrix i_T_b_visp = toVisp(i_T_b);
-  for (const auto& d : detector_->detections()) {
-    if (!d.cMo || !marginInsideImage(d)) continue;
-    const vpHomogeneousMatrix i_T_m = perception::markerInInertialFrame(i_T_b_visp, b_T_c_, *d.cMo);
-    LocatedMarker m;
-    m.id = d.id;
-    m.position = Eigen::Vector3d(i_T_m[0][3], i_T_m[1][3], i_T_m[2][3]);
-    double u = 0.0, v = 0.0;
-    for (const auto& c : d.corners) u += c.get_u() / 4.0, v += c.get_v() / 4.0;
-    m.distance_to_image_centre_px = std::hypot(u - camera_.intrinsics.get_u0(), v - camera_.intrinsics.get_v0());
-    m.reprojection_error_px = d.reprojection_error_px;
-    located.push_back(m);
+  const vpHomogeneousMatrix i_T_c = *context.iTb * *localizer_.params().bTc;
+  context.camera_height_m = i_T_c[2][3];
+  if (*context.camera_height_m < params_.min_altitude_m) return located;
+  last_expected_side_px_ = localizer_.expectedSidePx(context);
+  for (const perception::LocalizedMarker& m : localizer_.localize(image_, context)) {
+    if (!m.iTm) continue;  // no pose
+    LocatedMarker l;
+    l.id = m.detection.id;
+    l.position = Eigen::Vector3d((*m.iTm)[0][3], (*m.iTm)[1][3], (*m.iTm)[2][3]);
+    l.distance_to_image_centre_px = m.distance_to_image_centre_px;
+    l.reprojection_error_px = m.detection.reprojection_error_px;
+    located.push_back(l);
   }
   return located;
 }

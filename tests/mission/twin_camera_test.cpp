@@ -67,21 +67,19 @@ TEST(TwinCamera, LocatesAMarkerSeenFromAboveTheCoverageAltitude) {
   const auto it = std::find_if(located.begin(), located.end(), [&](const LocatedMarker& m) { return m.id == marker.id; });
   ASSERT_NE(it, located.end());
   EXPECT_LT((it->position - Eigen::Vector3d(marker.position.x(), marker.position.y(), 0.0)).norm(), 0.02);
-  // The detector's a followed the camera height (a kept at the coverage altitude would be
-  // 1.6 times too large). Since the robust detector's classic contour pass also runs with
-  // a known side (outlines of 0.5-1.6 of it), the stale a alone no longer loses this marker;
-  // it did before, when only the size-aware pass ran.
+  // The detector was given the a of the camera height measured at this frame (a kept at
+  // the coverage altitude would be 1.6 times too large). Since the robust detector's classic
+  // contour pass also runs with a known side (outlines of 0.5-1.6 of it), a stale a alone no
+  // longer loses this marker; it did before, when only the size-aware pass ran.
   const double camera_height = (i_T_b * world.camera.body_T_camera).translation().z();
-  auto updating = CameraMarkerLocator::create(world);
-  ASSERT_TRUE(updating.ok());
-  (*updating)->locate(frame, i_T_b);
-  EXPECT_NEAR((*updating)->detectorAltitude(), camera_height, 0.02 * camera_height);
-  CameraMarkerLocatorParams fixed;
-  fixed.altitude_update_fraction = 1e9;
-  auto fixed_locator = CameraMarkerLocator::create(world, fixed);
-  ASSERT_TRUE(fixed_locator.ok());
-  (*fixed_locator)->locate(frame, i_T_b);
-  EXPECT_LT((*fixed_locator)->detectorAltitude(), 0.7 * camera_height);
+  const vpCameraParameters& intrinsics = believedCamera(world).model.intrinsics;
+  const double f = 0.5 * (intrinsics.get_px() + intrinsics.get_py());
+  auto locator = CameraMarkerLocator::create(world);
+  ASSERT_TRUE(locator.ok());
+  EXPECT_FALSE((*locator)->lastExpectedSidePx().has_value());
+  (*locator)->locate(frame, i_T_b);
+  ASSERT_TRUE((*locator)->lastExpectedSidePx().has_value());
+  EXPECT_NEAR(*(*locator)->lastExpectedSidePx(), f * marker.size / camera_height, 1e-9 * f);
 }
 
 // Seen at the side of the image with the border across its white margin, a marker is

@@ -1,30 +1,27 @@
 #pragma once
-// The UAV's vision (paper section III-A-3): the robust marker detector with a = f·d/z at
-// the camera's measured height, the pose CTM of each marker, and its position in I from the
-// UAV's motion-capture pose and the calibrated BTC: ITM = ITB·BTC·CTM (eq. 8).
+// The UAV's vision (paper section III-A-3): perception's MarkerLocalizer with the robust
+// marker detector, given a = f·d/z at the camera's measured height with every frame, the
+// pose CTM of each marker, and its position in I from the UAV's motion-capture pose and the
+// calibrated BTC: ITM = ITB·BTC·CTM (eq. 8).
 
 #include <memory>
+#include <optional>
 
 #include "airground/core/result.h"
 #include "airground/mission/marker_locator.h"
 #include "airground/mission/visp_conversions.h"
 #include "airground/mission/world.h"
 #include "airground/perception/camera_model.h"
-#include "airground/perception/robust_marker_detector.h"
+#include "airground/perception/marker_localizer.h"
 
 namespace airground::mission {
 
 struct CameraMarkerLocatorParams {
-  /// The detector's expected side a = f·d/z follows the measured camera height z; it is
-  /// re-set when z has moved by more than this fraction since (a by less than 2%: well
-  /// inside the detector's side tolerance).
-  double altitude_update_fraction = 0.02;
   /// Below this camera height (m) frames are not searched (the UAV on or near the floor).
   double min_altitude_m = 0.2;
   /// A sighting is kept only when this fraction of the marker's white margin lies inside
-  /// the image on every side. Where the image border cuts the margin, the corner refiner
-  /// has no outer edge to fit and the corners come out shrunk: the pose lands ~10% too far
-  /// along the viewing ray (4 cm off, 9 cm below the floor in the default world). 0 keeps all.
+  /// the image on every side (perception's MarkerLocalizerParams::margin_inside_image: where
+  /// the image border cuts the margin the pose lands too far along the ray). 0 keeps all.
   double margin_inside_image = 1.0;
 };
 
@@ -38,22 +35,15 @@ public:
 
   std::vector<LocatedMarker> locate(const CameraFrame& frame, const Eigen::Isometry3d& i_T_b) override;
 
-  /// The camera height z the detector's a = f·d/z is set for now (m).
-  double detectorAltitude() const { return *detector_params_.altitude_m; }
+  /// The side a = f·d/z (pixels) the detector was given with the last frame searched.
+  std::optional<double> lastExpectedSidePx() const { return last_expected_side_px_; }
 
 private:
-  CameraMarkerLocator(perception::RobustMarkerDetectorParams detector_params, double margin_over_side,
-                      perception::CameraModel camera, const Eigen::Isometry3d& b_T_c, CameraMarkerLocatorParams params);
-  /// Whether the marker, its white margin included, lies inside the image (see params).
-  bool marginInsideImage(const perception::MarkerDetection& d) const;
-  void setDetectorAltitude(double altitude_m);
+  CameraMarkerLocator(perception::MarkerLocalizer localizer, CameraMarkerLocatorParams params);
 
-  perception::RobustMarkerDetectorParams detector_params_;  ///< altitude_m always set
-  double margin_over_side_;  ///< the markers' white margin over their side
-  std::unique_ptr<perception::RobustMarkerDetector> detector_;
-  perception::CameraModel camera_;
-  vpHomogeneousMatrix b_T_c_;
+  perception::MarkerLocalizer localizer_;
   CameraMarkerLocatorParams params_;
+  std::optional<double> last_expected_side_px_;
   vpImage<unsigned char> image_;  ///< reused from frame to frame
 };
 
