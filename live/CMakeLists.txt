@@ -16,7 +16,6 @@ add_library(airground_live
   src/live_pipeline.cpp
   src/live_statistics.cpp
   src/marker_frame_processor.cpp
-  src/marker_fusion.cpp
   src/stream_publisher.cpp
   src/udp_body_pose_receiver.cpp
   src/v4l2_frame_source.cpp

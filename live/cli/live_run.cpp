@@ -18,20 +18,17 @@
 #include "airground/live/stream_publisher.h"
 #include "airground/perception/camera_file.h"
 #include "airground/perception/marker_detector_factory.h"
-#include "airground/perception/marker_pose.h"
+#include "airground/perception/marker_localizer.h"
 
 namespace airground::live {
 
 namespace {
 
-Result<std::unique_ptr<perception::MarkerDetector>> makeDetector(const LiveOptions& o,
-                                                                 const std::optional<perception::CameraModel>& camera) {
+Result<std::unique_ptr<perception::MarkerDetector>> makeDetector(const LiveOptions& o) {
   perception::DetectorChoice choice;
   choice.detector = o.detector;
   choice.dictionary = o.dictionary;
-  // a = f·d/z, the expected marker side in pixels (paper, section III.A.3).
-  if (camera && o.marker_size_m > 0.0 && o.altitude_m > 0.0)
-    choice.expected_side_px = camera->intrinsics.get_px() * o.marker_size_m / o.altitude_m;
+  // The robust detector is given a = f·d/z with every frame (MarkerFrameProcessor), not here.
   Result<std::unique_ptr<perception::MarkerDetector>> d = perception::makeMarkerDetector(choice);
   if (!d) return makeError("argument --detector: " + d.error().message);
   return d;
@@ -101,7 +98,7 @@ int runLive(const LiveOptions& o, LiveParts parts, std::ostream& out, std::ostre
     parts.source = std::move(*s);
   }
   if (!parts.detector) {
-    Result<std::unique_ptr<perception::MarkerDetector>> d = makeDetector(o, camera);
+    Result<std::unique_ptr<perception::MarkerDetector>> d = makeDetector(o);
     if (!d) return fail(d.error().message);
     parts.detector = std::move(*d);
   }
@@ -127,10 +124,18 @@ int runLive(const LiveOptions& o, LiveParts parts, std::ostream& out, std::ostre
   }
 
   // Poses CTM need the camera and the marker size; without them detections carry corners only.
-  MarkerFrameProcessor::PoseEstimator add_poses;
-  if (camera && o.marker_size_m > 0.0)
-    add_poses = [&](std::vector<perception::MarkerDetection>& d) { perception::addMarkerPoses(d, o.marker_size_m, *camera); };
-  MarkerFrameProcessor processor(*parts.detector, add_poses, poses.get(), bTc);
+  // The robust detector's a = f·d/z needs them too, and --altitude.
+  perception::MarkerLocalizerParams localizer_params;
+  localizer_params.camera = camera;
+  localizer_params.marker_side_m = o.marker_size_m;
+  localizer_params.bTc = bTc;
+  localizer_params.margin_inside_image = 0.0;  // the markers' margin is unknown: no border gate
+  Result<perception::MarkerLocalizer> localizer =
+      perception::MarkerLocalizer::create(std::move(parts.detector), std::move(localizer_params));
+  if (!localizer) return fail(localizer.error().message);
+  MarkerFrameProcessor processor(std::move(*localizer), poses.get(),
+                                 o.altitude_m > 0.0 ? std::optional<double>(o.altitude_m) : std::nullopt);
+  const perception::MarkerDetector& detector = processor.localizer().detector();
   const std::string source_name = parts.source->name();
   auto handle = [&](const Frame& frame) -> Result<double> {
     if (camera && camera->width > 0 && camera->height > 0 &&
@@ -139,7 +144,7 @@ int runLive(const LiveOptions& o, LiveParts parts, std::ostream& out, std::ostre
                        "x" + std::to_string(camera->height) + " but source '" + source_name + "' delivers " +
                        std::to_string(frame.image.getWidth()) + "x" + std::to_string(frame.image.getHeight()));
     // An image the detector cannot take (the AprilTag library crashes on some) ends the run.
-    if (const Status takes = parts.detector->checkImage(frame.image.getWidth(), frame.image.getHeight()); !takes)
+    if (const Status takes = detector.checkImage(frame.image.getWidth(), frame.image.getHeight()); !takes)
       return makeError("source '" + source_name + "', frame " + std::to_string(frame.index) + ": " +
                        takes.error().message);
     const FrameReport report = processor.process(frame);

@@ -1,30 +1,32 @@
 #include "airground/live/marker_frame_processor.h"
 
+#include <utility>
+
 #include "airground/perception/frames.h"
 
 namespace airground::live {
 
-MarkerFrameProcessor::MarkerFrameProcessor(perception::MarkerDetector& detector, PoseEstimator add_poses,
-                                           BodyPoseSource* poses, std::optional<vpHomogeneousMatrix> bTc)
-    : detector_(detector), add_poses_(std::move(add_poses)), poses_(poses), bTc_(std::move(bTc)) {}
+MarkerFrameProcessor::MarkerFrameProcessor(perception::MarkerLocalizer localizer, BodyPoseSource* poses,
+                                           std::optional<double> camera_height_m)
+    : localizer_(std::move(localizer)), poses_(poses), camera_height_m_(camera_height_m) {}
 
 FrameReport MarkerFrameProcessor::process(const Frame& frame) {
   FrameReport report;
   report.frame = frame.index;
   report.stamp_s = frame.stamp_s;
   report.captured_unix_s = frame.captured_unix_s;
-  detector_.detect(frame.image);
-  std::vector<perception::MarkerDetection> detections = detector_.detections();
-  if (add_poses_) add_poses_(detections);
-  if (poses_ && bTc_) report.iTb = poses_->poseAt(frame.stamp_s);
-  report.markers.reserve(detections.size());
-  for (perception::MarkerDetection& d : detections) {
+  perception::FrameContext context;
+  context.camera_height_m = camera_height_m_;
+  if (poses_ && localizer_.params().bTc) report.iTb = context.iTb = poses_->poseAt(frame.stamp_s);
+  std::vector<perception::LocalizedMarker> located = localizer_.localize(frame.image, context);
+  report.markers.reserve(located.size());
+  for (perception::LocalizedMarker& l : located) {
     MarkerReport m;
-    if (report.iTb && d.cMo) {
-      m.iTm = perception::markerInInertialFrame(*report.iTb, *bTc_, *d.cMo);
-      m.fused = fusion_.add(d.id, m.iTm->getTranslationVector());
+    if (l.iTm) {
+      m.iTm = l.iTm;
+      m.fused = fusion_.add(l.detection.id, l.observation());
     }
-    m.detection = std::move(d);
+    m.detection = std::move(l.detection);
     report.markers.push_back(std::move(m));
   }
   return report;
@@ -50,8 +52,8 @@ nlohmann::json toJson(const FrameReport& report, double latency_ms) {
     }
     if (m.iTm) j["iTm"] = poseJson(*m.iTm);
     if (m.fused) {
-      const vpTranslationVector& p = m.fused->position;
-      j["fused"] = {{"position", {p[0], p[1], p[2]}},
+      const Eigen::Vector3d& p = m.fused->position;
+      j["fused"] = {{"position", {p.x(), p.y(), p.z()}},
                     {"spread_m", m.fused->spread_m},
                     {"observations", m.fused->observations}};
     }

@@ -5,6 +5,7 @@ add_executable(test_live
   live_pipeline_test.cpp
   live_run_test.cpp
   live_statistics_test.cpp
+  marker_frame_processor_test.cpp
   stream_publisher_test.cpp
 )
 target_link_libraries(test_live PRIVATE airground_live airground_live_cli airground_calib GTest::gtest_main airground_warnings)

@@ -2,7 +2,6 @@
 
 #include "airground/live/latency_histogram.h"
 #include "airground/live/live_statistics.h"
-#include "airground/live/marker_fusion.h"
 
 namespace airground::live {
 namespace {
@@ -43,18 +42,6 @@ TEST(LiveStatistics, WindowCountsRatesSinceTheLastWindow) {
   EXPECT_EQ(next.dropped, 0u);
   EXPECT_DOUBLE_EQ(next.fps_in, 0.0);
   EXPECT_EQ(s.totals(t0 + std::chrono::seconds(3)).dropped, 3u);
-}
-
-TEST(MarkerFusion, FusesObservationsOfOneIdIntoTheirMeanAndSpread) {
-  MarkerFusion fusion;
-  fusion.add(4, vpTranslationVector(1.0, 2.0, 0.0));
-  fusion.add(9, vpTranslationVector(5.0, 5.0, 0.0));
-  const FusedMarker& f = fusion.add(4, vpTranslationVector(1.2, 2.0, 0.0));
-  EXPECT_EQ(f.observations, 2u);
-  EXPECT_NEAR(f.position[0], 1.1, 1e-12);
-  EXPECT_NEAR(f.position[1], 2.0, 1e-12);
-  EXPECT_NEAR(f.spread_m, 0.1, 1e-9);
-  EXPECT_EQ(fusion.markers().size(), 2u);
 }
 
 }  // namespace

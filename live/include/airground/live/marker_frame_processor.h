@@ -1,11 +1,11 @@
 #pragma once
-// What the live pipeline does with one frame: detect the markers (corners), estimate
-// each one's pose CTM, and, when a body pose ITB and the camera extrinsics BTC are known,
-// place it in the inertial frame (ITM = ITB · BTC · CTM) and fuse it with the earlier
-// observations of the same id. The result, FrameReport, is what one JSON line carries.
+// What the live pipeline does with one frame: perception's MarkerLocalizer detects the
+// markers (corners), estimates each one's pose CTM, and, when a body pose ITB and the camera
+// extrinsics BTC are known, places it in the inertial frame (ITM = ITB · BTC · CTM); each
+// placed marker is fused with the earlier observations of the same id (perception's
+// MarkerFusion, running means only). The result, FrameReport, is what one JSON line carries.
 
 #include <cstdint>
-#include <functional>
 #include <optional>
 #include <vector>
 
@@ -14,16 +14,17 @@
 
 #include "airground/live/body_pose_source.h"
 #include "airground/live/frame_queue.h"
-#include "airground/live/marker_fusion.h"
 #include "airground/perception/marker_detection.h"
-#include "airground/perception/marker_detector.h"
+#include "airground/perception/marker_fusion.h"
+#include "airground/perception/marker_localizer.h"
 
 namespace airground::live {
 
 struct MarkerReport {
   perception::MarkerDetection detection;
   std::optional<vpHomogeneousMatrix> iTm;
-  std::optional<FusedMarker> fused;
+  /// This id's running mean over all frames so far, this one included.
+  std::optional<perception::RunningMarkerMean> fused;
 };
 
 struct FrameReport {
@@ -36,24 +37,22 @@ struct FrameReport {
 
 class MarkerFrameProcessor {
 public:
-  /// Fills cMo of the detections whose pose can be estimated (a detector that already
-  /// fills it needs none: pass an empty function).
-  using PoseEstimator = std::function<void(std::vector<perception::MarkerDetection>&)>;
-
-  /// poses and bTc may be absent: then no ITM is computed. The references must outlive
-  /// the processor.
-  MarkerFrameProcessor(perception::MarkerDetector& detector, PoseEstimator add_poses,
-                       BodyPoseSource* poses, std::optional<vpHomogeneousMatrix> bTc);
+  /// The localizer poses markers when it has a camera and a marker side (else detections
+  /// keep the detector's own poses, if any) and places them with its BTC and each frame's
+  /// body pose from `poses` (may be null; it must outlive the processor). With
+  /// camera_height_m (`--altitude`), every frame gives the detector a = f·d/z.
+  MarkerFrameProcessor(perception::MarkerLocalizer localizer, BodyPoseSource* poses,
+                       std::optional<double> camera_height_m = std::nullopt);
 
   FrameReport process(const Frame& frame);
-  const MarkerFusion& fusion() const { return fusion_; }
+  const perception::MarkerLocalizer& localizer() const { return localizer_; }
+  const perception::MarkerFusion& fusion() const { return fusion_; }
 
 private:
-  perception::MarkerDetector& detector_;
-  PoseEstimator add_poses_;
+  perception::MarkerLocalizer localizer_;
   BodyPoseSource* poses_;
-  std::optional<vpHomogeneousMatrix> bTc_;
-  MarkerFusion fusion_;
+  std::optional<double> camera_height_m_;
+  perception::MarkerFusion fusion_{{}, perception::MarkerFusion::Keep::kRunningMeansOnly};
 };
 
 /// The JSON object of one frame ("airground live v1", documented in docs/live.md):
