@@ -10,17 +10,29 @@ Status MarkerDetector::checkImage(unsigned width, unsigned height) const {
   return okStatus();
 }
 
-bool MarkerDetector::detect(const vpImage<unsigned char>& I) { return detect(I, std::nullopt); }
-
-std::vector<MarkerDetection> MarkerDetector::detectMarkersOfSide(const vpImage<unsigned char>& I,
-                                                                 std::optional<double>) {
-  return detectMarkers(I);
+bool MarkerDetector::detect(const vpImage<unsigned char>& I) {
+  if (checkImage(I.getWidth(), I.getHeight())) detections_ = detectMarkers(I);
+  else detections_.clear();
+  return finishDetection();
 }
 
 bool MarkerDetector::detect(const vpImage<unsigned char>& I, std::optional<double> expected_side_px) {
-  if (!checkImage(I.getWidth(), I.getHeight())) detections_.clear();
-  else if (expected_side_px) detections_ = detectMarkersOfSide(I, expected_side_px);
-  else detections_ = detectMarkers(I);
+  if (!expected_side_px) return detect(I);
+  return detect(I, MarkerSideRange{*expected_side_px, *expected_side_px});
+}
+
+bool MarkerDetector::detect(const vpImage<unsigned char>& I, const MarkerSideRange& expected_sides_px) {
+  if (checkImage(I.getWidth(), I.getHeight())) detections_ = detectMarkersOfSides(I, expected_sides_px);
+  else detections_.clear();
+  return finishDetection();
+}
+
+std::vector<MarkerDetection> MarkerDetector::detectMarkersOfSides(const vpImage<unsigned char>& I,
+                                                                  const MarkerSideRange&) {
+  return detectMarkers(I);
+}
+
+bool MarkerDetector::finishDetection() {
   if (pose_) addMarkerPoses(detections_, pose_->marker_side_m, pose_->camera, pose_->params);
   m_polygon.clear();
   m_message.clear();

@@ -12,6 +12,11 @@ namespace {
 
 bool positiveFinite(double v) { return std::isfinite(v) && v > 0.0; }
 
+std::optional<MarkerSideRange> sidesIfValid(const MarkerSideRange& r) {
+  if (positiveFinite(r.min_px) && std::isfinite(r.max_px) && r.max_px >= r.min_px) return r;
+  return std::nullopt;
+}
+
 }  // namespace
 
 Status validate(const MarkerLocalizerParams& params) {
@@ -47,11 +52,9 @@ Result<MarkerLocalizer> MarkerLocalizer::create(std::unique_ptr<MarkerDetector> 
   return MarkerLocalizer(std::move(detector), std::move(params));
 }
 
-std::optional<double> MarkerLocalizer::expectedSidePx(const FrameContext& frame) const {
-  if (frame.expected_side_px) {
-    if (positiveFinite(*frame.expected_side_px)) return frame.expected_side_px;
-    return std::nullopt;
-  }
+std::optional<MarkerSideRange> MarkerLocalizer::expectedSides(const FrameContext& frame) const {
+  if (frame.expected_side_px) return sidesIfValid({*frame.expected_side_px, *frame.expected_side_px});
+  if (frame.expected_side_range_px) return sidesIfValid(*frame.expected_side_range_px);
   if (!frame.camera_height_m || !positiveFinite(*frame.camera_height_m) || !(params_.marker_side_m > 0.0))
     return std::nullopt;
   if (!params_.focal_px && !params_.camera) return std::nullopt;
@@ -60,12 +63,13 @@ std::optional<double> MarkerLocalizer::expectedSidePx(const FrameContext& frame)
                        : 0.5 * (params_.camera->intrinsics.get_px() + params_.camera->intrinsics.get_py());
   // a = f·d/z (paper, section III.A.3).
   const double a = f * params_.marker_side_m / *frame.camera_height_m;
-  return positiveFinite(a) ? std::optional<double>(a) : std::nullopt;
+  return sidesIfValid({a, a});
 }
 
 const std::vector<MarkerDetection>& MarkerLocalizer::detect(const vpImage<unsigned char>& I,
                                                             const FrameContext& frame) {
-  detector_->detect(I, expectedSidePx(frame));
+  if (const std::optional<MarkerSideRange> sides = expectedSides(frame)) detector_->detect(I, *sides);
+  else detector_->detect(I);
   return detector_->detections();
 }
 

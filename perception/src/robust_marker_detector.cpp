@@ -43,9 +43,10 @@ MarkerSideRange imageSideRange(cv::Size image_size) {
 }
 
 MarkerSideRange searchedSideRange(const RobustMarkerDetectorParams& params, cv::Size image_size,
-                                  std::optional<double> expected_side_px) {
-  if (expected_side_px && std::isfinite(*expected_side_px) && *expected_side_px > 0.0)
-    return {*expected_side_px, *expected_side_px};
+                                  std::optional<MarkerSideRange> expected_sides_px) {
+  if (expected_sides_px && std::isfinite(expected_sides_px->max_px) && expected_sides_px->min_px > 0.0 &&
+      expected_sides_px->max_px >= expected_sides_px->min_px)
+    return *expected_sides_px;
   if (params.altitude_m) {
     const double a = expectedMarkerSidePx(params.focal_px, params.marker_side_m, *params.altitude_m);
     return {a, a};
@@ -98,7 +99,7 @@ double meanSide(const std::array<cv::Point2f, 4>& corners) {
 
 std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& grey,
                                                                 RobustDetectionDebug* debug,
-                                                                std::optional<double> expected_side_px) const {
+                                                                std::optional<MarkerSideRange> expected_sides_px) const {
   using Clock = std::chrono::steady_clock;
   auto msSince = [](Clock::time_point start) {
     return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
@@ -175,7 +176,7 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
   };
   // 1. The classic pass: every quad outline of the classic pipeline, largest first.
   RobustCandidateParams candidate_params = candidate_params_;
-  candidate_params.side_px = searchedSideRange(params_, grey.size(), expected_side_px);
+  candidate_params.side_px = searchedSideRange(params_, grey.size(), expected_sides_px);
   const bool size_known = candidate_params.side_px.min_px == candidate_params.side_px.max_px;
   if (params_.contour_pass) {
     ContourCandidateParams contours = params_.contours;
@@ -304,16 +305,23 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
   return detections;
 }
 
-std::vector<MarkerDetection> RobustMarkerDetector::detectMarkers(const vpImage<unsigned char>& I) {
-  return detectMarkersOfSide(I, std::nullopt);
+namespace {
+
+// vpImage stores its rows contiguously: wrap it without a copy.
+cv::Mat greyView(const vpImage<unsigned char>& I) {
+  return cv::Mat(static_cast<int>(I.getHeight()), static_cast<int>(I.getWidth()), CV_8UC1,
+                 const_cast<unsigned char*>(I.bitmap));
 }
 
-std::vector<MarkerDetection> RobustMarkerDetector::detectMarkersOfSide(const vpImage<unsigned char>& I,
-                                                                       std::optional<double> expected_side_px) {
-  // vpImage stores its rows contiguously: wrap it without a copy.
-  const cv::Mat grey(static_cast<int>(I.getHeight()), static_cast<int>(I.getWidth()), CV_8UC1,
-                     const_cast<unsigned char*>(I.bitmap));
-  return detectOnGrey(grey, nullptr, expected_side_px);
+}  // namespace
+
+std::vector<MarkerDetection> RobustMarkerDetector::detectMarkers(const vpImage<unsigned char>& I) {
+  return detectOnGrey(greyView(I));
+}
+
+std::vector<MarkerDetection> RobustMarkerDetector::detectMarkersOfSides(const vpImage<unsigned char>& I,
+                                                                        const MarkerSideRange& expected_sides_px) {
+  return detectOnGrey(greyView(I), nullptr, expected_sides_px);
 }
 
 }  // namespace airground::perception

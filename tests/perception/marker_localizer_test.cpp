@@ -27,15 +27,16 @@ CameraModel testCamera() { return pinholeCamera(kFocalPx, kFocalPx, 159.5, 119.5
 class ScriptedDetector : public MarkerDetector {
 public:
   std::vector<MarkerDetection> scripted;
-  std::vector<std::optional<double>> sides_given;
+  std::vector<std::optional<MarkerSideRange>> sides_given;
 
 protected:
-  std::vector<MarkerDetection> detectMarkers(const vpImage<unsigned char>& I) override {
-    return detectMarkersOfSide(I, std::nullopt);
+  std::vector<MarkerDetection> detectMarkers(const vpImage<unsigned char>&) override {
+    sides_given.push_back(std::nullopt);
+    return scripted;
   }
-  std::vector<MarkerDetection> detectMarkersOfSide(const vpImage<unsigned char>&,
-                                                   std::optional<double> expected_side_px) override {
-    sides_given.push_back(expected_side_px);
+  std::vector<MarkerDetection> detectMarkersOfSides(const vpImage<unsigned char>&,
+                                                    const MarkerSideRange& expected_sides_px) override {
+    sides_given.push_back(expected_sides_px);
     return scripted;
   }
 };
@@ -82,17 +83,27 @@ MarkerLocalizerParams posingParams() {
   return p;
 }
 
+void expectSides(const std::optional<MarkerSideRange>& sides, double min_px, double max_px) {
+  ASSERT_TRUE(sides.has_value());
+  EXPECT_DOUBLE_EQ(sides->min_px, min_px);
+  EXPECT_DOUBLE_EQ(sides->max_px, max_px);
+}
+
 TEST(MarkerLocalizer, ExpectedSideIsFocalTimesSideOverCameraHeight) {
   const Scripted s = scriptedLocalizer(posingParams());
   FrameContext frame;
-  EXPECT_FALSE(s.localizer.expectedSidePx(frame).has_value());
+  EXPECT_FALSE(s.localizer.expectedSides(frame).has_value());
   frame.camera_height_m = 1.28;
-  EXPECT_DOUBLE_EQ(*s.localizer.expectedSidePx(frame), 20.0);  // 256 · 0.1 / 1.28
-  frame.expected_side_px = 31.0;  // a given in pixels wins
-  EXPECT_DOUBLE_EQ(*s.localizer.expectedSidePx(frame), 31.0);
-  frame.expected_side_px.reset();
+  expectSides(s.localizer.expectedSides(frame), 20.0, 20.0);  // 256 · 0.1 / 1.28
+  frame.expected_side_range_px = MarkerSideRange{15.0, 30.0};  // a range wins over the height
+  expectSides(s.localizer.expectedSides(frame), 15.0, 30.0);
+  frame.expected_side_px = 31.0;  // and a given in pixels over both
+  expectSides(s.localizer.expectedSides(frame), 31.0, 31.0);
+  frame = FrameContext{};
   frame.camera_height_m = -1.0;  // no height, no a
-  EXPECT_FALSE(s.localizer.expectedSidePx(frame).has_value());
+  EXPECT_FALSE(s.localizer.expectedSides(frame).has_value());
+  frame.expected_side_range_px = MarkerSideRange{30.0, 15.0};  // no range either
+  EXPECT_FALSE(s.localizer.expectedSides(frame).has_value());
 }
 
 TEST(MarkerLocalizer, ExpectedSideUsesTheMeanFocalLengthOrTheOneGiven) {
@@ -100,9 +111,9 @@ TEST(MarkerLocalizer, ExpectedSideUsesTheMeanFocalLengthOrTheOneGiven) {
   p.camera = pinholeCamera(250, 262, 159.5, 119.5, 320, 240);
   FrameContext frame;
   frame.camera_height_m = 2.0;
-  EXPECT_DOUBLE_EQ(*scriptedLocalizer(p).localizer.expectedSidePx(frame), 256.0 * kSideM / 2.0);
+  expectSides(scriptedLocalizer(p).localizer.expectedSides(frame), 256.0 * kSideM / 2.0, 256.0 * kSideM / 2.0);
   p.focal_px = 300.0;
-  EXPECT_DOUBLE_EQ(*scriptedLocalizer(p).localizer.expectedSidePx(frame), 300.0 * kSideM / 2.0);
+  expectSides(scriptedLocalizer(p).localizer.expectedSides(frame), 300.0 * kSideM / 2.0, 300.0 * kSideM / 2.0);
 }
 
 TEST(MarkerLocalizer, GivesTheOneDetectorEachFramesSide) {
@@ -114,13 +125,17 @@ TEST(MarkerLocalizer, GivesTheOneDetectorEachFramesSide) {
     frame.camera_height_m = z;
     s.localizer.localize(I, frame);
   }
+  FrameContext tilted;
+  tilted.expected_side_range_px = MarkerSideRange{18.0, 33.0};
+  s.localizer.localize(I, tilted);
   s.localizer.localize(I, FrameContext{});
   EXPECT_EQ(&s.localizer.detector(), detector);  // the same detector throughout, never rebuilt
-  ASSERT_EQ(s.detector->sides_given.size(), 4u);
-  EXPECT_DOUBLE_EQ(*s.detector->sides_given[0], 25.6);
-  EXPECT_DOUBLE_EQ(*s.detector->sides_given[1], 12.8);
-  EXPECT_DOUBLE_EQ(*s.detector->sides_given[2], 51.2);
-  EXPECT_FALSE(s.detector->sides_given[3].has_value());
+  ASSERT_EQ(s.detector->sides_given.size(), 5u);
+  expectSides(s.detector->sides_given[0], 25.6, 25.6);
+  expectSides(s.detector->sides_given[1], 12.8, 12.8);
+  expectSides(s.detector->sides_given[2], 51.2, 51.2);
+  expectSides(s.detector->sides_given[3], 18.0, 33.0);
+  EXPECT_FALSE(s.detector->sides_given[4].has_value());
 }
 
 // The robust detector given a at each call reads exactly what a detector built for that
@@ -161,6 +176,23 @@ TEST(MarkerLocalizer, PerCallSideFindsWhatADetectorBuiltForThatSideFinds) {
       for (int c = 0; c < 4; ++c) EXPECT_EQ(per_call[k].corners[c], built.detections()[k].corners[c]);
     }
     compared += static_cast<int>(per_call.size());
+
+    // A range of sides given with the frame (a tilted view) reads what a detector built
+    // for that range reads.
+    const double a = kFocalPx * kSideM / z;
+    RobustMarkerDetectorParams for_range = built_params;
+    for_range.altitude_m.reset();
+    for_range.side_range_px = MarkerSideRange{0.7 * a, 1.6 * a};
+    RobustMarkerDetector built_range(for_range);
+    built_range.detect(I);
+    FrameContext ranged;
+    ranged.expected_side_range_px = for_range.side_range_px;
+    const std::vector<MarkerDetection> per_call_range = localizer->detect(I, ranged);
+    ASSERT_EQ(per_call_range.size(), built_range.detections().size()) << "z = " << z;
+    for (std::size_t k = 0; k < per_call_range.size(); ++k) {
+      EXPECT_EQ(per_call_range[k].id, built_range.detections()[k].id);
+      for (int c = 0; c < 4; ++c) EXPECT_EQ(per_call_range[k].corners[c], built_range.detections()[k].corners[c]);
+    }
   }
   EXPECT_GE(compared, 10);  // the frames hold markers to compare
 }
@@ -168,7 +200,10 @@ TEST(MarkerLocalizer, PerCallSideFindsWhatADetectorBuiltForThatSideFinds) {
 TEST(MarkerLocalizer, BaselineDetectorsTakeTheSideAsANoOp) {
   const auto dictionary = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
   const test::DrawnMarkers drawn = test::drawMarkerGrid(*dictionary, {1, 2, 3}, 40, 320, 120);
-  auto detector = makeMarkerDetector({"opencv", "4X4_50", std::nullopt});
+  DetectorChoice opencv;
+  opencv.detector = "opencv";
+  opencv.dictionary = "4X4_50";
+  auto detector = makeMarkerDetector(opencv);
   ASSERT_TRUE(detector.ok());
   auto localizer = MarkerLocalizer::create(std::move(*detector), posingParams());
   ASSERT_TRUE(localizer.ok());

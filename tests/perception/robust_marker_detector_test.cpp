@@ -284,17 +284,19 @@ TEST(SearchedSideRange, IsFocalTimesSideOverAltitudeWhenTheAltitudeIsKnown) {
   EXPECT_DOUBLE_EQ(r.max_px, 25.6);
 }
 
-TEST(SearchedSideRange, ASideGivenWithTheImageWinsOverTheAltitudeAndTheRange) {
+TEST(SearchedSideRange, SidesGivenWithTheImageWinOverTheAltitudeAndTheRange) {
   RobustMarkerDetectorParams p = defaultParams();
-  const MarkerSideRange given = searchedSideRange(p, cv::Size(320, 240), 40.0);
+  const MarkerSideRange given = searchedSideRange(p, cv::Size(320, 240), MarkerSideRange{40.0, 40.0});
   EXPECT_DOUBLE_EQ(given.min_px, 40.0);
   EXPECT_DOUBLE_EQ(given.max_px, 40.0);
   p.altitude_m.reset();
   p.side_range_px = MarkerSideRange{12.0, 120.0};
-  EXPECT_DOUBLE_EQ(searchedSideRange(p, cv::Size(320, 240), 40.0).max_px, 40.0);
-  // A side that is no side leaves the parameters' range.
-  EXPECT_DOUBLE_EQ(searchedSideRange(p, cv::Size(320, 240), 0.0).max_px, 120.0);
-  EXPECT_DOUBLE_EQ(searchedSideRange(p, cv::Size(320, 240), std::nan("")).max_px, 120.0);
+  EXPECT_DOUBLE_EQ(searchedSideRange(p, cv::Size(320, 240), MarkerSideRange{30.0, 50.0}).min_px, 30.0);
+  EXPECT_DOUBLE_EQ(searchedSideRange(p, cv::Size(320, 240), MarkerSideRange{30.0, 50.0}).max_px, 50.0);
+  // Sides that are no sides leave the parameters' range.
+  for (const MarkerSideRange bad : {MarkerSideRange{0.0, 0.0}, MarkerSideRange{50.0, 30.0},
+                                    MarkerSideRange{std::nan(""), 40.0}, MarkerSideRange{10.0, HUGE_VAL}})
+    EXPECT_DOUBLE_EQ(searchedSideRange(p, cv::Size(320, 240), bad).max_px, 120.0);
 }
 
 TEST(SearchedSideRange, FollowsTheImageWhenNothingTellsTheSize) {

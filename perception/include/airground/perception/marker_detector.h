@@ -14,6 +14,7 @@
 #include "airground/core/result.h"
 
 #include "airground/perception/camera_model.h"
+#include "airground/perception/candidate_detector.h"
 #include "airground/perception/marker_detection.h"
 #include "airground/perception/marker_pose.h"
 
@@ -32,6 +33,9 @@ public:
   /// size is given per call, nothing is rebuilt. A detector that uses no size (the OpenCV
   /// and AprilTag baselines) ignores it; nullopt is detect(I).
   bool detect(const vpImage<unsigned char>& I, std::optional<double> expected_side_px);
+  /// … or to lie in `expected_sides_px` (a tilted camera sees the floor at several depths,
+  /// floor_view.h); [a, a] is the single side a.
+  bool detect(const vpImage<unsigned char>& I, const MarkerSideRange& expected_sides_px);
 
   /// Ok when this detector can take an image of width × height pixels; else why not, in
   /// words that name the detector (e.g. the AprilTag library crashes on images 2 px high).
@@ -51,12 +55,15 @@ public:
 protected:
   /// The detector proper: called by detect() with the image; returns its detections.
   virtual std::vector<MarkerDetection> detectMarkers(const vpImage<unsigned char>& I) = 0;
-  /// Called by detect(I, expected_side_px); a detector that can use the size overrides it.
-  /// By default the size is ignored: detectMarkers(I).
-  virtual std::vector<MarkerDetection> detectMarkersOfSide(const vpImage<unsigned char>& I,
-                                                           std::optional<double> expected_side_px);
+  /// Called by detect(I, sides); a detector that can use the size overrides it. By default
+  /// the size is ignored: detectMarkers(I).
+  virtual std::vector<MarkerDetection> detectMarkersOfSides(const vpImage<unsigned char>& I,
+                                                            const MarkerSideRange& expected_sides_px);
 
 private:
+  /// What every detect() does after the detector: poses, and vpDetectorBase's fields.
+  bool finishDetection();
+
   struct PoseSetup {
     CameraModel camera;
     double marker_side_m = 0.0;

@@ -71,8 +71,11 @@ Status validate(const MarkerLocalizerParams& params);
 
 /// What is known of one frame when it is localized.
 struct FrameContext {
-  /// The expected side a of a marker in this image, in pixels. Wins over camera_height_m.
+  /// The expected side a of a marker in this image, in pixels. Wins over the two below.
   std::optional<double> expected_side_px;
+  /// Or the range of sides (pixels) when one a does not cover the view (a tilted camera of
+  /// known pose sees the floor at several depths: floor_view.h). Wins over camera_height_m.
+  std::optional<MarkerSideRange> expected_side_range_px;
   /// The camera's height z over the markers' plane (m): a = f·d/z with the localizer's f
   /// and d (paper III.A.3). Ignored without a camera or a marker side.
   std::optional<double> camera_height_m;
@@ -106,11 +109,12 @@ public:
   /// The one detector, built by the caller and kept for the localizer's life.
   const MarkerDetector& detector() const { return *detector_; }
 
-  /// The side a this frame's markers are expected to have, pixels: expected_side_px, else
-  /// f·d/camera_height_m; nothing when neither is given (or is not > 0 and finite).
-  std::optional<double> expectedSidePx(const FrameContext& frame) const;
+  /// The sides (pixels) this frame's markers are expected to have: [a, a] for
+  /// expected_side_px, else expected_side_range_px, else [a, a] for a = f·d/camera_height_m;
+  /// nothing when none is given (or it is no side: not finite, not 0 < min <= max).
+  std::optional<MarkerSideRange> expectedSides(const FrameContext& frame) const;
 
-  /// Stage 1: the detector on I with this frame's a (expectedSidePx). The detections keep
+  /// Stage 1: the detector on I with this frame's sides (expectedSides). The detections keep
   /// what the detector filled in; they are also the detector's detections() until the next call.
   const std::vector<MarkerDetection>& detect(const vpImage<unsigned char>& I, const FrameContext& frame);
 

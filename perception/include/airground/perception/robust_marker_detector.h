@@ -15,6 +15,7 @@
 //   RobustMarkerDetector detector(p);
 //   if (detector.detect(I)) for (const auto& d : detector.detections()) ... d.id, d.corners
 //   detector.detect(I, a);  // this frame's a = f·d/z, when the altitude moves (nothing rebuilt)
+//   detector.detect(I, MarkerSideRange{lo, hi});  // or this frame's range of sides
 //
 // Construction only stores the parameters; detect() keeps no state between calls other
 // than the last detections, and detectOnGrey() is const and may run concurrently.
@@ -94,10 +95,10 @@ Status validate(const RobustMarkerDetectorParams& params);
 MarkerSideRange imageSideRange(cv::Size image_size);
 
 /// The side range a detector with these parameters searches in an image of this size:
-/// [a, a] for a side a given with the image (> 0, finite) or a known altitude,
-/// side_range_px when set, else imageSideRange(image_size).
+/// the sides given with the image (finite, 0 < min <= max), else [a, a] for a known
+/// altitude, side_range_px when set, else imageSideRange(image_size).
 MarkerSideRange searchedSideRange(const RobustMarkerDetectorParams& params, cv::Size image_size,
-                                  std::optional<double> expected_side_px = std::nullopt);
+                                  std::optional<MarkerSideRange> expected_sides_px = std::nullopt);
 
 /// One octave of a searched range: sides [min, max] in full-resolution pixels, searched on
 /// the image reduced `factor` times (a power of two, by cv::pyrDown).
@@ -121,17 +122,17 @@ public:
 
   /// The detector on an OpenCV grey image (CV_8U): corners in OpenCV's order, refined.
   /// With `debug`, each stage's output and time are recorded there (detection_debug.h);
-  /// null, the default, records nothing. A side a given with the image (> 0, finite;
-  /// a = f·d/z for this frame's altitude) is searched instead of the parameters' altitude or
-  /// range, at no cost: a moving altitude needs no new detector, and the result is that of a
-  /// detector built for a.
+  /// null, the default, records nothing. Sides given with the image ([a, a] for this
+  /// frame's a = f·d/z; see searchedSideRange) are searched instead of the parameters'
+  /// altitude or range, at no cost: a moving altitude needs no new detector, and the result
+  /// is that of a detector built for them.
   std::vector<MarkerDetection> detectOnGrey(const cv::Mat& grey, RobustDetectionDebug* debug = nullptr,
-                                            std::optional<double> expected_side_px = std::nullopt) const;
+                                            std::optional<MarkerSideRange> expected_sides_px = std::nullopt) const;
 
 protected:
   std::vector<MarkerDetection> detectMarkers(const vpImage<unsigned char>& I) override;
-  std::vector<MarkerDetection> detectMarkersOfSide(const vpImage<unsigned char>& I,
-                                                   std::optional<double> expected_side_px) override;
+  std::vector<MarkerDetection> detectMarkersOfSides(const vpImage<unsigned char>& I,
+                                                    const MarkerSideRange& expected_sides_px) override;
 
 private:
   RobustMarkerDetectorParams params_;
