@@ -72,7 +72,7 @@ std::vector<LocatedMarker> CameraMarkerLocator::locate(const CameraFrame& frame,
   const vpHomogeneousMatrix i_T_c = *context.iTb * *localizer_.params().bTc;
   context.camera_height_m = i_T_c[2][3];
   if (*context.camera_height_m < params_.min_altitude_m) return located;
-  last_expected_side_px_ = localizer_.expectedSidePx(context);
+  last_expected_sides_ = localizer_.expectedSides(context);
   for (const perception::LocalizedMarker& m : localizer_.localize(image_, context)) {
     if (!m.iTm) continue;  // no pose
     LocatedMarker l;

@@ -76,10 +76,11 @@ TEST(TwinCamera, LocatesAMarkerSeenFromAboveTheCoverageAltitude) {
   const double f = 0.5 * (intrinsics.get_px() + intrinsics.get_py());
   auto locator = CameraMarkerLocator::create(world);
   ASSERT_TRUE(locator.ok());
-  EXPECT_FALSE((*locator)->lastExpectedSidePx().has_value());
+  EXPECT_FALSE((*locator)->lastExpectedSides().has_value());
   (*locator)->locate(frame, i_T_b);
-  ASSERT_TRUE((*locator)->lastExpectedSidePx().has_value());
-  EXPECT_NEAR(*(*locator)->lastExpectedSidePx(), f * marker.size / camera_height, 1e-9 * f);
+  ASSERT_TRUE((*locator)->lastExpectedSides().has_value());
+  EXPECT_NEAR((*locator)->lastExpectedSides()->min_px, f * marker.size / camera_height, 1e-9 * f);
+  EXPECT_EQ((*locator)->lastExpectedSides()->max_px, (*locator)->lastExpectedSides()->min_px);
 }
 
 // Seen at the side of the image with the border across its white margin, a marker is

@@ -35,15 +35,15 @@ public:
 
   std::vector<LocatedMarker> locate(const CameraFrame& frame, const Eigen::Isometry3d& i_T_b) override;
 
-  /// The side a = f·d/z (pixels) the detector was given with the last frame searched.
-  std::optional<double> lastExpectedSidePx() const { return last_expected_side_px_; }
+  /// The sides [a, a], a = f·d/z in pixels, the detector was given with the last frame searched.
+  std::optional<perception::MarkerSideRange> lastExpectedSides() const { return last_expected_sides_; }
 
 private:
   CameraMarkerLocator(perception::MarkerLocalizer localizer, CameraMarkerLocatorParams params);
 
   perception::MarkerLocalizer localizer_;
   CameraMarkerLocatorParams params_;
-  std::optional<double> last_expected_side_px_;
+  std::optional<perception::MarkerSideRange> last_expected_sides_;
   vpImage<unsigned char> image_;  ///< reused from frame to frame
 };
 
