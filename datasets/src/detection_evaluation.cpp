@@ -20,7 +20,7 @@
 #include "airground/perception/marker_detector_factory.h"
 #include "airground/perception/marker_dictionary.h"
 #include "airground/perception/marker_fusion.h"
-#include "airground/perception/marker_pose.h"
+#include "airground/perception/marker_localizer.h"
 
 namespace airground::datasets {
 namespace {
@@ -119,8 +119,16 @@ Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const Evaluat
   if (!isKnownDictionary(dataset_dictionary))
     return makeError("--dict: unknown dictionary '" + dataset_dictionary + "'");
 
-  // Detectors by (name, dictionary); the robust one with a known altitude is made per frame.
-  std::map<std::pair<std::string, std::string>, std::unique_ptr<perception::MarkerDetector>> cache;
+  // One localizer per (detector, dictionary), built once: the robust detector is given each
+  // frame's sides with the frame (a known altitude), no new detector. It poses the markers
+  // it is asked to (place(), with each true marker's own side) and places them in I with the
+  // truth's camera pose (the camera is the body: BTC = identity); no border gate, since a
+  // marker cut by the border is counted apart (MarkerRecord::fully_visible).
+  std::map<std::pair<std::string, std::string>, perception::MarkerLocalizer> localizers;
+  perception::MarkerLocalizerParams localizer_params;
+  localizer_params.camera = camera;
+  localizer_params.marker_side_m = dataset.info.marker_side_m;
+  localizer_params.margin_inside_image = 0.0;
   std::set<std::string> noted;
   std::set<std::string> warmed_up;  // detectors that ran once untimed
   // Observations per detector and physical marker (id, true position) for the fusion.
@@ -133,6 +141,7 @@ Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const Evaluat
   };
   std::map<std::string, std::map<PhysicalKey, std::pair<vpTranslationVector, std::vector<perception::MarkerObservation>>>> sightings;
   const bool camera_poses_known = dataset.info.layout == "airground";
+  if (camera_poses_known) localizer_params.bTc = vpHomogeneousMatrix();
 
   std::size_t done = 0;
   for (std::size_t f = 0; f < dataset.frames.size(); ++f) {
@@ -168,65 +177,52 @@ Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const Evaluat
         }
         continue;
       }
-      std::unique_ptr<perception::MarkerDetector> per_frame;
-      perception::MarkerDetector* detector = nullptr;
-      if (dict) {
+      auto slot = localizers.find({name, *dict});
+      if (slot == localizers.end()) {
         perception::DetectorChoice choice;
         choice.detector = name;
         choice.dictionary = *dict;
-        const double altitude = frame.truth ? frameAltitude(truth) * altitudeErrorFactor(params, f) : 0.0;
-        if (name == "robust" && camera && params.known_altitude && altitude > 0.0) {
-          choice.expected_side_px = camera->intrinsics.get_px() * dataset.info.marker_side_m / altitude;
-          // A camera pose that tilts the view: the sides the floor in view allows (the
-          // paper's a = f·d/z at each floor depth), unless one a covers them.
-          if (truth.iTc[2][3] > 0.0) {
-            if (const auto range = perception::floorSideRange(camera->intrinsics, truth.iTc,
-                                                              dataset.info.marker_side_m,
-                                                              {static_cast<int>(I.getWidth()), static_cast<int>(I.getHeight())});
-                range && range->max_px > kSingleSideSpread * range->min_px) {
-              const double e = altitudeErrorFactor(params, f);
-              choice.expected_side_px.reset();
-              choice.side_range_px = perception::MarkerSideRange{range->min_px / e, range->max_px / e};
-            }
+        auto made = perception::makeMarkerDetector(choice);
+        if (!made) return makeError(name + ": " + made.error().message);
+        auto localizer = perception::MarkerLocalizer::create(std::move(*made), localizer_params);
+        if (!localizer) return makeError(name + ": " + localizer.error().message);
+        slot = localizers.emplace(std::make_pair(name, *dict), std::move(*localizer)).first;
+      }
+      perception::MarkerLocalizer& localizer = slot->second;
+      perception::FrameContext context;
+      const double altitude = frame.truth ? frameAltitude(truth) * altitudeErrorFactor(params, f) : 0.0;
+      if (name == "robust" && camera && params.known_altitude && altitude > 0.0) {
+        context.camera_height_m = altitude;
+        // A camera pose that tilts the view: the sides the floor in view allows (the
+        // paper's a = f·d/z at each floor depth), unless one a covers them.
+        if (truth.iTc[2][3] > 0.0) {
+          if (const auto range = perception::floorSideRange(camera->intrinsics, truth.iTc, dataset.info.marker_side_m,
+                                                            {static_cast<int>(I.getWidth()), static_cast<int>(I.getHeight())});
+              range && range->max_px > kSingleSideSpread * range->min_px) {
+            const double e = altitudeErrorFactor(params, f);
+            context.expected_side_range_px = perception::MarkerSideRange{range->min_px / e, range->max_px / e};
           }
-          auto made = perception::makeMarkerDetector(choice);
-          if (!made) return makeError(name + ": " + made.error().message);
-          per_frame = std::move(*made);
-          detector = per_frame.get();
-        } else {
-          auto& slot = cache[{name, *dict}];
-          if (!slot) {
-            auto made = perception::makeMarkerDetector(choice);
-            if (!made) return makeError(name + ": " + made.error().message);
-            slot = std::move(*made);
-          }
-          detector = slot.get();
         }
       }
-      std::vector<MarkerDetection> detections;
+      if (camera_poses_known && frame.truth) context.iTb = truth.iTc;
       FrameRecord fr;
       fr.detector = name;
       fr.frame = f;
       fr.has_truth = frame.truth.has_value();
-      fr.altitude_given = per_frame != nullptr;
-      if (detector) {
-        if (const Status takes = detector->checkImage(I.getWidth(), I.getHeight()); !takes) {
-          result.skipped.push_back(frame.image + ": " + name + ": " + takes.error().message);
-          continue;
-        }
+      fr.altitude_given = localizer.expectedSides(context).has_value();
+      if (const Status takes = localizer.detector().checkImage(I.getWidth(), I.getHeight()); !takes) {
+        result.skipped.push_back(frame.image + ": " + name + ": " + takes.error().message);
+        continue;
       }
-      if (detector) {
-        // A detector's first detection also pays one-time set-up (OpenCV's thread pool,
-        // first allocations): it runs once untimed, so that latency is the detection alone.
-        if (warmed_up.insert(name).second) detector->detect(I);
-        const auto t0 = std::chrono::steady_clock::now();
-        detector->detect(I);
-        fr.detect_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-        detections = detector->detections();
-      }
+      // A detector's first detection also pays one-time set-up (OpenCV's thread pool,
+      // first allocations): it runs once untimed, so that latency is the detection alone.
+      if (warmed_up.insert(name).second) localizer.detect(I, context);
+      const auto t0 = std::chrono::steady_clock::now();
+      const std::vector<MarkerDetection> detections = localizer.detect(I, context);
+      fr.detect_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       fr.detections = static_cast<int>(detections.size());
       for (const MarkerDetection& d : detections) fr.ids.push_back(d.id);
-      if (detector) result.frames.push_back(fr);
+      result.frames.push_back(fr);
       if (!frame.truth) continue;
 
       // Match: each detection to the true marker whose centroid is nearest (within the
@@ -271,26 +267,21 @@ Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const Evaluat
           r.detected = true;
           r.corner_rms_px = cornerRms(hit->corners, m.corners);
           r.corner_offset_px = outwardCornerOffsetPx(hit->corners, m.corners);
-          auto pose = camera ? perception::estimateMarkerPose(hit->corners, m.side_m, *camera)
-                             : Result<perception::MarkerPose>(makeError("no camera"));
-          if (pose) {
+          // Posed with this marker's true side (a dataset may mix sizes, as ViSP's benchmark does).
+          const perception::LocalizedMarker placed = localizer.place(*hit, m.side_m, context);
+          if (placed.detection.cMo) {
+            const vpHomogeneousMatrix& cMo = *placed.detection.cMo;
             r.has_pose = true;
-            const vpTranslationVector e = pose->cMo.getTranslationVector() - m.cTm.getTranslationVector();
+            const vpTranslationVector e = cMo.getTranslationVector() - m.cTm.getTranslationVector();
             r.translation_error_m = e.frobeniusNorm();
             r.translation_error_pct = 100.0 * r.translation_error_m / m.cTm.getTranslationVector().frobeniusNorm();
-            r.rotation_error_deg = rotationErrorDeg(pose->cMo, m.cTm);
-            if (camera_poses_known) {
-              const vpHomogeneousMatrix iTm = truth.iTc * pose->cMo;
+            r.rotation_error_deg = rotationErrorDeg(cMo, m.cTm);
+            if (placed.iTm) {
               const vpTranslationVector p = m.iTm.getTranslationVector();
               const PhysicalKey key{m.id, std::lround(p[0] * 1000), std::lround(p[1] * 1000), std::lround(p[2] * 1000)};
-              perception::MarkerObservation o;
-              o.position = Eigen::Vector3d(iTm[0][3], iTm[1][3], iTm[2][3]);
-              const cv::Point2d c = centroid(hit->corners);
-              o.distance_to_image_centre_px = std::hypot(c.x - camera->intrinsics.get_u0(), c.y - camera->intrinsics.get_v0());
-              o.reprojection_error_px = pose->reprojection_error_px;
               auto& entry = sightings[name][key];
               entry.first = p;
-              entry.second.push_back(o);
+              entry.second.push_back(placed.observation());
             }
           }
         }
