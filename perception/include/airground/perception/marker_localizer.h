@@ -9,10 +9,11 @@
 // `airground dataset eval` (evaluateDetectors) all go through it.
 //
 // Like vpDetectorAprilTag::detect(I, tagSize, cam, cMo), the frame's expected marker size
-// is given at call time, in the FrameContext: the side a in pixels, or the camera's height
-// z over the markers, a = f·d/z (paper section III.A.3). The detector is built once and
-// given a with each image (MarkerDetector::detect(I, a)); a detector that uses no size (the
-// OpenCV and AprilTag baselines) ignores it.
+// is given at call time, in the FrameContext: the side a in pixels, a range of sides (a
+// tilted view), or the camera's height z over the markers, a = f·d/z (paper section
+// III.A.3). The detector is built once and given the sides with each image
+// (MarkerDetector::detect(I, sides)); a detector that uses no size (the OpenCV and AprilTag
+// baselines) ignores them.
 //
 //   MarkerLocalizerParams p;
 //   p.camera = camera; p.marker_side_m = 0.10; p.bTc = downwardCameraInBody();
@@ -77,7 +78,8 @@ struct FrameContext {
   /// known pose sees the floor at several depths: floor_view.h). Wins over camera_height_m.
   std::optional<MarkerSideRange> expected_side_range_px;
   /// The camera's height z over the markers' plane (m): a = f·d/z with the localizer's f
-  /// and d (paper III.A.3). Ignored without a camera or a marker side.
+  /// and d (paper III.A.3). Ignored without a marker side, or without both a camera and
+  /// MarkerLocalizerParams::focal_px.
   std::optional<double> camera_height_m;
   /// The body's pose ITB at the frame's time: with MarkerLocalizerParams::bTc, each posed
   /// marker gets its ITM.
