@@ -10,7 +10,9 @@ namespace airground::fuzz {
 
 MarkerDetectors::MarkerDetectors() {
   for (const char* name : perception::kDetectorNames) {
-    auto detector = perception::makeMarkerDetector(perception::DetectorChoice{name, "", std::nullopt});
+    perception::DetectorChoice choice;  // default dictionary, no size: the general mode
+    choice.detector = name;
+    auto detector = perception::makeMarkerDetector(choice);
     if (!detector) {
       std::fprintf(stderr, "fuzz: detector %s: %s\n", name, detector.error().message.c_str());
       std::abort();
