@@ -190,7 +190,8 @@ Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const Evaluat
       }
       perception::MarkerLocalizer& localizer = slot->second;
       perception::FrameContext context;
-      const double altitude = frame.truth ? frameAltitude(truth) * altitudeErrorFactor(params, f) : 0.0;
+      const double altitude_error = altitudeErrorFactor(params, f);
+      const double altitude = frame.truth ? frameAltitude(truth) * altitude_error : 0.0;
       if (name == "robust" && camera && params.known_altitude && altitude > 0.0) {
         context.camera_height_m = altitude;
         // A camera pose that tilts the view: the sides the floor in view allows (the
@@ -199,8 +200,8 @@ Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const Evaluat
           if (const auto range = perception::floorSideRange(camera->intrinsics, truth.iTc, dataset.info.marker_side_m,
                                                             {static_cast<int>(I.getWidth()), static_cast<int>(I.getHeight())});
               range && range->max_px > kSingleSideSpread * range->min_px) {
-            const double e = altitudeErrorFactor(params, f);
-            context.expected_side_range_px = perception::MarkerSideRange{range->min_px / e, range->max_px / e};
+            context.expected_side_range_px =
+                perception::MarkerSideRange{range->min_px / altitude_error, range->max_px / altitude_error};
           }
         }
       }

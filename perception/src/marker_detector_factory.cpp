@@ -32,8 +32,6 @@ Result<std::unique_ptr<MarkerDetector>> makeMarkerDetector(const DetectorChoice&
   // A known side a = f·d/z is the one-scale range [a, a]; otherwise the default range.
   if (choice.expected_side_px) {
     params.side_range_px = {*choice.expected_side_px, *choice.expected_side_px};
-  } else if (choice.side_range_px) {
-    params.side_range_px = choice.side_range_px;
   }
   auto robust = RobustMarkerDetector::create(std::move(params));
   if (!robust) return robust.error();

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdint>
 #include <sstream>
+#include <utility>
 
 #include <opencv2/imgproc.hpp>
 
@@ -204,9 +205,10 @@ std::optional<std::vector<cv::Point2f>> refitQuadSides(const std::vector<cv::Poi
   return refit;
 }
 
-bool isMarkerQuad(const std::vector<cv::Point2f>& polygon, double min_side_px,
-                  double max_side_px, double min_side_ratio) {
-  if (polygon.size() != 4 || !cv::isContourConvex(polygon)) return false;
+namespace {
+
+/// The shortest and the longest side of a quadrilateral.
+std::pair<double, double> shortestAndLongestSide(const std::vector<cv::Point2f>& polygon) {
   double shortest = 1e30;
   double longest = 0.0;
   for (int i = 0; i < 4; ++i) {
@@ -214,6 +216,15 @@ bool isMarkerQuad(const std::vector<cv::Point2f>& polygon, double min_side_px,
     shortest = std::min(shortest, side);
     longest = std::max(longest, side);
   }
+  return {shortest, longest};
+}
+
+}  // namespace
+
+bool isMarkerQuad(const std::vector<cv::Point2f>& polygon, double min_side_px,
+                  double max_side_px, double min_side_ratio) {
+  if (polygon.size() != 4 || !cv::isContourConvex(polygon)) return false;
+  const auto [shortest, longest] = shortestAndLongestSide(polygon);
   return shortest >= min_side_px && longest <= max_side_px &&
          shortest >= min_side_ratio * longest;
 }
@@ -226,13 +237,7 @@ std::string quadRejection(const std::vector<cv::Point2f>& polygon, const QuadSid
   // The tests of isMarkerQuad, in its order.
   if (polygon.size() != 4) return std::to_string(polygon.size()) + " vertices";
   if (!cv::isContourConvex(polygon)) return "not convex";
-  double shortest = 1e30;
-  double longest = 0.0;
-  for (int i = 0; i < 4; ++i) {
-    const double side = cv::norm(polygon[(i + 1) % 4] - polygon[i]);
-    shortest = std::min(shortest, side);
-    longest = std::max(longest, side);
-  }
+  const auto [shortest, longest] = shortestAndLongestSide(polygon);
   std::ostringstream why;
   why.precision(3);
   if (shortest < window.min_side_px) {

@@ -136,11 +136,17 @@ TEST(RobustMarkerDetector, FindsAMarkerWithStrokesInItsMarginThatOpenCvMisses) {
   EXPECT_TRUE(ids.empty());
 }
 
-TEST(RobustMarkerDetector, FindsMarkersWhenOnlyASideRangeIsKnown) {
-  const Fig6Frame frame = renderFig6Marker(7, 3);
+/// The defaults with no altitude, searching sides of 12-120 px.
+RobustMarkerDetectorParams sideRangeParams() {
   RobustMarkerDetectorParams params = defaultParams();
   params.altitude_m.reset();
   params.side_range_px = {12.0, 120.0};
+  return params;
+}
+
+TEST(RobustMarkerDetector, FindsMarkersWhenOnlyASideRangeIsKnown) {
+  const Fig6Frame frame = renderFig6Marker(7, 3);
+  const RobustMarkerDetectorParams params = sideRangeParams();
   const RobustMarkerDetector detector(params);
   const std::vector<MarkerDetection> found = detector.detectOnGrey(frame.image);
   ASSERT_EQ(found.size(), 1u);  // found at one scale or more, reported once
@@ -149,9 +155,7 @@ TEST(RobustMarkerDetector, FindsMarkersWhenOnlyASideRangeIsKnown) {
 
 TEST(RobustMarkerDetector, RecordsItsStagesWhenAskedAndDetectsTheSame) {
   const Fig6Frame frame = renderFig6Marker(7, 3);
-  RobustMarkerDetectorParams params = defaultParams();
-  params.altitude_m.reset();
-  params.side_range_px = {12.0, 120.0};
+  const RobustMarkerDetectorParams params = sideRangeParams();
   const RobustMarkerDetector detector(params);
   const std::vector<MarkerDetection> quiet = detector.detectOnGrey(frame.image);
   RobustDetectionDebug debug;
@@ -185,9 +189,7 @@ TEST(RobustMarkerDetector, FindsAMarkerInsideADarkSquareFrameThatIsNoMarker) {
   defaultParams().dictionary->drawMarker(9, 42, marker, 1);
   marker.copyTo(grey(cv::Rect(94, 74, 42, 42)));
   cv::GaussianBlur(grey, grey, cv::Size(0, 0), 0.6);
-  RobustMarkerDetectorParams params = defaultParams();
-  params.altitude_m.reset();
-  params.side_range_px = {12.0, 120.0};
+  const RobustMarkerDetectorParams params = sideRangeParams();
   const std::vector<MarkerDetection> found = RobustMarkerDetector(params).detectOnGrey(grey);
   ASSERT_EQ(found.size(), 1u);
   EXPECT_EQ(found[0].id, 9);

@@ -7,7 +7,6 @@
 #include <string>
 
 #include "airground/core/result.h"
-#include "airground/perception/candidate_detector.h"
 #include "airground/perception/marker_detector.h"
 
 namespace airground::perception {
@@ -21,9 +20,6 @@ struct DetectorChoice {
   /// Expected marker side a = f·d/z in pixels (paper, section III.A.3), when known; the
   /// robust detector searches a range of sides otherwise.
   std::optional<double> expected_side_px;
-  /// Or the range of sides the robust detector searches (e.g. floorSideRange for a tilted
-  /// camera of known pose); ignored when expected_side_px is set.
-  std::optional<MarkerSideRange> side_range_px;
 };
 
 /// The detectors `makeMarkerDetector` knows, for help texts.
