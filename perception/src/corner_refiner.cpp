@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <opencv2/imgproc.hpp>
 
@@ -12,6 +13,12 @@ namespace airground::perception {
 namespace {
 
 constexpr double kHuberC = 1.345;  // Huber's constant (95% efficiency), in pixels
+// Points inside a side's robust line by more than half the band, or rejected by it, that make
+// fitEdgeLine search for the edge under the strokes: two, which the points' noise (σ ≈ 0.1 px)
+// seldom gives, where a compromise between a clean run and a stroke's leaves the clean one
+// inside, and a line on the stroke's run rejects the clean one.
+constexpr size_t kInsideToSearch = 2;
+constexpr double kInsideToSearchBy = 0.5;
 
 double median(std::vector<double> values) {
   const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
@@ -109,16 +116,67 @@ std::vector<cv::Point2d> sideEdgePoints(const cv::Mat& grey, const cv::Point2d& 
   return points;
 }
 
+namespace {
+
+/// Tukey-biweight IRLS from `line` on the points with use[i] (the others weigh 0), the
+/// scale the MAD of those points' residuals. With `final_weights`, each point's weight for
+/// the line returned.
+std::optional<Line2> tukeyIterations(const std::vector<cv::Point2d>& points, const std::vector<bool>& use,
+                                     Line2 line, const CornerRefinerParams& params,
+                                     std::vector<double>* final_weights) {
+  const size_t min_points = static_cast<size_t>(std::max(2, params.min_points_per_side));
+  std::vector<double> residuals(points.size());
+  std::vector<double> used_residuals;
+  std::vector<double> weights(points.size(), 0.0);
+  // The Tukey weights of `l`, and how many points keep one.
+  auto weigh = [&](const Line2& l) {
+    const cv::Point2d normal(-l.direction.y, l.direction.x);
+    used_residuals.clear();
+    for (size_t i = 0; i < points.size(); ++i) {
+      residuals[i] = std::abs((points[i] - l.point).dot(normal));
+      if (use[i]) used_residuals.push_back(residuals[i]);
+    }
+    // Robust scale: MAD of the residuals (1.4826 makes it σ for Gaussian noise).
+    const double sigma = std::max(params.min_residual_sigma_px, 1.4826 * median(used_residuals));
+    const double c = params.tukey_c * sigma;
+    size_t kept = 0;
+    for (size_t i = 0; i < points.size(); ++i) {
+      const double u = residuals[i] / c;
+      weights[i] = use[i] && u < 1.0 ? (1.0 - u * u) * (1.0 - u * u) : 0.0;  // Tukey biweight
+      kept += weights[i] > 0.0 ? 1 : 0;
+    }
+    return kept;
+  };
+  for (int iteration = 0; iteration < params.robust_iterations; ++iteration) {
+    if (weigh(line) < min_points) return std::nullopt;
+    const std::optional<Line2> refit = fitLineWeighted(points, weights);
+    if (!refit) return std::nullopt;
+    line = *refit;
+  }
+  if (final_weights) {
+    // The weights of the line returned (the loop above left those of the one before it).
+    weigh(line);
+    *final_weights = weights;
+  }
+  return line;
+}
+
+/// Distances of the points to `line`, positive on the side `outward` points to.
+void signedResiduals(const std::vector<cv::Point2d>& points, const Line2& line, const cv::Point2d& outward,
+                     std::vector<double>& residuals) {
+  cv::Point2d normal(-line.direction.y, line.direction.x);
+  if (normal.dot(outward) < 0.0) normal = -normal;
+  residuals.resize(points.size());
+  for (size_t i = 0; i < points.size(); ++i) residuals[i] = (points[i] - line.point).dot(normal);
+}
+
+}  // namespace
+
 std::optional<Line2> fitLineRobust(const std::vector<cv::Point2d>& points,
                                    const CornerRefinerParams& params, std::vector<double>* final_weights) {
   const size_t min_points = static_cast<size_t>(std::max(2, params.min_points_per_side));
   if (points.size() < min_points) return std::nullopt;
-  std::vector<double> residuals(points.size());
   std::vector<double> weights(points.size(), 1.0);
-  auto computeResiduals = [&](const Line2& l) {
-    const cv::Point2d normal(-l.direction.y, l.direction.x);
-    for (size_t i = 0; i < points.size(); ++i) residuals[i] = std::abs((points[i] - l.point).dot(normal));
-  };
   // Start: total least squares reweighted with Huber weights (c = 1.345 px, as
   // cv::fitLine's DIST_HUBER), from the unweighted fit: robust enough for the Tukey
   // iterations below, deterministic, and without cv::fitLine's 20 random restarts.
@@ -126,43 +184,88 @@ std::optional<Line2> fitLineRobust(const std::vector<cv::Point2d>& points,
   if (!start) return std::nullopt;
   Line2 line = *start;
   for (int iteration = 0; iteration < params.huber_iterations; ++iteration) {
-    computeResiduals(line);
+    const cv::Point2d normal(-line.direction.y, line.direction.x);
     for (size_t i = 0; i < points.size(); ++i) {
-      weights[i] = residuals[i] <= kHuberC ? 1.0 : kHuberC / residuals[i];
+      const double r = std::abs((points[i] - line.point).dot(normal));
+      weights[i] = r <= kHuberC ? 1.0 : kHuberC / r;
     }
     start = fitLineWeighted(points, weights);
     if (!start) return std::nullopt;
     line = *start;
   }
+  return tukeyIterations(points, std::vector<bool>(points.size(), true), line, params, final_weights);
+}
 
-  for (int iteration = 0; iteration < params.robust_iterations; ++iteration) {
-    computeResiduals(line);
-    // Robust scale: MAD of the residuals (1.4826 makes it σ for Gaussian noise).
-    const double sigma = std::max(params.min_residual_sigma_px, 1.4826 * median(residuals));
-    const double c = params.tukey_c * sigma;
-    size_t kept = 0;
-    for (size_t i = 0; i < points.size(); ++i) {
-      const double u = residuals[i] / c;
-      weights[i] = u < 1.0 ? (1.0 - u * u) * (1.0 - u * u) : 0.0;  // Tukey biweight
-      kept += weights[i] > 0.0 ? 1 : 0;
+std::optional<Line2> fitEdgeLine(const std::vector<cv::Point2d>& points, const cv::Point2d& outward_normal,
+                                 const cv::Point2d& expected_direction, const CornerRefinerParams& params,
+                                 std::vector<double>* final_weights) {
+  const size_t min_points = static_cast<size_t>(std::max(2, params.min_points_per_side));
+  if (points.size() < min_points) return std::nullopt;
+  const double band = params.edge_band_px;
+  std::vector<double> residuals;
+  auto insideCount = [&](const Line2& l, double by) {
+    signedResiduals(points, l, outward_normal, residuals);
+    return static_cast<size_t>(std::count_if(residuals.begin(), residuals.end(), [&](double r) { return r < -by; }));
+  };
+  std::vector<double> robust_weights;
+  const std::optional<Line2> robust = fitLineRobust(points, params, &robust_weights);
+  auto keepRobust = [&]() {
+    if (final_weights) *final_weights = robust_weights;
+    return robust;
+  };
+  if (robust && insideCount(*robust, kInsideToSearchBy * band) < kInsideToSearch &&
+      std::count(robust_weights.begin(), robust_weights.end(), 0.0) < static_cast<std::ptrdiff_t>(kInsideToSearch)) {
+    return keepRobust();
+  }
+  // The edge's lower envelope: of the lines through two points at least a quarter of the
+  // points' extent apart, the one with the most points on it (each weighing as Tukey's
+  // biweight with the band for constant: a printed edge is straight to the points' noise,
+  // the far side of a curved stroke is not), less two for each point inside it by more than
+  // the band (inside the true edge there is noise only; outside, there may be a stroke),
+  // less the penalty for its angle to the expected direction.
+  double extent = 0.0;
+  for (const cv::Point2d& p : points) extent = std::max(extent, cv::norm(p - points.front()));
+  const double min_base = 0.25 * extent;
+  std::optional<Line2> best;
+  double best_score = -std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < points.size(); ++i) {
+    for (size_t j = i + 1; j < points.size(); ++j) {
+      const cv::Point2d d = points[j] - points[i];
+      const double length = cv::norm(d);
+      if (length < min_base || !(length > 0.0)) continue;
+      const Line2 l{points[i], d / length};
+      signedResiduals(points, l, outward_normal, residuals);
+      double score = 0.0;
+      for (const double r : residuals) {
+        const double u = r / band;
+        score += u < -1.0 ? -2.0 : u < 1.0 ? (1.0 - u * u) * (1.0 - u * u) : 0.0;
+      }
+      // Angle between the line and the expected direction, 0 to 90°.
+      const double cosine = std::min(1.0, std::abs(l.direction.dot(expected_direction)));
+      score -= params.edge_direction_penalty_per_deg * std::acos(cosine) * 180.0 / CV_PI;
+      if (score > best_score) best_score = score, best = l;
     }
-    if (kept < min_points) return std::nullopt;
+  }
+  if (!best) return keepRobust();
+  // Least squares on the band's points, then Tukey on them alone: the strokes' points
+  // outside the band take no part, whatever their number.
+  std::vector<bool> use(points.size());
+  std::vector<double> weights(points.size());
+  Line2 line = *best;
+  for (int iteration = 0; iteration < 2; ++iteration) {
+    signedResiduals(points, line, outward_normal, residuals);
+    size_t used = 0;
+    for (size_t i = 0; i < points.size(); ++i) {
+      use[i] = std::abs(residuals[i]) <= band;
+      weights[i] = use[i] ? 1.0 : 0.0;
+      used += use[i] ? 1 : 0;
+    }
+    if (used < min_points) return keepRobust();
     const std::optional<Line2> refit = fitLineWeighted(points, weights);
-    if (!refit) return std::nullopt;
+    if (!refit) return keepRobust();
     line = *refit;
   }
-  if (final_weights) {
-    // The weights of the line returned (the loop above left those of the one before it).
-    computeResiduals(line);
-    const double sigma = std::max(params.min_residual_sigma_px, 1.4826 * median(residuals));
-    const double c = params.tukey_c * sigma;
-    final_weights->resize(points.size());
-    for (size_t i = 0; i < points.size(); ++i) {
-      const double u = residuals[i] / c;
-      (*final_weights)[i] = u < 1.0 ? (1.0 - u * u) * (1.0 - u * u) : 0.0;
-    }
-  }
-  return line;
+  return tukeyIterations(points, use, line, params, final_weights);
 }
 
 std::optional<cv::Point2d> intersect(const Line2& l1, const Line2& l2) {
@@ -227,10 +330,13 @@ std::optional<RefinedCorners> refineMarkerCorners(const cv::Mat& grey,
                                                    params.max_points_per_side / 2);
       }
       const bool last = pass + 1 == params.passes;
-      const std::optional<Line2> line = fitLineRobust(
+      // The opposite side, run the other way: what this side's direction should be, near
+      // enough, for a square seen in perspective.
+      const cv::Point2d opposite = current[(i + 2) % 4] - current[(i + 3) % 4];
+      const std::optional<Line2> line = fitEdgeLine(
           sideEdgePoints(grey, from, to, outward, half_width, pass_params, last ? &along[i] : nullptr,
                          last ? &sampled[i] : nullptr),
-          pass_params, last ? &weights[i] : nullptr);
+          outward, opposite / cv::norm(opposite), pass_params, last ? &weights[i] : nullptr);
       if (!line) return std::nullopt;
       lines[i] = *line;
     }

@@ -217,10 +217,10 @@ TEST(AccuracyOblique, RobustReadsNoWrongIdAndCornersWithinAFifthOfAPixelRms) {
   }
 }
 
-// Issue 12's acceptance on the harder strokes, not met yet (session 6's note): stroked recall
-// 93.4% with the camera pose known (the floor's side range) and unknown; clean 100% both;
-// corner RMS 0.28 px (the corners next to a stroke that ends on a corner). Run them with
-// --gtest_also_run_disabled_tests.
+// Issue 12's acceptance on the harder strokes, not met yet (session 7): stroked recall 93.4%
+// (85/91) with the camera pose known (the floor's side range) and unknown, the misses 10-13 px
+// markers but one; clean 100% both; corner RMS 0.235 px known (one marker whose corner a blob
+// hides reads at 1.74 px), 0.197 px unknown. Run them with --gtest_also_run_disabled_tests.
 TEST(AccuracyStrokes, DISABLED_StrokedRecallWithTheAltitudeKnownAndUnknown) {
   for (const EvaluationResult* r : {&strokesKnown(), &strokesUnknown()}) {
     const DetectorSummary s = summarize(select(*r, "robust", [](const MarkerRecord& m) { return m.fully_visible && withStrokes(m); }));

@@ -154,6 +154,25 @@ TEST(CornerRefiner, AStrokeEndingOnACornerLowersThatCornersConfidenceOnly) {
   EXPECT_LT(cv::norm(refined->corners[1] - truth[1]), 0.3);
 }
 
+TEST(CornerRefiner, AStrokeAlongMostOfASideLeavesItsCornerOnTheCleanPart) {
+  // A straight dark wedge on the bottom edge, from 45% of the way along it to corner 3, 3.5 px
+  // thick there: most of that side's edge points lie on the wedge's far side, in a line.
+  const auto truth = squareCorners({80.0f, 60.0f}, 24.0, 0.35);
+  cv::Mat image = renderQuad(truth, 0.0);
+  const cv::Point2f along = truth[3] - truth[2];
+  const cv::Point2f outward = cv::Point2f(along.y, -along.x) / static_cast<float>(cv::norm(along));
+  const std::vector<cv::Point> wedge{cv::Point(truth[2] + 0.45f * along), cv::Point(truth[3] + 0.1f * along),
+                                     cv::Point(truth[3] + 0.1f * along + 3.5f * outward)};
+  cv::fillConvexPoly(image, wedge, cv::Scalar(30), cv::LINE_AA);
+  cv::GaussianBlur(image, image, cv::Size(0, 0), 0.6);
+  std::array<cv::Point2f, 4> rough;
+  for (int i = 0; i < 4; ++i) rough[i] = truth[i] + 0.6f * (cv::Point2f(80, 60) - truth[i]) / 12.0f;
+  const auto refined = refineMarkerCorners(image, rough);
+  ASSERT_TRUE(refined.has_value());
+  EXPECT_LT(cv::norm(refined->corners[3] - truth[3]), 0.3);
+  EXPECT_LT(cornerRms(refined->corners, truth), 0.2);
+}
+
 TEST(CornerRefiner, RefusesAQuadWithoutEdges) {
   const cv::Mat flat(120, 160, CV_8U, cv::Scalar(128));
   EXPECT_FALSE(refineMarkerCorners(flat, squareCorners({80, 60}, 30, 0)).has_value());
@@ -169,6 +188,47 @@ TEST(FitLineRobust, RejectsOutliers) {
   ASSERT_TRUE(line.has_value());
   EXPECT_NEAR(line->direction.y / line->direction.x, 0.5, 1e-6);
   EXPECT_NEAR(line->point.y - 0.5 * line->point.x, 2.0, 1e-6);
+}
+
+// The edge y = 0 seen on x in [0, 7], then hidden by a straight stroke whose far side leaves
+// it outward (y > 0) over x in [8, 20]: more points on the stroke than on the edge.
+std::vector<cv::Point2d> edgeUnderAStroke() {
+  std::vector<cv::Point2d> points;
+  for (int x = 0; x <= 7; ++x) points.emplace_back(x, 0.02 * ((x % 3) - 1));
+  for (int x = 8; x <= 20; ++x) points.emplace_back(x, 0.3 + 0.25 * (x - 8));
+  return points;
+}
+
+TEST(FitEdgeLine, FindsTheCleanRunWhenAStrokeOutnumbersIt) {
+  const std::vector<cv::Point2d> points = edgeUnderAStroke();
+  const CornerRefinerParams params;
+  // The symmetric fit follows the stroke or a compromise...
+  const auto robust = fitLineRobust(points, params);
+  ASSERT_TRUE(robust.has_value());
+  EXPECT_GT(std::abs(robust->direction.y / robust->direction.x), 0.05);
+  // ...the one-sided fit keeps the edge.
+  std::vector<double> weights;
+  const auto line = fitEdgeLine(points, {0.0, 1.0}, {1.0, 0.0}, params, &weights);
+  ASSERT_TRUE(line.has_value());
+  EXPECT_NEAR(line->direction.y / line->direction.x, 0.0, 0.01);
+  EXPECT_NEAR(line->point.y - line->direction.y / line->direction.x * line->point.x, 0.0, 0.03);
+  ASSERT_EQ(weights.size(), points.size());
+  for (size_t i = 0; i < points.size(); ++i) {
+    if (points[i].x <= 7) EXPECT_GT(weights[i], 0.0) << "x " << points[i].x;
+    if (points[i].x >= 10) EXPECT_EQ(weights[i], 0.0) << "x " << points[i].x;
+  }
+}
+
+TEST(FitEdgeLine, KeepsTheRobustFitOfACleanSide) {
+  std::vector<cv::Point2d> points;
+  for (int i = 0; i < 20; ++i) points.emplace_back(i, 0.3 * i + 1.0 + 0.03 * ((i * 7) % 5 - 2));
+  const CornerRefinerParams params;
+  const auto robust = fitLineRobust(points, params);
+  const cv::Point2d direction = cv::Point2d(1.0, 0.3) / std::hypot(1.0, 0.3);
+  const auto line = fitEdgeLine(points, {-direction.y, direction.x}, direction, params);
+  ASSERT_TRUE(robust && line);
+  EXPECT_EQ(line->point, robust->point);
+  EXPECT_EQ(line->direction, robust->direction);
 }
 
 TEST(Intersect, MeetsAtTheCommonPointAndRefusesParallelLines) {

@@ -58,6 +58,14 @@ struct CornerRefinerParams {
   /// Refinement is refused when a corner would move farther than this fraction of the
   /// mean side length (the lines locked onto something else).
   double max_corner_shift_fraction = 0.2;
+  /// Band, in pixels, within which an edge point lies on a side's line for the one-sided
+  /// search of fitEdgeLine: above the points' noise (≈0.1 px), below the narrowest stroke
+  /// the strokes preset draws (0.3 module ≈ 0.6 px on the paper's 12 px markers).
+  double edge_band_px = 0.4;
+  /// fitEdgeLine's cost, in points, of each degree between a line and the direction the
+  /// side is expected to have (its opposite side's): a straight stroke across a corner
+  /// makes a line as good as the edge's clean part, but turned away from the square.
+  double edge_direction_penalty_per_deg = 1.0;
 };
 
 /// A 2D line through `point` with unit `direction`.
@@ -83,6 +91,21 @@ std::vector<cv::Point2d> sideEdgePoints(const cv::Mat& grey, const cv::Point2d& 
 std::optional<Line2> fitLineRobust(const std::vector<cv::Point2d>& points,
                                    const CornerRefinerParams& params,
                                    std::vector<double>* weights = nullptr);
+
+/// The line of one side of a dark square from its edge points, knowing that an object in
+/// the bright margin can only move a point outward (along `outward_normal`): a dark stroke
+/// touching the border hides the true edge and leaves the rising edge at the stroke's far
+/// side. The robust fit (fitLineRobust) is kept unless two or more points lie inside its
+/// line by more than half params.edge_band_px, or two or more are rejected by it, which the
+/// points' noise seldom gives: then strokes may have pulled the line off the clean points,
+/// or outnumbered them. The line is then, of those through two of the
+/// points, the one with the most points on it (Tukey-weighted, the band for constant), the
+/// fewest inside it by more than the band and the smallest angle to `expected_direction`
+/// (unit; the opposite side's), refitted (Tukey, as fitLineRobust) on the points within its band alone. Same
+/// contract as fitLineRobust.
+std::optional<Line2> fitEdgeLine(const std::vector<cv::Point2d>& points, const cv::Point2d& outward_normal,
+                                 const cv::Point2d& expected_direction, const CornerRefinerParams& params,
+                                 std::vector<double>* weights = nullptr);
 
 /// Intersection of two lines; empty when they are (nearly) parallel.
 std::optional<cv::Point2d> intersect(const Line2& l1, const Line2& l2);
