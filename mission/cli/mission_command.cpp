@@ -55,6 +55,13 @@ int runMissionCommand(const MissionCommandOptions& o) {
     return 2;
   }
   if (o.seed >= 0) world->seed = static_cast<std::uint64_t>(o.seed);
+  if (!o.detector.empty()) {
+    if (const std::string problem = detectorProblem(o.detector, world->marker_dictionary); !problem.empty()) {
+      std::fprintf(stderr, "airground mission: --detector: %s\n", problem.c_str());
+      return 2;
+    }
+    world->mission.detector = o.detector;
+  }
   // Before the run: a folder that cannot be written would otherwise lose the whole run.
   if (const Status folder = prepareReportFolder(o.out); !folder) {
     std::fprintf(stderr, "airground mission: %s\n", folder.error().message.c_str());
@@ -97,7 +104,14 @@ int runMissionBench(const MissionBenchOptions& o) {
   double simulated = 0.0, wall = 0.0;
   for (int k = 0; k < o.worlds; ++k) {
     const std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(k);
-    const World world = randomWorld(seed);
+    World world = randomWorld(seed);
+    if (!o.detector.empty()) {
+      if (const std::string problem = detectorProblem(o.detector, world.marker_dictionary); !problem.empty()) {
+        std::fprintf(stderr, "airground bench mission: --detector: %s\n", problem.c_str());
+        return 2;
+      }
+      world.mission.detector = o.detector;
+    }
     auto camera = makeTwinCamera(world);
     if (!camera) {
       failures.emplace_back(seed, camera.error().message);
@@ -137,16 +151,18 @@ int runMissionBench(const MissionBenchOptions& o) {
   const double rate = o.worlds ? double(successes) / o.worlds : 0.0;
   if (o.json) {
     nlohmann::ordered_json j{{"bench", "mission"}, {"worlds", o.worlds}, {"first_seed", o.first_seed},
-                             {"planner", o.planner}, {"allocator", o.allocator}, {"succeeded", successes},
+                             {"planner", o.planner}, {"allocator", o.allocator},
+                             {"detector", o.detector.empty() ? "robust" : o.detector}, {"succeeded", successes},
                              {"success_rate", rate}, {"simulated_s", simulated}, {"wall_s", wall}};
     nlohmann::ordered_json f = nlohmann::ordered_json::array();
     for (const auto& [seed, why] : failures) f.push_back({{"seed", seed}, {"reason", why}});
     j["failures"] = f;
     std::printf("%s\n", j.dump().c_str());
   } else {
-    std::printf("%d/%d random worlds succeeded (%.1f%%), seeds %llu..%llu, planner %s, allocator %s\n", successes,
-                o.worlds, 100.0 * rate, static_cast<unsigned long long>(o.first_seed),
-                static_cast<unsigned long long>(o.first_seed + o.worlds - 1), o.planner.c_str(), o.allocator.c_str());
+    std::printf("%d/%d random worlds succeeded (%.1f%%), seeds %llu..%llu, planner %s, allocator %s, detector %s\n",
+                successes, o.worlds, 100.0 * rate, static_cast<unsigned long long>(o.first_seed),
+                static_cast<unsigned long long>(o.first_seed + o.worlds - 1), o.planner.c_str(), o.allocator.c_str(),
+                o.detector.empty() ? "robust" : o.detector.c_str());
     std::printf("%.0f s simulated in %.0f s wall (%.1fx real time)\n", simulated, wall, wall > 0 ? simulated / wall : 0.0);
     for (const auto& [seed, why] : failures)
       std::printf("  failed: seed %llu: %s\n", static_cast<unsigned long long>(seed), why.c_str());

@@ -12,6 +12,7 @@ struct MissionCommandOptions {
   std::string out = "mission_out";
   std::string planner = "gd-dwa";
   std::string allocator = "greedy";
+  std::string detector;    ///< non-empty: overrides the world's mission.detector
   std::int64_t seed = -1;  ///< ≥ 0 overrides the world's seed
   bool realtime = false;
   bool quiet = false;      ///< no progress line
@@ -25,6 +26,7 @@ struct MissionBenchOptions {
   std::uint64_t first_seed = 1;
   std::string planner = "gd-dwa";
   std::string allocator = "greedy";
+  std::string detector;  ///< non-empty: overrides the random worlds' mission.detector (robust)
   std::string out;  ///< when set, each failed run's folder is written under it
   bool json = false;
 };

@@ -17,6 +17,9 @@ void addMissionCommands(CLI::App& app, CLI::App& bench, int& exit_code) {
       ->check(CLI::IsMember({"gd-dwa", "dwa"}))->capture_default_str();
   run->add_option("--allocator", mission->allocator, "Task allocation")
       ->check(CLI::IsMember({"greedy", "hungarian"}))->capture_default_str();
+  run->add_option("--detector", mission->detector,
+                  "The UAV's marker detector, overriding the world's mission.detector (default robust)")
+      ->check(CLI::IsMember({"robust", "opencv", "apriltag"}));
   run->add_option("--seed", mission->seed, "Overrides the world's seed")
       ->check(CLI::Range(std::int64_t{0}, std::numeric_limits<std::int64_t>::max()));
   run->add_option("--max-wall", mission->max_wall_s,
@@ -33,6 +36,8 @@ void addMissionCommands(CLI::App& app, CLI::App& bench, int& exit_code) {
   many->add_option("--planner", missions->planner, "Local planner")->check(CLI::IsMember({"gd-dwa", "dwa"}))->capture_default_str();
   many->add_option("--allocator", missions->allocator, "Task allocation")
       ->check(CLI::IsMember({"greedy", "hungarian"}))->capture_default_str();
+  many->add_option("--detector", missions->detector, "The UAV's marker detector (default robust)")
+      ->check(CLI::IsMember({"robust", "opencv", "apriltag"}));
   many->add_option("--out", missions->out, "Folder for the failed runs' reports");
   many->add_flag("--json", missions->json, "JSON output");
   many->callback([missions, &exit_code] { exit_code = runMissionBench(*missions); });

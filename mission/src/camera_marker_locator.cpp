@@ -3,6 +3,7 @@
 #include <cstring>
 #include <utility>
 
+#include "airground/perception/marker_detector_factory.h"
 #include "airground/perception/robust_marker_detector.h"
 #include "airground/perception/marker_dictionary.h"
 
@@ -42,8 +43,22 @@ Result<std::unique_ptr<CameraMarkerLocator>> CameraMarkerLocator::create(const W
   // Checked at the camera's height over the floor while covering; from then on z of the
   // paper's a = f·d/z is the height measured at each frame, given with it (locate()).
   p.altitude_m = world.uav.coverage_altitude + believed.body_T_camera.translation().z();
-  auto detector = perception::RobustMarkerDetector::create(p);
-  if (!detector) return makeError("world field 'camera': " + detector.error().message);
+  std::unique_ptr<perception::MarkerDetector> detector;
+  if (world.mission.detector == "robust") {
+    auto robust = perception::RobustMarkerDetector::create(p);
+    if (!robust) return makeError("world field 'camera': " + robust.error().message);
+    detector = std::make_unique<perception::RobustMarkerDetector>(std::move(*robust));
+  } else {
+    // The baselines of the paper's Table I: they take no expected side.
+    if (const std::string problem = detectorProblem(world.mission.detector, world.marker_dictionary); !problem.empty())
+      return makeError("world field 'mission.detector': " + problem);
+    perception::DetectorChoice choice;
+    choice.detector = world.mission.detector;
+    choice.dictionary = world.marker_dictionary;
+    auto baseline = perception::makeMarkerDetector(choice);
+    if (!baseline) return makeError("world field 'mission.detector': " + baseline.error().message);
+    detector = std::move(*baseline);
+  }
   perception::MarkerLocalizerParams lp;
   lp.camera = believed.model;
   lp.marker_side_m = p.marker_side_m;
@@ -51,8 +66,7 @@ Result<std::unique_ptr<CameraMarkerLocator>> CameraMarkerLocator::create(const W
   lp.bTc = toVisp(believed.body_T_camera);
   lp.margin_over_side = world.markers.front().margin / world.markers.front().size;
   lp.margin_inside_image = params.margin_inside_image;
-  auto localizer = perception::MarkerLocalizer::create(
-      std::make_unique<perception::RobustMarkerDetector>(std::move(*detector)), std::move(lp));
+  auto localizer = perception::MarkerLocalizer::create(std::move(detector), std::move(lp));
   if (!localizer) return makeError("camera marker locator: " + localizer.error().message);
   return std::unique_ptr<CameraMarkerLocator>(new CameraMarkerLocator(std::move(*localizer), params));
 }

@@ -169,7 +169,7 @@ std::string reportHtml(const fs::path& dir, const MissionSummary& s, const std::
        "</head><body>\n";
   h << "<h1>Mission " << (s.success ? "succeeded" : "did not succeed") << "</h1>\n<p>" << htmlEscape(s.run.end_reason)
     << " &mdash; world " << htmlEscape(s.run.world) << ", seed " << s.run.seed << ", planner " << s.run.planner
-    << ", allocator " << s.run.allocator << "</p>\n";
+    << ", allocator " << s.run.allocator << ", detector " << htmlEscape(s.run.detector) << "</p>\n";
   std::snprintf(line, sizeof line,
                 "<p>%d/%zu markers detected, mean estimate error %.1f mm, %d reached, %zu collisions, "
                 "UAV tracking RMS %.1f mm along the coverage, %.1f s simulated</p>\n",

@@ -125,6 +125,7 @@ Result<MissionResult> runMission(const World& world, const MissionOptions& optio
   run.world = options.world_name;
   run.planner = options.planner;
   run.allocator = options.allocator;
+  run.detector = world.mission.detector;
   run.seed = world.seed;
   run.end_reason = (*uav)->endReason();
   run.finished = run.end_reason == "all targets reached";

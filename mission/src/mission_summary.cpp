@@ -90,6 +90,7 @@ std::string summaryJson(const MissionSummary& s, const MissionRecord& record) {
   j["seed"] = s.run.seed;
   j["planner"] = s.run.planner;
   j["allocator"] = s.run.allocator;
+  j["detector"] = s.run.detector;
   j["success"] = s.success;
   j["end_reason"] = s.run.end_reason;
   j["markers"] = {{"detected", s.markers_detected}, {"total", s.targets.size()},

@@ -64,4 +64,13 @@ Polygon outline(const Obstacle& obstacle, int segments) {
   return {};
 }
 
+std::string detectorProblem(const std::string& detector, const std::string& dictionary) {
+  if (detector != "robust" && detector != "opencv" && detector != "apriltag")
+    return "'" + detector + "' is not a detector (expected robust, opencv or apriltag)";
+  if (detector == "apriltag" && dictionary.rfind("DICT_APRILTAG_", 0) != 0)
+    return "apriltag reads AprilTag families only, and the world's marker_dictionary is " + dictionary +
+           " (use e.g. DICT_APRILTAG_36h11)";
+  return {};
+}
+
 }  // namespace airground::mission

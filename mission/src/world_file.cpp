@@ -244,6 +244,11 @@ World readWorld(YamlMap top, const Context& ctx) {
     w.mission.time_limit = m->number("time_limit", 1.0, 86400.0, w.mission.time_limit);
     w.mission.dynamics_rate = m->number("dynamics_rate", 500.0, 10000.0, w.mission.dynamics_rate);
     w.mission.planner_rate = m->number("planner_rate", 0.1, 1000.0, w.mission.planner_rate);
+    if (auto d = m->optional("detector")) {
+      w.mission.detector = d->string(kMaxName);
+      if (const std::string problem = detectorProblem(w.mission.detector, w.marker_dictionary); !problem.empty())
+        d->fail(problem);
+    }
     m->finish();
   }
   top.finish();
@@ -256,6 +261,11 @@ int dictionarySize(const std::string& name) {
   std::smatch match;
   if (std::regex_match(name, match, aruco)) return std::stoi(match[2]);
   if (name == "DICT_ARUCO_ORIGINAL") return 1024;
+  // OpenCV's copies of the AprilTag families (the tags of each family's own generator).
+  if (name == "DICT_APRILTAG_16h5") return 30;
+  if (name == "DICT_APRILTAG_25h9") return 35;
+  if (name == "DICT_APRILTAG_36h10") return 2320;
+  if (name == "DICT_APRILTAG_36h11") return 587;
   return 0;
 }
 
@@ -292,6 +302,8 @@ Status validateWorld(const World& w, const std::string& source) {
   }
   const int ids = dictionarySize(w.marker_dictionary);
   if (ids == 0) return fail("marker_dictionary", "'" + w.marker_dictionary + "' is not an ArUco dictionary such as DICT_4X4_50");
+  if (const std::string problem = detectorProblem(w.mission.detector, w.marker_dictionary); !problem.empty())
+    return fail("mission.detector", problem);
   if (w.markers.empty()) return fail("markers", "must list at least one marker");
 
   std::map<int, std::size_t> seen_ids;

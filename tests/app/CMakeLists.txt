@@ -29,3 +29,10 @@ app_error_test(DetectDebugThatCannotBeCreatedNamesTheOptionAndThePath 2
                detect frame.png --debug ${CMAKE_CURRENT_SOURCE_DIR}/CMakeLists.txt/sub)
 app_error_test(DetectDebugWithAnotherDetectorNamesTheOption 2 "^airground detect: --debug: "
                detect frame.png --detector opencv --debug ${out}/debug)
+# `mission --detector` (issue 17): a name outside the three, and AprilTag's detector on the
+# default world's ArUco markers, each one line naming the option, before any run.
+app_error_test(MissionDetectorOutsideTheChoicesNamesTheOption 2 "^airground mission: --detector: yolo not in"
+               mission --detector yolo --out ${out}/m --quiet)
+app_error_test(MissionAprilTagDetectorOnArUcoMarkersNamesTheOption 2
+               "^airground mission: --detector: apriltag reads AprilTag families only, and the world's marker_dictionary is DICT_4X4_50"
+               mission --detector apriltag --out ${out}/m --quiet)

@@ -150,6 +150,22 @@ TEST(MissionReport, RefusesAnOutputFolderThatIsAFileBeforeTheRun) {
   EXPECT_TRUE(prepareReportFolder((airground::test::processTempDir() / "new" / "folder").string()).ok());
 }
 
+// The paper's Table I compares its detector with the classic one: the twin runs either
+// baseline on the same world, and the summary says which ran (issue 17).
+TEST(MissionRunner, RunsWithEachBaselineDetectorAndSaysWhichInTheSummary) {
+  const std::pair<const char*, const char*> baselines[] = {{"opencv", "DICT_4X4_50"}, {"apriltag", "DICT_APRILTAG_36h11"}};
+  for (const auto& [detector, dictionary] : baselines) {
+    World world = defaultWorld();
+    world.marker_dictionary = dictionary;
+    world.mission.detector = detector;
+    const MissionResult r = run(world);
+    EXPECT_EQ(r.summary.markers_detected, 5) << detector;
+    EXPECT_TRUE(r.summary.false_targets.empty()) << detector;
+    EXPECT_TRUE(r.summary.success) << detector;
+    EXPECT_EQ(nlohmann::json::parse(summaryJson(r.summary, r.record))["detector"], detector);
+  }
+}
+
 TEST(MissionRunner, RefusesAnUnknownPlannerNamingTheOption) {
   MissionOptions options;
   options.planner = "astar";

@@ -80,6 +80,32 @@ TEST(WorldFile, ReadsTheDefaultWorldOfTheReferenceExperiment) {
   EXPECT_TRUE(world->camera.body_T_camera.isApprox(downwardCameraPose(0.05), 1e-12));
 }
 
+TEST(WorldFile, ReadsTheDetectorRobustByDefault) {
+  const auto robust = parseWorld(kMinimalWorld, "w.yaml");
+  ASSERT_TRUE(robust.ok()) << robust.error().message;
+  EXPECT_EQ(robust->mission.detector, "robust");
+  const auto opencv = parseWorld(kMinimalWorld + "mission: {detector: opencv}\n", "w.yaml");
+  ASSERT_TRUE(opencv.ok()) << opencv.error().message;
+  EXPECT_EQ(opencv->mission.detector, "opencv");
+  const auto apriltag = parseWorld(replaced(kMinimalWorld, "seed: 7\n", "seed: 7\nmarker_dictionary: DICT_APRILTAG_36h11\n") +
+                                       "mission: {detector: apriltag}\n",
+                                   "w.yaml");
+  ASSERT_TRUE(apriltag.ok()) << apriltag.error().message;
+  EXPECT_EQ(apriltag->mission.detector, "apriltag");
+}
+
+TEST(WorldFile, RefusesAnUnknownDetectorNamingTheFieldAndItsLine) {
+  const std::string e = errorOf(kMinimalWorld + "mission: {detector: yolo}\n");
+  EXPECT_NE(e.find("w.yaml:16: field 'mission.detector' 'yolo' is not a detector (expected robust, opencv or apriltag)"),
+            std::string::npos) << e;
+}
+
+TEST(WorldFile, RefusesTheAprilTagDetectorOnArUcoMarkers) {
+  const std::string e = errorOf(kMinimalWorld + "mission: {detector: apriltag}\n");
+  EXPECT_NE(e.find("field 'mission.detector' apriltag reads AprilTag families only, and the world's marker_dictionary is DICT_4X4_50"),
+            std::string::npos) << e;
+}
+
 TEST(WorldFile, RefusesAMissingFieldNamingIt) {
   const std::string e = errorOf(replaced(kMinimalWorld, "  width: 320\n", ""));
   EXPECT_NE(e.find("'camera.width' is missing"), std::string::npos) << e;

@@ -17,6 +17,7 @@ struct RunInfo {
   std::string world;      ///< world file, or "random:<seed>"
   std::string planner;    ///< gd-dwa | dwa
   std::string allocator;  ///< greedy | hungarian
+  std::string detector;   ///< robust | opencv | apriltag (the world's mission.detector)
   std::uint64_t seed = 0;
   std::string end_reason;       ///< e.g. "all targets reached", "time limit 600 s"
   bool finished = false;        ///< ended because every target's task ended

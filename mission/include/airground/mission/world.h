@@ -113,7 +113,16 @@ struct MissionSpec {
   double time_limit = 600.0;   ///< simulated seconds before the mission gives up
   double dynamics_rate = 500.0;  ///< Hz, quadrotor and unicycle integration
   double planner_rate = 10.0;    ///< Hz, UGV local planners
+  /// The UAV's marker detector: "robust" (the paper's pipeline, given a = f·d/z per frame),
+  /// "opencv" (cv::aruco, the paper's baseline) or "apriltag" (ViSP's AprilTag detector,
+  /// which needs a DICT_APRILTAG_* marker_dictionary). `airground mission --detector`
+  /// overrides it.
+  std::string detector = "robust";
 };
+
+/// Why `detector` cannot read markers of `dictionary` (a world's marker_dictionary), or
+/// an empty string when it can; unknown detectors included.
+std::string detectorProblem(const std::string& detector, const std::string& dictionary);
 
 struct World {
   int version = kWorldFileVersion;
