@@ -175,10 +175,24 @@ std::string reportHtml(const fs::path& dir, const MissionSummary& s, const std::
                 "UAV tracking RMS %.1f mm along the coverage, %.1f s simulated</p>\n",
                 s.markers_detected, s.targets.size(), s.mean_error_mm, s.targets_reached, s.collisions.size(),
                 1000.0 * s.coverage_rms_m, s.run.simulated_s);
-  h << line << "<table><tr><th>marker</th><th>detected</th><th>error (mm)</th><th>observations</th><th>reached by</th></tr>\n";
+  h << line;
+  if (s.table_i.size() == 2) {
+    // The paper's layout, when the world has markers with and without objects in the margin.
+    h << "<h2>Markers by objects in their margin (paper Table I)</h2>\n<table><tr><th>Presence of an object in "
+         "the markers' margin</th><th>Markers detected</th><th>Mean pose estimation error (mm)</th></tr>\n";
+    for (const MarginGroup& g : s.table_i) {
+      std::snprintf(line, sizeof line, "<tr><td>%s</td><td>%d/%d</td><td>%.1f</td></tr>\n",
+                    g.objects_in_margin ? "Yes" : "No", g.detected, g.total, g.mean_error_mm);
+      h << line;
+    }
+    h << "</table>\n<h2>Markers</h2>\n";
+  }
+  h << "<table><tr><th>marker</th><th>objects in margin</th><th>detected</th><th>error (mm)</th><th>observations</th>"
+       "<th>reached by</th></tr>\n";
   for (const auto& t : s.targets) {
-    std::snprintf(line, sizeof line, "<tr><td>%d</td><td>%s</td><td>%.1f</td><td>%u</td><td>%s</td></tr>\n", t.id,
-                  t.detected ? "yes" : "no", t.error_mm, t.observations, t.reached ? t.reached_by.c_str() : "-");
+    std::snprintf(line, sizeof line, "<tr><td>%d</td><td>%s</td><td>%s</td><td>%.1f</td><td>%u</td><td>%s</td></tr>\n",
+                  t.id, t.objects_in_margin ? "yes" : "no", t.detected ? "yes" : "no", t.error_mm, t.observations,
+                  t.reached ? t.reached_by.c_str() : "-");
     h << line;
   }
   h << "</table>\n";

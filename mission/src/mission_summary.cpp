@@ -36,6 +36,7 @@ MissionSummary summarizeMission(const MissionRecord& record, const World& world,
     TargetScore score;
     score.id = m.id;
     score.truth = Eigen::Vector3d(m.position.x(), m.position.y(), 0.0);
+    score.objects_in_margin = m.strokes > 0;
     if (auto it = estimates.find(m.id); it != estimates.end()) {
       score.detected = true;
       score.estimate = {it->second->position.x, it->second->position.y, it->second->position.z};
@@ -57,6 +58,17 @@ MissionSummary summarizeMission(const MissionRecord& record, const World& world,
     if (std::none_of(world.markers.begin(), world.markers.end(), [id = id](const MarkerSpec& m) { return m.id == id; }))
       s.false_targets.push_back(id);
   s.mean_error_mm = s.markers_detected ? error_sum / s.markers_detected : 0.0;
+  for (const bool objects : {false, true}) {
+    MarginGroup g;
+    g.objects_in_margin = objects;
+    for (const TargetScore& t : s.targets) {
+      if (t.objects_in_margin != objects) continue;
+      ++g.total;
+      if (t.detected) ++g.detected, g.mean_error_mm += t.error_mm;
+    }
+    if (g.detected) g.mean_error_mm /= g.detected;
+    if (g.total) s.table_i.push_back(g);
+  }
 
   for (std::size_t i = 0; i < record.phases.size(); ++i) {
     const double start = toSeconds(record.phases[i].stamp_ns);
@@ -96,9 +108,15 @@ std::string summaryJson(const MissionSummary& s, const MissionRecord& record) {
   j["markers"] = {{"detected", s.markers_detected}, {"total", s.targets.size()},
                   {"reached", s.targets_reached}, {"false_detections", s.false_targets}};
   j["estimate_error_mm"] = {{"mean", mm(s.mean_error_mm)}, {"max", mm(s.max_error_mm)}};
+  ordered_json table_i = ordered_json::array();
+  for (const MarginGroup& g : s.table_i)
+    table_i.push_back({{"objects_in_margin", g.objects_in_margin}, {"detected", g.detected}, {"total", g.total},
+                       {"mean_error_mm", mm(g.mean_error_mm)}});
+  j["table_i"] = table_i;
   ordered_json targets = ordered_json::array();
   for (const auto& t : s.targets) {
-    ordered_json o{{"id", t.id}, {"truth", xyz(t.truth)}, {"detected", t.detected}};
+    ordered_json o{{"id", t.id}, {"truth", xyz(t.truth)}, {"objects_in_margin", t.objects_in_margin},
+                   {"detected", t.detected}};
     if (t.detected) {
       o["estimate"] = xyz(t.estimate);
       o["error_mm"] = mm(t.error_mm);

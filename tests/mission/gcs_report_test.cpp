@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "airground/mission/gcs_node.h"
 #include "airground/mission/in_process_bus.h"
@@ -53,6 +54,58 @@ TEST_F(GcsTest, ScoresEstimatesAgainstTheTruth) {
   EXPECT_EQ(s.targets[0].observations, 12u);
   EXPECT_FALSE(s.targets[1].detected);
   EXPECT_FALSE(s.success);
+}
+
+// Table I: the markers without, then with, objects in their margin; detected and the mean
+// error over the detected ones of each group; in summary.json and, in the paper's layout,
+// in the report.
+TEST_F(GcsTest, GroupsTheMarkersAsTableIByObjectsInTheirMargin) {
+  world.markers.push_back(world.markers[0]);
+  world.markers.back().id = world.markers[0].id == 40 ? 41 : 40;
+  world.markers.back().position += Eigen::Vector2d(0.3, 0.0);
+  world.markers[0].strokes = 0;
+  world.markers[1].strokes = 2;
+  world.markers[2].strokes = 0;
+  GcsNode gcs(bus, world);
+  TargetList list;
+  const auto& m0 = world.markers[0];
+  const auto& m1 = world.markers[1];
+  list.targets.push_back({m0.id, {m0.position.x() + 0.003, m0.position.y() - 0.004, 0.0}, 12});  // 5 mm
+  list.targets.push_back({m1.id, {m1.position.x(), m1.position.y() + 0.010, 0.0}, 7});           // 10 mm
+  bus.publish(topics::targetList(), list);
+  bus.deliverPending();
+  const MissionSummary s = summarizeMission(gcs.record(), world, RunInfo{});
+  ASSERT_EQ(s.table_i.size(), 2u);
+  EXPECT_FALSE(s.table_i[0].objects_in_margin);
+  EXPECT_EQ(s.table_i[0].detected, 1);
+  EXPECT_EQ(s.table_i[0].total, 2);
+  EXPECT_NEAR(s.table_i[0].mean_error_mm, 5.0, 1e-6);
+  EXPECT_TRUE(s.table_i[1].objects_in_margin);
+  EXPECT_EQ(s.table_i[1].detected, 1);
+  EXPECT_EQ(s.table_i[1].total, 1);
+  EXPECT_NEAR(s.table_i[1].mean_error_mm, 10.0, 1e-6);
+  const auto json = nlohmann::json::parse(summaryJson(s, gcs.record()));
+  ASSERT_EQ(json["table_i"].size(), 2u);
+  EXPECT_EQ(json["table_i"][1]["objects_in_margin"], true);
+  EXPECT_EQ(json["table_i"][1]["detected"], 1);
+  EXPECT_EQ(json["targets"][1]["objects_in_margin"], true);
+
+  const auto dir = airground::test::uniqueTempDir("gcs_table_i");
+  // No trajectory to plot here: gnuplot may fail, the report is written all the same.
+  (void)writeMissionReport(dir.string(), gcs.record(), world, s);
+  ASSERT_TRUE(std::filesystem::exists(dir / "report.html"));
+  std::ifstream html(dir / "report.html");
+  std::stringstream text;
+  text << html.rdbuf();
+  EXPECT_NE(text.str().find("paper Table I"), std::string::npos);
+  EXPECT_NE(text.str().find("<tr><td>No</td><td>1/2</td><td>5.0</td></tr>"), std::string::npos);
+  EXPECT_NE(text.str().find("<tr><td>Yes</td><td>1/1</td><td>10.0</td></tr>"), std::string::npos);
+
+  // A world whose markers are all of one kind has a one-row Table I and no such section.
+  world.markers[1].strokes = 0;
+  const MissionSummary one = summarizeMission(gcs.record(), world, RunInfo{});
+  ASSERT_EQ(one.table_i.size(), 1u);
+  EXPECT_EQ(one.table_i[0].total, 3);
 }
 
 TEST_F(GcsTest, CountsAFalseDetection) {

@@ -29,6 +29,7 @@ struct RunInfo {
 struct TargetScore {
   int id = -1;
   Eigen::Vector3d truth = Eigen::Vector3d::Zero();
+  bool objects_in_margin = false;  ///< the world draws strokes across its margin (paper Fig. 6)
   bool detected = false;
   Eigen::Vector3d estimate = Eigen::Vector3d::Zero();
   double error_mm = 0.0;        ///< ‖estimate − truth‖
@@ -36,6 +37,15 @@ struct TargetScore {
   bool reached = false;
   std::string reached_by;
   double reached_at_s = 0.0;
+};
+
+/// One row of the paper's Table I: the markers with (or without) an object in their margin,
+/// how many were detected and their mean estimate error.
+struct MarginGroup {
+  bool objects_in_margin = false;
+  int detected = 0;
+  int total = 0;
+  double mean_error_mm = 0.0;  ///< over the detected markers of the group; 0 when none
 };
 
 struct MissionSummary {
@@ -46,6 +56,9 @@ struct MissionSummary {
   int targets_reached = 0;
   double mean_error_mm = 0.0;        ///< over the detected markers
   double max_error_mm = 0.0;
+  /// Table I: the markers without, then with, objects in their margin (a group the world
+  /// does not have is left out).
+  std::vector<MarginGroup> table_i;
   std::vector<std::pair<std::string, double>> phase_durations_s;  ///< in order
   double coverage_rms_m = 0.0;       ///< UAV ‖ξ − ξ_d‖ RMS during the coverage
   double reaching_rms_m = 0.0;       ///< UAV ‖ξ − ξ_d‖ RMS while tracking the UGV centroid
