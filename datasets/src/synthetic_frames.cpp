@@ -56,19 +56,31 @@ bool projectsInside(const vpHomogeneousMatrix& cTi, const vpCameraParameters& ca
   return u >= border && v >= border && u <= w - 1 - border && v <= h - 1 - border;
 }
 
-/// 1–3 dark curves from inside the black border out across the white margin (paper Fig. 6);
-/// with the strokes preset's chances, some end on a corner of the border, and some run
-/// along the margin from one side round the corner to the next.
+/// The preset's strokes of one marker: 1–3 (strokes_min–strokes_max) curves of paper Fig. 6.
 std::vector<MarginStroke> makeStrokes(std::mt19937_64& rng, const PresetParams& p, double side,
                                       double module) {
-  std::vector<MarginStroke> strokes;
   const int count = uniformInt(rng, p.strokes_min, p.strokes_max);
-  const double half = 0.5 * side, margin = p.margin_modules * module;
+  MarginStrokeStyle style;
+  style.margin_modules = p.margin_modules;
+  style.thickness_modules = p.stroke_thickness_modules;
+  style.corner_probability = p.stroke_corner_probability;
+  style.two_sides_probability = p.stroke_two_sides_probability;
+  return paperMarginStrokes(rng, count, side, module, style);
+}
+
+}  // namespace
+
+std::vector<MarginStroke> paperMarginStrokes(std::mt19937_64& rng, int count, double side, double module,
+                                             const MarginStrokeStyle& style) {
+  // With the strokes preset's chances, some end on a corner of the border, and some run
+  // along the margin from one side round the corner to the next.
+  std::vector<MarginStroke> strokes;
+  const double half = 0.5 * side, margin = style.margin_modules * module;
   for (int k = 0; k < count; ++k) {
     // Work on the right side (x = +half), then rotate to a random side. The draws of the
     // paper preset's strokes come in the same order as before the two kinds were added.
-    const bool two_sides = chance(rng, p.stroke_two_sides_probability);
-    const bool on_corner = !two_sides && chance(rng, p.stroke_corner_probability);
+    const bool two_sides = chance(rng, style.two_sides_probability);
+    const bool on_corner = !two_sides && chance(rng, style.corner_probability);
     cv::Point2d p0, p1, p2;
     if (two_sides) {
       // From the right side, out into the margin, round the corner (+half, +half) and back
@@ -89,7 +101,7 @@ std::vector<MarginStroke> makeStrokes(std::mt19937_64& rng, const PresetParams& 
     const double angle = uniformInt(rng, 0, 3) * CV_PI / 2;
     const double c = std::cos(angle), s = std::sin(angle);
     MarginStroke stroke;
-    stroke.thickness_m = uniform(rng, p.stroke_thickness_modules) * module;
+    stroke.thickness_m = uniform(rng, style.thickness_modules) * module;
     stroke.grey = uniform(rng, 15.0, 50.0);
     constexpr int kSamples = 32;
     for (int i = 0; i <= kSamples; ++i) {
@@ -102,7 +114,6 @@ std::vector<MarginStroke> makeStrokes(std::mt19937_64& rng, const PresetParams& 
   return strokes;
 }
 
-}  // namespace
 
 Result<Preset> parsePreset(const std::string& name) {
   if (name == "paper") return Preset::Paper;

@@ -4,32 +4,10 @@
 #include <random>
 
 #include "airground/datasets/marker_cells.h"
+#include "airground/datasets/synthetic_frames.h"
 
 namespace airground::mission {
-namespace {
 
-// A wavy stroke along one side of the margin, in the marker frame (metres).
-datasets::MarginStroke marginStroke(const MarkerSpec& m, double module, double thickness, std::mt19937_64& rng) {
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  const int side = static_cast<int>(unit(rng) * 4.0) % 4;
-  const double inner = m.size / 2.0, outer = m.size / 2.0 + m.margin;
-  const double offset = inner + (0.3 + 0.4 * unit(rng)) * (outer - inner);  // inside the margin band
-  const double start = -outer + unit(rng) * 0.5 * outer, length = (0.6 + 0.6 * unit(rng)) * outer;
-  const double wave = 0.25 * (outer - inner), phase = unit(rng) * 6.28;
-  datasets::MarginStroke stroke;
-  stroke.thickness_m = thickness * module;
-  for (int k = 0; k <= 24; ++k) {
-    const double s = start + length * k / 24.0;
-    const double across = std::clamp(offset + wave * std::sin(phase + 12.0 * s / outer), inner + stroke.thickness_m,
-                                     outer - stroke.thickness_m / 2.0);
-    const cv::Point2d p = side == 0 ? cv::Point2d(s, across) : side == 1 ? cv::Point2d(s, -across)
-                        : side == 2 ? cv::Point2d(across, s) : cv::Point2d(-across, s);
-    stroke.points.push_back(p);
-  }
-  return stroke;
-}
-
-}  // namespace
 
 Result<datasets::Scene> twinScene(const World& world, const TwinSceneParams& params) {
   std::mt19937_64 rng(world.seed ^ 0x5CE4Eull);
@@ -56,8 +34,12 @@ Result<datasets::Scene> twinScene(const World& world, const TwinSceneParams& par
     marker.x = m.position.x();
     marker.y = m.position.y();
     marker.yaw = m.yaw;
-    for (int k = 0; k < m.strokes; ++k)
-      marker.strokes.push_back(marginStroke(m, marker.moduleM(), params.stroke_thickness_modules, rng));
+    // Paper Fig. 6: curves from inside the black border out across the margin, touching the
+    // border as the objects that defeat the classic detector do.
+    datasets::MarginStrokeStyle style;
+    style.margin_modules = marker.margin_modules;
+    style.thickness_modules = params.stroke_thickness_modules;
+    marker.strokes = datasets::paperMarginStrokes(rng, m.strokes, m.size, marker.moduleM(), style);
     scene.markers.push_back(std::move(marker));
   }
 

@@ -151,7 +151,9 @@ TEST(MissionReport, RefusesAnOutputFolderThatIsAFileBeforeTheRun) {
 }
 
 // The paper's Table I compares its detector with the classic one: the twin runs either
-// baseline on the same world, and the summary says which ran (issue 17).
+// baseline on the same world, and the summary says which ran (issue 17). Both read every
+// marker whose margin is clear; a dark curve touching the border (paper Fig. 6) hides a
+// marker from them in frames where the robust detector reads it (MeetsTheAcceptance...).
 TEST(MissionRunner, RunsWithEachBaselineDetectorAndSaysWhichInTheSummary) {
   const std::pair<const char*, const char*> baselines[] = {{"opencv", "DICT_4X4_50"}, {"apriltag", "DICT_APRILTAG_36h11"}};
   for (const auto& [detector, dictionary] : baselines) {
@@ -159,9 +161,12 @@ TEST(MissionRunner, RunsWithEachBaselineDetectorAndSaysWhichInTheSummary) {
     world.marker_dictionary = dictionary;
     world.mission.detector = detector;
     const MissionResult r = run(world);
-    EXPECT_EQ(r.summary.markers_detected, 5) << detector;
+    ASSERT_EQ(r.summary.table_i.size(), 2u) << detector;
+    const MarginGroup& clear = r.summary.table_i[0];
+    const MarginGroup& stroked = r.summary.table_i[1];
+    EXPECT_EQ(clear.detected, clear.total) << detector;
+    EXPECT_LT(stroked.detected, stroked.total) << detector;
     EXPECT_TRUE(r.summary.false_targets.empty()) << detector;
-    EXPECT_TRUE(r.summary.success) << detector;
     EXPECT_EQ(nlohmann::json::parse(summaryJson(r.summary, r.record))["detector"], detector);
   }
 }

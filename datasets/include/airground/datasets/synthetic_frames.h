@@ -21,6 +21,8 @@
 //            markers tilted up to 25°.
 
 #include <cstdint>
+#include <random>
+#include <vector>
 #include <string>
 
 #include <visp3/core/vpCameraParameters.h>
@@ -131,6 +133,22 @@ private:
   vpCameraParameters cam_;
   int dictionary_size_;
 };
+
+/// How paperMarginStrokes draws its curves.
+struct MarginStrokeStyle {
+  double margin_modules = 1.5;       ///< width of the white margin the curves cross
+  Range thickness_modules{0.3, 0.8};  ///< each curve's width, uniform in this range
+  double corner_probability = 0.0;     ///< chance a curve starts on a corner of the border
+  double two_sides_probability = 0.0;  ///< chance a curve runs round a corner onto the next side
+};
+
+/// `count` dark curves (quadratic Bézier, grey 15–50) of paper Fig. 6: each starts inside
+/// the black border (0.15–0.5 module in), crosses the white margin and ends a module past
+/// it, on a random side; in the marker frame (metres, x right, y up, origin at the centre)
+/// of a marker of side `side_m` and module `module_m`. The frame presets and the twin's
+/// `strokes` draw them.
+std::vector<MarginStroke> paperMarginStrokes(std::mt19937_64& rng, int count, double side_m, double module_m,
+                                             const MarginStrokeStyle& style);
 
 /// The camera of a preset: px = py = focal_px, principal point at the image centre; with
 /// kud, ViSP's kdu is fitted to its exact inverse (lens_distortion.h).

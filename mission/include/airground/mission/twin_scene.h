@@ -5,6 +5,7 @@
 
 #include "airground/core/result.h"
 #include "airground/datasets/scene.h"
+#include "airground/datasets/synthetic_frames.h"
 #include "airground/mission/world.h"
 
 namespace airground::mission {
@@ -16,7 +17,9 @@ struct TwinSceneParams {
   double texel_m = 0.0025;
   double floor_border = 0.6;       ///< textured floor beyond the area, m
   double blobs_per_m2 = 4.0;       ///< dark distractors on the floor
-  double stroke_thickness_modules = 0.5;  ///< below a/b: the robust detector's premise
+  /// Width of a marker's strokes (world field `strokes`), in modules: below a/b, the robust
+  /// detector's premise; the paper preset's range.
+  datasets::Range stroke_thickness_modules{0.3, 0.8};
 };
 
 /// Fails naming the marker whose id the dictionary does not hold.

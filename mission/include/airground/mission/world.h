@@ -33,7 +33,7 @@ struct MarkerSpec {
   double yaw = 0.0;         ///< rotation of the marker's x axis about I z
   double size = 0.10;       ///< side of the black square, m
   double margin = 0.025;    ///< width of the white margin around it, m
-  int strokes = 0;          ///< black strokes drawn across the margin (paper Fig. 6)
+  int strokes = 0;          ///< dark curves from inside the border across the margin (paper Fig. 6)
 };
 
 struct Obstacle {
