@@ -13,6 +13,7 @@ add_library(airground_mission
   src/coordinator_node.cpp
   src/gcs_node.cpp
   src/mission_summary.cpp
+  src/error_budget.cpp
   src/mission_report.cpp
   src/sim_node.cpp
   src/uav_node.cpp
@@ -30,8 +31,10 @@ target_link_libraries(airground_mission
 # The `airground mission`, `airground bench mission` and `airground bench allocation`
 # subcommands; the default world is built in, so the program needs no file beside it.
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/worlds/default.yaml AIRGROUND_DEFAULT_WORLD_YAML)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/worlds/paper_hardware.yaml AIRGROUND_PAPER_HARDWARE_WORLD_YAML)
 configure_file(cli/default_world.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/default_world.h @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/worlds/default.yaml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/worlds/default.yaml
+  ${CMAKE_CURRENT_SOURCE_DIR}/worlds/paper_hardware.yaml)
 add_library(airground_mission_cli
   cli/mission_commands.cpp
   cli/mission_command.cpp

@@ -9,6 +9,7 @@
 
 #include "airground/core/signal_watch.h"
 
+#include "airground/mission/error_budget.h"
 #include "airground/mission/mission_report.h"
 #include "airground/mission/mission_runner.h"
 #include "airground/mission/twin_camera.h"
@@ -96,6 +97,37 @@ int runMissionCommand(const MissionCommandOptions& o) {
   }
   if (signals.signal() != 0) return 128 + signals.signal();  // the shell's convention
   return result->summary.success ? 0 : 1;
+}
+
+int runErrorBudget(const ErrorBudgetOptions& o) {
+  const std::string name = o.world.empty() ? "paper_hardware.yaml (built in)" : o.world;
+  auto world = o.world.empty() ? parseWorld(kPaperHardwareWorldYaml, name) : loadWorldFile(o.world);
+  if (!world) {
+    std::fprintf(stderr, "airground bench error-budget: %s\n", world.error().message.c_str());
+    return 2;
+  }
+  if (const Status folder = prepareReportFolder(o.out); !folder) {
+    std::fprintf(stderr, "airground bench error-budget: %s\n", folder.error().message.c_str());
+    return 2;
+  }
+  ErrorBudgetParams params;
+  params.seeds = o.seeds;
+  const bool progress = !o.quiet && isatty(fileno(stderr));
+  auto budget = computeErrorBudget(*world, name, params, [progress](const std::string& run) {
+    if (progress) std::fprintf(stderr, "\r%-60s", run.c_str());
+  });
+  if (progress) std::fprintf(stderr, "\n");
+  if (!budget) {
+    std::fprintf(stderr, "airground bench error-budget: %s\n", budget.error().message.c_str());
+    return 2;
+  }
+  std::fputs((o.json ? errorBudgetJson(*budget) : errorBudgetTable(*budget)).c_str(), stdout);
+  if (const Status written = writeErrorBudgetReport(o.out, *budget, params); !written) {
+    std::fprintf(stderr, "airground bench error-budget: %s\n", written.error().message.c_str());
+    return 1;
+  }
+  if (!o.json) std::printf("written to %s/ (error_budget.json, error_budget.csv, error_budget.png, report.html)\n", o.out.c_str());
+  return 0;
 }
 
 int runMissionBench(const MissionBenchOptions& o) {

@@ -33,4 +33,16 @@ struct MissionBenchOptions {
 
 int runMissionBench(const MissionBenchOptions& options);
 
+struct ErrorBudgetOptions {
+  std::string world;  ///< empty: the built-in paper-hardware world (mission/worlds/paper_hardware.yaml)
+  int seeds = 3;
+  std::string out = "error_budget_out";
+  bool json = false;
+  bool quiet = false;
+};
+
+/// `airground bench error-budget`: exit 0, 1 when the report could not be completed
+/// (gnuplot), 2 on bad input.
+int runErrorBudget(const ErrorBudgetOptions& options);
+
 }  // namespace airground::mission

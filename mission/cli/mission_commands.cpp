@@ -42,6 +42,19 @@ void addMissionCommands(CLI::App& app, CLI::App& bench, int& exit_code) {
   many->add_flag("--json", missions->json, "JSON output");
   many->callback([missions, &exit_code] { exit_code = runMissionBench(*missions); });
 
+  auto budget = std::make_shared<ErrorBudgetOptions>();
+  CLI::App* error_budget = bench.add_subcommand(
+      "error-budget", "The mission with every error source of the world on, each alone and none: estimate error per source");
+  error_budget->add_option("--world", budget->world,
+                           "World file with an error_sources section; default: the built-in paper-hardware world");
+  error_budget->add_option("--seeds", budget->seeds, "World seeds per configuration (seed, seed + 1, ...)")
+      ->check(CLI::Range(1, 100))->capture_default_str();
+  error_budget->add_option("--out", budget->out, "Folder for error_budget.json, .csv, the bar chart and report.html")
+      ->capture_default_str();
+  error_budget->add_flag("--json", budget->json, "JSON on standard output instead of the table");
+  error_budget->add_flag("--quiet", budget->quiet, "No progress line");
+  error_budget->callback([budget, &exit_code] { exit_code = runErrorBudget(*budget); });
+
   auto options = std::make_shared<AllocationBenchOptions>();
   CLI::App* allocation = bench.add_subcommand(
       "allocation", "Greedy Algorithm 1 vs optimal (Hungarian) assignment: total distance and time");

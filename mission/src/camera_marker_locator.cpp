@@ -1,5 +1,6 @@
 #include "airground/mission/camera_marker_locator.h"
 
+#include <cmath>
 #include <cstring>
 #include <utility>
 
@@ -25,6 +26,29 @@ BelievedCamera believedCamera(const World& world) {
   if (world.calibration) {
     if (world.calibration->camera) believed.model = *world.calibration->camera;
     if (world.calibration->body_T_camera) believed.body_T_camera = *world.calibration->body_T_camera;
+  }
+  // The error sources on what the UAV believes (world.h ErrorSources), off at 0.
+  const ErrorSources& e = world.error_sources;
+  if (e.intrinsics_focal > 0.0 || e.intrinsics_principal_point_px > 0.0) {
+    vpCameraParameters& k = believed.model.intrinsics;
+    const double px = k.get_px() * (1.0 + e.intrinsics_focal), py = k.get_py() * (1.0 + e.intrinsics_focal);
+    const double u0 = k.get_u0() + e.intrinsics_principal_point_px, v0 = k.get_v0() + e.intrinsics_principal_point_px;
+    switch (k.get_projModel()) {
+      case vpCameraParameters::perspectiveProjWithDistortion:
+        k.initPersProjWithDistortion(px, py, u0, v0, k.get_kud(), k.get_kdu());
+        break;
+      case vpCameraParameters::ProjWithKannalaBrandtDistortion:
+        k.initProjWithKannalaBrandtDistortion(px, py, u0, v0, k.getKannalaBrandtDistortionCoefficients());
+        break;
+      default:
+        k.initPersProjWithoutDistortion(px, py, u0, v0);
+    }
+  }
+  if (e.extrinsics_rotation_deg > 0.0 || e.extrinsics_translation_m > 0.0) {
+    Eigen::Isometry3d error = Eigen::Isometry3d::Identity();
+    error.linear() = Eigen::AngleAxisd(e.extrinsics_rotation_deg * M_PI / 180.0, Eigen::Vector3d::UnitX()).toRotationMatrix();
+    error.translation() = Eigen::Vector3d(e.extrinsics_translation_m, 0.0, 0.0);
+    believed.body_T_camera = believed.body_T_camera * error;
   }
   return believed;
 }

@@ -142,23 +142,6 @@ std::string plotScript(const World& world) {
   return g.str();
 }
 
-std::string htmlEscape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else out += c;
-  }
-  return out;
-}
-
-std::string readFile(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 std::string reportHtml(const fs::path& dir, const MissionSummary& s, const std::string& summary_json, bool plots) {
   std::ostringstream h;
@@ -206,6 +189,24 @@ std::string reportHtml(const fs::path& dir, const MissionSummary& s, const std::
 }
 
 }  // namespace
+
+std::string htmlEscape(const std::string& s) {
+  std::string out;
+  for (char c : s) {
+    if (c == '<') out += "&lt;";
+    else if (c == '>') out += "&gt;";
+    else if (c == '&') out += "&amp;";
+    else out += c;
+  }
+  return out;
+}
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
 
 Status prepareReportFolder(const std::string& directory) {
   std::error_code ec;

@@ -1,6 +1,8 @@
 #include "airground/mission/sim_node.h"
 
+#include <algorithm>
 #include <cmath>
+#include <random>
 
 namespace airground::mission {
 namespace {
@@ -67,7 +69,7 @@ SimNode::SimNode(Bus& bus, const World& world, SimParams params, CameraRenderer 
     : bus_(bus), world_(world), params_(params), camera_(std::move(camera)), uav_model_(uav_model),
       ugvs_(std::move(ugvs)), scanner_(std::move(scanner)), obstacles_(obstacleField(world)),
       // The sim's own stream, apart from any other user of the world's seed.
-      rng_(world.seed ^ 0x9E3779B97F4A7C15ull) {
+      rng_(world.seed ^ 0x9E3779B97F4A7C15ull), clock_rng_(world.seed ^ 0xC10C0FF5E7ull) {
   uav_.position = world.uav.start;
   uav_.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(world.uav.start_yaw, Eigen::Vector3d::UnitZ()));
   bus_.subscribe<ActuatorCommand>(topics::actuatorCommand(world.uav.name), [this](const ActuatorCommand& c) {
@@ -83,7 +85,16 @@ SimNode::SimNode(Bus& bus, const World& world, SimParams params, CameraRenderer 
 std::vector<PeriodicTask> SimNode::tasks() {
   const double dt = 1.0 / world_.mission.dynamics_rate;
   std::vector<PeriodicTask> tasks = {
-      {"sim/dynamics", world_.mission.dynamics_rate, [this, dt](TimeNs) { stepDynamics(dt); }},
+      {"sim/dynamics", world_.mission.dynamics_rate, [this, dt](TimeNs now) {
+         stepDynamics(dt);
+         const ErrorSources& e = world_.error_sources;
+         if (e.time_offset_s > 0.0 || e.time_jitter_s > 0.0) {
+           // Kept over the offset and five standard deviations of jitter, and a step more.
+           const TimeNs keep = static_cast<TimeNs>((e.time_offset_s + 5.0 * e.time_jitter_s + 2.0 * dt) * 1e9);
+           history_.push_back({now + static_cast<TimeNs>(dt * 1e9), uav_});
+           while (history_.size() > 2 && history_.front().t < now - keep) history_.pop_front();
+         }
+       }},
       {"sim/motion_capture", world_.motion_capture.rate, [this](TimeNs now) { publishMotionCapture(now); }},
       {"sim/lidar", world_.lidar.rate, [this](TimeNs now) { publishScans(now); }},
   };
@@ -155,13 +166,37 @@ void SimNode::publishScans(TimeNs now) {
 }
 
 void SimNode::publishCameraFrame(TimeNs now) {
+  // The instant the frame shows: now, or with a camera clock error (error_sources) `offset`
+  // plus a jitter earlier, while it is stamped now — the UAV pairs it with the motion
+  // capture's pose at its stamp.
+  control::QuadrotorState shown = uav_;
+  const ErrorSources& e = world_.error_sources;
+  if ((e.time_offset_s > 0.0 || e.time_jitter_s > 0.0) && !history_.empty()) {
+    double lag = e.time_offset_s;
+    if (e.time_jitter_s > 0.0) lag += std::normal_distribution<double>(0.0, e.time_jitter_s)(clock_rng_);
+    const TimeNs t = std::clamp(now - static_cast<TimeNs>(lag * 1e9), history_.front().t, now);
+    // Linear between the two states around t (slerp for the attitude).
+    std::size_t i = 1;
+    while (i < history_.size() && history_[i].t < t) ++i;
+    if (i >= history_.size()) {
+      shown = history_.back().state;
+    } else {
+      const PastState& a = history_[i - 1];
+      const PastState& b = history_[i];
+      const double s = b.t > a.t ? std::clamp(double(t - a.t) / double(b.t - a.t), 0.0, 1.0) : 0.0;
+      shown = a.state;
+      shown.position = (1.0 - s) * a.state.position + s * b.state.position;
+      shown.velocity = (1.0 - s) * a.state.velocity + s * b.state.velocity;
+      shown.attitude = a.state.attitude.slerp(s, b.state.attitude);
+    }
+  }
   Eigen::Isometry3d i_T_b = Eigen::Isometry3d::Identity();
-  i_T_b.linear() = uav_.attitude.toRotationMatrix();
-  i_T_b.translation() = uav_.position;
+  i_T_b.linear() = shown.attitude.toRotationMatrix();
+  i_T_b.translation() = shown.position;
   CameraFrame frame;
   frame.stamp_ns = now;
   frame.robot = world_.uav.name;
-  camera_(i_T_b * world_.camera.body_T_camera, uav_.velocity, frames_++, frame);
+  camera_(i_T_b * world_.camera.body_T_camera, shown.velocity, frames_++, frame);
   bus_.publish(topics::image(world_.uav.name), std::move(frame));
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstring>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include "airground/datasets/scene_renderer.h"
 #include "airground/mission/camera_marker_locator.h"
 #include "airground/mission/twin_scene.h"
@@ -20,12 +22,13 @@ Result<TwinCamera> makeTwinCamera(const World& world) {
   const vpCameraParameters cam = cameraParameters(world.camera);
   const CameraSpec spec = world.camera;
   const std::uint64_t seed = world.seed;
+  const ErrorSources errors = world.error_sources;
   TwinCamera camera;
-  camera.renderer = [renderer, image, truth, cam, spec, seed](const Eigen::Isometry3d& i_T_c, const Eigen::Vector3d& velocity,
+  camera.renderer = [renderer, image, truth, cam, spec, seed, errors](const Eigen::Isometry3d& i_T_c, const Eigen::Vector3d& velocity,
                                                std::uint64_t index, CameraFrame& frame) {
     datasets::Optics optics;
     optics.blur_sigma_px = 0.5;  // the AR.Drone's small lens is not perfectly sharp
-    optics.noise_sigma = 2.0;
+    optics.noise_sigma = errors.image_noise.value_or(2.0);
     optics.seed = seed * 1000003u + index;
     // Motion blur only when the image moves by half a pixel or more during the exposure
     // (rendering it costs one more pass per sample; the coverage flight blurs ~0.4 px).
@@ -40,6 +43,15 @@ Result<TwinCamera> makeTwinCamera(const World& world) {
     frame.height = image->getHeight();
     frame.step = frame.width;
     frame.data.assign(image->bitmap, image->bitmap + std::size_t(frame.width) * frame.height);
+    if (errors.jpeg_quality) {
+      // A lossy video link (the AR.Drone streams its camera compressed): each frame through
+      // OpenCV's JPEG codec at the world's quality.
+      const cv::Mat grey(static_cast<int>(frame.height), static_cast<int>(frame.width), CV_8UC1, frame.data.data());
+      std::vector<unsigned char> bytes;
+      cv::imencode(".jpg", grey, bytes, {cv::IMWRITE_JPEG_QUALITY, *errors.jpeg_quality});
+      const cv::Mat decoded = cv::imdecode(bytes, cv::IMREAD_GRAYSCALE);
+      if (decoded.size() == grey.size()) decoded.copyTo(grey);
+    }
   };
   auto locator = CameraMarkerLocator::create(world);
   if (!locator) return locator.error();

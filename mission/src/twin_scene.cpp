@@ -31,6 +31,9 @@ Result<datasets::Scene> twinScene(const World& world, const TwinSceneParams& par
     marker.cells = *cells;
     marker.side_m = m.size;
     marker.margin_modules = m.margin / marker.moduleM();
+    // A print scale error (error_sources) scales the whole print, margin included; the UAV
+    // believes m.size.
+    marker.side_m *= 1.0 + world.error_sources.print_scale;
     marker.x = m.position.x();
     marker.y = m.position.y();
     marker.yaw = m.yaw;

@@ -209,6 +209,29 @@ CameraCalibration readCalibration(YamlMap r, const Context& ctx, const CameraSpe
   return c;
 }
 
+/// The `error_sources` section (docs/mission.md): each a non-negative size; a name it does
+/// not know is refused as any unknown field is.
+ErrorSources readErrorSources(YamlMap r) {
+  ErrorSources e;
+  if (auto k = r.optionalMap("intrinsics")) {
+    e.intrinsics_focal = k->number("focal", 0.0, 0.5, 0.0);
+    e.intrinsics_principal_point_px = k->number("principal_point", 0.0, 100.0, 0.0);
+    k->finish();
+  }
+  if (auto x = r.optionalMap("extrinsics")) {
+    e.extrinsics_rotation_deg = x->number("rotation_deg", 0.0, 45.0, 0.0);
+    e.extrinsics_translation_m = x->number("translation", 0.0, 1.0, 0.0);
+    x->finish();
+  }
+  e.time_offset_s = r.number("time_offset", 0.0, 1.0, 0.0);
+  e.time_jitter_s = r.number("time_jitter", 0.0, 0.5, 0.0);
+  if (r.has("image_noise")) e.image_noise = r.number("image_noise", 0.0, 100.0);
+  if (r.has("jpeg_quality")) e.jpeg_quality = static_cast<int>(r.integer("jpeg_quality", 1, 100));
+  e.print_scale = r.number("print_scale", 0.0, 0.5, 0.0);
+  r.finish();
+  return e;
+}
+
 World readWorld(YamlMap top, const Context& ctx) {
   World w;
   const YamlNode version = top.get("version");
@@ -239,6 +262,7 @@ World readWorld(YamlMap top, const Context& ctx) {
     w.lidar.range_noise = l->number("range_noise", 0.0, 10.0, w.lidar.range_noise);
     l->finish();
   }
+  if (auto e = top.optionalMap("error_sources")) w.error_sources = readErrorSources(std::move(*e));
   if (auto m = top.optionalMap("mission")) {
     w.mission.reach_radius = m->number("reach_radius", 0.01, 10.0, w.mission.reach_radius);
     w.mission.time_limit = m->number("time_limit", 1.0, 86400.0, w.mission.time_limit);

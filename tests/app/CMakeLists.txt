@@ -36,3 +36,9 @@ app_error_test(MissionDetectorOutsideTheChoicesNamesTheOption 2 "^airground miss
 app_error_test(MissionAprilTagDetectorOnArUcoMarkersNamesTheOption 2
                "^airground mission: --detector: apriltag reads AprilTag families only, and the world's marker_dictionary is DICT_4X4_50"
                mission --detector apriltag --out ${out}/m --quiet)
+# `bench error-budget` (issue 17): a world that turns no source on, and no seed.
+app_error_test(ErrorBudgetOnAWorldWithoutSourcesNamesTheWorld 2
+               "^airground bench error-budget: [^\n]*default.yaml: the world turns no error source on"
+               bench error-budget --world ${PROJECT_SOURCE_DIR}/mission/worlds/default.yaml --out ${out}/eb --quiet)
+app_error_test(ErrorBudgetWithoutSeedsNamesTheOption 2 "^airground bench error-budget: --seeds: Value 0 not in range"
+               bench error-budget --seeds 0 --out ${out}/eb)

@@ -171,6 +171,40 @@ TEST(MissionRunner, RunsWithEachBaselineDetectorAndSaysWhichInTheSummary) {
   }
 }
 
+// Every error source at size 0 is the same mission as none at all (issue 17).
+TEST(MissionRunner, ErrorSourcesOfSizeZeroChangeNothing) {
+  World world = defaultWorld();
+  world.mission.time_limit = 30.0;
+  const MissionResult plain = run(world);
+  ErrorSources& e = world.error_sources;
+  e.intrinsics_focal = e.intrinsics_principal_point_px = e.extrinsics_rotation_deg = e.extrinsics_translation_m = 0.0;
+  e.time_offset_s = e.time_jitter_s = e.print_scale = 0.0;
+  EXPECT_EQ(summaryWithoutTiming(run(world)), summaryWithoutTiming(plain));
+}
+
+// Each source alone gives an estimate error that grows with its size (issue 17): the
+// intrinsics' focal error (the paper's suspect) and the camera clock's offset, on three
+// sizes, over the first 70 s (the markers the coverage has found by then).
+TEST(MissionRunner, TheEstimateErrorGrowsWithTheFocalErrorAndTheTimeOffset) {
+  World world = defaultWorld();
+  world.mission.time_limit = 70.0;
+  const double baseline = run(world).summary.mean_error_mm;
+  const std::vector<std::pair<const char*, double ErrorSources::*>> sources = {
+      {"intrinsics.focal", &ErrorSources::intrinsics_focal}, {"time_offset", &ErrorSources::time_offset_s}};
+  const std::vector<std::vector<double>> sizes = {{0.01, 0.02, 0.04}, {0.02, 0.05, 0.1}};
+  for (std::size_t k = 0; k < sources.size(); ++k) {
+    double previous = baseline;
+    for (const double size : sizes[k]) {
+      World w = world;
+      w.error_sources.*(sources[k].second) = size;
+      const MissionSummary s = run(w).summary;
+      EXPECT_GE(s.markers_detected, 2) << sources[k].first << " " << size;
+      EXPECT_GT(s.mean_error_mm, previous) << sources[k].first << " " << size;
+      previous = s.mean_error_mm;
+    }
+  }
+}
+
 TEST(MissionRunner, RefusesAnUnknownPlannerNamingTheOption) {
   MissionOptions options;
   options.planner = "astar";

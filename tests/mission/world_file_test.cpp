@@ -9,6 +9,7 @@
 #include "process_temp_dir.h"
 
 #include "airground/datasets/lens_distortion.h"
+#include "airground/mission/error_budget.h"
 
 namespace airground::mission {
 namespace {
@@ -104,6 +105,65 @@ TEST(WorldFile, RefusesTheAprilTagDetectorOnArUcoMarkers) {
   const std::string e = errorOf(kMinimalWorld + "mission: {detector: apriltag}\n");
   EXPECT_NE(e.find("field 'mission.detector' apriltag reads AprilTag families only, and the world's marker_dictionary is DICT_4X4_50"),
             std::string::npos) << e;
+}
+
+TEST(WorldFile, ReadsTheErrorSourcesOffByDefault) {
+  const auto none = parseWorld(kMinimalWorld, "w.yaml");
+  ASSERT_TRUE(none.ok()) << none.error().message;
+  EXPECT_FALSE(none->error_sources.anyOn());
+  const auto all = parseWorld(kMinimalWorld + R"(error_sources:
+  intrinsics: {focal: 0.02, principal_point: 3}
+  extrinsics: {rotation_deg: 1.5, translation: 0.004}
+  time_offset: 0.08
+  time_jitter: 0.01
+  image_noise: 5
+  jpeg_quality: 60
+  print_scale: 0.01
+)", "w.yaml");
+  ASSERT_TRUE(all.ok()) << all.error().message;
+  const ErrorSources& e = all->error_sources;
+  EXPECT_DOUBLE_EQ(e.intrinsics_focal, 0.02);
+  EXPECT_DOUBLE_EQ(e.intrinsics_principal_point_px, 3.0);
+  EXPECT_DOUBLE_EQ(e.extrinsics_rotation_deg, 1.5);
+  EXPECT_DOUBLE_EQ(e.extrinsics_translation_m, 0.004);
+  EXPECT_DOUBLE_EQ(e.time_offset_s, 0.08);
+  EXPECT_DOUBLE_EQ(e.time_jitter_s, 0.01);
+  EXPECT_EQ(e.image_noise, 5.0);
+  EXPECT_EQ(e.jpeg_quality, 60);
+  EXPECT_DOUBLE_EQ(e.print_scale, 0.01);
+  EXPECT_TRUE(e.anyOn());
+}
+
+// Issue 17's bad inputs: a negative or non-finite size, an unknown source, a compression
+// quality out of range — one line each, naming the field and its line.
+TEST(WorldFile, RefusesANegativeErrorSizeNamingTheField) {
+  const std::string e = errorOf(kMinimalWorld + "error_sources: {time_offset: -0.1}\n");
+  EXPECT_NE(e.find("w.yaml:16: field 'error_sources.time_offset' must be in [0, 1], got '-0.1'"), std::string::npos) << e;
+}
+
+TEST(WorldFile, RefusesANonFiniteErrorSizeNamingTheField) {
+  const std::string e = errorOf(kMinimalWorld + "error_sources:\n  intrinsics: {focal: .nan}\n");
+  EXPECT_NE(e.find("field 'error_sources.intrinsics.focal'"), std::string::npos) << e;
+}
+
+TEST(WorldFile, RefusesAnUnknownErrorSource) {
+  const std::string e = errorOf(kMinimalWorld + "error_sources: {lens_flare: 1}\n");
+  EXPECT_NE(e.find("'error_sources.lens_flare' is not a known field"), std::string::npos) << e;
+}
+
+TEST(WorldFile, RefusesAJpegQualityOutOfRange) {
+  for (const char* q : {"0", "101", "high"}) {
+    const std::string e = errorOf(kMinimalWorld + "error_sources: {jpeg_quality: " + q + "}\n");
+    EXPECT_NE(e.find("field 'error_sources.jpeg_quality'"), std::string::npos) << e;
+  }
+}
+
+TEST(WorldFile, ReadsThePaperHardwareWorldWithEverySourceOn) {
+  const auto world = loadWorldFile(std::string(AIRGROUND_WORLDS_DIR) + "/paper_hardware.yaml");
+  ASSERT_TRUE(world.ok()) << world.error().message;
+  EXPECT_EQ(eachSourceAlone(world->error_sources).size(), 9u);  // every source on
+  EXPECT_EQ(world->camera.width, 320);
+  EXPECT_DOUBLE_EQ(world->camera.frame_rate, 15.0);
 }
 
 TEST(WorldFile, RefusesAMissingFieldNamingIt) {

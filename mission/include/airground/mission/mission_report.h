@@ -22,6 +22,11 @@ struct ReportParams {
   bool plots = true;                ///< false: summary and CSV logs only
 };
 
+/// `s` with <, > and & escaped for HTML text.
+std::string htmlEscape(const std::string& s);
+/// The whole file, or an empty string when it cannot be read (an inlined plot that is missing).
+std::string readFile(const std::string& path);
+
 /// Creates `directory` if needed and checks that files can be written in it, so that a run
 /// is refused before it starts rather than lost after it ends ("--out DIR: ...").
 Status prepareReportFolder(const std::string& directory);

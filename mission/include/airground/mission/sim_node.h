@@ -9,6 +9,7 @@
 // Subscribes: uav/cmd_actuators, <ugv>/cmd_vel.
 // Publishes:  <robot>/pose, <robot>/true_pose, <ugv>/scan, uav/camera/image.
 
+#include <deque>
 #include <functional>
 #include <map>
 #include <optional>
@@ -79,6 +80,14 @@ private:
   std::mt19937_64 rng_;
   std::optional<std::string> failure_;
   std::uint64_t frames_ = 0;
+  /// With a camera clock error (world error_sources time_offset, time_jitter): the UAV's
+  /// true states of the last seconds, so that a frame stamped now shows an earlier instant.
+  struct PastState {
+    TimeNs t;
+    control::QuadrotorState state;
+  };
+  std::deque<PastState> history_;
+  std::mt19937_64 clock_rng_;  ///< the jitter's own stream: drawn only when there is jitter
 };
 
 /// The world's obstacles as the scan simulator's field.

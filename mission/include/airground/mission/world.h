@@ -108,6 +108,33 @@ struct LidarSpec {
   double range_noise = 0.01;  ///< m, standard deviation
 };
 
+/// Real-world error sources the twin can add (world section `error_sources`, issue 17), each
+/// off (0 or absent) by default and given as a non-negative size in a fixed direction, so
+/// that an error grows with its size. docs/mission.md gives each one's physical meaning and
+/// a typical value.
+struct ErrorSources {
+  /// Intrinsics the UAV believes, against the twin's true camera: focal lengths px, py
+  /// times (1 + focal), principal point moved by principal_point_px along +u and +v.
+  double intrinsics_focal = 0.0;
+  double intrinsics_principal_point_px = 0.0;
+  /// BTC the UAV believes: the true one turned by rotation_deg about the camera's x axis
+  /// and moved by translation_m along it.
+  double extrinsics_rotation_deg = 0.0;
+  double extrinsics_translation_m = 0.0;
+  /// Camera frames stamped this much later than their exposure (s), and a Gaussian jitter
+  /// of this standard deviation on each stamp (s): the camera–motion-capture clock error.
+  double time_offset_s = 0.0;
+  double time_jitter_s = 0.0;
+  /// Sensor noise, grey levels (standard deviation); absent: the twin's 2.
+  std::optional<double> image_noise;
+  /// Every frame JPEG-compressed at this quality (1–100) before detection; absent: none.
+  std::optional<int> jpeg_quality;
+  /// Printed marker side over the side the UAV believes, minus 1 (printer scale).
+  double print_scale = 0.0;
+
+  bool anyOn() const;
+};
+
 struct MissionSpec {
   double reach_radius = 0.15;  ///< a target is reached within this distance, m
   double time_limit = 600.0;   ///< simulated seconds before the mission gives up
@@ -138,6 +165,7 @@ struct World {
   MotionCaptureSpec motion_capture;
   LidarSpec lidar;
   MissionSpec mission;
+  ErrorSources error_sources;
 };
 
 /// BTC of a camera looking straight down: C z = −B z, image top towards B x.
