@@ -14,6 +14,7 @@ packages=(
   opencv-doc                 # real test photos (tests/perception/real_photos_test.cpp)
   python3                    # tests/probe/bad_input_probe.py (standard library only)
   clang libclang-rt-14-dev   # the libFuzzer targets (scripts/fuzz.sh)
+  chromium-headless-shell    # the mission report as a browser draws it (tests/mission/report_browser_test.cpp)
 )
 
 missing=()

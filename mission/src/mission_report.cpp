@@ -137,7 +137,9 @@ std::string plotScript(const World& world) {
       << ", 'targets.csv' using 2:3 skip 1 with points pt 6 ps 2 lw 2 title 'true targets'"
       << ", '' using 4:5 skip 1 with points pt 2 ps 2 lw 2 title 'estimated'"
       << ", '' using 2:3:(sprintf('%d', $1)) skip 1 with labels offset 1.5,1.5 notitle\n";
-    g << "unset size\nunset title\n";
+    // `unset size` keeps the ratio: without noratio the next terminal's Fig. 7/9 panels would
+    // be drawn at one metre per second (thin strips).
+    g << "set size noratio\nunset size\nunset title\n";
   }
   return g.str();
 }

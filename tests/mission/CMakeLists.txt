@@ -10,6 +10,7 @@ add_executable(test_mission
   twin_camera_test.cpp
   world_calibration_test.cpp
   error_budget_test.cpp
+  report_browser_test.cpp
 )
 target_link_libraries(test_mission PRIVATE airground_mission airground_calib nlohmann_json::nlohmann_json
   GTest::gtest_main airground_warnings)
