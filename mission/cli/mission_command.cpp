@@ -2,11 +2,14 @@
 
 #include <atomic>
 #include <cstdio>
+#include <filesystem>
+#include <sstream>
 
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
+#include "airground/core/input_file.h"
 #include "airground/core/signal_watch.h"
 
 #include "airground/mission/error_budget.h"
@@ -19,6 +22,14 @@
 
 namespace airground::mission {
 namespace {
+
+namespace fs = std::filesystem;
+
+std::string oneDecimal(double v) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.1f", v);
+  return buffer;
+}
 
 void printProgress(const MissionProgress& p) {
   std::fprintf(stderr, "\r%7.1f s simulated  %6.1f s wall  %5.1fx  %-11s targets %d  reached %d ", p.simulated_s,
@@ -97,6 +108,90 @@ int runMissionCommand(const MissionCommandOptions& o) {
   }
   if (signals.signal() != 0) return 128 + signals.signal();  // the shell's convention
   return result->summary.success ? 0 : 1;
+}
+
+int runTableOne(const TableOneOptions& o) {
+  const std::string name = o.world.empty() ? "default.yaml (built in)" : o.world;
+  auto world = o.world.empty() ? parseWorld(kDefaultWorldYaml, name) : loadWorldFile(o.world);
+  if (!world) {
+    std::fprintf(stderr, "airground bench table1: %s\n", world.error().message.c_str());
+    return 2;
+  }
+  if (!o.out.empty()) {
+    if (const Status folder = prepareReportFolder(o.out); !folder) {
+      std::fprintf(stderr, "airground bench table1: %s\n", folder.error().message.c_str());
+      return 2;
+    }
+  }
+  // The paper's Table I (one scan of the area with its detector): 5/5 markers either way,
+  // 85 mm without objects in the margin, 78 mm with; the classic detector found none.
+  struct PaperRow {
+    bool objects;
+    const char* detected;
+    double error_mm;
+  };
+  const PaperRow paper[] = {{false, "5/5", 85.0}, {true, "5/5", 78.0}};
+  std::vector<MissionSummary> runs;
+  for (const char* detector : {"robust", "opencv"}) {
+    World w = *world;
+    if (const std::string problem = detectorProblem(detector, w.marker_dictionary); !problem.empty()) {
+      std::fprintf(stderr, "airground bench table1: %s: %s\n", name.c_str(), problem.c_str());
+      return 2;
+    }
+    w.mission.detector = detector;
+    auto camera = makeTwinCamera(w);
+    if (!camera) {
+      std::fprintf(stderr, "airground bench table1: %s\n", camera.error().message.c_str());
+      return 2;
+    }
+    MissionOptions options;
+    options.world_name = name;
+    auto result = runMission(w, options, std::move(*camera));
+    if (!result) {
+      std::fprintf(stderr, "airground bench table1: %s\n", result.error().message.c_str());
+      return 2;
+    }
+    runs.push_back(result->summary);
+  }
+  auto group = [](const MissionSummary& s, bool objects) -> const MarginGroup* {
+    for (const MarginGroup& g : s.table_i)
+      if (g.objects_in_margin == objects) return &g;
+    return nullptr;
+  };
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  std::ostringstream md;
+  md << "| Presence of an object in the markers' margin | Markers detected: paper | twin, robust | twin, opencv "
+        "| Mean pose estimation error (mm): paper | twin, robust | twin, opencv |\n|---|---|---|---|---|---|---|\n";
+  for (const PaperRow& p : paper) {
+    const MarginGroup* r = group(runs[0], p.objects);
+    const MarginGroup* c = group(runs[1], p.objects);
+    if (!r || !c) continue;  // the world has no marker of this kind
+    char line[512];
+    std::snprintf(line, sizeof line, "| %s | %s | %d/%d | %d/%d | %.0f | %s | %s |\n", p.objects ? "Yes" : "No", p.detected,
+                  r->detected, r->total, c->detected, c->total, p.error_mm,
+                  r->detected ? oneDecimal(r->mean_error_mm).c_str() : "-",
+                  c->detected ? oneDecimal(c->mean_error_mm).c_str() : "-");
+    md << line;
+    rows.push_back({{"objects_in_margin", p.objects},
+                    {"paper", {{"detected", p.detected}, {"mean_error_mm", p.error_mm}}},
+                    {"robust", {{"detected", r->detected}, {"total", r->total}, {"mean_error_mm", r->mean_error_mm}}},
+                    {"opencv", {{"detected", c->detected}, {"total", c->total}, {"mean_error_mm", c->mean_error_mm}}}});
+  }
+  md << "\nThe paper's classic detector (its [9], OpenCV's ArUco) found none of the markers with an object in "
+        "their margin.\n";
+  const nlohmann::ordered_json j{{"bench", "table1"}, {"world", name}, {"rows", rows}};
+  std::fputs(o.json ? (j.dump() + "\n").c_str() : md.str().c_str(), stdout);
+  if (!o.out.empty()) {
+    const fs::path dir(o.out);
+    for (const auto& [file, text] : {std::pair<const char*, std::string>{"table1.json", j.dump(2) + "\n"},
+                                     std::pair<const char*, std::string>{"table1.md", md.str()}}) {
+      if (const Status s = writeFileAtomically((dir / file).string(), text); !s) {
+        std::fprintf(stderr, "airground bench table1: %s\n", s.error().message.c_str());
+        return 2;
+      }
+    }
+  }
+  return 0;
 }
 
 int runErrorBudget(const ErrorBudgetOptions& o) {

@@ -33,6 +33,16 @@ struct MissionBenchOptions {
 
 int runMissionBench(const MissionBenchOptions& options);
 
+struct TableOneOptions {
+  std::string world;  ///< empty: the built-in default world
+  std::string out;    ///< when set: table1.json and table1.md in it
+  bool json = false;
+};
+
+/// `airground bench table1`: the paper's Table I from the twin, robust against opencv on
+/// the same world, the paper's numbers beside. Exit 0, 2 on bad input.
+int runTableOne(const TableOneOptions& options);
+
 struct ErrorBudgetOptions {
   std::string world;  ///< empty: the built-in paper-hardware world (mission/worlds/paper_hardware.yaml)
   int seeds = 3;

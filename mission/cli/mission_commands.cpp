@@ -42,6 +42,14 @@ void addMissionCommands(CLI::App& app, CLI::App& bench, int& exit_code) {
   many->add_flag("--json", missions->json, "JSON output");
   many->callback([missions, &exit_code] { exit_code = runMissionBench(*missions); });
 
+  auto table = std::make_shared<TableOneOptions>();
+  CLI::App* table1 = bench.add_subcommand(
+      "table1", "The paper's Table I from the twin: robust and opencv on the same world, the paper's numbers beside");
+  table1->add_option("--world", table->world, "World file; default: the built-in reference world");
+  table1->add_option("--out", table->out, "Folder for table1.json and table1.md");
+  table1->add_flag("--json", table->json, "JSON output");
+  table1->callback([table, &exit_code] { exit_code = runTableOne(*table); });
+
   auto budget = std::make_shared<ErrorBudgetOptions>();
   CLI::App* error_budget = bench.add_subcommand(
       "error-budget", "The mission with every error source of the world on, each alone and none: estimate error per source");
