@@ -36,6 +36,9 @@ std::string sizeText(const std::string& source, const ErrorSources& e) {
   if (source == "image_noise") return number(*e.image_noise);
   if (source == "jpeg_quality") return std::to_string(*e.jpeg_quality);
   if (source == "print_scale") return number(e.print_scale);
+  if (source == "lighting.gradient") return number(e.lighting_gradient);
+  if (source == "lighting.vignetting") return number(e.vignetting);
+  if (source == "exposure") return number(*e.exposure_s) + " s";
   return "";
 }
 
@@ -61,6 +64,9 @@ std::vector<std::pair<std::string, ErrorSources>> eachSourceAlone(const ErrorSou
   add("image_noise", e.image_noise.has_value(), [&](ErrorSources& o) { o.image_noise = e.image_noise; });
   add("jpeg_quality", e.jpeg_quality.has_value(), [&](ErrorSources& o) { o.jpeg_quality = e.jpeg_quality; });
   add("print_scale", e.print_scale > 0.0, [&](ErrorSources& o) { o.print_scale = e.print_scale; });
+  add("lighting.gradient", e.lighting_gradient > 0.0, [&](ErrorSources& o) { o.lighting_gradient = e.lighting_gradient; });
+  add("lighting.vignetting", e.vignetting > 0.0, [&](ErrorSources& o) { o.vignetting = e.vignetting; });
+  add("exposure", e.exposure_s.has_value(), [&](ErrorSources& o) { o.exposure_s = e.exposure_s; });
   return alone;
 }
 

@@ -29,13 +29,16 @@ Result<TwinCamera> makeTwinCamera(const World& world) {
     datasets::Optics optics;
     optics.blur_sigma_px = 0.5;  // the AR.Drone's small lens is not perfectly sharp
     optics.noise_sigma = errors.image_noise.value_or(2.0);
+    optics.illumination_gradient = errors.lighting_gradient;
+    optics.vignetting = errors.vignetting;
+    const double exposure = errors.exposure_s.value_or(spec.exposure);
     optics.seed = seed * 1000003u + index;
     // Motion blur only when the image moves by half a pixel or more during the exposure
     // (rendering it costs one more pass per sample; the coverage flight blurs ~0.4 px).
     const double height = std::max(0.1, i_T_c.translation().z());
-    if (velocity.norm() * spec.exposure * spec.px / height >= 0.5) {
+    if (velocity.norm() * exposure * spec.px / height >= 0.5) {
       optics.velocity_i = cv::Vec3d(velocity.x(), velocity.y(), velocity.z());
-      optics.exposure_s = spec.exposure;
+      optics.exposure_s = exposure;
     }
     renderer->render(toVisp(i_T_c), cam, static_cast<unsigned>(spec.width), static_cast<unsigned>(spec.height),
                      optics, *image, *truth);

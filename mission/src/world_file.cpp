@@ -228,6 +228,12 @@ ErrorSources readErrorSources(YamlMap r) {
   if (r.has("image_noise")) e.image_noise = r.number("image_noise", 0.0, 100.0);
   if (r.has("jpeg_quality")) e.jpeg_quality = static_cast<int>(r.integer("jpeg_quality", 1, 100));
   e.print_scale = r.number("print_scale", 0.0, 0.5, 0.0);
+  if (auto l = r.optionalMap("lighting")) {
+    e.lighting_gradient = l->number("gradient", 0.0, 1.0, 0.0);
+    e.vignetting = l->number("vignetting", 0.0, 0.9, 0.0);
+    l->finish();
+  }
+  if (r.has("exposure")) e.exposure_s = r.number("exposure", 0.0, 0.1);
   r.finish();
   return e;
 }

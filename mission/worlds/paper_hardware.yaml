@@ -73,3 +73,8 @@ error_sources:
   jpeg_quality: 70
   # An office printer's "fit to page": markers 1% larger than the 10 cm believed.
   print_scale: 0.01
+  # Daylight from one side of the room (20% brighter across the image) and the small
+  # lens's vignetting (corners 25% darker).
+  lighting: {gradient: 0.2, vignetting: 0.25}
+  # Auto exposure indoors: ~15 ms, a few pixels of blur at the 0.3 m/s coverage speed.
+  exposure: 0.015

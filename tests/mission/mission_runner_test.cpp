@@ -178,8 +178,23 @@ TEST(MissionRunner, ErrorSourcesOfSizeZeroChangeNothing) {
   const MissionResult plain = run(world);
   ErrorSources& e = world.error_sources;
   e.intrinsics_focal = e.intrinsics_principal_point_px = e.extrinsics_rotation_deg = e.extrinsics_translation_m = 0.0;
-  e.time_offset_s = e.time_jitter_s = e.print_scale = 0.0;
+  e.time_offset_s = e.time_jitter_s = e.print_scale = e.lighting_gradient = e.vignetting = 0.0;
   EXPECT_EQ(summaryWithoutTiming(run(world)), summaryWithoutTiming(plain));
+}
+
+// Every source at once, as the paper-hardware world sets them (clock jitter, JPEG and print
+// scale included), over the first 30 s: the run goes through and the estimates get worse.
+TEST(MissionRunner, EveryErrorSourceAtOnceRunsAndWorsensTheEstimates) {
+  World world = defaultWorld();
+  world.mission.time_limit = 30.0;
+  const MissionSummary plain = run(world).summary;
+  auto hardware = loadWorldFile(std::string(AIRGROUND_WORLDS_DIR) + "/paper_hardware.yaml");
+  ASSERT_TRUE(hardware.ok()) << hardware.error().message;
+  world.error_sources = hardware->error_sources;
+  const MissionSummary worse = run(world).summary;
+  ASSERT_GT(plain.markers_detected, 0);
+  ASSERT_GT(worse.markers_detected, 0);
+  EXPECT_GT(worse.mean_error_mm, plain.mean_error_mm + 5.0);
 }
 
 // Each source alone gives an estimate error that grows with its size (issue 17): the

@@ -119,6 +119,8 @@ TEST(WorldFile, ReadsTheErrorSourcesOffByDefault) {
   image_noise: 5
   jpeg_quality: 60
   print_scale: 0.01
+  lighting: {gradient: 0.3, vignetting: 0.2}
+  exposure: 0.02
 )", "w.yaml");
   ASSERT_TRUE(all.ok()) << all.error().message;
   const ErrorSources& e = all->error_sources;
@@ -131,6 +133,9 @@ TEST(WorldFile, ReadsTheErrorSourcesOffByDefault) {
   EXPECT_EQ(e.image_noise, 5.0);
   EXPECT_EQ(e.jpeg_quality, 60);
   EXPECT_DOUBLE_EQ(e.print_scale, 0.01);
+  EXPECT_DOUBLE_EQ(e.lighting_gradient, 0.3);
+  EXPECT_DOUBLE_EQ(e.vignetting, 0.2);
+  EXPECT_EQ(e.exposure_s, 0.02);
   EXPECT_TRUE(e.anyOn());
 }
 
@@ -161,7 +166,7 @@ TEST(WorldFile, RefusesAJpegQualityOutOfRange) {
 TEST(WorldFile, ReadsThePaperHardwareWorldWithEverySourceOn) {
   const auto world = loadWorldFile(std::string(AIRGROUND_WORLDS_DIR) + "/paper_hardware.yaml");
   ASSERT_TRUE(world.ok()) << world.error().message;
-  EXPECT_EQ(eachSourceAlone(world->error_sources).size(), 9u);  // every source on
+  EXPECT_EQ(eachSourceAlone(world->error_sources).size(), 12u);  // every source on
   EXPECT_EQ(world->camera.width, 320);
   EXPECT_DOUBLE_EQ(world->camera.frame_rate, 15.0);
 }

@@ -131,6 +131,12 @@ struct ErrorSources {
   std::optional<int> jpeg_quality;
   /// Printed marker side over the side the UAV believes, minus 1 (printer scale).
   double print_scale = 0.0;
+  /// Uneven lighting: a brightness gradient across the image (gain 1 + gradient·u'/width,
+  /// u' from the principal point along +u) and lens vignetting (gain 1 − vignetting·r²).
+  double lighting_gradient = 0.0;
+  double vignetting = 0.0;
+  /// Exposure time for the motion blur (s), replacing camera.exposure; absent: that.
+  std::optional<double> exposure_s;
 
   bool anyOn() const;
 };
