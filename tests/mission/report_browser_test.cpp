@@ -85,7 +85,9 @@ TEST(MissionReportInABrowser, DrawsEachFigureWithThePanelsOfItsPng) {
   probe.insert(probe.rfind("</body>"), script);
   std::ofstream(dir / "probe.html") << probe;
   const std::string url = "file://" + (dir / "probe.html").string();
-  const std::string dom = output(std::string(kBrowser) + kBrowserFlags + "--dump-dom " + url);
+  // Its own profile in the test's folder: no dependence on HOME, nothing left behind.
+  const std::string flags = std::string(kBrowserFlags) + "--user-data-dir=" + (dir / "chromium-profile").string() + " ";
+  const std::string dom = output(std::string(kBrowser) + flags + "--dump-dom " + url);
   std::smatch m;
   ASSERT_TRUE(std::regex_search(dom, m, std::regex("data-svg=\"\\[(.*?)\\]\""))) << "no layout from " << kBrowser;
   std::vector<cv::Rect> boxes;
@@ -96,7 +98,7 @@ TEST(MissionReportInABrowser, DrawsEachFigureWithThePanelsOfItsPng) {
                        cvRound(std::stod((*it)[4])));
   ASSERT_EQ(boxes.size(), 2u) << list;
   const fs::path shot = dir / "screenshot.png";
-  output(std::string(kBrowser) + kBrowserFlags + "--screenshot=" + shot.string() + " " + url);
+  output(std::string(kBrowser) + flags + "--screenshot=" + shot.string() + " " + url);
   const cv::Mat page = cv::imread(shot.string());
   ASSERT_FALSE(page.empty()) << "no screenshot from " << kBrowser;
 
