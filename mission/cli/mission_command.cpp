@@ -3,6 +3,8 @@
 #include <atomic>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
+#include <utility>
 #include <sstream>
 
 #include <unistd.h>
@@ -24,6 +26,19 @@ namespace airground::mission {
 namespace {
 
 namespace fs = std::filesystem;
+
+/// The world file at `path`, or the built-in one when `path` is empty, with the name its
+/// errors and the summary use; on an error, prints it as `command`'s one line.
+std::optional<std::pair<std::string, World>> worldOrBuiltIn(const std::string& path, const char* builtin_yaml,
+                                                            const char* builtin_name, const char* command) {
+  const std::string name = path.empty() ? std::string(builtin_name) + " (built in)" : path;
+  auto world = path.empty() ? parseWorld(builtin_yaml, name) : loadWorldFile(path);
+  if (!world) {
+    std::fprintf(stderr, "%s: %s\n", command, world.error().message.c_str());
+    return std::nullopt;
+  }
+  return std::make_pair(name, std::move(*world));
+}
 
 std::string oneDecimal(double v) {
   char buffer[32];
@@ -61,11 +76,9 @@ int runMissionCommand(const MissionCommandOptions& o) {
   // before OpenCV or ViSP start a thread that would not have the signals blocked.
   std::atomic<bool> interrupt{false};
   const SignalWatch signals(interrupt);
-  auto world = o.world.empty() ? parseWorld(kDefaultWorldYaml, "default.yaml (built in)") : loadWorldFile(o.world);
-  if (!world) {
-    std::fprintf(stderr, "airground mission: %s\n", world.error().message.c_str());
-    return 2;
-  }
+  auto named = worldOrBuiltIn(o.world, kDefaultWorldYaml, "default.yaml", "airground mission");
+  if (!named) return 2;
+  World* world = &named->second;
   if (o.seed >= 0) world->seed = static_cast<std::uint64_t>(o.seed);
   if (!o.detector.empty()) {
     if (const std::string problem = detectorProblem(o.detector, world->marker_dictionary); !problem.empty()) {
@@ -111,12 +124,9 @@ int runMissionCommand(const MissionCommandOptions& o) {
 }
 
 int runTableOne(const TableOneOptions& o) {
-  const std::string name = o.world.empty() ? "default.yaml (built in)" : o.world;
-  auto world = o.world.empty() ? parseWorld(kDefaultWorldYaml, name) : loadWorldFile(o.world);
-  if (!world) {
-    std::fprintf(stderr, "airground bench table1: %s\n", world.error().message.c_str());
-    return 2;
-  }
+  auto named = worldOrBuiltIn(o.world, kDefaultWorldYaml, "default.yaml", "airground bench table1");
+  if (!named) return 2;
+  const auto& [name, world] = *named;
   if (!o.out.empty()) {
     if (const Status folder = prepareReportFolder(o.out); !folder) {
       std::fprintf(stderr, "airground bench table1: %s\n", folder.error().message.c_str());
@@ -133,7 +143,7 @@ int runTableOne(const TableOneOptions& o) {
   const PaperRow paper[] = {{false, "5/5", 85.0}, {true, "5/5", 78.0}};
   std::vector<MissionSummary> runs;
   for (const char* detector : {"robust", "opencv"}) {
-    World w = *world;
+    World w = world;
     if (const std::string problem = detectorProblem(detector, w.marker_dictionary); !problem.empty()) {
       std::fprintf(stderr, "airground bench table1: %s: %s\n", name.c_str(), problem.c_str());
       return 2;
@@ -195,12 +205,9 @@ int runTableOne(const TableOneOptions& o) {
 }
 
 int runErrorBudget(const ErrorBudgetOptions& o) {
-  const std::string name = o.world.empty() ? "paper_hardware.yaml (built in)" : o.world;
-  auto world = o.world.empty() ? parseWorld(kPaperHardwareWorldYaml, name) : loadWorldFile(o.world);
-  if (!world) {
-    std::fprintf(stderr, "airground bench error-budget: %s\n", world.error().message.c_str());
-    return 2;
-  }
+  auto named = worldOrBuiltIn(o.world, kPaperHardwareWorldYaml, "paper_hardware.yaml", "airground bench error-budget");
+  if (!named) return 2;
+  const auto& [name, world] = *named;
   if (const Status folder = prepareReportFolder(o.out); !folder) {
     std::fprintf(stderr, "airground bench error-budget: %s\n", folder.error().message.c_str());
     return 2;
@@ -208,7 +215,7 @@ int runErrorBudget(const ErrorBudgetOptions& o) {
   ErrorBudgetParams params;
   params.seeds = o.seeds;
   const bool progress = !o.quiet && isatty(fileno(stderr));
-  auto budget = computeErrorBudget(*world, name, params, [progress](const std::string& run) {
+  auto budget = computeErrorBudget(world, name, params, [progress](const std::string& run) {
     if (progress) std::fprintf(stderr, "\r%-60s", run.c_str());
   });
   if (progress) std::fprintf(stderr, "\n");

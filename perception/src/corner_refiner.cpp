@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include <opencv2/imgproc.hpp>
 
@@ -210,7 +211,7 @@ std::optional<Line2> fitEdgeLine(const std::vector<cv::Point2d>& points, const c
   std::vector<double> robust_weights;
   const std::optional<Line2> robust = fitLineRobust(points, params, &robust_weights);
   auto keepRobust = [&]() {
-    if (final_weights) *final_weights = robust_weights;
+    if (final_weights) *final_weights = std::move(robust_weights);  // called once, on return
     return robust;
   };
   if (robust && insideCount(*robust, kInsideToSearchBy * band) < kInsideToSearch &&
