@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.22)
-project(airground VERSION 0.1.0 LANGUAGES CXX)
+# C: the DDS types idlc generates (mission/distributed) are C99.
+project(airground VERSION 0.1.0 LANGUAGES C CXX)
 
 # ViSP 3.5's headers do not compile as C++20 (template-id constructors), so C++17.
 set(CMAKE_CXX_STANDARD 17)
@@ -42,6 +43,7 @@ find_package(pugixml 1.13 REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(benchmark 1.6 REQUIRED)
 find_package(Threads REQUIRED)
+find_package(CycloneDDS 0.10 REQUIRED)  # the mission's processes over DDS (mission/distributed)
 # Image headers are read before decoding (perception/image_file.h): stb_image, libtiff;
 # PNGs and JPEGs are decoded with libpng and libjpeg to keep their messages off stderr.
 find_package(PkgConfig REQUIRED)

@@ -28,6 +28,9 @@ target_link_libraries(airground_mission
   PUBLIC airground_core airground_control airground_perception airground_datasets Eigen3::Eigen
   PRIVATE airground_calib yaml-cpp nlohmann_json::nlohmann_json airground_warnings)
 
+# One process per node over Cyclone DDS (its own library: the twin does not need DDS).
+add_subdirectory(distributed)
+
 # The `airground mission`, `airground bench mission` and `airground bench allocation`
 # subcommands; the default world is built in, so the program needs no file beside it.
 file(READ ${CMAKE_CURRENT_SOURCE_DIR}/worlds/default.yaml AIRGROUND_DEFAULT_WORLD_YAML)
@@ -43,7 +46,7 @@ add_library(airground_mission_cli
 target_include_directories(airground_mission_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli
   PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_link_libraries(airground_mission_cli
-  PUBLIC airground_mission CLI11::CLI11
+  PUBLIC airground_mission airground_distributed CLI11::CLI11
   PRIVATE nlohmann_json::nlohmann_json benchmark::benchmark airground_warnings)
 
 # The one program: every library's subcommands wired together.

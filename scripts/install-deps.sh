@@ -10,6 +10,7 @@ packages=(
   libeigen3-dev libcli11-dev libyaml-cpp-dev nlohmann-json3-dev libpugixml-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
+  cyclonedds-dev cyclonedds-tools   # the mission's processes over DDS (mission/distributed; idlc)
   libstb-dev libtiff-dev libjpeg-dev libpng-dev   # image headers read before decoding
   opencv-doc                 # real test photos (tests/perception/real_photos_test.cpp)
   python3                    # tests/probe/bad_input_probe.py (standard library only)

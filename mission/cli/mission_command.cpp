@@ -14,9 +14,12 @@
 #include "airground/core/input_file.h"
 #include "airground/core/signal_watch.h"
 
+#include "airground/mission/dds_bus.h"
 #include "airground/mission/error_budget.h"
 #include "airground/mission/mission_report.h"
 #include "airground/mission/mission_runner.h"
+#include "airground/mission/node_process.h"
+#include "airground/mission/process_mission.h"
 #include "airground/mission/twin_camera.h"
 #include "airground/mission/world_file.h"
 #include "airground/mission/world_generator.h"
@@ -51,24 +54,6 @@ void printProgress(const MissionProgress& p) {
                p.wall_s, p.wall_s > 0 ? p.simulated_s / p.wall_s : 0.0, phaseName(p.phase), p.targets, p.reached);
 }
 
-void printSummary(const MissionSummary& s, const std::string& out) {
-  std::printf("mission: %s (%s)\n", s.success ? "success" : "FAILED", s.run.end_reason.c_str());
-  std::printf("  markers detected  %d/%zu, mean estimate error %.1f mm (max %.1f)\n", s.markers_detected,
-              s.targets.size(), s.mean_error_mm, s.max_error_mm);
-  for (const auto& t : s.targets)
-    std::printf("    marker %2d  %s  error %6.1f mm  %3u observations  %s\n", t.id, t.detected ? "found  " : "MISSED ",
-                t.error_mm, t.observations, t.reached ? ("reached by " + t.reached_by).c_str() : "not reached");
-  std::printf("  targets reached   %d, collisions %zu, allocation rounds %d\n", s.targets_reached, s.collisions.size(),
-              s.allocation_rounds);
-  std::printf("  UAV tracking RMS  %.1f mm along the coverage, %.1f mm while reaching\n", 1000 * s.coverage_rms_m,
-              1000 * s.reaching_rms_m);
-  std::printf("  phases           ");
-  for (const auto& [name, d] : s.phase_durations_s) std::printf(" %s %.1f s", name.c_str(), d);
-  std::printf("\n  time              %.1f s simulated in %.1f s wall (%.1fx real time)\n", s.run.simulated_s,
-              s.run.wall_s, s.run.wall_s > 0 ? s.run.simulated_s / s.run.wall_s : 0.0);
-  if (!out.empty()) std::printf("  written to        %s/ (summary.json, report.html)\n", out.c_str());
-}
-
 }  // namespace
 
 int runMissionCommand(const MissionCommandOptions& o) {
@@ -92,6 +77,34 @@ int runMissionCommand(const MissionCommandOptions& o) {
     std::fprintf(stderr, "airground mission: %s\n", folder.error().message.c_str());
     return 2;
   }
+  if (o.processes) {
+    // Every child reads the same world with the same overrides.
+    ProcessMissionOptions p;
+    if (!o.world.empty()) p.common_args.insert(p.common_args.end(), {"--world", o.world});
+    if (o.seed >= 0) p.common_args.insert(p.common_args.end(), {"--seed", std::to_string(o.seed)});
+    if (!o.detector.empty()) p.common_args.insert(p.common_args.end(), {"--detector", o.detector});
+    auto domain = o.domain >= 0 ? Result<std::uint32_t>(static_cast<std::uint32_t>(o.domain)) : rosDomainIdFromEnvironment();
+    if (!domain) {
+      std::fprintf(stderr, "airground mission: %s\n", domain.error().message.c_str());
+      return 2;
+    }
+    if (const Status s = checkDomainId(*domain, "--domain"); !s) {
+      std::fprintf(stderr, "airground mission: %s\n", s.error().message.c_str());
+      return 2;
+    }
+    char rate[32];
+    std::snprintf(rate, sizeof rate, "%.17g", o.rate);
+    p.common_args.insert(p.common_args.end(), {"--planner", o.planner, "--allocator", o.allocator, "--domain",
+                                               std::to_string(*domain), "--rate", rate, "--loopback"});
+    if (!o.dds_config.empty()) p.common_args.insert(p.common_args.end(), {"--dds-config", o.dds_config});
+    p.out = o.out;
+    p.wall_limit_s = o.max_wall_s;
+    p.interrupt = &interrupt;
+    p.quiet = o.quiet;
+    const int rc = runProcessMission(*world, p);
+    if (signals.signal() != 0) return 128 + signals.signal();
+    return rc;
+  }
   auto camera = makeTwinCamera(*world);
   if (!camera) {
     std::fprintf(stderr, "airground mission: %s\n", camera.error().message.c_str());
@@ -114,13 +127,67 @@ int runMissionCommand(const MissionCommandOptions& o) {
     return 2;
   }
   const Status written = writeMissionReport(o.out, result->record, *world, result->summary);
-  printSummary(result->summary, written ? o.out : "");
+  printMissionSummary(result->summary, written ? o.out : "");
   if (!written) {
     std::fprintf(stderr, "airground mission: %s\n", written.error().message.c_str());
     return 2;
   }
   if (signals.signal() != 0) return 128 + signals.signal();  // the shell's convention
   return result->summary.success ? 0 : 1;
+}
+
+int runNodeCommand(const NodeCommandOptions& o) {
+  std::atomic<bool> interrupt{false};
+  const SignalWatch signals(interrupt);
+  auto named = worldOrBuiltIn(o.world, kDefaultWorldYaml, "default.yaml", "airground node");
+  if (!named) return 2;
+  World& world = named->second;
+  if (o.seed >= 0) world.seed = static_cast<std::uint64_t>(o.seed);
+  if (!o.detector.empty()) {
+    if (const std::string problem = detectorProblem(o.detector, world.marker_dictionary); !problem.empty()) {
+      std::fprintf(stderr, "airground node: --detector: %s\n", problem.c_str());
+      return 2;
+    }
+    world.mission.detector = o.detector;
+  }
+  NodeProcessOptions p;
+  p.role = o.role;
+  p.name = o.name.empty() && o.role == "uav" ? world.uav.name : o.name;
+  p.world_name = o.world.empty() ? "default" : o.world;
+  auto domain = o.domain >= 0 ? Result<std::uint32_t>(static_cast<std::uint32_t>(std::min<std::int64_t>(o.domain, 1 << 30)))
+                              : rosDomainIdFromEnvironment();
+  if (!domain) {
+    std::fprintf(stderr, "airground node: %s\n", domain.error().message.c_str());
+    return 2;
+  }
+  if (const Status s = checkDomainId(*domain, "--domain"); !s) {
+    std::fprintf(stderr, "airground node: %s\n", s.error().message.c_str());
+    return 2;
+  }
+  p.dds.domain_id = *domain;
+  p.dds.loopback_only = o.loopback;
+  p.dds.config = o.dds_config;
+  p.dds.liveliness_lease_s = o.lease;
+  for (const std::string& r : o.remap) {
+    const auto at = r.find(":=");
+    if (at == std::string::npos || at == 0 || at + 2 == r.size()) {
+      std::fprintf(stderr, "airground node: --remap: '%s' is not FROM:=TO\n", r.c_str());
+      return 2;
+    }
+    p.dds.remap[r.substr(0, at)] = r.substr(at + 2);
+  }
+  p.rate = o.rate;
+  p.clock_rate_hz = o.clock_rate;
+  p.peer_timeout_s = o.peer_timeout;
+  p.wall_clock = o.wall_clock;
+  p.planner = o.planner;
+  p.allocator = o.allocator;
+  p.out = o.out;
+  p.quiet = o.quiet;
+  p.interrupt = &interrupt;
+  const int rc = runNodeProcess(world, p);
+  if (rc == 0 && signals.signal() != 0) return 128 + signals.signal();
+  return rc;
 }
 
 int runTableOne(const TableOneOptions& o) {

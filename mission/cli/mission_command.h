@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 namespace airground::mission {
 
@@ -17,7 +18,36 @@ struct MissionCommandOptions {
   bool realtime = false;
   bool quiet = false;      ///< no progress line
   double max_wall_s = 3600.0;  ///< wall-clock limit of the run (docs/mission.md)
+  // --processes: one process per node over Cyclone DDS (docs/distributed.md).
+  bool processes = false;
+  double rate = 1.0;          ///< simulated seconds per wall second
+  std::int64_t domain = -1;   ///< DDS domain; < 0: ROS_DOMAIN_ID (default 0)
+  std::string dds_config;     ///< Cyclone XML or file URI added to the loopback configuration
 };
+
+/// `airground node ROLE`: one node of the mission in this process, over DDS.
+struct NodeCommandOptions {
+  std::string role;
+  std::string name;
+  std::string world;
+  std::string out;         ///< gcs: report folder
+  std::string planner = "gd-dwa";
+  std::string allocator = "greedy";
+  std::string detector;
+  std::int64_t seed = -1;
+  std::int64_t domain = -1;  ///< < 0: ROS_DOMAIN_ID
+  std::string dds_config;
+  bool loopback = false;
+  bool wall_clock = false;
+  bool quiet = false;
+  double rate = 1.0;
+  double clock_rate = 100.0;
+  double peer_timeout = 30.0;
+  double lease = 1.0;
+  std::vector<std::string> remap;  ///< FROM:=TO
+};
+
+int runNodeCommand(const NodeCommandOptions& options);
 
 int runMissionCommand(const MissionCommandOptions& options);
 

@@ -26,8 +26,41 @@ void addMissionCommands(CLI::App& app, CLI::App& bench, int& exit_code) {
                   "Wall-clock seconds after which the run ends (its report still written, exit 1)")
       ->check(CLI::Range(1.0, 1e6))->capture_default_str();
   run->add_flag("--realtime", mission->realtime, "Pace the simulation to the wall clock");
+  run->add_flag("--processes", mission->processes,
+                "One process per node over Cyclone DDS on loopback (docs/distributed.md); real time unless --rate");
+  run->add_option("--rate", mission->rate, "With --processes: simulated seconds per wall second")
+      ->check(CLI::Range(0.01, 1000.0))->capture_default_str();
+  run->add_option("--domain", mission->domain, "With --processes: the DDS domain (default: ROS_DOMAIN_ID, else 0)");
+  run->add_option("--dds-config", mission->dds_config,
+                  "With --processes: Cyclone DDS configuration (XML or file URI) added to the loopback one");
   run->add_flag("--quiet", mission->quiet, "No progress line");
   run->callback([mission, &exit_code] { exit_code = runMissionCommand(*mission); });
+
+  auto node = std::make_shared<NodeCommandOptions>();
+  CLI::App* one = app.add_subcommand("node", "One node of the mission in its own process, over Cyclone DDS (ROS 2 on the wire)");
+  one->add_option("role", node->role, "sim | uav | coordinator | ugv | gcs")->required();
+  one->add_option("--name", node->name, "The robot's name (required for a ugv: ugv0, ugv1, ...)");
+  one->add_option("--world", node->world, "World file; default: the built-in reference world");
+  one->add_option("--seed", node->seed, "Overrides the world's seed")
+      ->check(CLI::Range(std::int64_t{0}, std::numeric_limits<std::int64_t>::max()));
+  one->add_option("--detector", node->detector, "uav: the marker detector, overriding the world's")
+      ->check(CLI::IsMember({"robust", "opencv", "apriltag"}));
+  one->add_option("--planner", node->planner, "ugv: local planner")->check(CLI::IsMember({"gd-dwa", "dwa"}))->capture_default_str();
+  one->add_option("--allocator", node->allocator, "coordinator: task allocation")
+      ->check(CLI::IsMember({"greedy", "hungarian"}))->capture_default_str();
+  one->add_option("--out", node->out, "gcs: folder for summary.json, CSV logs, plots and report.html");
+  one->add_option("--domain", node->domain, "DDS domain (default: ROS_DOMAIN_ID, else 0)");
+  one->add_option("--dds-config", node->dds_config, "Cyclone DDS configuration, XML or file URI (default: CYCLONEDDS_URI)");
+  one->add_flag("--loopback", node->loopback, "Loopback only: 127.0.0.1, no multicast");
+  one->add_option("--rate", node->rate, "sim: simulated seconds per wall second")->capture_default_str();
+  one->add_option("--clock-rate", node->clock_rate, "sim: clock messages per simulated second")->capture_default_str();
+  one->add_option("--peer-timeout", node->peer_timeout, "Wall seconds to wait for the peers (or the clock)")->capture_default_str();
+  one->add_option("--lease", node->lease, "Liveliness lease of this node's writers, seconds")
+      ->check(CLI::Range(0.05, 3600.0))->capture_default_str();
+  one->add_flag("--wall-clock", node->wall_clock, "Run on this computer's clock, not the sim's (next to real robots)");
+  one->add_option("--remap", node->remap, "Topic remapping FROM:=TO, e.g. ugv0/scan:=scan (repeatable)");
+  one->add_flag("--quiet", node->quiet, "gcs: no summary on standard output");
+  one->callback([node, &exit_code] { exit_code = runNodeCommand(*node); });
 
   auto missions = std::make_shared<MissionBenchOptions>();
   CLI::App* many = bench.add_subcommand("mission", "Success rate of the mission over seeded random worlds");

@@ -1,4 +1,5 @@
 #include "airground/mission/messages.h"
+#include "airground/mission/topics.h"
 
 #include <cmath>
 
@@ -31,5 +32,13 @@ double yawOf(const Quaternion& q) {
 }
 
 Quaternion quaternionFromYaw(double yaw) { return {std::cos(yaw / 2.0), 0.0, 0.0, std::sin(yaw / 2.0)}; }
+
+std::string ddsTypeName(const std::string& ros_type) {
+  // "pkg/msg/Name" -> "pkg::msg::dds_::Name_" (rosidl_generator_dds_idl's scopes).
+  const auto last = ros_type.rfind('/');
+  std::string scopes = ros_type.substr(0, last == std::string::npos ? 0 : last);
+  for (std::size_t at = 0; (at = scopes.find('/', at)) != std::string::npos; at += 2) scopes.replace(at, 1, "::");
+  return scopes + "::dds_::" + ros_type.substr(last == std::string::npos ? 0 : last + 1) + "_";
+}
 
 }  // namespace airground::mission

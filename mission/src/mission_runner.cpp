@@ -13,9 +13,9 @@
 #include "airground/mission/ugv_node.h"
 
 namespace airground::mission {
-namespace {
 
-Result<std::unique_ptr<control::LocalPlanner>> makePlanner(const std::string& name, const UgvSpec& g,
+
+Result<std::unique_ptr<control::LocalPlanner>> makeLocalPlanner(const std::string& name, const UgvSpec& g,
                                                            const MissionSpec& mission) {
   control::DynamicWindowParams w;
   w.max_linear_speed = g.max_linear_speed;
@@ -38,14 +38,12 @@ Result<std::unique_ptr<control::LocalPlanner>> makePlanner(const std::string& na
   return makeError("--planner: unknown planner '" + name + "' (expected gd-dwa or dwa)");
 }
 
-}  // namespace
-
 Result<MissionResult> runMission(const World& world, const MissionOptions& options, TwinCamera camera) {
   auto allocator = makeTaskAllocator(options.allocator);
   if (!allocator) return allocator.error();
   std::vector<std::unique_ptr<control::LocalPlanner>> planners;
   for (const auto& g : world.ugvs) {
-    auto planner = makePlanner(options.planner, g, world.mission);
+    auto planner = makeLocalPlanner(options.planner, g, world.mission);
     if (!planner) return planner.error();
     planners.push_back(std::move(*planner));
   }

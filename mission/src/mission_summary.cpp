@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <set>
 
 #include <nlohmann/json.hpp>
@@ -103,6 +104,8 @@ std::string summaryJson(const MissionSummary& s, const MissionRecord& record) {
   j["planner"] = s.run.planner;
   j["allocator"] = s.run.allocator;
   j["detector"] = s.run.detector;
+  j["bus"] = s.run.bus;
+  if (s.run.bus != "in-process") j["rate"] = s.run.rate;
   j["success"] = s.success;
   j["end_reason"] = s.run.end_reason;
   j["markers"] = {{"detected", s.markers_detected}, {"total", s.targets.size()},
@@ -149,6 +152,24 @@ std::string summaryJson(const MissionSummary& s, const MissionRecord& record) {
                  {"cpu_s", rounded(s.run.cpu_s, 1e-3)},
                  {"simulated_over_cpu", s.run.cpu_s > 0 ? rounded(s.run.simulated_s / s.run.cpu_s, 0.01) : 0.0}};
   return j.dump(2) + "\n";
+}
+
+void printMissionSummary(const MissionSummary& s, const std::string& out) {
+  std::printf("mission: %s (%s)\n", s.success ? "success" : "FAILED", s.run.end_reason.c_str());
+  std::printf("  markers detected  %d/%zu, mean estimate error %.1f mm (max %.1f)\n", s.markers_detected,
+              s.targets.size(), s.mean_error_mm, s.max_error_mm);
+  for (const auto& t : s.targets)
+    std::printf("    marker %2d  %s  error %6.1f mm  %3u observations  %s\n", t.id, t.detected ? "found  " : "MISSED ",
+                t.error_mm, t.observations, t.reached ? ("reached by " + t.reached_by).c_str() : "not reached");
+  std::printf("  targets reached   %d, collisions %zu, allocation rounds %d\n", s.targets_reached, s.collisions.size(),
+              s.allocation_rounds);
+  std::printf("  UAV tracking RMS  %.1f mm along the coverage, %.1f mm while reaching\n", 1000 * s.coverage_rms_m,
+              1000 * s.reaching_rms_m);
+  std::printf("  phases           ");
+  for (const auto& [name, d] : s.phase_durations_s) std::printf(" %s %.1f s", name.c_str(), d);
+  std::printf("\n  time              %.1f s simulated in %.1f s wall (%.1fx real time)\n", s.run.simulated_s,
+              s.run.wall_s, s.run.wall_s > 0 ? s.run.simulated_s / s.run.wall_s : 0.0);
+  if (!out.empty()) std::printf("  written to        %s/ (summary.json, report.html)\n", out.c_str());
 }
 
 }  // namespace airground::mission

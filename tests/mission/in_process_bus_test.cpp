@@ -90,7 +90,11 @@ TEST(InProcessBus, RefusesSubscribingFromACallback) {
 
 TEST(Topics, NameDdsTopicsAndTypesAsRos2Does) {
   EXPECT_EQ(ddsTopicName(topics::scan("ugv1")), "rt/ugv1/scan");
-  EXPECT_EQ(ddsTypeName<LidarScan>(), "airground::msg::dds_::LidarScan_");
+  EXPECT_EQ(ddsTopicName(topics::pose("ugv1")), "rt/ugv1/odom");
+  EXPECT_EQ(ddsTopicName(topics::clock()), "rt/clock");
+  EXPECT_EQ(ddsTypeName(MessageType<LidarScan>::name), "sensor_msgs::msg::dds_::LaserScan_");
+  EXPECT_EQ(ddsTypeName(MessageType<VelocityCommand>::name), "geometry_msgs::msg::dds_::Twist_");
+  EXPECT_EQ(ddsTypeName(MessageType<Assignment>::name), "airground_msgs::msg::dds_::Assignment_");
 }
 
 }  // namespace

@@ -1,3 +1,4 @@
+#include "airground/mission/in_process_bus.h"
 #include "airground/mission/scheduler.h"
 
 #include <string>

@@ -10,6 +10,7 @@
 // - A subscriber receives the messages of one topic in the order they were published.
 // - Subscriptions last as long as the bus; a node subscribes in its constructor.
 
+#include <cstddef>
 #include <functional>
 #include <memory>
 #include <string>
@@ -35,8 +36,12 @@ public:
     });
   }
 
+  /// Hands every message that arrived since the last call to its subscribers, on the
+  /// calling thread (the node's); returns how many. The scheduler calls it after each step.
+  virtual std::size_t deliverPending() = 0;
+
   /// A topic with its message type, erased for the virtual interface; `type_name` is the
-  /// IDL name a DDS bus needs to find the type's serialiser.
+  /// ROS 2 type the message travels as on DDS ("pkg/msg/Name", see topics.h).
   struct TopicKey {
     std::string name;
     std::type_index type;

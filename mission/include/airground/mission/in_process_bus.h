@@ -21,7 +21,7 @@ namespace airground::mission {
 class InProcessBus final : public Bus {
 public:
   /// Delivers every queued message (and those published meanwhile); returns how many.
-  std::size_t deliverPending();
+  std::size_t deliverPending() override;
 
   /// Messages published so far on all topics (for logs and tests).
   std::size_t publishedCount() const { return published_count_; }

@@ -1,8 +1,9 @@
 #pragma once
 // The typed messages the mission's nodes exchange. They are plain structs of fixed-size
 // numbers, strings and vectors (no pointers, no Eigen, no ViSP), so each maps one to one
-// onto an IDL struct: on DDS the type `Foo` here is `airground::msg::dds_::Foo_`, which
-// ROS 2 tools read like any ROS message. Field names follow ROS conventions
+// onto an IDL struct: on DDS each travels as a ROS 2 message (topics.h says which), a
+// standard one where ROS 2 has one (sensor_msgs/LaserScan, nav_msgs/Odometry, ...), else
+// one of msgs/airground_msgs, so ROS 2 tools read them like any ROS message. Field names follow ROS conventions
 // (geometry_msgs, sensor_msgs) where one exists.
 //
 // Units are SI; poses and positions are in the inertial frame I unless a field says
@@ -153,6 +154,23 @@ struct MissionPhase {
   TimeNs stamp_ns = 0;
   Phase phase = Phase::kIdle;
   std::string end_reason;
+};
+
+/// The simulated time, as the twin's sim node publishes it on `clock` (rosgraph_msgs/Clock,
+/// as Gazebo does): a node process follows it as ROS 2's use_sim_time.
+struct SimClock {
+  TimeNs stamp_ns = 0;
+};
+
+/// A node process announcing itself (airground_msgs/NodeStatus). A DDS bus also reports
+/// kLost for a node whose liveliness lease ran out (its process died or its link is cut).
+struct NodeStatus {
+  enum class State : std::uint8_t { kRunning = 1, kStopped = 2, kLost = 3 };
+  TimeNs stamp_ns = 0;
+  std::string node;  ///< sim, uav, coordinator, gcs, ugv0, ...
+  std::string role;  ///< sim | uav | coordinator | ugv | gcs
+  std::uint32_t pid = 0;
+  State state = State::kRunning;
 };
 
 /// Lower-case name of a phase, as logs and summary.json write it.

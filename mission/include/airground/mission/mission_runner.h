@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include "airground/control/planners/local_planner.h"
 #include "airground/core/result.h"
 #include "airground/mission/gcs_node.h"
 #include "airground/mission/marker_locator.h"
@@ -51,6 +52,11 @@ struct TwinCamera {
   CameraRenderer renderer;                 ///< empty: no camera frames
   std::unique_ptr<MarkerLocator> locator;  ///< null: the UAV sees nothing
 };
+
+/// The local planner `name` (gd-dwa | dwa) for ground robot `g`, at the mission's planner
+/// rate; fails naming --planner.
+Result<std::unique_ptr<control::LocalPlanner>> makeLocalPlanner(const std::string& name, const UgvSpec& g,
+                                                                const MissionSpec& mission);
 
 /// Fails (one line naming the option or the world field) before running when an option
 /// or a parameter is invalid; a run that cannot finish ends with its reason in the summary.

@@ -24,6 +24,10 @@ struct RunInfo {
   double simulated_s = 0.0;
   double wall_s = 0.0;
   double cpu_s = 0.0;     ///< CPU time of the process during the run (all its threads)
+  /// "in-process" (the twin's one process), or "dds" (one process per node, `--processes`).
+  std::string bus = "in-process";
+  /// With bus "dds": the sim's pace, simulated seconds per wall second.
+  double rate = 0.0;
 };
 
 struct TargetScore {
@@ -70,6 +74,9 @@ struct MissionSummary {
 };
 
 MissionSummary summarizeMission(const MissionRecord& record, const World& world, const RunInfo& run);
+
+/// The summary as `airground mission` prints it on stdout; `out`: the report's folder.
+void printMissionSummary(const MissionSummary& s, const std::string& out);
 
 /// summary.json's text (2-space indent, keys in a fixed order).
 std::string summaryJson(const MissionSummary& summary, const MissionRecord& record);

@@ -12,14 +12,16 @@
 #include <string>
 #include <vector>
 
-#include "airground/mission/in_process_bus.h"
+#include "airground/mission/bus.h"
 #include "airground/mission/node.h"
 
 namespace airground::mission {
 
 class Scheduler {
 public:
-  explicit Scheduler(InProcessBus& bus) : bus_(bus) {}
+  /// `start`: the time the schedule begins at (a node process that joins a running
+  /// mission starts at the clock it first sees; its tasks' first ticks are the ones ≥ start).
+  explicit Scheduler(Bus& bus, TimeNs start = 0) : bus_(bus), now_(start) {}
 
   /// Adds a task; fails (returns false) on a rate that is not positive and finite.
   bool add(PeriodicTask task);
@@ -44,7 +46,7 @@ private:
   };
   static TimeNs tickTime(std::uint64_t k, double rate_hz);
 
-  InProcessBus& bus_;
+  Bus& bus_;
   std::vector<Entry> entries_;
   TimeNs now_ = 0;
 };

@@ -1,0 +1,3 @@
+# The targets found so far (the UAV republishes it whenever it changes).
+std_msgs/Header header
+Target[] targets
