@@ -6,6 +6,7 @@
 #include <optional>
 #include <utility>
 #include <sstream>
+#include <fstream>
 
 #include <unistd.h>
 
@@ -15,6 +16,7 @@
 #include "airground/core/signal_watch.h"
 
 #include "airground/mission/dds_bus.h"
+#include "airground/mission/dds_latency.h"
 #include "airground/mission/error_budget.h"
 #include "airground/mission/mission_report.h"
 #include "airground/mission/mission_runner.h"
@@ -78,6 +80,10 @@ int runMissionCommand(const MissionCommandOptions& o) {
     return 2;
   }
   if (o.processes) {
+    if (const Status f = checkFaults(*world, o.faults); !f) {
+      std::fprintf(stderr, "airground mission: %s\n", f.error().message.c_str());
+      return 2;
+    }
     // Every child reads the same world with the same overrides.
     ProcessMissionOptions p;
     if (!o.world.empty()) p.common_args.insert(p.common_args.end(), {"--world", o.world});
@@ -98,6 +104,7 @@ int runMissionCommand(const MissionCommandOptions& o) {
                                                std::to_string(*domain), "--rate", rate, "--loopback"});
     if (!o.dds_config.empty()) p.common_args.insert(p.common_args.end(), {"--dds-config", o.dds_config});
     p.out = o.out;
+    p.faults = o.faults;
     p.wall_limit_s = o.max_wall_s;
     p.interrupt = &interrupt;
     p.quiet = o.quiet;
@@ -139,7 +146,14 @@ int runMissionCommand(const MissionCommandOptions& o) {
 int runNodeCommand(const NodeCommandOptions& o) {
   std::atomic<bool> interrupt{false};
   const SignalWatch signals(interrupt);
-  auto named = worldOrBuiltIn(o.world, kDefaultWorldYaml, "default.yaml", "airground node");
+  if (o.random_world >= 0 && !o.world.empty()) {
+    std::fprintf(stderr, "airground node: --random-world and --world exclude each other\n");
+    return 2;
+  }
+  auto named = o.random_world >= 0
+                   ? std::optional<std::pair<std::string, World>>(std::make_pair(
+                         "random:" + std::to_string(o.random_world), randomWorld(static_cast<std::uint64_t>(o.random_world))))
+                   : worldOrBuiltIn(o.world, kDefaultWorldYaml, "default.yaml", "airground node");
   if (!named) return 2;
   World& world = named->second;
   if (o.seed >= 0) world.seed = static_cast<std::uint64_t>(o.seed);
@@ -153,7 +167,7 @@ int runNodeCommand(const NodeCommandOptions& o) {
   NodeProcessOptions p;
   p.role = o.role;
   p.name = o.name.empty() && o.role == "uav" ? world.uav.name : o.name;
-  p.world_name = o.world.empty() ? "default" : o.world;
+  p.world_name = o.random_world >= 0 ? named->first : o.world.empty() ? "default" : o.world;
   auto domain = o.domain >= 0 ? Result<std::uint32_t>(static_cast<std::uint32_t>(std::min<std::int64_t>(o.domain, 1 << 30)))
                               : rosDomainIdFromEnvironment();
   if (!domain) {
@@ -185,9 +199,53 @@ int runNodeCommand(const NodeCommandOptions& o) {
   p.out = o.out;
   p.quiet = o.quiet;
   p.interrupt = &interrupt;
+  p.kill_at_s = o.kill_at;
+  p.cut_at_s = o.cut_at;
+  p.cut_for_s = o.cut_for;
   const int rc = runNodeProcess(world, p);
   if (rc == 0 && signals.signal() != 0) return 128 + signals.signal();
   return rc;
+}
+
+int runDdsBench(int messages, double rate_hz, std::int64_t domain_option, bool json, bool echo, double echo_seconds) {
+  auto domain = domain_option >= 0
+                    ? Result<std::uint32_t>(static_cast<std::uint32_t>(std::min<std::int64_t>(domain_option, 1 << 30)))
+                    : rosDomainIdFromEnvironment();
+  if (!domain) {
+    std::fprintf(stderr, "airground bench dds: %s\n", domain.error().message.c_str());
+    return 2;
+  }
+  if (const Status s = checkDomainId(*domain, "--domain"); !s) {
+    std::fprintf(stderr, "airground bench dds: %s\n", s.error().message.c_str());
+    return 2;
+  }
+  if (echo) return runDdsLatencyEcho(*domain, echo_seconds);
+  DdsLatencyOptions o;
+  o.domain = *domain;
+  o.messages = messages;
+  o.rate_hz = rate_hz;
+  auto figures = measureDdsLatency(o);
+  if (!figures) {
+    std::fprintf(stderr, "airground bench dds: %s\n", figures.error().message.c_str());
+    return 1;
+  }
+  const auto& f = *figures;
+  const double sm = quantile(f.scan_us, 0.5), s99 = quantile(f.scan_us, 0.99);
+  const double cm = quantile(f.cmd_vel_us, 0.5), c99 = quantile(f.cmd_vel_us, 0.99);
+  if (json) {
+    const nlohmann::ordered_json j{{"bench", "dds"},
+                                   {"domain", *domain},
+                                   {"sent", f.sent},
+                                   {"rate_hz", rate_hz},
+                                   {"scan", {{"received", f.scan_us.size()}, {"median_us", sm}, {"p99_us", s99}}},
+                                   {"cmd_vel", {{"received", f.cmd_vel_us.size()}, {"median_us", cm}, {"p99_us", c99}}}};
+    std::printf("%s\n", j.dump().c_str());
+  } else {
+    std::printf("DDS latency on loopback, %d scans at %.0f Hz, domain %u\n", f.sent, rate_hz, *domain);
+    std::printf("  LaserScan sim -> ugv   received %zu  median %7.1f us  p99 %7.1f us\n", f.scan_us.size(), sm, s99);
+    std::printf("  cmd_vel   ugv -> sim   received %zu  median %7.1f us  p99 %7.1f us\n", f.cmd_vel_us.size(), cm, c99);
+  }
+  return 0;
 }
 
 int runTableOne(const TableOneOptions& o) {
@@ -299,13 +357,93 @@ int runErrorBudget(const ErrorBudgetOptions& o) {
   return 0;
 }
 
+namespace {
+
+/// One random world as one process per node (bench mission --processes): the summary the
+/// gcs wrote, read back.
+struct ProcessRun {
+  bool success = false;
+  std::string why;  ///< on failure
+  double simulated_s = 0.0, wall_s = 0.0;
+};
+
+Result<ProcessRun> runRandomWorldAsProcesses(const MissionBenchOptions& o, std::uint64_t seed, const World& world,
+                                            std::uint32_t domain, const std::atomic<bool>& interrupt) {
+  const fs::path out = o.out.empty() ? fs::temp_directory_path() / ("airground-bench-" + std::to_string(getpid()))
+                                     : fs::path(o.out) / ("seed_" + std::to_string(seed));
+  ProcessMissionOptions p;
+  char rate[32];
+  std::snprintf(rate, sizeof rate, "%.17g", o.rate);
+  p.common_args = {"--random-world", std::to_string(seed), "--planner", o.planner, "--allocator", o.allocator,
+                   "--domain", std::to_string(domain), "--rate", rate, "--loopback"};
+  if (!o.detector.empty()) p.common_args.insert(p.common_args.end(), {"--detector", o.detector});
+  p.out = out.string();
+  p.quiet = true;
+  p.interrupt = &interrupt;
+  p.wall_limit_s = 4.0 * world.mission.time_limit / o.rate + 60.0;
+  const int rc = runProcessMission(world, p);
+  ProcessRun run;
+  std::ifstream in(out / "summary.json");
+  const auto j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) {
+    run.why = "no summary (the processes exited with " + std::to_string(rc) + ")";
+  } else {
+    run.success = j.value("success", false) && rc == 0;
+    run.simulated_s = j.value("simulated_s", 0.0);
+    run.wall_s = j["timing"].value("wall_s", 0.0);
+    char why[256];
+    std::snprintf(why, sizeof why, "%s; detected %d/%d, reached %d, collisions %d", j.value("end_reason", std::string()).c_str(),
+                  j["markers"].value("detected", 0), j["markers"].value("total", 0), j["markers"].value("reached", 0),
+                  j["collisions"].value("count", 0));
+    run.why = why;
+  }
+  if (o.out.empty()) {
+    std::error_code ignored;
+    fs::remove_all(out, ignored);
+  }
+  return run;
+}
+
+}  // namespace
+
 int runMissionBench(const MissionBenchOptions& o) {
+  std::atomic<bool> interrupt{false};
+  std::optional<SignalWatch> signals;
+  std::uint32_t domain = 0;
+  if (o.processes) {
+    signals.emplace(interrupt);
+    auto d = o.domain >= 0 ? Result<std::uint32_t>(static_cast<std::uint32_t>(std::min<std::int64_t>(o.domain, 1 << 30)))
+                           : rosDomainIdFromEnvironment();
+    if (!d) {
+      std::fprintf(stderr, "airground bench mission: %s\n", d.error().message.c_str());
+      return 2;
+    }
+    if (const Status s = checkDomainId(*d, "--domain"); !s) {
+      std::fprintf(stderr, "airground bench mission: %s\n", s.error().message.c_str());
+      return 2;
+    }
+    domain = *d;
+  }
   int successes = 0;
   std::vector<std::pair<std::uint64_t, std::string>> failures;
   double simulated = 0.0, wall = 0.0;
-  for (int k = 0; k < o.worlds; ++k) {
+  for (int k = 0; k < o.worlds && !interrupt; ++k) {
     const std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(k);
     World world = randomWorld(seed);
+    if (o.processes) {
+      auto run = runRandomWorldAsProcesses(o, seed, world, domain, interrupt);
+      simulated += run->simulated_s;
+      wall += run->wall_s;
+      if (run->success) ++successes;
+      else failures.emplace_back(seed, run->why);
+      if (!o.json) {
+        std::printf("world %d/%d seed %llu: %s (%s), %.0f s simulated in %.0f s wall\n", k + 1, o.worlds,
+                    static_cast<unsigned long long>(seed), run->success ? "success" : "FAILED", run->why.c_str(),
+                    run->simulated_s, run->wall_s);
+        std::fflush(stdout);
+      }
+      continue;
+    }
     if (!o.detector.empty()) {
       if (const std::string problem = detectorProblem(o.detector, world.marker_dictionary); !problem.empty()) {
         std::fprintf(stderr, "airground bench mission: --detector: %s\n", problem.c_str());
@@ -353,7 +491,8 @@ int runMissionBench(const MissionBenchOptions& o) {
   if (o.json) {
     nlohmann::ordered_json j{{"bench", "mission"}, {"worlds", o.worlds}, {"first_seed", o.first_seed},
                              {"planner", o.planner}, {"allocator", o.allocator},
-                             {"detector", o.detector.empty() ? "robust" : o.detector}, {"succeeded", successes},
+                             {"detector", o.detector.empty() ? "robust" : o.detector},
+                             {"bus", o.processes ? "dds" : "in-process"}, {"succeeded", successes},
                              {"success_rate", rate}, {"simulated_s", simulated}, {"wall_s", wall}};
     nlohmann::ordered_json f = nlohmann::ordered_json::array();
     for (const auto& [seed, why] : failures) f.push_back({{"seed", seed}, {"reason", why}});

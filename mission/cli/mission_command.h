@@ -23,6 +23,7 @@ struct MissionCommandOptions {
   double rate = 1.0;          ///< simulated seconds per wall second
   std::int64_t domain = -1;   ///< DDS domain; < 0: ROS_DOMAIN_ID (default 0)
   std::string dds_config;     ///< Cyclone XML or file URI added to the loopback configuration
+  std::vector<std::string> faults;  ///< --fault NODE:kill@T | NODE:restart@T | NODE:cut@T+D
 };
 
 /// `airground node ROLE`: one node of the mission in this process, over DDS.
@@ -45,9 +46,16 @@ struct NodeCommandOptions {
   double peer_timeout = 30.0;
   double lease = 1.0;
   std::vector<std::string> remap;  ///< FROM:=TO
+  std::int64_t random_world = -1;  ///< ≥ 0: bench mission's random world of this seed
+  double kill_at = -1.0;  ///< fault injection (tests): SIGKILL itself at this simulated time
+  double cut_at = -1.0;   ///< fault injection: cut the link at this simulated time…
+  double cut_for = 5.0;   ///< …for this many wall seconds
 };
 
 int runNodeCommand(const NodeCommandOptions& options);
+
+/// `airground bench dds`: the loop's latency over DDS (docs/distributed.md).
+int runDdsBench(int messages, double rate_hz, std::int64_t domain, bool json, bool echo, double echo_seconds);
 
 int runMissionCommand(const MissionCommandOptions& options);
 
@@ -59,6 +67,10 @@ struct MissionBenchOptions {
   std::string detector;  ///< non-empty: overrides the random worlds' mission.detector (robust)
   std::string out;  ///< when set, each failed run's folder is written under it
   bool json = false;
+  // --processes: each world as one process per node over DDS (docs/distributed.md).
+  bool processes = false;
+  double rate = 4.0;
+  std::int64_t domain = -1;  ///< < 0: ROS_DOMAIN_ID
 };
 
 int runMissionBench(const MissionBenchOptions& options);

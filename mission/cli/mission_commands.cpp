@@ -33,6 +33,8 @@ void addMissionCommands(CLI::App& app, CLI::App& bench, int& exit_code) {
   run->add_option("--domain", mission->domain, "With --processes: the DDS domain (default: ROS_DOMAIN_ID, else 0)");
   run->add_option("--dds-config", mission->dds_config,
                   "With --processes: Cyclone DDS configuration (XML or file URI) added to the loopback one");
+  run->add_option("--fault", mission->faults,
+                  "With --processes, for tests: NODE:kill@T, NODE:restart@T or NODE:cut@T+D (T simulated s, D wall s)");
   run->add_flag("--quiet", mission->quiet, "No progress line");
   run->callback([mission, &exit_code] { exit_code = runMissionCommand(*mission); });
 
@@ -41,6 +43,8 @@ void addMissionCommands(CLI::App& app, CLI::App& bench, int& exit_code) {
   one->add_option("role", node->role, "sim | uav | coordinator | ugv | gcs")->required();
   one->add_option("--name", node->name, "The robot's name (required for a ugv: ugv0, ugv1, ...)");
   one->add_option("--world", node->world, "World file; default: the built-in reference world");
+  one->add_option("--random-world", node->random_world, "Instead of --world: bench mission's random world of this seed")
+      ->check(CLI::Range(std::int64_t{0}, std::numeric_limits<std::int64_t>::max()));
   one->add_option("--seed", node->seed, "Overrides the world's seed")
       ->check(CLI::Range(std::int64_t{0}, std::numeric_limits<std::int64_t>::max()));
   one->add_option("--detector", node->detector, "uav: the marker detector, overriding the world's")
@@ -60,7 +64,32 @@ void addMissionCommands(CLI::App& app, CLI::App& bench, int& exit_code) {
   one->add_flag("--wall-clock", node->wall_clock, "Run on this computer's clock, not the sim's (next to real robots)");
   one->add_option("--remap", node->remap, "Topic remapping FROM:=TO, e.g. ugv0/scan:=scan (repeatable)");
   one->add_flag("--quiet", node->quiet, "gcs: no summary on standard output");
+  one->add_option("--kill-at", node->kill_at, "Fault injection (tests): SIGKILL this process at this simulated time (s)");
+  one->add_option("--cut-at", node->cut_at, "Fault injection (tests): cut this process's link at this simulated time (s)");
+  one->add_option("--cut-for", node->cut_for, "Fault injection (tests): wall seconds the link stays cut")
+      ->check(CLI::Range(0.01, 3600.0))->capture_default_str();
   one->callback([node, &exit_code] { exit_code = runNodeCommand(*node); });
+
+  struct DdsBenchOptions {
+    int messages = 1000;
+    double rate = 100.0;
+    std::int64_t domain = -1;
+    bool json = false;
+    bool echo = false;
+    double echo_seconds = 60.0;
+  };
+  auto dds = std::make_shared<DdsBenchOptions>();
+  CLI::App* dds_bench = bench.add_subcommand(
+      "dds", "Latency over Cyclone DDS on loopback: a LaserScan sim -> ugv process, its cmd_vel back (median, p99)");
+  dds_bench->add_option("--messages", dds->messages, "Scans sent")->check(CLI::Range(10, 1000000))->capture_default_str();
+  dds_bench->add_option("--rate", dds->rate, "Scans per second")->check(CLI::Range(1.0, 10000.0))->capture_default_str();
+  dds_bench->add_option("--domain", dds->domain, "DDS domain (default: ROS_DOMAIN_ID, else 0)");
+  dds_bench->add_flag("--json", dds->json, "JSON output");
+  dds_bench->add_flag("--echo", dds->echo, "The ugv side (started by the bench itself)")->group("");
+  dds_bench->add_option("--echo-seconds", dds->echo_seconds, "The echo's longest life")->group("");
+  dds_bench->callback([dds, &exit_code] {
+    exit_code = runDdsBench(dds->messages, dds->rate, dds->domain, dds->json, dds->echo, dds->echo_seconds);
+  });
 
   auto missions = std::make_shared<MissionBenchOptions>();
   CLI::App* many = bench.add_subcommand("mission", "Success rate of the mission over seeded random worlds");
@@ -73,6 +102,10 @@ void addMissionCommands(CLI::App& app, CLI::App& bench, int& exit_code) {
       ->check(CLI::IsMember({"robust", "opencv", "apriltag"}));
   many->add_option("--out", missions->out, "Folder for the failed runs' reports");
   many->add_flag("--json", missions->json, "JSON output");
+  many->add_flag("--processes", missions->processes, "Each world as one process per node over Cyclone DDS on loopback");
+  many->add_option("--rate", missions->rate, "With --processes: simulated seconds per wall second")
+      ->check(CLI::Range(0.01, 1000.0))->capture_default_str();
+  many->add_option("--domain", missions->domain, "With --processes: the DDS domain (default: ROS_DOMAIN_ID, else 0)");
   many->callback([missions, &exit_code] { exit_code = runMissionBench(*missions); });
 
   auto table = std::make_shared<TableOneOptions>();

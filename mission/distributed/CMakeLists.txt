@@ -19,8 +19,9 @@ add_library(airground_distributed
   src/dds_bus.cpp
   src/node_process.cpp
   src/process_mission.cpp
+  src/dds_latency.cpp
 )
 target_include_directories(airground_distributed PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(airground_distributed
   PUBLIC airground_mission
-  PRIVATE airground_ros_types CycloneDDS::ddsc Eigen3::Eigen airground_warnings)
+  PRIVATE airground_ros_types CycloneDDS::ddsc Eigen3::Eigen nlohmann_json::nlohmann_json airground_warnings)

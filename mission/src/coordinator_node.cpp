@@ -28,6 +28,10 @@ double distanceToBorder(const Polygon& area, const Eigen::Vector2d& p) {
 CoordinatorNode::CoordinatorNode(Bus& bus, std::vector<std::string> ugvs, std::unique_ptr<TaskAllocator> allocator,
                                  Polygon area, CoordinatorParams params)
     : bus_(bus), ugvs_(std::move(ugvs)), allocator_(std::move(allocator)), area_(std::move(area)), params_(params) {
+  // First the rounds already given (a DDS bus hands a restarted coordinator the last
+  // assignment of each robot): the next round must be newer, or the robots ignore it.
+  for (const auto& ugv : ugvs_)
+    bus_.subscribe<Assignment>(topics::assignment(ugv), [this](const Assignment& a) { round_ = std::max(round_, a.round); });
   bus_.subscribe<MissionPhase>(topics::missionPhase(), [this](const MissionPhase& m) {
     const bool was_reaching = reaching_;
     reaching_ = m.phase == Phase::kReaching;
@@ -49,6 +53,17 @@ CoordinatorNode::CoordinatorNode(Bus& bus, std::vector<std::string> ugvs, std::u
   });
   for (const auto& ugv : ugvs_)
     bus_.subscribe<RobotPose>(topics::pose(ugv), [this](const RobotPose& p) { positions_[p.robot] = p.position; });
+  // A ground robot's process lost (its liveliness lease ran out) gets no task, and its
+  // target goes to the others at once (Algorithm 1 re-run); back, it rejoins.
+  bus_.subscribe<NodeStatus>(topics::nodes(), [this](const NodeStatus& s) {
+    if (std::find(ugvs_.begin(), ugvs_.end(), s.node) == ugvs_.end()) return;
+    const bool was_lost = lost_.count(s.node) > 0;
+    if (s.state == NodeStatus::State::kLost || s.state == NodeStatus::State::kStopped)
+      lost_.insert(s.node);
+    else
+      lost_.erase(s.node);
+    if (reaching_ && was_lost != (lost_.count(s.node) > 0)) allocate(s.stamp_ns);
+  });
 }
 
 std::vector<PeriodicTask> CoordinatorNode::tasks() {
@@ -75,6 +90,7 @@ void CoordinatorNode::allocate(TimeNs now) {
   for (const auto& ugv : ugvs_) {
     auto it = positions_.find(ugv);
     if (it == positions_.end()) continue;  // not heard from yet: no task this round
+    if (lost_.count(ugv)) continue;        // its process is gone
     robots.push_back(ugv);
     robot_xy.emplace_back(it->second.x, it->second.y);
   }

@@ -1,6 +1,7 @@
 #include "airground/mission/dds_bus.h"
 
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -60,12 +61,22 @@ struct QosSpec {
   bool reliable = true;
   bool transient_local = false;
   std::int32_t depth = 10;
+  std::int32_t reader_depth = 0;  ///< 0: depth
+  bool reader_reliable = true;    ///< false: a reliable writer, read best effort
 };
 constexpr QosSpec kDefaultQos{true, false, 10};      // ROS 2's default profile
 constexpr QosSpec kSensorQos{false, false, 5};       // ROS 2's sensor-data profile
 constexpr QosSpec kClockQos{false, false, 1};        // rclcpp's ClockQoS
 constexpr QosSpec kLatestQos{true, true, 1};         // the latest state, for late joiners
 constexpr QosSpec kHistoryQos{true, true, 100};      // every event, for a restarted node
+// A command stream a ROS 2 robot reads reliable (a TurtleBot3's cmd_vel): written
+// reliable, as ROS 2's default profile and the robot expect, read best effort, so a lost
+// sample is skipped instead of holding up the newer ones until it is resent. The 100 Hz
+// loops (motion-capture poses, the quadrotor's actuator inputs) are sensor data, best
+// effort on both sides: under packet loss, a reliable writer delays even its best-effort
+// readers' samples (measured: 11% of the sim's dynamics steps then ran on an actuator
+// command older than 50 ms, and the flight failed; best effort: 0.5%, and it flew).
+constexpr QosSpec kControlQos{true, false, 10, 0, false};
 
 /// How one message type travels: its generated DDS type, its QoS, and the two conversions.
 /// `write` builds the wire struct on its stack, pointing into the message, and writes it.
@@ -97,11 +108,12 @@ template <class P>
 Vector3 fromPoint(const P& p) { return {p.x_, p.y_, p.z_}; }
 
 Codec odometryCodec() {
-  // RobotPose ↔ nav_msgs/Odometry: the pose in I ("world"), the twist in the body frame
+  // RobotPose ↔ nav_msgs/Odometry, sensor data (motion capture at 100 Hz; a TurtleBot3's
+  // reliable odom writer matches a best-effort reader). The pose in I ("world"), the twist in the body frame
   // (ROS's convention: Odometry's twist is in child_frame_id), so the linear velocity in I
   // is rotated into B on the way out and back on the way in.
   return makeCodec<RobotPose, nav_msgs_msg_dds__Odometry_>(
-      &nav_msgs_msg_dds__Odometry__desc, kDefaultQos,
+      &nav_msgs_msg_dds__Odometry__desc, kSensorQos,
       [](dds_entity_t w, const RobotPose& m, const std::string& topic) {
         const std::string child = robotOf(topic) + "/base_link";
         const Eigen::Quaterniond q(m.orientation.w, m.orientation.x, m.orientation.y, m.orientation.z);
@@ -166,10 +178,12 @@ Codec laserScanCodec() {
 Codec imageCodec() {
   // A mono8 image; reliable (ROS 2's default profile, as image_transport publishes): one
   // frame is some 60 fragments, and under best effort one lost fragment loses the frame.
-  // Keep-last 1: a detector slower than the camera works on the newest frame, never on a
-  // backlog that would hold up the node's control loop.
+  // The reader keeps the last frame only: a detector slower than the camera works on the
+  // newest frame, never on a backlog that would hold up the node's control loop. The
+  // writer keeps 5, so that a frame whose fragments are being resent is not dropped by the
+  // next one before it is whole (under packet loss, no frame would ever arrive).
   return makeCodec<CameraFrame, sensor_msgs_msg_dds__Image_>(
-      &sensor_msgs_msg_dds__Image__desc, QosSpec{true, false, 1},
+      &sensor_msgs_msg_dds__Image__desc, QosSpec{true, false, 5, 1},
       [](dds_entity_t w, const CameraFrame& m, const std::string& topic) {
         const std::string frame = robotOf(topic) + "/camera";
         const std::string encoding = "mono8";
@@ -199,7 +213,7 @@ Codec imageCodec() {
 Codec twistCodec() {
   // geometry_msgs/Twist has no stamp: a received command is stamped with the receiver's now.
   return makeCodec<VelocityCommand, geometry_msgs_msg_dds__Twist_>(
-      &geometry_msgs_msg_dds__Twist__desc, kDefaultQos,
+      &geometry_msgs_msg_dds__Twist__desc, kControlQos,
       [](dds_entity_t w, const VelocityCommand& m, const std::string&) {
         geometry_msgs_msg_dds__Twist_ t{};
         t.linear_.x_ = m.linear;
@@ -228,7 +242,7 @@ Codec clockCodec() {
 
 Codec actuatorCodec() {
   return makeCodec<ActuatorCommand, airground_msgs_msg_dds__ActuatorCommand_>(
-      &airground_msgs_msg_dds__ActuatorCommand__desc, kDefaultQos,
+      &airground_msgs_msg_dds__ActuatorCommand__desc, kSensorQos,  // a 100 Hz loop: see kControlQos
       [](dds_entity_t w, const ActuatorCommand& m, const std::string& topic) {
         const std::string frame = robotOf(topic) + "/base_link";
         airground_msgs_msg_dds__ActuatorCommand_ a{};
@@ -479,6 +493,9 @@ struct DdsBus::Impl {
   // Liveliness changes of the node-status writers, from Cyclone's listener thread.
   std::mutex mutex;
   std::vector<std::pair<dds_instance_handle_t, bool>> liveliness;  ///< (writer, alive)
+  /// Writers not alive since (steady clock), not yet reported lost.
+  std::map<dds_instance_handle_t, std::chrono::steady_clock::time_point> not_alive;
+  std::set<dds_instance_handle_t> reported_lost;
   std::map<dds_instance_handle_t, NodeStatus> known_nodes;         ///< by writer
   bool delivering = false;
 
@@ -496,12 +513,12 @@ struct DdsBus::Impl {
     return t;
   }
 
-  dds_qos_t* qos(const Codec& codec) const {
+  dds_qos_t* qos(const Codec& codec, bool reader) const {
     dds_qos_t* q = dds_create_qos();
-    dds_qset_reliability(q, codec.qos.reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT,
-                         DDS_MSECS(100));
+    const bool reliable = codec.qos.reliable && (!reader || codec.qos.reader_reliable);
+    dds_qset_reliability(q, reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT, DDS_MSECS(100));
     dds_qset_durability(q, codec.qos.transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
-    dds_qset_history(q, DDS_HISTORY_KEEP_LAST, codec.qos.depth);
+    dds_qset_history(q, DDS_HISTORY_KEEP_LAST, reader && codec.qos.reader_depth > 0 ? codec.qos.reader_depth : codec.qos.depth);
     dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC,
                         static_cast<dds_duration_t>(std::llround(options.liveliness_lease_s * 1e9)));
     return q;
@@ -513,7 +530,7 @@ struct DdsBus::Impl {
       const std::lock_guard<std::mutex> lock(self->mutex);
       if (status.not_alive_count_change > 0 && status.alive_count_change < 0)
         self->liveliness.emplace_back(status.last_publication_handle, false);
-      else if (status.alive_count_change > 0 && status.not_alive_count_change < 0)
+      else if (status.alive_count_change > 0)
         self->liveliness.emplace_back(status.last_publication_handle, true);
       else
         return;
@@ -532,6 +549,8 @@ Result<std::unique_ptr<DdsBus>> DdsBus::create(const DdsOptions& options) {
   if (const Status s = checkDomainId(options.domain_id, "DDS"); !s) return s.error();
   if (!(options.liveliness_lease_s > 0.0) || !std::isfinite(options.liveliness_lease_s))
     return makeError("DDS: the liveliness lease must be a positive number of seconds");
+  if (!(options.lost_after_s >= 0.0) || !std::isfinite(options.lost_after_s))
+    return makeError("DDS: the time after which a node is lost must be a number of seconds");
   auto impl = std::make_unique<Impl>();
   impl->options = options;
   std::string config = cycloneConfig(options);
@@ -565,7 +584,7 @@ void DdsBus::publishErased(const TopicKey& key, std::shared_ptr<const void> mess
     if (!codec) throw std::logic_error("DdsBus: no DDS type for the message of topic " + key.name);
     auto topic = d.topic(key.name, *codec);
     if (!topic) throw std::runtime_error(topic.error().message);
-    dds_qos_t* q = d.qos(*codec);
+    dds_qos_t* q = d.qos(*codec, false);
     const dds_entity_t w = dds_create_writer(d.participant, *topic, q, nullptr);
     dds_delete_qos(q);
     if (w < 0) throw std::runtime_error("DDS writer " + d.ddsName(key.name) + ": " + ddsError(w));
@@ -593,7 +612,7 @@ void DdsBus::subscribeErased(const TopicKey& key, std::function<void(const void*
   if (!codec) throw std::logic_error("DdsBus: no DDS type for the message of topic " + key.name);
   auto topic = d.topic(key.name, *codec);
   if (!topic) throw std::runtime_error(topic.error().message);
-  dds_qos_t* q = d.qos(*codec);
+  dds_qos_t* q = d.qos(*codec, true);
   // Listeners go in at creation: Cyclone 0.10 misses events that came before dds_set_listener.
   dds_listener_t* listener = nullptr;
   if (key.type == std::type_index(typeid(NodeStatus))) {
@@ -648,18 +667,43 @@ std::size_t DdsBus::deliverPending() {
     }
     if (node_status) {
       // A node whose writer's lease ran out (or that came back): told as a status.
+      // Lost once not alive for lost_after_s (the lease ran out lease seconds after the
+      // last sign of life); back as soon as it is alive again.
       std::vector<NodeStatus> changes;
       {
         const std::lock_guard<std::mutex> lock(d.mutex);
+        const auto wall = std::chrono::steady_clock::now();
+        const auto wait = std::chrono::duration<double>(std::max(0.0, d.options.lost_after_s - d.options.liveliness_lease_s));
         for (const auto& [handle, alive] : d.liveliness) {
+          if (!alive) {
+            d.not_alive.emplace(handle, wall);
+            continue;
+          }
+          d.not_alive.erase(handle);
+          if (!d.reported_lost.erase(handle)) continue;
           const auto it = d.known_nodes.find(handle);
-          if (it == d.known_nodes.end() || it->second.state == NodeStatus::State::kStopped) continue;
+          if (it == d.known_nodes.end()) continue;
           NodeStatus s = it->second;
           s.stamp_ns = d.now;
-          s.state = alive ? NodeStatus::State::kRunning : NodeStatus::State::kLost;
+          s.state = NodeStatus::State::kRunning;
           changes.push_back(s);
         }
         d.liveliness.clear();
+        for (auto it = d.not_alive.begin(); it != d.not_alive.end();) {
+          if (wall - it->second < wait) {
+            ++it;
+            continue;
+          }
+          const auto node = d.known_nodes.find(it->first);
+          if (node != d.known_nodes.end() && node->second.state != NodeStatus::State::kStopped) {
+            NodeStatus s = node->second;
+            s.stamp_ns = d.now;
+            s.state = NodeStatus::State::kLost;
+            changes.push_back(s);
+            d.reported_lost.insert(it->first);
+          }
+          it = d.not_alive.erase(it);
+        }
       }
       dds_set_guardcondition(d.wake, false);
       for (const NodeStatus& s : changes) {

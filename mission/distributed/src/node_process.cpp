@@ -1,5 +1,6 @@
 #include "airground/mission/node_process.h"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -63,6 +64,20 @@ public:
     bus_.publish(topics::nodes(), s);
   }
 
+  /// The node's heartbeat: its status again once a wall second, so that a peer that lost
+  /// sight of it (a cut link) sees it back as soon as the link returns.
+  void heartbeat() {
+    if (secondsSince(last_beat_) < 1.0) return;
+    last_beat_ = SteadyClock::now();
+    announce(NodeStatus::State::kRunning);
+  }
+
+  /// Whether node `name` was seen and is now lost (its lease ran out).
+  bool lost(const std::string& name) const {
+    const auto it = nodes_.find(name);
+    return it != nodes_.end() && it->second.state == NodeStatus::State::kLost;
+  }
+
   void fail(const std::string& message) const {
     std::fprintf(stderr, "airground node %s: %s\n", name_.c_str(), message.c_str());
   }
@@ -97,12 +112,14 @@ public:
     while (!done() && !interrupted()) {
       bus_.waitForData(o_.wall_clock ? 0.002 : 0.02);
       bus_.deliverPending();
+      heartbeat();
       const TimeNs t = *now();
       if (t > last) {
         bus_.setNow(t);
         scheduler.runUntil(t, done);
         last = t;
         last_advance = SteadyClock::now();
+        faults(t);
         if (each) each(t);
       } else if (secondsSince(last_advance) > o_.peer_timeout_s) {
         char text[128];
@@ -127,6 +144,19 @@ public:
 
   std::optional<TimeNs> clock() const { return clock_; }
 
+  /// The injected faults due at `now` (NodeProcessOptions).
+  void faults(TimeNs now) {
+    const double t = toSeconds(now);
+    if (o_.kill_at_s >= 0 && t >= o_.kill_at_s) {
+      std::fflush(nullptr);
+      raise(SIGKILL);
+    }
+    if (o_.cut_at_s >= 0 && t >= o_.cut_at_s && !cut_) {
+      cut_ = true;
+      if (const Status s = bus_.cutLink(o_.cut_for_s); !s) fail(s.error().message);
+    }
+  }
+
 private:
   DdsBus& bus_;
   const World& world_;
@@ -135,6 +165,8 @@ private:
   std::optional<TimeNs> clock_;
   bool ended_ = false;
   std::map<std::string, NodeStatus> nodes_;
+  SteadyClock::time_point last_beat_ = SteadyClock::now();
+  bool cut_ = false;
 };
 
 /// Every node the world's mission needs, by name.
@@ -169,6 +201,7 @@ int runSim(DdsBus& bus, const World& world, const NodeProcessOptions& o, Process
     }
     if (missing.empty()) break;
     if (process.interrupted()) return 0;
+    process.heartbeat();
     if (secondsSince(start) > o.peer_timeout_s) {
       char text[96];
       std::snprintf(text, sizeof text, "after %.0f s on DDS domain %u, still no node ", o.peer_timeout_s, o.dds.domain_id);
@@ -188,19 +221,30 @@ int runSim(DdsBus& bus, const World& world, const NodeProcessOptions& o, Process
   const TimeNs period = static_cast<TimeNs>(std::llround(1e9 / o.clock_rate_hz));
   // The UAV ends the mission at its time limit; past it and a grace, the sim stops itself.
   const TimeNs limit = static_cast<TimeNs>(std::llround((world.mission.time_limit + 10.0) * 1e9));
-  const auto run_start = SteadyClock::now();
+  auto run_start = SteadyClock::now();
+  TimeNs paced_from = 0;
   auto stop = [&] { return process.ended() || (*sim)->failure().has_value() || process.interrupted(); };
   TimeNs now = 0;
   while (!stop()) {
     now = scheduler.runUntil(now + period, stop);
+    process.heartbeat();
+    process.faults(now);
     if (now >= limit) {
       process.fail("the UAV did not end the mission by its time limit");
       process.announce(NodeStatus::State::kStopped);
       return 1;
     }
-    // Pace: simulated time runs `rate` times as fast as the wall clock.
-    const double ahead = toSeconds(now) / o.rate - secondsSince(run_start);
-    if (ahead > 0) std::this_thread::sleep_for(std::chrono::duration<double>(ahead));
+    // Pace: simulated time runs `rate` times as fast as the wall clock. A sim that fell
+    // behind (starved of CPU) never catches up in a burst: physics run ahead of the
+    // commands of the nodes that close the loops through it. It goes on from where it
+    // is, slower than `rate`.
+    const double ahead = toSeconds(now - paced_from) / o.rate - secondsSince(run_start);
+    if (ahead > 0) {
+      std::this_thread::sleep_for(std::chrono::duration<double>(ahead));
+    } else if (ahead < -toSeconds(period) / o.rate) {
+      run_start = SteadyClock::now();
+      paced_from = now;
+    }
   }
   if ((*sim)->failure()) {
     process.fail("simulation failed: " + *(*sim)->failure());
@@ -257,6 +301,32 @@ int runCoordinator(DdsBus& bus, const World& world, const NodeProcessOptions& o,
   return rc;
 }
 
+/// A ground robot's node that stands still, streaming zero Twists at its planner's rate,
+/// while the coordinator is lost: a robot must not drive on at its last command.
+class GuardedUgv final : public Node {
+public:
+  GuardedUgv(Bus& bus, UgvNode& ugv, std::function<bool()> hold) : bus_(bus), ugv_(ugv), hold_(std::move(hold)) {}
+  std::string name() const override { return ugv_.name(); }
+  std::vector<PeriodicTask> tasks() override {
+    std::vector<PeriodicTask> tasks = ugv_.tasks();
+    for (auto& t : tasks) {
+      t.step = [this, step = std::move(t.step)](TimeNs now) {
+        if (!hold_()) return step(now);
+        VelocityCommand stop;
+        stop.stamp_ns = now;
+        stop.robot = ugv_.name();
+        bus_.publish(topics::velocityCommand(ugv_.name()), stop);
+      };
+    }
+    return tasks;
+  }
+
+private:
+  Bus& bus_;
+  UgvNode& ugv_;
+  std::function<bool()> hold_;
+};
+
 int runUgv(DdsBus& bus, const World& world, const NodeProcessOptions& o, Process& process) {
   const UgvSpec* spec = nullptr;
   for (const auto& g : world.ugvs)
@@ -270,8 +340,9 @@ int runUgv(DdsBus& bus, const World& world, const NodeProcessOptions& o, Process
   p.planner_rate = world.mission.planner_rate;
   p.reach_radius = world.mission.reach_radius;
   UgvNode ugv(bus, process.name(), **planner, world.area.boundary, p);
+  GuardedUgv guarded(bus, ugv, [&] { return process.lost("coordinator"); });
   process.announce(NodeStatus::State::kRunning);
-  const int rc = process.follow(ugv, [&] { return process.ended(); });
+  const int rc = process.follow(guarded, [&] { return process.ended(); });
   // The robot must not drive on at its last command (a TurtleBot3 would): stop it.
   for (int k = 0; k < 3; ++k) {
     VelocityCommand stop;
@@ -294,7 +365,18 @@ int runGcs(DdsBus& bus, const World& world, const NodeProcessOptions& o, Process
   process.announce(NodeStatus::State::kRunning);
   const auto start = SteadyClock::now();
   const std::clock_t cpu_start = std::clock();
-  int rc = process.follow(gcs, [&] { return process.ended(); });
+  // The UAV lost, the mission cannot go on: the ground station ends it, and every node
+  // (the ground robots: with a zero Twist) stops.
+  const std::string uav = world.uav.name;
+  bool uav_lost = false;
+  int rc = process.follow(gcs, [&] { return process.ended(); }, [&](TimeNs now) {
+    if (uav_lost || !process.lost(uav)) return;
+    uav_lost = true;
+    char reason[96];
+    std::snprintf(reason, sizeof reason, "UAV lost (no liveliness from node %s for %.1f s)", uav.c_str(),
+                  o.dds.liveliness_lease_s);
+    bus.publish(topics::missionPhase(), MissionPhase{now, Phase::kDone, reason});
+  });
   process.linger(0.5);  // the last task ends and the UAV's landing
   const MissionRecord& record = gcs.record();
   RunInfo run;

@@ -12,7 +12,13 @@
 // - a robot that gives a target up is not given that target again; the target stays open
 //   for the others and is abandoned (a kAbandoned event) only once every robot gave it up.
 //
-// Subscribes: targets/list, <ugv>/pose, targets/reached, mission/phase.
+// A ground robot reported lost on airground/nodes (its process died or its link is cut;
+// only a DDS bus reports it) gets no task until it is back; its target is re-allocated.
+// Restarted, the coordinator resumes from what a DDS bus keeps for late joiners: the
+// phase, the target list, the task ends and the last round of assignments.
+//
+// Subscribes: <ugv>/assignment, targets/list, <ugv>/odom, targets/reached, mission/phase,
+//             airground/nodes.
 // Publishes:  <ugv>/assignment (on every round, and the current round again at
 //             `republish_rate` so a robot that missed one catches up over a lossy bus),
 //             targets/reached (kAbandoned only).
@@ -85,6 +91,7 @@ private:
   std::map<std::string, Vector3> positions_;
   std::set<int> reached_, abandoned_;
   std::set<std::pair<std::string, int>> gave_up_;  ///< (robot, target) pairs that failed
+  std::set<std::string> lost_;  ///< ground robots whose process is lost (NodeStatus)
   std::map<std::string, Assignment> current_;
   std::uint32_t round_ = 0;
 };

@@ -13,7 +13,8 @@
 //   phase and the node status reliable and transient-local (a late or restarted process
 //   gets them); everything else reliable keep-last 10 (the default profile).
 // - Every writer asserts its liveliness automatically with a lease (`liveliness_lease_s`);
-//   a reader of `topics::nodes()` is told kLost for a node whose lease ran out.
+//   a reader of `topics::nodes()` is told kLost for a node not alive for `lost_after_s`
+//   (it died, or its link is cut), and kRunning again when it comes back.
 //
 // The `Bus` contract holds: `publish` writes at once and never calls a subscriber;
 // `deliverPending` (from the node's thread) takes what arrived, topic by topic in the order
@@ -40,6 +41,9 @@ struct DdsOptions {
   /// Seconds: a writer not heard of for this long (its process died, its link is cut) is
   /// declared not alive to the readers.
   double liveliness_lease_s = 1.0;
+  /// Seconds without a node's liveliness before a reader of `topics::nodes()` is told it
+  /// is lost (kLost): a few leases, so that a short stall is not a loss.
+  double lost_after_s = 2.5;
   /// ROS-style remappings of topic names, applied before the "rt/" prefix:
   /// {"ugv0/scan", "scan"} carries topic ugv0/scan on rt/scan.
   std::map<std::string, std::string> remap;

@@ -38,6 +38,12 @@ struct NodeProcessOptions {
   std::string out;  ///< gcs: the report folder (empty: no report)
   bool quiet = false;
   const std::atomic<bool>* interrupt = nullptr;
+  // Fault injection, for tests (as Cyclone's own Internal/Test settings): at the simulated
+  // time kill_at_s the process kills itself with SIGKILL; at cut_at_s its link is cut (deaf
+  // and mute) for cut_for_s wall seconds. Negative: never.
+  double kill_at_s = -1.0;
+  double cut_at_s = -1.0;
+  double cut_for_s = 5.0;
 };
 
 /// The roles `airground node` knows, for messages: "sim, uav, coordinator, ugv, gcs".

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "airground/core/result.h"
 #include "airground/mission/world.h"
 
 namespace airground::mission {
@@ -24,7 +25,14 @@ struct ProcessMissionOptions {
   double grace_s = 5.0;       ///< wall seconds a child has to end before it is killed
   const std::atomic<bool>* interrupt = nullptr;
   bool quiet = false;
+  /// Faults to inject (tests, docs/distributed.md): "NODE:kill@T" (the node SIGKILLs
+  /// itself at simulated time T s), "NODE:restart@T" (the same, and it is started again),
+  /// "NODE:cut@T+D" (its link is cut at T for D wall seconds).
+  std::vector<std::string> faults;
 };
+
+/// Fails naming the --fault when a spec does not parse or names no node of the world.
+Status checkFaults(const World& world, const std::vector<std::string>& faults);
 
 /// Returns the gcs's exit status (0: the mission succeeded, 1: it failed), or 2 when a
 /// child could not be started, 3 when one ended abnormally before the mission did.
