@@ -16,6 +16,7 @@ add_library(airground_mission
   src/error_budget.cpp
   src/mission_report.cpp
   src/sim_node.cpp
+  src/uav_state_machine.cpp
   src/uav_node.cpp
   src/ugv_node.cpp
   src/mission_runner.cpp

@@ -27,6 +27,22 @@ const char* outcomeName(TaskOutcome outcome) {
   return "unknown";
 }
 
+const char* missionOutcomeName(MissionOutcome outcome) {
+  switch (outcome) {
+    case MissionOutcome::kNone: return "none";
+    case MissionOutcome::kAllTargetsReached: return "all_targets_reached";
+    case MissionOutcome::kTargetsGivenUp: return "targets_given_up";
+    case MissionOutcome::kNoTargetsFound: return "no_targets_found";
+    case MissionOutcome::kTimeLimit: return "time_limit";
+    case MissionOutcome::kWallClockLimit: return "wall_clock_limit";
+    case MissionOutcome::kInterrupted: return "interrupted";
+    case MissionOutcome::kFailed: return "failed";
+    case MissionOutcome::kUavLost: return "uav_lost";
+    case MissionOutcome::kStopped: return "stopped";
+  }
+  return "unknown";
+}
+
 double yawOf(const Quaternion& q) {
   return std::atan2(2.0 * (q.w * q.z + q.x * q.y), 1.0 - 2.0 * (q.y * q.y + q.z * q.z));
 }

@@ -98,7 +98,7 @@ Result<MissionResult> runMission(const World& world, const MissionOptions& optio
       options.progress({toSeconds(now), wall(), (*uav)->phase(), static_cast<int>(record.targets.targets.size()), reached});
     }
   }
-  if ((*sim)->failure()) (*uav)->abort(now, "simulation failed: " + *(*sim)->failure());
+  if ((*sim)->failure()) (*uav)->abort(now, MissionOutcome::kFailed, "simulation failed: " + *(*sim)->failure());
   if ((*uav)->phase() != Phase::kDone) {
     // Whatever a robot is still trying, the time limit (or an interrupt) ends the mission,
     // saying where it was.
@@ -115,7 +115,11 @@ Result<MissionResult> runMission(const World& world, const MissionOptions& optio
     std::snprintf(reason, sizeof reason, "%s (in phase %s, %zu targets found, %d reached)",
                   interrupted() ? "interrupted" : limit_text, phaseName((*uav)->phase()),
                   record.targets.targets.size(), reached);
-    (*uav)->abort(now, reason);
+    (*uav)->abort(now,
+                  interrupted()      ? MissionOutcome::kInterrupted
+                  : out_of_wall_time ? MissionOutcome::kWallClockLimit
+                                     : MissionOutcome::kTimeLimit,
+                  reason);
   }
   bus.deliverPending();
 
@@ -126,7 +130,8 @@ Result<MissionResult> runMission(const World& world, const MissionOptions& optio
   run.detector = world.mission.detector;
   run.seed = world.seed;
   run.end_reason = (*uav)->endReason();
-  run.finished = run.end_reason == "all targets reached";
+  run.outcome = (*uav)->outcome();
+  run.finished = run.outcome == MissionOutcome::kAllTargetsReached;
   run.simulated_s = toSeconds(now);
   run.wall_s = wall();
   run.cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;

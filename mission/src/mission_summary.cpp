@@ -107,6 +107,7 @@ std::string summaryJson(const MissionSummary& s, const MissionRecord& record) {
   j["bus"] = s.run.bus;
   if (s.run.bus != "in-process") j["rate"] = s.run.rate;
   j["success"] = s.success;
+  j["outcome"] = missionOutcomeName(s.run.outcome);
   j["end_reason"] = s.run.end_reason;
   j["markers"] = {{"detected", s.markers_detected}, {"total", s.targets.size()},
                   {"reached", s.targets_reached}, {"false_detections", s.false_targets}};

@@ -61,24 +61,26 @@ UavNode::UavNode(Bus& bus, const World& world, std::unique_ptr<MarkerLocator> lo
 std::vector<PeriodicTask> UavNode::tasks() {
   return {{name_ + "/control", params_.control_rate, [this](TimeNs now) { control(now); }},
           {name_ + "/targets", params_.target_list_rate, [this](TimeNs now) {
-             if (phase_ != Phase::kIdle && phase_ != Phase::kDone) publishTargets(now);
+             if (phase() != Phase::kIdle && phase() != Phase::kDone) publishTargets(now);
            }}};
 }
 
-void UavNode::enter(Phase phase, TimeNs now, const std::string& reason) {
-  phase_ = phase;
-  if (phase == Phase::kDone) end_reason_ = reason;
-  bus_.publish(topics::missionPhase(), MissionPhase{now, phase, reason});
+void UavNode::announce(const UavTransition& t, TimeNs now) {
+  bus_.publish(topics::missionPhase(), MissionPhase{now, t.phase, t.reason, t.outcome});
 }
 
-void UavNode::abort(TimeNs now, const std::string& reason) {
-  if (phase_ != Phase::kDone) enter(Phase::kDone, now, reason);
+void UavNode::fail(TimeNs now, const std::string& reason) {
+  if (auto t = machine_.end(MissionOutcome::kFailed, reason)) announce(*t, now);
+}
+
+void UavNode::abort(TimeNs now, MissionOutcome outcome, const std::string& reason) {
+  if (auto t = machine_.end(outcome, reason)) announce(*t, now);
 }
 
 bool UavNode::startTrajectory(std::vector<Eigen::Vector3d> waypoints, double speed, TimeNs now) {
   auto t = control::WaypointTrajectory::create(waypoints, {speed, params_.max_acceleration});
   if (!t) {
-    enter(Phase::kDone, now, "trajectory: " + t.error().message);
+    fail(now, "trajectory: " + t.error().message);
     return false;
   }
   trajectory_ = std::move(*t);
@@ -109,72 +111,61 @@ bool UavNode::allTasksEnded() const {
 }
 
 void UavNode::control(TimeNs now) {
-  if (poses_.empty() || phase_ == Phase::kDone) return;
+  if (poses_.empty() || phase() == Phase::kDone) return;
   const RobotPose& pose = poses_.back();
   const Eigen::Vector3d position = toEigen(pose.position);
   control::QuadrotorReference reference;
   reference.yaw = 0.0;
 
-  switch (phase_) {
-    case Phase::kIdle: {
-      enter(Phase::kTakeOff, now);
-      const Eigen::Vector3d above(position.x(), position.y(), world_.uav.coverage_altitude);
-      if (!startTrajectory({position, above}, params_.transit_speed, now)) return;
-      break;
-    }
-    case Phase::kTakeOff:
-      if (trajectoryDone(now)) {
+  UavSituation situation;
+  const Phase before = phase();
+  situation.trajectory_done = trajectory_ && trajectoryDone(now);
+  if (before == Phase::kCoverage && situation.trajectory_done) publishTargets(now);  // the final list
+  situation.landed = before == Phase::kLanding && toSeconds(now - trajectory_start_) >= trajectory_->duration() &&
+                     position.z() < params_.touchdown_altitude;
+  situation.centroid_known = ugvCentroid().has_value();
+  situation.targets = published_targets_;
+  situation.given_up = given_up_.size();
+  situation.all_tasks_ended = before == Phase::kReaching && allTasksEnded();
+  if (const auto t = machine_.step(situation)) {
+    if (t->action == UavAction::kStopMotors)
+      bus_.publish(topics::actuatorCommand(name_), ActuatorCommand{now, name_, 0.0, {}});
+    announce(*t, now);
+    switch (t->action) {
+      case UavAction::kClimb: {
+        const Eigen::Vector3d above(position.x(), position.y(), world_.uav.coverage_altitude);
+        if (!startTrajectory({position, above}, params_.transit_speed, now)) return;
+        break;
+      }
+      case UavAction::kFlyCoverage: {
         auto lanes = coverageWaypoints(world_, params_.overlap_ratio);
-        if (!lanes) return enter(Phase::kDone, now, lanes.error().message);
+        if (!lanes) return fail(now, lanes.error().message);
         std::vector<Eigen::Vector3d> waypoints = {trajectory_->waypoints().back()};
         waypoints.insert(waypoints.end(), lanes->begin(), lanes->end());
-        enter(Phase::kCoverage, now);
         if (!startTrajectory(waypoints, world_.uav.coverage_speed, now)) return;
+        break;
       }
-      break;
-    case Phase::kCoverage:
-      if (trajectoryDone(now)) {
-        publishTargets(now);
-        const auto centroid = ugvCentroid();
-        if (!centroid) return enter(Phase::kDone, now, "no ground robot heard from");
-        enter(Phase::kToCentroid, now);
-        if (!startTrajectory({trajectory_->waypoints().back(), *centroid}, params_.transit_speed, now)) return;
+      case UavAction::kFlyToCentroid:
+        if (!startTrajectory({trajectory_->waypoints().back(), *ugvCentroid()}, params_.transit_speed, now)) return;
+        break;
+      case UavAction::kTrackCentroid: trajectory_.reset(); break;
+      case UavAction::kLandHere: {
+        const Eigen::Vector3d ground(position.x(), position.y(), 0.0);
+        if (!startTrajectory({trajectory_->waypoints().back(), ground}, params_.landing_speed, now)) return;
+        break;
       }
-      break;
-    case Phase::kToCentroid:
-      if (trajectoryDone(now)) {
-        if (published_targets_ == 0) {  // nothing to reach: land
-          enter(Phase::kLanding, now);
-          const Eigen::Vector3d ground(position.x(), position.y(), 0.0);
-          if (!startTrajectory({trajectory_->waypoints().back(), ground}, params_.landing_speed, now)) return;
-        } else {
-          enter(Phase::kReaching, now);
-          trajectory_.reset();
-        }
-      }
-      break;
-    case Phase::kReaching:
-      if (allTasksEnded()) {
-        enter(Phase::kLanding, now);
+      case UavAction::kLandFromDesired: {
         const Eigen::Vector3d ground(desired_.x(), desired_.y(), 0.0);
         if (!startTrajectory({desired_, ground}, params_.landing_speed, now)) return;
+        break;
       }
-      break;
-    case Phase::kLanding:
-      if (toSeconds(now - trajectory_start_) >= trajectory_->duration() && position.z() < params_.touchdown_altitude) {
-        const std::size_t given_up = given_up_.size();
-        bus_.publish(topics::actuatorCommand(name_), ActuatorCommand{now, name_, 0.0, {}});
-        const std::string reason = published_targets_ == 0 ? "no targets found"
-                                   : given_up == 0  ? "all targets reached"
-                                                    : std::to_string(given_up) + " of " + std::to_string(published_targets_) +
-                                                          " targets given up";
-        return enter(Phase::kDone, now, reason);
-      }
-      break;
-    case Phase::kDone: return;
+      case UavAction::kStopMotors:
+      case UavAction::kNone: return;
+    }
   }
+  if (phase() == Phase::kDone) return;
 
-  if (phase_ == Phase::kReaching) {
+  if (phase() == Phase::kReaching) {
     // Paper III-B-2: the UAV flies over the moving centroid of the ground robots.
     Eigen::Vector3d velocity;
     reference.position = ugvCentroid(&velocity).value_or(desired_);
@@ -192,7 +183,7 @@ void UavNode::control(TimeNs now) {
   state.attitude = toEigen(pose.orientation);
   state.angular_velocity = toEigen(pose.angular_velocity);
   auto command = controller_.compute(state, reference);
-  if (!command) return enter(Phase::kDone, now, "controller: " + command.error().message);
+  if (!command) return fail(now, "controller: " + command.error().message);
   bus_.publish(topics::actuatorCommand(name_),
                ActuatorCommand{now, name_, command->input.thrust, toMessage(command->input.torque)});
   RobotPose desired{now, name_, toMessage(reference.position), quaternionFromYaw(reference.yaw),
@@ -222,7 +213,8 @@ std::optional<Eigen::Isometry3d> UavNode::bodyPoseAt(TimeNs t) const {
 
 void UavNode::processFrame(const CameraFrame& frame) {
   // Search from the coverage on (the locator sets a = f·d/z from the measured height).
-  if (phase_ != Phase::kCoverage && phase_ != Phase::kToCentroid && phase_ != Phase::kReaching) return;
+  const Phase p = phase();
+  if (p != Phase::kCoverage && p != Phase::kToCentroid && p != Phase::kReaching) return;
   const auto i_T_b = bodyPoseAt(frame.stamp_ns);
   if (!i_T_b) return;
   for (const LocatedMarker& m : locator_->locate(frame, *i_T_b)) {

@@ -1,5 +1,6 @@
 add_executable(test_mission
   in_process_bus_test.cpp
+  uav_state_machine_test.cpp
   scheduler_test.cpp
   task_allocator_test.cpp
   world_file_test.cpp

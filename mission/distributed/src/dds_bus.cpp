@@ -364,6 +364,7 @@ Codec phaseCodec() {
         p.header_ = header(m.stamp_ns, kWorldFrame);
         p.phase_ = static_cast<std::uint8_t>(m.phase);
         p.end_reason_ = cstr(m.end_reason);
+        p.outcome_ = static_cast<std::uint8_t>(m.outcome);
         return dds_write(w, &p);
       },
       [](const airground_msgs_msg_dds__MissionPhase_& p, const std::string&, TimeNs) {
@@ -371,6 +372,8 @@ Codec phaseCodec() {
         m.stamp_ns = fromRosTime(p.header_.stamp_);
         m.phase = p.phase_ <= static_cast<std::uint8_t>(Phase::kDone) ? static_cast<Phase>(p.phase_) : Phase::kIdle;
         m.end_reason = fromCstr(p.end_reason_);
+        m.outcome = p.outcome_ <= static_cast<std::uint8_t>(MissionOutcome::kStopped) ? static_cast<MissionOutcome>(p.outcome_)
+                                                                                     : MissionOutcome::kFailed;
         return m;
       });
 }

@@ -81,9 +81,7 @@ int runDdsLatencyEcho(std::uint32_t domain, double seconds) {
 }
 
 Result<LatencyFigures> measureDdsLatency(const DdsLatencyOptions& o) {
-  std::error_code ignored;
-  const std::string exe =
-      o.executable.empty() ? std::filesystem::read_symlink("/proc/self/exe", ignored).string() : o.executable;
+  const std::string exe = o.executable.empty() ? "/proc/self/exe" : o.executable;  // this program, even if replaced
   const double seconds = o.messages / o.rate_hz;
   int out[2], in[2];
   if (pipe(out) != 0 || pipe(in) != 0) return makeError("bench dds: no pipe for the echo");

@@ -274,11 +274,12 @@ int runUav(DdsBus& bus, const World& world, const NodeProcessOptions& o, Process
       char reason[128];
       std::snprintf(reason, sizeof reason, "time limit %.0f s (in phase %s)", world.mission.time_limit,
                     phaseName((*uav)->phase()));
-      (*uav)->abort(now, reason);
+      (*uav)->abort(now, MissionOutcome::kTimeLimit, reason);
     }
   });
   if (process.interrupted() && (*uav)->phase() != Phase::kDone)
-    (*uav)->abort(process.clock().value_or(0), "interrupted (in phase " + std::string(phaseName((*uav)->phase())) + ")");
+    (*uav)->abort(process.clock().value_or(0), MissionOutcome::kInterrupted,
+                  "interrupted (in phase " + std::string(phaseName((*uav)->phase())) + ")");
   process.announce(NodeStatus::State::kStopped);
   process.linger(0.5);
   (void)o;
@@ -375,7 +376,7 @@ int runGcs(DdsBus& bus, const World& world, const NodeProcessOptions& o, Process
     char reason[96];
     std::snprintf(reason, sizeof reason, "UAV lost (no liveliness from node %s for %.1f s)", uav.c_str(),
                   o.dds.liveliness_lease_s);
-    bus.publish(topics::missionPhase(), MissionPhase{now, Phase::kDone, reason});
+    bus.publish(topics::missionPhase(), MissionPhase{now, Phase::kDone, reason, MissionOutcome::kUavLost});
   });
   process.linger(0.5);  // the last task ends and the UAV's landing
   const MissionRecord& record = gcs.record();
@@ -389,7 +390,9 @@ int runGcs(DdsBus& bus, const World& world, const NodeProcessOptions& o, Process
   run.rate = o.rate;
   if (!record.phases.empty() && record.phases.back().phase == Phase::kDone) {
     run.end_reason = record.phases.back().end_reason;
+    run.outcome = record.phases.back().outcome;
   } else {
+    run.outcome = process.interrupted() ? MissionOutcome::kInterrupted : MissionOutcome::kStopped;
     int reached = 0;
     for (const auto& e : record.task_ends) reached += e.outcome == TaskOutcome::kReached;
     char reason[160];
@@ -399,7 +402,7 @@ int runGcs(DdsBus& bus, const World& world, const NodeProcessOptions& o, Process
                   reached);
     run.end_reason = reason;
   }
-  run.finished = run.end_reason == "all targets reached";
+  run.finished = run.outcome == MissionOutcome::kAllTargetsReached;
   run.simulated_s = toSeconds(process.clock().value_or(0));
   run.wall_s = secondsSince(start);
   run.cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;  // this process only

@@ -31,8 +31,9 @@ std::string describe(int status) {
   return "ended";
 }
 
-/// Starts `argv` as a child that dies with this process; -1 with errno on failure.
-pid_t spawn(const std::vector<std::string>& argv) {
+/// Starts `argv` as a child that dies with this process; -1 with errno on failure. The
+/// program run is `program` (argv[0] is only the name `ps` shows).
+pid_t spawn(const std::string& program, const std::vector<std::string>& argv) {
   std::vector<char*> args;
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
@@ -46,8 +47,8 @@ pid_t spawn(const std::vector<std::string>& argv) {
   sigset_t none;
   sigemptyset(&none);
   sigprocmask(SIG_SETMASK, &none, nullptr);
-  execv(args[0], args.data());
-  std::fprintf(stderr, "airground mission: cannot run %s: %s\n", args[0], std::strerror(errno));
+  execv(program.c_str(), args.data());
+  std::fprintf(stderr, "airground mission: cannot run %s: %s\n", program.c_str(), std::strerror(errno));
   _exit(127);
 }
 
@@ -151,10 +152,12 @@ int runProcessMission(const World& world, const ProcessMissionOptions& o) {
     }
     faults.push_back(*f);
   }
-  // The program's own path (ps then shows `…/airground node ROLE`, not /proc/self/exe).
+  // This very program (/proc/self/exe runs it even when its file was replaced meanwhile, by
+  // a rebuild or an upgrade), named by its path for `ps`.
   std::error_code ignored;
   const std::string self = std::filesystem::read_symlink("/proc/self/exe", ignored).string();
-  const std::string exe = !o.executable.empty() ? o.executable : !self.empty() ? self : "/proc/self/exe";
+  const std::string program = !o.executable.empty() ? o.executable : "/proc/self/exe";
+  const std::string exe = !o.executable.empty() ? o.executable : !self.empty() ? self : program;
   // gcs first (it records from the first instant), the sim last (it waits for all).
   std::vector<std::pair<std::string, std::vector<std::string>>> plan;
   auto node = [&](const std::string& role, const std::string& name) {
@@ -181,7 +184,7 @@ int runProcessMission(const World& world, const ProcessMissionOptions& o) {
 
   std::vector<Child> children;
   for (const auto& [name, argv] : plan) {
-    const pid_t pid = spawn(argv);
+    const pid_t pid = spawn(program, argv);
     if (pid < 0) {
       std::fprintf(stderr, "airground mission: cannot start node %s: %s\n", name.c_str(), std::strerror(errno));
       stopAll(children, o.grace_s);
@@ -213,7 +216,7 @@ int runProcessMission(const World& world, const ProcessMissionOptions& o) {
       std::vector<std::string> argv = plan[k].second;
       for (std::size_t a = 0; a + 1 < argv.size(); ++a)
         if (argv[a] == "--kill-at") argv.erase(argv.begin() + a, argv.begin() + a + 2);
-      const pid_t pid = spawn(argv);
+      const pid_t pid = spawn(program, argv);
       restarted[k] = true;
       if (pid > 0) c.pid = pid, c.running = true, c.status = 0;
     }

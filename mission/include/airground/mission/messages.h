@@ -149,11 +149,27 @@ enum class Phase : std::uint8_t {
   kDone,
 };
 
-/// Announced by the UAV on every phase change; `end_reason` is set with kDone.
+/// How the mission ended (set with Phase::kDone).
+enum class MissionOutcome : std::uint8_t {
+  kNone = 0,           ///< not ended
+  kAllTargetsReached,  ///< the only success
+  kTargetsGivenUp,     ///< landed; some targets were abandoned by every robot
+  kNoTargetsFound,     ///< landed; the coverage found no target
+  kTimeLimit,          ///< the world's mission.time_limit (simulated)
+  kWallClockLimit,     ///< --max-wall
+  kInterrupted,        ///< Ctrl-C, SIGTERM
+  kFailed,             ///< a failure: the simulation, a trajectory, no ground robot heard from
+  kUavLost,            ///< (processes) the UAV's node was lost
+  kStopped,            ///< (processes) the nodes stopped before the mission ended
+};
+
+/// Announced by the UAV on every phase change; `outcome` and `end_reason` are set with
+/// kDone (the ground station ends it when the UAV is lost).
 struct MissionPhase {
   TimeNs stamp_ns = 0;
   Phase phase = Phase::kIdle;
   std::string end_reason;
+  MissionOutcome outcome = MissionOutcome::kNone;
 };
 
 /// The simulated time, as the twin's sim node publishes it on `clock` (rosgraph_msgs/Clock,
@@ -175,6 +191,10 @@ struct NodeStatus {
 
 /// Lower-case name of a phase, as logs and summary.json write it.
 const char* phaseName(Phase phase);
+
+/// Lower-case name of a mission outcome (all_targets_reached, time_limit, ...), as
+/// summary.json writes it.
+const char* missionOutcomeName(MissionOutcome outcome);
 
 /// Lower-case name of a task outcome (reached, gave_up, abandoned), as events.csv writes it.
 const char* outcomeName(TaskOutcome outcome);

@@ -19,6 +19,7 @@ struct RunInfo {
   std::string allocator;  ///< greedy | hungarian
   std::string detector;   ///< robust | opencv | apriltag (the world's mission.detector)
   std::uint64_t seed = 0;
+  MissionOutcome outcome = MissionOutcome::kNone;
   std::string end_reason;       ///< e.g. "all targets reached", "time limit 600 s"
   bool finished = false;        ///< ended because every target's task ended
   double simulated_s = 0.0;

@@ -24,6 +24,7 @@
 #include "airground/mission/bus.h"
 #include "airground/mission/marker_locator.h"
 #include "airground/mission/node.h"
+#include "airground/mission/uav_state_machine.h"
 #include "airground/mission/world.h"
 #include "airground/perception/marker_fusion.h"
 
@@ -55,11 +56,12 @@ public:
   std::string name() const override { return name_; }
   std::vector<PeriodicTask> tasks() override;
 
-  Phase phase() const { return phase_; }
-  /// Why the mission ended (empty until done).
-  const std::string& endReason() const { return end_reason_; }
+  Phase phase() const { return machine_.phase(); }
+  /// How and why the mission ended (kNone and empty until done).
+  MissionOutcome outcome() const { return machine_.outcome(); }
+  const std::string& endReason() const { return machine_.reason(); }
   /// Ends the mission now (time limit, failure elsewhere): lands no more, says why.
-  void abort(TimeNs now, const std::string& reason);
+  void abort(TimeNs now, MissionOutcome outcome, const std::string& reason);
 
 private:
   UavNode(Bus& bus, const World& world, std::unique_ptr<MarkerLocator> locator, UavParams params,
@@ -67,7 +69,8 @@ private:
 
   void control(TimeNs now);
   void processFrame(const CameraFrame& frame);
-  void enter(Phase phase, TimeNs now, const std::string& reason = "");
+  void announce(const UavTransition& t, TimeNs now);
+  void fail(TimeNs now, const std::string& reason);
   bool startTrajectory(std::vector<Eigen::Vector3d> waypoints, double speed, TimeNs now);
   bool trajectoryDone(TimeNs now) const;
   std::optional<Eigen::Vector3d> ugvCentroid(Eigen::Vector3d* velocity = nullptr) const;
@@ -82,8 +85,7 @@ private:
   UavParams params_;
   control::QuadrotorController controller_;
 
-  Phase phase_ = Phase::kIdle;
-  std::string end_reason_;
+  UavStateMachine machine_;
   std::deque<RobotPose> poses_;  ///< latest last
   std::map<std::string, RobotPose> ugv_poses_;
   std::optional<control::WaypointTrajectory> trajectory_;
