@@ -1,30 +1,42 @@
-# airground_mission: messages, bus, scheduler, nodes, allocator, the twin.
+# airground_mission: the mission's code, one folder per part (every header stays
+# `airground/mission/<name>.h`):
+#   bus/         messages, topics, the Bus and its in-process implementation, the scheduler
+#   allocation/  the task allocators (Algorithm 1, Hungarian)
+#   world/       the world: its description, file format, random generator
+#   nodes/       sim, uav (and its state machine), coordinator, ugv, gcs
+#   twin/        the simulated twin: camera, scene, one mission run, the error budget
+#   report/      summary.json, CSV, plots and report.html
+#   distributed/ the DDS bus and one process per node (its own library, below)
+#   cli/, app/   the subcommands and the program
+set(AIRGROUND_MISSION_PARTS bus allocation world nodes twin report)
 add_library(airground_mission
-  src/messages.cpp
-  src/in_process_bus.cpp
-  src/scheduler.cpp
-  src/task_allocator.cpp
-  src/greedy_allocator.cpp
-  src/hungarian_allocator.cpp
-  src/visp_conversions.cpp
-  src/world.cpp
-  src/world_file.cpp
-  src/world_generator.cpp
-  src/coordinator_node.cpp
-  src/gcs_node.cpp
-  src/mission_summary.cpp
-  src/error_budget.cpp
-  src/mission_report.cpp
-  src/sim_node.cpp
-  src/uav_state_machine.cpp
-  src/uav_node.cpp
-  src/ugv_node.cpp
-  src/mission_runner.cpp
-  src/twin_camera.cpp
-  src/twin_scene.cpp
-  src/camera_marker_locator.cpp
+  bus/src/messages.cpp
+  bus/src/in_process_bus.cpp
+  bus/src/scheduler.cpp
+  allocation/src/task_allocator.cpp
+  allocation/src/greedy_allocator.cpp
+  allocation/src/hungarian_allocator.cpp
+  world/src/visp_conversions.cpp
+  world/src/world.cpp
+  world/src/world_file.cpp
+  world/src/world_generator.cpp
+  nodes/src/coordinator_node.cpp
+  nodes/src/gcs_node.cpp
+  nodes/src/sim_node.cpp
+  nodes/src/uav_state_machine.cpp
+  nodes/src/uav_node.cpp
+  nodes/src/ugv_node.cpp
+  nodes/src/camera_marker_locator.cpp
+  report/src/mission_summary.cpp
+  report/src/mission_report.cpp
+  twin/src/error_budget.cpp
+  twin/src/mission_runner.cpp
+  twin/src/twin_camera.cpp
+  twin/src/twin_scene.cpp
 )
-target_include_directories(airground_mission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+foreach(part IN LISTS AIRGROUND_MISSION_PARTS)
+  target_include_directories(airground_mission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${part}/include)
+endforeach()
 target_link_libraries(airground_mission
   PUBLIC airground_core airground_control airground_perception airground_datasets Eigen3::Eigen
   PRIVATE airground_calib yaml-cpp nlohmann_json::nlohmann_json airground_warnings)

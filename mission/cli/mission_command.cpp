@@ -6,6 +6,7 @@
 #include <optional>
 #include <utility>
 #include <sstream>
+#include <cctype>
 #include <fstream>
 
 #include <unistd.h>
@@ -74,30 +75,27 @@ int runMissionCommand(const MissionCommandOptions& o) {
     }
     world->mission.detector = o.detector;
   }
+  std::optional<std::uint32_t> domain;
+  if (o.processes) {
+    auto d = resolveDomainId(o.domain, "--domain");
+    const Status f = d ? checkFaults(*world, o.faults) : Status(d.error());
+    if (!f) {
+      std::fprintf(stderr, "airground mission: %s\n", f.error().message.c_str());
+      return 2;
+    }
+    domain = *d;
+  }
   // Before the run: a folder that cannot be written would otherwise lose the whole run.
   if (const Status folder = prepareReportFolder(o.out); !folder) {
     std::fprintf(stderr, "airground mission: %s\n", folder.error().message.c_str());
     return 2;
   }
   if (o.processes) {
-    if (const Status f = checkFaults(*world, o.faults); !f) {
-      std::fprintf(stderr, "airground mission: %s\n", f.error().message.c_str());
-      return 2;
-    }
     // Every child reads the same world with the same overrides.
     ProcessMissionOptions p;
     if (!o.world.empty()) p.common_args.insert(p.common_args.end(), {"--world", o.world});
     if (o.seed >= 0) p.common_args.insert(p.common_args.end(), {"--seed", std::to_string(o.seed)});
     if (!o.detector.empty()) p.common_args.insert(p.common_args.end(), {"--detector", o.detector});
-    auto domain = o.domain >= 0 ? Result<std::uint32_t>(static_cast<std::uint32_t>(o.domain)) : rosDomainIdFromEnvironment();
-    if (!domain) {
-      std::fprintf(stderr, "airground mission: %s\n", domain.error().message.c_str());
-      return 2;
-    }
-    if (const Status s = checkDomainId(*domain, "--domain"); !s) {
-      std::fprintf(stderr, "airground mission: %s\n", s.error().message.c_str());
-      return 2;
-    }
     char rate[32];
     std::snprintf(rate, sizeof rate, "%.17g", o.rate);
     p.common_args.insert(p.common_args.end(), {"--planner", o.planner, "--allocator", o.allocator, "--domain",
@@ -168,27 +166,35 @@ int runNodeCommand(const NodeCommandOptions& o) {
   p.role = o.role;
   p.name = o.name.empty() && o.role == "uav" ? world.uav.name : o.name;
   p.world_name = o.random_world >= 0 ? named->first : o.world.empty() ? "default" : o.world;
-  auto domain = o.domain >= 0 ? Result<std::uint32_t>(static_cast<std::uint32_t>(std::min<std::int64_t>(o.domain, 1 << 30)))
-                              : rosDomainIdFromEnvironment();
+  auto domain = resolveDomainId(o.domain, "--domain");
   if (!domain) {
     std::fprintf(stderr, "airground node: %s\n", domain.error().message.c_str());
-    return 2;
-  }
-  if (const Status s = checkDomainId(*domain, "--domain"); !s) {
-    std::fprintf(stderr, "airground node: %s\n", s.error().message.c_str());
     return 2;
   }
   p.dds.domain_id = *domain;
   p.dds.loopback_only = o.loopback;
   p.dds.config = o.dds_config;
   p.dds.liveliness_lease_s = o.lease;
+  // A node is lost some time after its lease ran out, so that a short stall is no loss.
+  p.dds.lost_after_s = std::max(2.5, o.lease + 1.5);
   for (const std::string& r : o.remap) {
+    // ROS names: "/scan" and "scan" are the same topic here (airground's nodes live in
+    // the root namespace); a name is letters, digits, '_' and '/' between them.
+    auto topicName = [](std::string n) -> std::optional<std::string> {
+      while (!n.empty() && n.front() == '/') n.erase(n.begin());
+      if (n.empty() || n.back() == '/' || n.find("//") != std::string::npos) return std::nullopt;
+      for (char c : n)
+        if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '/') return std::nullopt;
+      return n;
+    };
     const auto at = r.find(":=");
-    if (at == std::string::npos || at == 0 || at + 2 == r.size()) {
-      std::fprintf(stderr, "airground node: --remap: '%s' is not FROM:=TO\n", r.c_str());
+    const auto from = at == std::string::npos ? std::nullopt : topicName(r.substr(0, at));
+    const auto to = at == std::string::npos ? std::nullopt : topicName(r.substr(at + 2));
+    if (!from || !to) {
+      std::fprintf(stderr, "airground node: --remap: '%s' is not FROM:=TO with two topic names\n", r.c_str());
       return 2;
     }
-    p.dds.remap[r.substr(0, at)] = r.substr(at + 2);
+    p.dds.remap[*from] = *to;
   }
   p.rate = o.rate;
   p.clock_rate_hz = o.clock_rate;
@@ -208,15 +214,9 @@ int runNodeCommand(const NodeCommandOptions& o) {
 }
 
 int runDdsBench(int messages, double rate_hz, std::int64_t domain_option, bool json, bool echo, double echo_seconds) {
-  auto domain = domain_option >= 0
-                    ? Result<std::uint32_t>(static_cast<std::uint32_t>(std::min<std::int64_t>(domain_option, 1 << 30)))
-                    : rosDomainIdFromEnvironment();
+  auto domain = resolveDomainId(domain_option, "--domain");
   if (!domain) {
     std::fprintf(stderr, "airground bench dds: %s\n", domain.error().message.c_str());
-    return 2;
-  }
-  if (const Status s = checkDomainId(*domain, "--domain"); !s) {
-    std::fprintf(stderr, "airground bench dds: %s\n", s.error().message.c_str());
     return 2;
   }
   if (echo) return runDdsLatencyEcho(*domain, echo_seconds);
@@ -412,14 +412,9 @@ int runMissionBench(const MissionBenchOptions& o) {
   std::uint32_t domain = 0;
   if (o.processes) {
     signals.emplace(interrupt);
-    auto d = o.domain >= 0 ? Result<std::uint32_t>(static_cast<std::uint32_t>(std::min<std::int64_t>(o.domain, 1 << 30)))
-                           : rosDomainIdFromEnvironment();
+    auto d = resolveDomainId(o.domain, "--domain");
     if (!d) {
       std::fprintf(stderr, "airground bench mission: %s\n", d.error().message.c_str());
-      return 2;
-    }
-    if (const Status s = checkDomainId(*d, "--domain"); !s) {
-      std::fprintf(stderr, "airground bench mission: %s\n", s.error().message.c_str());
       return 2;
     }
     domain = *d;

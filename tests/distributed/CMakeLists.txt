@@ -7,12 +7,21 @@ gtest_discover_tests(test_distributed DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 # The default world as six processes (sim, uav, coordinator, gcs, ugv0, ugv1) at 4x, with
 # a subscriber built only from ROS 2's message definitions (tests/dds) reading cmd_vel,
-# scan and clock off the wire.
+# scan and clock off the wire. Under the sanitizers (3x slower code) at real time: the sim
+# does not wait for the nodes, and an instrumented UAV node does not keep up at 4x.
+if(AIRGROUND_SANITIZE)
+  set(_processes_rate 1)
+else()
+  set(_processes_rate 4)
+endif()
 add_test(NAME Processes.TheDefaultMissionSucceedsAsOneProcessPerNode
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/process_mission_test.py
-                 --airground $<TARGET_FILE:airground> --domain 170 --rate 4
+                 --airground $<TARGET_FILE:airground> --domain 170 --rate ${_processes_rate}
                  --listener $<TARGET_FILE:airground_ros2_listener>)
-set_tests_properties(Processes.TheDefaultMissionSucceedsAsOneProcessPerNode PROPERTIES TIMEOUT 400)
+# Each mission keeps a core busy: they never run two at a time (a starved node is a
+# slower robot, not the behaviour under test).
+set_tests_properties(Processes.TheDefaultMissionSucceedsAsOneProcessPerNode PROPERTIES TIMEOUT 600
+                     RESOURCE_LOCK airground_processes)
 
 # Bad input: one line each, non-zero exit.
 airground_error_test(Node.UnknownRole 2 "^airground node: ROLE: unknown node role 'pilot'" node pilot)
@@ -24,7 +33,7 @@ airground_error_test(Node.DomainOutOfRange 2 "^airground node: --domain: domain 
 airground_error_test(Node.ConfigurationDoesNotParse 2
                      "^airground node sim: DDS: the Cyclone configuration .* does not make a domain: .*Bogus"
                      node sim --domain 171 --dds-config "<CycloneDDS><Bogus")
-airground_error_test(Node.BadRemap 2 "^airground node: --remap: 'scan' is not FROM:=TO" node coordinator --remap scan)
+airground_error_test(Node.BadRemap 2 "^airground node: --remap: 'scan' is not FROM:=TO with two topic names" node coordinator --remap scan)
 airground_error_test(Mission.ProcessesDomainOutOfRange 2 "^airground mission: --domain: domain id 400 is outside"
                      mission --processes --domain 400 --out mission_bad_domain)
 # A node whose peers never appear says so after its timeout instead of hanging.
@@ -37,6 +46,9 @@ set_tests_properties(Node.NoClockFromTheSim Node.SimWithoutItsPeers PROPERTIES T
 
 # Faults, each the default world at 4x on a domain of its own (docs/distributed.md). The
 # reaching phase starts at about 105 s simulated; ugv1 is the robot that is busy then.
+# Not under the sanitizers (see above): their code is the default run's, and the bus's
+# fault handling is DdsBusTest's.
+if(NOT AIRGROUND_SANITIZE)
 set(_processes_test ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/process_mission_test.py
     --airground $<TARGET_FILE:airground> --rate 4)
 add_test(NAME Processes.AGroundRobotKilledDuringReachingHandsItsTargetOn
@@ -48,10 +60,13 @@ add_test(NAME Processes.TheCoordinatorKilledAndRestartedDuringReaching
          COMMAND ${_processes_test} --domain 176 --fault coordinator:restart@110)
 add_test(NAME Processes.AGroundRobotsLinkCutForFiveSeconds
          COMMAND ${_processes_test} --domain 177 --fault ugv1:cut@108+5)
-set_tests_properties(Processes.AGroundRobotKilledDuringReachingHandsItsTargetOn
+# The UAV lost during the coverage: the ground station ends the mission with that reason.
+add_test(NAME Processes.TheUavLostEndsTheMission
+         COMMAND ${_processes_test} --domain 178 --fault uav:kill@40 --expect-outcome uav_lost)
+set_tests_properties(Processes.TheUavLostEndsTheMission Processes.AGroundRobotKilledDuringReachingHandsItsTargetOn
   Processes.ThirtyPercentPacketLossOnEveryProcess Processes.TheCoordinatorKilledAndRestartedDuringReaching
-  Processes.AGroundRobotsLinkCutForFiveSeconds PROPERTIES TIMEOUT 400 LABELS processes)
-set_tests_properties(Processes.TheDefaultMissionSucceedsAsOneProcessPerNode PROPERTIES LABELS processes)
+  Processes.AGroundRobotsLinkCutForFiveSeconds PROPERTIES TIMEOUT 400 RESOURCE_LOCK airground_processes)
+endif()
 airground_error_test(Mission.ProcessesBadFault 2 "^airground mission: --fault: 'ugv1:explode@3' is not NODE:kill@T"
                      mission --processes --fault ugv1:explode@3 --out mission_bad_fault)
 airground_error_test(Mission.ProcessesFaultOnNoNode 2 "^airground mission: --fault: 'ugv7:kill@3': no node 'ugv7'"

@@ -170,6 +170,17 @@ TEST_F(DdsBusTest, CarriesTheMissionMessages) {
   EXPECT_EQ(fr->robot, "uav");
 }
 
+TEST_F(DdsBusTest, AReaderMatchesAWriterOfAnyLease) {
+  // A ROS 2 publisher offers an infinite lease: a reader asking for a finite one would not
+  // match it. Here a writer offering 60 s and a reader's bus whose own lease is 0.5 s.
+  auto writer = makeBus(domain(4), 60.0);
+  auto reader = makeBus(domain(4), 0.5);
+  ASSERT_TRUE(writer && reader);
+  const auto got = sendUntilReceived(*writer, *reader, topics::velocityCommand("ugv0"), VelocityCommand{0, "ugv0", 0.1, 0.0});
+  ASSERT_TRUE(got);
+  EXPECT_EQ(got->linear, 0.1);
+}
+
 TEST_F(DdsBusTest, ALateSubscriberGetsTheLatestAssignment) {
   // Transient local: a coordinator restarted (or a robot joining late) reads the state.
   auto a = makeBus(domain(2));

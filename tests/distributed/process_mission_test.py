@@ -52,6 +52,8 @@ def main():
     ap.add_argument("--fault", action="append", default=[], help="passed on: NODE:kill@T, ...")
     ap.add_argument("--dds-config", help="passed on (e.g. Cyclone's XmitLossiness)")
     ap.add_argument("--lost", help="ROBOT@T: robot killed at T; its loss must be acted on within 3 s wall")
+    ap.add_argument("--expect-outcome", default="all_targets_reached",
+                    help="the mission's outcome; anything but all_targets_reached is a failed mission (exit 1)")
     args = ap.parse_args()
 
     work = tempfile.mkdtemp(prefix="airground-processes-")
@@ -84,8 +86,9 @@ def main():
             seen |= node_roles_running(mission.pid)
             time.sleep(0.2)
         rc = mission.wait(timeout=30)
-        if rc != 0:
-            failures.append(f"airground mission --processes exited with {rc}")
+        expected_rc = 0 if args.expect_outcome == "all_targets_reached" else 1
+        if rc != expected_rc:
+            failures.append(f"airground mission --processes exited with {rc}, expected {expected_rc}")
         if listener:
             text, _ = listener.communicate(timeout=60)
             print("listener:", text.strip())
@@ -98,6 +101,8 @@ def main():
                 p.wait()
 
     expected = {"sim", "uav", "coordinator", "gcs", "ugv0", "ugv1"}
+    if args.expect_outcome != "all_targets_reached":
+        seen |= {"uav"}  # may die before the first look
     if seen != expected:
         failures.append(f"node processes seen: {sorted(seen)}, expected {sorted(expected)}")
     try:
@@ -106,6 +111,11 @@ def main():
     except OSError as e:
         failures.append(f"no summary.json: {e}")
         s = None
+    if s and args.expect_outcome != "all_targets_reached":
+        print(f"processes: outcome {s['outcome']} ({s['end_reason']}), {s['timing']['wall_s']} s wall")
+        if s["outcome"] != args.expect_outcome:
+            failures.append(f"outcome {s['outcome']}, expected {args.expect_outcome}")
+        s = None  # nothing else to hold a failed mission to
     if s:
         m = s["markers"]
         print(f"processes: success {s['success']} ({s['end_reason']}), detected {m['detected']}/{m['total']}, "

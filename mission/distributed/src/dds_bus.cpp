@@ -202,6 +202,9 @@ Codec imageCodec() {
         CameraFrame m;
         m.stamp_ns = fromRosTime(i.header_.stamp_);
         m.robot = robotOf(topic);
+        // Grey images only: anything else arrives as an empty frame, which no one reads.
+        const bool mono8 = i.encoding_ && std::strcmp(i.encoding_, "mono8") == 0;
+        if (!mono8 || i.step_ < i.width_ || std::uint64_t(i.step_) * i.height_ > i.data_._length) return m;
         m.width = i.width_;
         m.height = i.height_;
         m.step = i.step_;
@@ -454,6 +457,12 @@ Result<std::uint32_t> rosDomainIdFromEnvironment() {
   return static_cast<std::uint32_t>(id);
 }
 
+Result<std::uint32_t> resolveDomainId(long long option, const std::string& what) {
+  if (option < 0) return rosDomainIdFromEnvironment();
+  if (const Status s = checkDomainId(option, what); !s) return s.error();
+  return static_cast<std::uint32_t>(option);
+}
+
 std::string cycloneConfig(const DdsOptions& options) {
   std::string xml = "<CycloneDDS><Domain Id=\"any\">";
   if (options.loopback_only) {
@@ -522,8 +531,13 @@ struct DdsBus::Impl {
     dds_qset_reliability(q, reliable ? DDS_RELIABILITY_RELIABLE : DDS_RELIABILITY_BEST_EFFORT, DDS_MSECS(100));
     dds_qset_durability(q, codec.qos.transient_local ? DDS_DURABILITY_TRANSIENT_LOCAL : DDS_DURABILITY_VOLATILE);
     dds_qset_history(q, DDS_HISTORY_KEEP_LAST, reader && codec.qos.reader_depth > 0 ? codec.qos.reader_depth : codec.qos.depth);
+    // Writers offer the lease; readers request none (an infinite lease, as ROS 2's do), so
+    // that they match any writer — a ROS 2 publisher offers an infinite lease, and a reader
+    // asking for a finite one would not match it. A writer's liveliness is still watched
+    // with its own lease.
     dds_qset_liveliness(q, DDS_LIVELINESS_AUTOMATIC,
-                        static_cast<dds_duration_t>(std::llround(options.liveliness_lease_s * 1e9)));
+                        reader ? DDS_INFINITY
+                               : static_cast<dds_duration_t>(std::llround(options.liveliness_lease_s * 1e9)));
     return q;
   }
 
@@ -550,15 +564,16 @@ DdsBus::~DdsBus() {
 
 Result<std::unique_ptr<DdsBus>> DdsBus::create(const DdsOptions& options) {
   if (const Status s = checkDomainId(options.domain_id, "DDS"); !s) return s.error();
-  if (!(options.liveliness_lease_s > 0.0) || !std::isfinite(options.liveliness_lease_s))
-    return makeError("DDS: the liveliness lease must be a positive number of seconds");
-  if (!(options.lost_after_s >= 0.0) || !std::isfinite(options.lost_after_s))
-    return makeError("DDS: the time after which a node is lost must be a number of seconds");
+  if (!(options.liveliness_lease_s > 0.0) || !(options.liveliness_lease_s <= 3600.0))
+    return makeError("DDS: the liveliness lease must be in (0, 3600] seconds");
+  if (!(options.lost_after_s >= 0.0) || !(options.lost_after_s <= 36000.0))
+    return makeError("DDS: the time after which a node is lost must be in [0, 36000] seconds");
   auto impl = std::make_unique<Impl>();
   impl->options = options;
   std::string config = cycloneConfig(options);
   const char* env = std::getenv("CYCLONEDDS_URI");
   const std::string user = !options.config.empty() ? options.config : (env ? env : "");
+  const std::string source = !options.config.empty() ? "--dds-config " : env ? "CYCLONEDDS_URI " : "";
   if (!user.empty()) config += "," + user;
   // A second bus in one process (tests) shares the domain made by the first.
   CycloneLogCapture capture;
@@ -566,7 +581,7 @@ Result<std::unique_ptr<DdsBus>> DdsBus::create(const DdsOptions& options) {
   const dds_entity_t domain = dds_create_domain(options.domain_id, config.c_str());
   dds_set_log_sink(nullptr, nullptr);  // back to stderr
   if (domain < 0 && domain != DDS_RETCODE_PRECONDITION_NOT_MET)
-    return makeError("DDS: the Cyclone configuration " + std::string(user.empty() ? "" : "'" + user + "' ") +
+    return makeError("DDS: the Cyclone configuration " + source + std::string(user.empty() ? "" : "'" + oneLine(user) + "' ") +
                      "does not make a domain: " + (capture.first.empty() ? ddsError(domain) : capture.first));
   impl->participant = dds_create_participant(options.domain_id, nullptr, nullptr);
   if (impl->participant < 0)
@@ -675,6 +690,8 @@ std::size_t DdsBus::deliverPending() {
       std::vector<NodeStatus> changes;
       {
         const std::lock_guard<std::mutex> lock(d.mutex);
+        // Cleared under the lock: an event the listener adds after this sets it again.
+        dds_set_guardcondition(d.wake, false);
         const auto wall = std::chrono::steady_clock::now();
         const auto wait = std::chrono::duration<double>(std::max(0.0, d.options.lost_after_s - d.options.liveliness_lease_s));
         for (const auto& [handle, alive] : d.liveliness) {
@@ -708,7 +725,6 @@ std::size_t DdsBus::deliverPending() {
           it = d.not_alive.erase(it);
         }
       }
-      dds_set_guardcondition(d.wake, false);
       for (const NodeStatus& s : changes) {
         for (const auto& callback : reader->callbacks) callback(&s);
         ++delivered;

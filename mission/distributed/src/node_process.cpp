@@ -41,6 +41,15 @@ public:
   Process(DdsBus& bus, const World& world, const NodeProcessOptions& o)
       : bus_(bus), world_(world), o_(o), name_(o.name.empty() ? o.role : o.name) {
     bus_.subscribe<SimClock>(topics::clock(), [this](const SimClock& c) {
+      // A clock that leaps (another simulator's on this domain, a corrupt stamp) would have
+      // the scheduler step every tick up to it: ignored, and said once.
+      if (clock_ && c.stamp_ns > *clock_ + kLargestClockStep) {
+        if (!warned_clock_) fail("ignoring a clock that leaps from " + std::to_string(toSeconds(*clock_)) + " s to " +
+                                 std::to_string(toSeconds(c.stamp_ns)) + " s (another clock on this DDS domain?)");
+        warned_clock_ = true;
+        return;
+      }
+      if (c.stamp_ns < 0) return;  // the first one may be anything ≥ 0: a node can join late
       if (!clock_ || c.stamp_ns > *clock_) clock_ = c.stamp_ns;
     });
     bus_.subscribe<MissionPhase>(topics::missionPhase(), [this](const MissionPhase& p) {
@@ -167,6 +176,10 @@ private:
   std::map<std::string, NodeStatus> nodes_;
   SteadyClock::time_point last_beat_ = SteadyClock::now();
   bool cut_ = false;
+  bool warned_clock_ = false;
+  /// Simulated seconds one clock message may advance at most (the sim sends one per
+  /// 10 ms; lost ones and a slow node make steps of a few).
+  static constexpr TimeNs kLargestClockStep = 60 * kNanosecondsPerSecond;
 };
 
 /// Every node the world's mission needs, by name.
@@ -358,9 +371,12 @@ int runUgv(DdsBus& bus, const World& world, const NodeProcessOptions& o, Process
 }
 
 int runGcs(DdsBus& bus, const World& world, const NodeProcessOptions& o, Process& process) {
-  if (const Status folder = prepareReportFolder(o.out); !o.out.empty() && !folder) {
-    process.fail(folder.error().message);
-    return 2;
+  if (!o.out.empty()) {
+    // Before the run: a folder that cannot be written would otherwise lose the whole run.
+    if (const Status folder = prepareReportFolder(o.out); !folder) {
+      process.fail(folder.error().message);
+      return 2;
+    }
   }
   GcsNode gcs(bus, world);
   process.announce(NodeStatus::State::kRunning);
@@ -375,7 +391,7 @@ int runGcs(DdsBus& bus, const World& world, const NodeProcessOptions& o, Process
     uav_lost = true;
     char reason[96];
     std::snprintf(reason, sizeof reason, "UAV lost (no liveliness from node %s for %.1f s)", uav.c_str(),
-                  o.dds.liveliness_lease_s);
+                  o.dds.lost_after_s);
     bus.publish(topics::missionPhase(), MissionPhase{now, Phase::kDone, reason, MissionOutcome::kUavLost});
   });
   process.linger(0.5);  // the last task ends and the UAV's landing
@@ -442,8 +458,8 @@ Status checkNodeProcessOptions(const World& world, const NodeProcessOptions& o) 
     return makeError("--rate: must be a number in (0, 1000] (simulated seconds per wall second)");
   if (!(o.peer_timeout_s > 0.0) || !std::isfinite(o.peer_timeout_s))
     return makeError("--peer-timeout: must be a positive number of seconds");
-  if (!(o.clock_rate_hz > 0.0) || !std::isfinite(o.clock_rate_hz) || o.clock_rate_hz > 10000.0)
-    return makeError("--clock-rate: must be in (0, 10000] Hz");
+  if (!(o.clock_rate_hz >= 1.0) || !(o.clock_rate_hz <= 10000.0))
+    return makeError("--clock-rate: must be in [1, 10000] Hz");
   return okStatus();
 }
 

@@ -48,7 +48,10 @@ pid_t spawn(const std::string& program, const std::vector<std::string>& argv) {
   sigemptyset(&none);
   sigprocmask(SIG_SETMASK, &none, nullptr);
   execv(program.c_str(), args.data());
-  std::fprintf(stderr, "airground mission: cannot run %s: %s\n", program.c_str(), std::strerror(errno));
+  // Only async-signal-safe calls between fork and exec (or _exit).
+  const char* what = std::strerror(errno);
+  const std::string line = "airground mission: cannot run " + program + ": " + what + "\n";
+  (void)!write(STDERR_FILENO, line.data(), line.size());
   _exit(127);
 }
 
@@ -218,7 +221,10 @@ int runProcessMission(const World& world, const ProcessMissionOptions& o) {
         if (argv[a] == "--kill-at") argv.erase(argv.begin() + a, argv.begin() + a + 2);
       const pid_t pid = spawn(program, argv);
       restarted[k] = true;
-      if (pid > 0) c.pid = pid, c.running = true, c.status = 0;
+      if (pid > 0)
+        c.pid = pid, c.running = true, c.status = 0;
+      else
+        std::fprintf(stderr, "airground mission: cannot start node %s again: %s\n", c.name.c_str(), std::strerror(errno));
     }
     for (const auto& c : children) {
       if (c.running || &c == gcs || (WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0)) continue;

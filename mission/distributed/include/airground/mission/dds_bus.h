@@ -56,6 +56,10 @@ Result<std::uint32_t> rosDomainIdFromEnvironment();
 /// Fails (one line) when `domain_id` cannot be a DDS domain (outside 0..232).
 Status checkDomainId(long long domain_id, const std::string& what);
 
+/// The domain a command runs on: `option` (named `what`) when it is ≥ 0, else
+/// ROS_DOMAIN_ID (0 when unset); fails naming the one that is out of range.
+Result<std::uint32_t> resolveDomainId(long long option, const std::string& what);
+
 class DdsBus final : public Bus {
 public:
   /// Fails with one line when the domain cannot be made (a configuration that does not

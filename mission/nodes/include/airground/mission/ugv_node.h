@@ -6,7 +6,8 @@
 // to the parking spot and stops there (or where its way there is blocked). The border of
 // the search area counts as a wall.
 //
-// Subscribes: <ugv>/pose, <ugv>/scan, <ugv>/assignment.
+// Subscribes: <ugv>/odom, <ugv>/scan, <ugv>/assignment (an assignment older than the one
+//             held — by stamp, then round — is ignored).
 // Publishes:  <ugv>/cmd_vel (every planning cycle), targets/reached.
 
 #include <optional>

@@ -73,9 +73,6 @@ SimNode::SimNode(Bus& bus, const World& world, SimParams params, CameraRenderer 
   uav_.position = world.uav.start;
   uav_.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(world.uav.start_yaw, Eigen::Vector3d::UnitZ()));
   bus_.subscribe<ActuatorCommand>(topics::actuatorCommand(world.uav.name), [this](const ActuatorCommand& c) {
-    // A command older than the one applied (a bus that reorders) must not undo it.
-    if (c.stamp_ns < last_command_stamp_) return;
-    last_command_stamp_ = c.stamp_ns;
     uav_input_.thrust = c.thrust;
     uav_input_.torque = {c.torque.x, c.torque.y, c.torque.z};
   });

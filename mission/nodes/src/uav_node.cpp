@@ -127,6 +127,12 @@ void UavNode::control(TimeNs now) {
   situation.targets = published_targets_;
   situation.given_up = given_up_.size();
   situation.all_tasks_ended = before == Phase::kReaching && allTasksEnded();
+  std::optional<std::vector<Eigen::Vector3d>> lanes;
+  if (before == Phase::kTakeOff && situation.trajectory_done) {  // lanes that cannot be flown end it here
+    auto l = coverageWaypoints(world_, params_.overlap_ratio);
+    if (!l) return fail(now, l.error().message);
+    lanes = std::move(*l);
+  }
   if (const auto t = machine_.step(situation)) {
     if (t->action == UavAction::kStopMotors)
       bus_.publish(topics::actuatorCommand(name_), ActuatorCommand{now, name_, 0.0, {}});
@@ -138,8 +144,6 @@ void UavNode::control(TimeNs now) {
         break;
       }
       case UavAction::kFlyCoverage: {
-        auto lanes = coverageWaypoints(world_, params_.overlap_ratio);
-        if (!lanes) return fail(now, lanes.error().message);
         std::vector<Eigen::Vector3d> waypoints = {trajectory_->waypoints().back()};
         waypoints.insert(waypoints.end(), lanes->begin(), lanes->end());
         if (!startTrajectory(waypoints, world_.uav.coverage_speed, now)) return;

@@ -15,10 +15,10 @@
 // A ground robot reported lost on airground/nodes (its process died or its link is cut;
 // only a DDS bus reports it) gets no task until it is back; its target is re-allocated.
 // Restarted, the coordinator resumes from what a DDS bus keeps for late joiners: the
-// phase, the target list, the task ends and the last round of assignments.
+// phase, the target list and the task ends (their writers, the UAV and the robots, live
+// on); its rounds start from 1 again, and the robots take them as newer by their stamps.
 //
-// Subscribes: <ugv>/assignment, targets/list, <ugv>/odom, targets/reached, mission/phase,
-//             airground/nodes.
+// Subscribes: targets/list, <ugv>/odom, targets/reached, mission/phase, airground/nodes.
 // Publishes:  <ugv>/assignment (on every round, and the current round again at
 //             `republish_rate` so a robot that missed one catches up over a lossy bus),
 //             targets/reached (kAbandoned only).

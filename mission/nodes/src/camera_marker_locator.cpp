@@ -100,7 +100,10 @@ CameraMarkerLocator::CameraMarkerLocator(perception::MarkerLocalizer localizer, 
 
 std::vector<LocatedMarker> CameraMarkerLocator::locate(const CameraFrame& frame, const Eigen::Isometry3d& i_T_b) {
   std::vector<LocatedMarker> located;
-  if (frame.width == 0 || frame.height == 0 || frame.data.size() < std::size_t(frame.step) * frame.height) return located;
+  // A frame that does not hold its rows (from a bus: anything may come) is no frame.
+  if (frame.width == 0 || frame.height == 0 || frame.step < frame.width ||
+      frame.data.size() < std::size_t(frame.step) * frame.height)
+    return located;
   image_.resize(frame.height, frame.width);
   for (std::uint32_t r = 0; r < frame.height; ++r)
     std::memcpy(image_[r], frame.data.data() + std::size_t(r) * frame.step, frame.width);

@@ -37,7 +37,9 @@ UgvNode::UgvNode(Bus& bus, std::string robot, const control::LocalPlanner& plann
     scan_ = std::move(scan);
   });
   bus_.subscribe<Assignment>(topics::assignment(robot_), [this](const Assignment& a) {
-    if (a.round < assignment_.round) return;  // stale
+    // Stale: older than the one held. By stamp first, then round: a coordinator restarted
+    // numbers its rounds from 1 again, but its assignments are newer.
+    if (a.stamp_ns < assignment_.stamp_ns || (a.stamp_ns == assignment_.stamp_ns && a.round < assignment_.round)) return;
     const bool new_round = a.round != assignment_.round;
     const bool new_goal = a.target_id != assignment_.target_id || a.park != assignment_.park ||
                           (a.park && new_round);

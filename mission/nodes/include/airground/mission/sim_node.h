@@ -74,7 +74,6 @@ private:
   control::QuadrotorModel uav_model_;
   control::QuadrotorState uav_;
   control::QuadrotorInput uav_input_;
-  TimeNs last_command_stamp_ = -1;  ///< of the actuator command applied
   std::vector<Ugv> ugvs_;
   control::ScanSimulator scanner_;
   control::ObstacleField obstacles_;  ///< the world's; the other robots are added per scan

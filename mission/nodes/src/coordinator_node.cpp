@@ -28,10 +28,6 @@ double distanceToBorder(const Polygon& area, const Eigen::Vector2d& p) {
 CoordinatorNode::CoordinatorNode(Bus& bus, std::vector<std::string> ugvs, std::unique_ptr<TaskAllocator> allocator,
                                  Polygon area, CoordinatorParams params)
     : bus_(bus), ugvs_(std::move(ugvs)), allocator_(std::move(allocator)), area_(std::move(area)), params_(params) {
-  // First the rounds already given (a DDS bus hands a restarted coordinator the last
-  // assignment of each robot): the next round must be newer, or the robots ignore it.
-  for (const auto& ugv : ugvs_)
-    bus_.subscribe<Assignment>(topics::assignment(ugv), [this](const Assignment& a) { round_ = std::max(round_, a.round); });
   bus_.subscribe<MissionPhase>(topics::missionPhase(), [this](const MissionPhase& m) {
     const bool was_reaching = reaching_;
     reaching_ = m.phase == Phase::kReaching;
