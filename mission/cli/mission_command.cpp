@@ -367,7 +367,7 @@ struct ProcessRun {
   double simulated_s = 0.0, wall_s = 0.0;
 };
 
-Result<ProcessRun> runRandomWorldAsProcesses(const MissionBenchOptions& o, std::uint64_t seed, const World& world,
+ProcessRun runRandomWorldAsProcesses(const MissionBenchOptions& o, std::uint64_t seed, const World& world,
                                             std::uint32_t domain, const std::atomic<bool>& interrupt) {
   const fs::path out = o.out.empty() ? fs::temp_directory_path() / ("airground-bench-" + std::to_string(getpid()))
                                      : fs::path(o.out) / ("seed_" + std::to_string(seed));
@@ -426,15 +426,15 @@ int runMissionBench(const MissionBenchOptions& o) {
     const std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(k);
     World world = randomWorld(seed);
     if (o.processes) {
-      auto run = runRandomWorldAsProcesses(o, seed, world, domain, interrupt);
-      simulated += run->simulated_s;
-      wall += run->wall_s;
-      if (run->success) ++successes;
-      else failures.emplace_back(seed, run->why);
+      const ProcessRun run = runRandomWorldAsProcesses(o, seed, world, domain, interrupt);
+      simulated += run.simulated_s;
+      wall += run.wall_s;
+      if (run.success) ++successes;
+      else failures.emplace_back(seed, run.why);
       if (!o.json) {
         std::printf("world %d/%d seed %llu: %s (%s), %.0f s simulated in %.0f s wall\n", k + 1, o.worlds,
-                    static_cast<unsigned long long>(seed), run->success ? "success" : "FAILED", run->why.c_str(),
-                    run->simulated_s, run->wall_s);
+                    static_cast<unsigned long long>(seed), run.success ? "success" : "FAILED", run.why.c_str(),
+                    run.simulated_s, run.wall_s);
         std::fflush(stdout);
       }
       continue;

@@ -269,7 +269,7 @@ int runSim(DdsBus& bus, const World& world, const NodeProcessOptions& o, Process
   return 0;
 }
 
-int runUav(DdsBus& bus, const World& world, const NodeProcessOptions& o, Process& process) {
+int runUav(DdsBus& bus, const World& world, const NodeProcessOptions&, Process& process) {
   auto camera = makeTwinCamera(world);
   if (!camera) {
     process.fail(camera.error().message);
@@ -295,7 +295,6 @@ int runUav(DdsBus& bus, const World& world, const NodeProcessOptions& o, Process
                   "interrupted (in phase " + std::string(phaseName((*uav)->phase())) + ")");
   process.announce(NodeStatus::State::kStopped);
   process.linger(0.5);
-  (void)o;
   return rc;
 }
 
@@ -396,19 +395,12 @@ int runGcs(DdsBus& bus, const World& world, const NodeProcessOptions& o, Process
   });
   process.linger(0.5);  // the last task ends and the UAV's landing
   const MissionRecord& record = gcs.record();
-  RunInfo run;
-  run.world = o.world_name;
-  run.planner = o.planner;
-  run.allocator = o.allocator;
-  run.detector = world.mission.detector;
-  run.seed = world.seed;
+  RunInfo run = runInfo(world, o.world_name, o.planner, o.allocator);
   run.bus = "dds";
   run.rate = o.rate;
   if (!record.phases.empty() && record.phases.back().phase == Phase::kDone) {
-    run.end_reason = record.phases.back().end_reason;
-    run.outcome = record.phases.back().outcome;
+    endRun(run, record.phases.back().outcome, record.phases.back().end_reason);
   } else {
-    run.outcome = process.interrupted() ? MissionOutcome::kInterrupted : MissionOutcome::kStopped;
     int reached = 0;
     for (const auto& e : record.task_ends) reached += e.outcome == TaskOutcome::kReached;
     char reason[160];
@@ -416,9 +408,8 @@ int runGcs(DdsBus& bus, const World& world, const NodeProcessOptions& o, Process
                   process.interrupted() ? "interrupted" : "the mission's processes stopped",
                   record.phases.empty() ? "idle" : phaseName(record.phases.back().phase), record.targets.targets.size(),
                   reached);
-    run.end_reason = reason;
+    endRun(run, process.interrupted() ? MissionOutcome::kInterrupted : MissionOutcome::kStopped, reason);
   }
-  run.finished = run.outcome == MissionOutcome::kAllTargetsReached;
   run.simulated_s = toSeconds(process.clock().value_or(0));
   run.wall_s = secondsSince(start);
   run.cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;  // this process only

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <set>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -22,6 +23,23 @@ double rmsTracking(const MissionRecord& record, Phase phase) {
 double rounded(double v, double unit) { return std::round(v / unit) * unit; }
 
 }  // namespace
+
+RunInfo runInfo(const World& world, const std::string& world_name, const std::string& planner,
+                const std::string& allocator) {
+  RunInfo run;
+  run.world = world_name;
+  run.planner = planner;
+  run.allocator = allocator;
+  run.detector = world.mission.detector;
+  run.seed = world.seed;
+  return run;
+}
+
+void endRun(RunInfo& run, MissionOutcome outcome, std::string reason) {
+  run.outcome = outcome;
+  run.end_reason = std::move(reason);
+  run.finished = outcome == MissionOutcome::kAllTargetsReached;
+}
 
 MissionSummary summarizeMission(const MissionRecord& record, const World& world, const RunInfo& run) {
   MissionSummary s;

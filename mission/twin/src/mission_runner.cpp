@@ -123,15 +123,8 @@ Result<MissionResult> runMission(const World& world, const MissionOptions& optio
   }
   bus.deliverPending();
 
-  RunInfo run;
-  run.world = options.world_name;
-  run.planner = options.planner;
-  run.allocator = options.allocator;
-  run.detector = world.mission.detector;
-  run.seed = world.seed;
-  run.end_reason = (*uav)->endReason();
-  run.outcome = (*uav)->outcome();
-  run.finished = run.outcome == MissionOutcome::kAllTargetsReached;
+  RunInfo run = runInfo(world, options.world_name, options.planner, options.allocator);
+  endRun(run, (*uav)->outcome(), (*uav)->endReason());
   run.simulated_s = toSeconds(now);
   run.wall_s = wall();
   run.cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;

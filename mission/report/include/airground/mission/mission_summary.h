@@ -76,6 +76,12 @@ struct MissionSummary {
 
 MissionSummary summarizeMission(const MissionRecord& record, const World& world, const RunInfo& run);
 
+/// A run's record of what it ran: the world (its name, seed, detector), planner, allocator.
+RunInfo runInfo(const World& world, const std::string& world_name, const std::string& planner,
+                const std::string& allocator);
+/// Sets how the run ended; `finished` is the one success, every target's task ended.
+void endRun(RunInfo& run, MissionOutcome outcome, std::string reason);
+
 /// The summary as `airground mission` prints it on stdout; `out`: the report's folder.
 void printMissionSummary(const MissionSummary& s, const std::string& out);
 
