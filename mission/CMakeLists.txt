@@ -29,6 +29,7 @@ add_library(airground_mission
   nodes/src/camera_marker_locator.cpp
   report/src/mission_summary.cpp
   report/src/mission_report.cpp
+  report/src/mission_study.cpp
   twin/src/error_budget.cpp
   twin/src/mission_runner.cpp
   twin/src/twin_camera.cpp

@@ -1,6 +1,13 @@
 #include "mission_command.h"
 
+#include <sys/wait.h>
+
+#include <algorithm>
 #include <atomic>
+#include <cerrno>
+#include <chrono>
+#include <cstring>
+#include <thread>
 #include <cstdio>
 #include <filesystem>
 #include <optional>
@@ -13,6 +20,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "airground/core/child_process.h"
 #include "airground/core/input_file.h"
 #include "airground/core/signal_watch.h"
 
@@ -21,6 +29,7 @@
 #include "airground/mission/error_budget.h"
 #include "airground/mission/mission_report.h"
 #include "airground/mission/mission_runner.h"
+#include "airground/mission/mission_study.h"
 #include "airground/mission/node_process.h"
 #include "airground/mission/process_mission.h"
 #include "airground/mission/twin_camera.h"
@@ -406,12 +415,83 @@ ProcessRun runRandomWorldAsProcesses(const MissionBenchOptions& o, std::uint64_t
 
 }  // namespace
 
+namespace {
+
+/// One world in this process: the in-process twin. An error is bad input (exit 2).
+Result<WorldRun> runWorldInProcess(const MissionBenchOptions& o, std::uint64_t seed, const std::atomic<bool>& interrupt) {
+  World world = randomWorld(seed);
+  if (!o.detector.empty()) {
+    if (const std::string problem = detectorProblem(o.detector, world.marker_dictionary); !problem.empty())
+      return makeError("--detector: " + problem);
+    world.mission.detector = o.detector;
+  }
+  WorldRun run;
+  run.seed = seed;
+  auto camera = makeTwinCamera(world);
+  if (!camera) {
+    run.reason = camera.error().message;
+    return run;
+  }
+  MissionOptions options;
+  options.world_name = "random:" + std::to_string(seed);
+  options.planner = o.planner;
+  options.allocator = o.allocator;
+  options.interrupt = &interrupt;
+  auto result = runMission(world, options, std::move(*camera));
+  if (!result) return result.error();
+  const MissionSummary& s = result->summary;
+  run.success = s.success;
+  run.simulated_s = s.run.simulated_s;
+  run.wall_s = s.run.wall_s;
+  run.cpu_s = s.run.cpu_s;
+  run.reason = s.run.end_reason;
+  if (!s.success) {
+    char why[256];
+    std::snprintf(why, sizeof why, "%s; detected %d/%zu, reached %d, collisions %zu, false %zu", s.run.end_reason.c_str(),
+                  s.markers_detected, s.targets.size(), s.targets_reached, s.collisions.size(), s.false_targets.size());
+    run.reason = why;
+    if (!o.out.empty()) (void)writeMissionReport(o.out + "/seed_" + std::to_string(seed), result->record, world, s);
+  }
+  return run;
+}
+
+/// The arguments that make a child run world `seed` alone, as this study would.
+std::vector<std::string> worldChildArgs(const MissionBenchOptions& o, std::uint64_t seed) {
+  std::vector<std::string> argv{selfPath(), "bench", "mission", "--worlds", "1", "--first-seed", std::to_string(seed),
+                                "--planner", o.planner, "--allocator", o.allocator, "--json"};
+  if (!o.detector.empty()) argv.insert(argv.end(), {"--detector", o.detector});
+  if (!o.out.empty()) argv.insert(argv.end(), {"--out", o.out});
+  return argv;
+}
+
+void printWorldLine(const WorldRun& r, int done, int total) {
+  std::printf("world %d/%d seed %llu: %s (%s), %.0f s simulated in %.0f s wall\n", done, total,
+              static_cast<unsigned long long>(r.seed), r.success ? "success" : "FAILED", r.reason.c_str(), r.simulated_s,
+              r.wall_s);
+  std::fflush(stdout);
+}
+
+}  // namespace
+
 int runMissionBench(const MissionBenchOptions& o) {
+  Shard shard;
+  if (!o.shard.empty()) {
+    auto parsed = parseShard(o.shard);
+    if (!parsed) {
+      std::fprintf(stderr, "airground bench mission: %s\n", parsed.error().message.c_str());
+      return 2;
+    }
+    shard = *parsed;
+  }
+  if (o.jobs > 1 && o.processes) {
+    std::fprintf(stderr, "airground bench mission: --jobs %d: with --processes each world already runs as one process "
+                         "per node; give --jobs 1\n", o.jobs);
+    return 2;
+  }
   std::atomic<bool> interrupt{false};
-  std::optional<SignalWatch> signals;
+  SignalWatch signals(interrupt);  // Ctrl-C ends the study with the table of what it ran
   std::uint32_t domain = 0;
   if (o.processes) {
-    signals.emplace(interrupt);
     auto d = resolveDomainId(o.domain, "--domain");
     if (!d) {
       std::fprintf(stderr, "airground bench mission: %s\n", d.error().message.c_str());
@@ -419,90 +499,134 @@ int runMissionBench(const MissionBenchOptions& o) {
     }
     domain = *d;
   }
-  int successes = 0;
-  std::vector<std::pair<std::uint64_t, std::string>> failures;
-  double simulated = 0.0, wall = 0.0;
-  for (int k = 0; k < o.worlds && !interrupt; ++k) {
-    const std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(k);
-    World world = randomWorld(seed);
-    if (o.processes) {
-      const ProcessRun run = runRandomWorldAsProcesses(o, seed, world, domain, interrupt);
-      simulated += run.simulated_s;
-      wall += run.wall_s;
-      if (run.success) ++successes;
-      else failures.emplace_back(seed, run.why);
-      if (!o.json) {
-        std::printf("world %d/%d seed %llu: %s (%s), %.0f s simulated in %.0f s wall\n", k + 1, o.worlds,
-                    static_cast<unsigned long long>(seed), run.success ? "success" : "FAILED", run.why.c_str(),
-                    run.simulated_s, run.wall_s);
-        std::fflush(stdout);
+  Study study;
+  study.worlds = o.worlds;
+  study.first_seed = o.first_seed;
+  study.planner = o.planner;
+  study.allocator = o.allocator;
+  study.detector = o.detector.empty() ? "robust" : o.detector;
+  study.bus = o.processes ? "dds" : "in-process";
+  study.shard = shard;
+  study.jobs = o.jobs;
+  const auto [begin, end] = shardRange(o.worlds, shard);
+  const int total = end - begin;
+  const auto wall_start = std::chrono::steady_clock::now();
+  auto record = [&](const WorldRun& r) {
+    study.runs.push_back(r);
+    if (!o.json) printWorldLine(r, static_cast<int>(study.runs.size()), total);
+    else if (isatty(fileno(stderr)))
+      std::fprintf(stderr, "\rworld %zu/%d: %d succeeded", study.runs.size(), total, study.succeeded());
+  };
+  int exit_code = -1;
+  if (o.jobs <= 1) {
+    for (int k = begin; k < end && !interrupt; ++k) {
+      const std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(k);
+      if (o.processes) {
+        const ProcessRun p = runRandomWorldAsProcesses(o, seed, randomWorld(seed), domain, interrupt);
+        if (interrupt) break;
+        record({seed, p.success, p.why, p.simulated_s, p.wall_s, 0.0});
+        continue;
       }
-      continue;
-    }
-    if (!o.detector.empty()) {
-      if (const std::string problem = detectorProblem(o.detector, world.marker_dictionary); !problem.empty()) {
-        std::fprintf(stderr, "airground bench mission: --detector: %s\n", problem.c_str());
+      auto r = runWorldInProcess(o, seed, interrupt);
+      if (!r) {
+        std::fprintf(stderr, "airground bench mission: %s\n", r.error().message.c_str());
         return 2;
       }
-      world.mission.detector = o.detector;
+      if (interrupt) break;  // a world cut short is not counted
+      record(*r);
     }
-    auto camera = makeTwinCamera(world);
-    if (!camera) {
-      failures.emplace_back(seed, camera.error().message);
-      continue;
+  } else {
+    // Each world in a child process (this program, `--worlds 1 --json`): its CPU time is its
+    // own, a crash loses one world, not the study. Results are listed by seed at the end.
+    std::error_code ignored;
+    const fs::path scratch = fs::temp_directory_path() / ("airground-study-" + std::to_string(getpid()));
+    fs::create_directories(scratch, ignored);
+    std::vector<ChildProcess> children;
+    std::vector<std::uint64_t> child_seed;
+    std::vector<bool> handled;
+    int next = begin;
+    while (!interrupt && (next < end || anyRunning(children))) {
+      int running = 0;
+      for (const auto& c : children) running += c.running;
+      if (running < o.jobs && next < end && exit_code < 0) {
+        const std::uint64_t seed = o.first_seed + static_cast<std::uint64_t>(next++);
+        const std::string file = (scratch / ("seed_" + std::to_string(seed) + ".json")).string();
+        const pid_t pid = spawnChild("/proc/self/exe", worldChildArgs(o, seed), file);
+        if (pid < 0) {
+          std::fprintf(stderr, "airground bench mission: cannot start the world of seed %llu: %s\n",
+                       static_cast<unsigned long long>(seed), std::strerror(errno));
+          exit_code = 2;
+          break;
+        }
+        children.push_back({"seed " + std::to_string(seed), pid, true, 0});
+        child_seed.push_back(seed);
+        handled.push_back(false);
+        continue;
+      }
+      if (exit_code >= 0 && next < end) next = end;  // a bad input: no more worlds, wait for those running
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      reapChildren(children);
+      for (std::size_t k = 0; k < children.size(); ++k) {
+        if (children[k].running || handled[k]) continue;
+        handled[k] = true;
+        const int status = children[k].status;
+        const std::uint64_t seed = child_seed[k];
+        const fs::path file = scratch / ("seed_" + std::to_string(seed) + ".json");
+        if (WIFEXITED(status) && WEXITSTATUS(status) == 2) {
+          exit_code = 2;  // the child said why on stderr (bad input: every world would say it)
+          continue;
+        }
+        auto text = readInputFile(file.string());
+        auto part = text ? parseStudyJson(*text, file.string()) : Result<Study>(text.error());
+        if (part && part->runs.size() == 1) {
+          record(part->runs.front());
+        } else if (!interrupt) {
+          WorldRun r;
+          r.seed = seed;
+          r.reason = "its process " + describeExit(status);
+          record(r);
+        }
+        fs::remove(file, ignored);
+      }
     }
-    MissionOptions options;
-    options.world_name = "random:" + std::to_string(seed);
-    options.planner = o.planner;
-    options.allocator = o.allocator;
-    auto result = runMission(world, options, std::move(*camera));
-    if (!result) {
-      std::fprintf(stderr, "airground bench mission: %s\n", result.error().message.c_str());
+    stopChildren(children, 2.0);
+    fs::remove_all(scratch, ignored);
+    std::sort(study.runs.begin(), study.runs.end(), [](const WorldRun& a, const WorldRun& b) { return a.seed < b.seed; });
+  }
+  if (exit_code >= 0) return exit_code;
+  study.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  if (o.json && isatty(fileno(stderr))) std::fprintf(stderr, "\n");
+  if (interrupt)
+    std::fprintf(stderr, "airground bench mission: interrupted after %zu of %d worlds\n", study.runs.size(), total);
+  if (o.json)
+    std::printf("%s\n", studyJson(study).c_str());
+  else
+    printStudy(study);
+  if (interrupt) return 130;
+  return study.successRate() >= 0.99 || study.runs.empty() ? 0 : 1;
+}
+
+int runStudyMerge(const std::vector<std::string>& files, bool json) {
+  std::vector<Study> parts;
+  for (const auto& file : files) {
+    auto text = readInputFile(file);
+    auto part = text ? parseStudyJson(*text, file) : Result<Study>(text.error());
+    if (!part) {
+      std::fprintf(stderr, "airground bench merge: %s\n", part.error().message.c_str());
       return 2;
     }
-    const MissionSummary& s = result->summary;
-    simulated += s.run.simulated_s;
-    wall += s.run.wall_s;
-    if (s.success) {
-      ++successes;
-    } else {
-      char why[256];
-      std::snprintf(why, sizeof why, "%s; detected %d/%zu, reached %d, collisions %zu, false %zu", s.run.end_reason.c_str(),
-                    s.markers_detected, s.targets.size(), s.targets_reached, s.collisions.size(), s.false_targets.size());
-      failures.emplace_back(seed, why);
-      if (!o.out.empty()) (void)writeMissionReport(o.out + "/seed_" + std::to_string(seed), result->record, world, s);
-    }
-    if (!o.json) {  // one line per world as it ends: a long run interrupted still tells what it found
-      std::printf("world %d/%d seed %llu: %s (%s), %.0f s simulated in %.0f s wall\n", k + 1, o.worlds,
-                  static_cast<unsigned long long>(seed), s.success ? "success" : "FAILED", s.run.end_reason.c_str(),
-                  s.run.simulated_s, s.run.wall_s);
-      std::fflush(stdout);
-    } else if (isatty(fileno(stderr))) {
-      std::fprintf(stderr, "\rworld %d/%d: %d succeeded", k + 1, o.worlds, successes);
-    }
+    parts.push_back(std::move(*part));
   }
-  if (o.json && isatty(fileno(stderr))) std::fprintf(stderr, "\n");
-  const double rate = o.worlds ? double(successes) / o.worlds : 0.0;
-  if (o.json) {
-    nlohmann::ordered_json j{{"bench", "mission"}, {"worlds", o.worlds}, {"first_seed", o.first_seed},
-                             {"planner", o.planner}, {"allocator", o.allocator},
-                             {"detector", o.detector.empty() ? "robust" : o.detector},
-                             {"bus", o.processes ? "dds" : "in-process"}, {"succeeded", successes},
-                             {"success_rate", rate}, {"simulated_s", simulated}, {"wall_s", wall}};
-    nlohmann::ordered_json f = nlohmann::ordered_json::array();
-    for (const auto& [seed, why] : failures) f.push_back({{"seed", seed}, {"reason", why}});
-    j["failures"] = f;
-    std::printf("%s\n", j.dump().c_str());
-  } else {
-    std::printf("%d/%d random worlds succeeded (%.1f%%), seeds %llu..%llu, planner %s, allocator %s, detector %s\n",
-                successes, o.worlds, 100.0 * rate, static_cast<unsigned long long>(o.first_seed),
-                static_cast<unsigned long long>(o.first_seed + o.worlds - 1), o.planner.c_str(), o.allocator.c_str(),
-                o.detector.empty() ? "robust" : o.detector.c_str());
-    std::printf("%.0f s simulated in %.0f s wall (%.1fx real time)\n", simulated, wall, wall > 0 ? simulated / wall : 0.0);
-    for (const auto& [seed, why] : failures)
-      std::printf("  failed: seed %llu: %s\n", static_cast<unsigned long long>(seed), why.c_str());
+  auto merged = mergeStudies(parts, files);
+  if (!merged) {
+    std::fprintf(stderr, "airground bench merge: %s\n", merged.error().message.c_str());
+    return 2;
   }
-  return rate >= 0.99 ? 0 : 1;
+  if (json)
+    std::printf("%s\n", studyJson(*merged).c_str());
+  else
+    printStudy(*merged);
+  return merged->successRate() >= 0.99 || merged->runs.empty() ? 0 : 1;
 }
 
 }  // namespace airground::mission

@@ -71,9 +71,14 @@ struct MissionBenchOptions {
   bool processes = false;
   double rate = 4.0;
   std::int64_t domain = -1;  ///< < 0: ROS_DOMAIN_ID
+  int jobs = 1;        ///< worlds run at once, each in its own process
+  std::string shard;   ///< "K/N": only the K-th of N slices of the seeds
 };
 
 int runMissionBench(const MissionBenchOptions& options);
+
+/// `airground bench merge PART.json...`: the shards of one study as one run's table.
+int runStudyMerge(const std::vector<std::string>& files, bool json);
 
 struct TableOneOptions {
   std::string world;  ///< empty: the built-in default world

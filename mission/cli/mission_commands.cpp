@@ -106,7 +106,20 @@ void addMissionCommands(CLI::App& app, CLI::App& bench, int& exit_code) {
   many->add_option("--rate", missions->rate, "With --processes: simulated seconds per wall second")
       ->check(CLI::Range(0.01, 1000.0))->capture_default_str();
   many->add_option("--domain", missions->domain, "With --processes: the DDS domain (default: ROS_DOMAIN_ID, else 0)");
+  many->add_option("--jobs", missions->jobs, "Worlds run at once on this host, each in its own process")
+      ->check(CLI::Range(1, 1024))
+      ->capture_default_str();
+  many->add_option("--shard", missions->shard,
+                   "K/N: only the K-th of N slices of the seeds (a Slurm array task: $SLURM_ARRAY_TASK_ID/N); "
+                   "bench merge combines the slices' --json");
   many->callback([missions, &exit_code] { exit_code = runMissionBench(*missions); });
+
+  auto files = std::make_shared<std::vector<std::string>>();
+  auto merge_json = std::make_shared<bool>(false);
+  CLI::App* merge = bench.add_subcommand("merge", "Combines the shards of one bench mission study (their --json) into one table");
+  merge->add_option("parts", *files, "The shards' JSON files (bench mission --shard K/N --json > part_K.json)")->required();
+  merge->add_flag("--json", *merge_json, "JSON output (as bench mission --json over every seed)");
+  merge->callback([files, merge_json, &exit_code] { exit_code = runStudyMerge(*files, *merge_json); });
 
   auto table = std::make_shared<TableOneOptions>();
   CLI::App* table1 = bench.add_subcommand(

@@ -51,3 +51,13 @@ set_tests_properties(App.TableOneRobustReadsTheStrokedMarkersTheClassicDetectorM
   TIMEOUT 300)
 app_error_test(TableOneOnAMissingWorldNamesTheFile 2 "^airground bench table1: [^\n]*no_such_world.yaml"
                bench table1 --world ${CMAKE_CURRENT_BINARY_DIR}/no_such_world.yaml)
+# `bench mission --shard/--jobs` and `bench merge` (issue 14): bad arguments, one line each.
+app_error_test(BenchMissionShardOutOfRangeNamesTheOption 2 "^airground bench mission: --shard 3/2: out of range"
+               bench mission --shard 3/2)
+app_error_test(BenchMissionShardNotKOverNNamesTheOption 2 "^airground bench mission: --shard 2: not K/N"
+               bench mission --shard 2)
+app_error_test(BenchMissionNoJobsNamesTheOption 2 "^airground bench mission: --jobs: Value 0 not in range"
+               bench mission --jobs 0)
+app_error_test(BenchMissionJobsWithProcessesNamesTheOption 2 "^airground bench mission: --jobs 2: with --processes"
+               bench mission --jobs 2 --processes)
+app_error_test(BenchMergeWithoutPartsNamesTheArgument 2 "^airground bench merge: parts is required" bench merge)

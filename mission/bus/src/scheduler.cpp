@@ -1,8 +1,20 @@
 #include "airground/mission/scheduler.h"
 
+#include <time.h>
+
 #include <cmath>
 
 namespace airground::mission {
+namespace {
+
+/// The calling thread's CPU time: a step's cost whatever else the machine runs.
+std::int64_t threadCpuNs() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<std::int64_t>(t.tv_sec) * 1000000000 + t.tv_nsec;
+}
+
+}  // namespace
 
 TimeNs Scheduler::tickTime(std::uint64_t k, double rate_hz) {
   return static_cast<TimeNs>(std::llround(static_cast<double>(k) * 1e9 / rate_hz));
@@ -34,8 +46,12 @@ TimeNs Scheduler::runUntil(TimeNs end, const std::function<bool()>& stop) {
     }
     if (next->due > now_ && stop && stop()) return now_;
     now_ = next->due;
+    const std::int64_t t0 = threadCpuNs();
     next->task.step(now_);
+    const std::int64_t t1 = threadCpuNs();
     bus_.deliverPending();
+    delivery_cpu_ns_ += threadCpuNs() - t1;
+    next->cpu_ns += t1 - t0;
     ++next->tick;
     next->due = tickTime(next->tick, next->task.rate_hz);
   }
@@ -45,6 +61,13 @@ std::vector<std::uint64_t> Scheduler::stepCounts() const {
   std::vector<std::uint64_t> counts;
   for (const auto& entry : entries_) counts.push_back(entry.tick);
   return counts;
+}
+
+std::vector<std::pair<std::string, double>> Scheduler::cpuProfile() const {
+  std::vector<std::pair<std::string, double>> profile;
+  for (const auto& entry : entries_) profile.emplace_back(entry.task.name, static_cast<double>(entry.cpu_ns) * 1e-9);
+  profile.emplace_back("bus/delivery", static_cast<double>(delivery_cpu_ns_) * 1e-9);
+  return profile;
 }
 
 std::vector<std::string> Scheduler::taskNames() const {

@@ -1,7 +1,6 @@
 #include "airground/mission/process_mission.h"
 
 #include <signal.h>
-#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -10,85 +9,14 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
 #include <thread>
+
+#include "airground/core/child_process.h"
 
 namespace airground::mission {
 namespace {
 
 using SteadyClock = std::chrono::steady_clock;
-
-struct Child {
-  std::string name;
-  pid_t pid = -1;
-  bool running = false;
-  int status = 0;  ///< wait status once ended
-};
-
-std::string describe(int status) {
-  if (WIFEXITED(status)) return "exited with status " + std::to_string(WEXITSTATUS(status));
-  if (WIFSIGNALED(status)) return std::string("was killed by signal ") + strsignal(WTERMSIG(status));
-  return "ended";
-}
-
-/// Starts `argv` as a child that dies with this process; -1 with errno on failure. The
-/// program run is `program` (argv[0] is only the name `ps` shows).
-pid_t spawn(const std::string& program, const std::vector<std::string>& argv) {
-  std::vector<char*> args;
-  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  const pid_t parent = getpid();
-  const pid_t pid = fork();
-  if (pid != 0) return pid;
-  // In the child: die with the parent, whatever kills it; take SIGINT/SIGTERM as usual
-  // (the parent's SignalWatch had them blocked, and the mask is inherited through exec).
-  prctl(PR_SET_PDEATHSIG, SIGTERM);
-  if (getppid() != parent) _exit(127);
-  sigset_t none;
-  sigemptyset(&none);
-  sigprocmask(SIG_SETMASK, &none, nullptr);
-  execv(program.c_str(), args.data());
-  // Only async-signal-safe calls between fork and exec (or _exit).
-  const char* what = std::strerror(errno);
-  const std::string line = "airground mission: cannot run " + program + ": " + what + "\n";
-  (void)!write(STDERR_FILENO, line.data(), line.size());
-  _exit(127);
-}
-
-/// Reaps every child that ended.
-void reap(std::vector<Child>& children) {
-  while (true) {
-    int status = 0;
-    const pid_t pid = waitpid(-1, &status, WNOHANG);
-    if (pid <= 0) return;
-    for (auto& c : children)
-      if (c.pid == pid) c.running = false, c.status = status;
-  }
-}
-
-bool anyRunning(const std::vector<Child>& children) {
-  for (const auto& c : children)
-    if (c.running) return true;
-  return false;
-}
-
-/// SIGTERM to every child still running, then SIGKILL to those left after `grace_s`.
-void stopAll(std::vector<Child>& children, double grace_s) {
-  for (auto& c : children)
-    if (c.running) kill(c.pid, SIGTERM);
-  const auto start = SteadyClock::now();
-  while (anyRunning(children) &&
-         std::chrono::duration<double>(SteadyClock::now() - start).count() < grace_s) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    reap(children);
-  }
-  for (auto& c : children)
-    if (c.running) kill(c.pid, SIGKILL);
-  while (anyRunning(children)) {
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-    reap(children);
-  }
-}
 
 struct Fault {
   std::string node;
@@ -157,10 +85,8 @@ int runProcessMission(const World& world, const ProcessMissionOptions& o) {
   }
   // This very program (/proc/self/exe runs it even when its file was replaced meanwhile, by
   // a rebuild or an upgrade), named by its path for `ps`.
-  std::error_code ignored;
-  const std::string self = std::filesystem::read_symlink("/proc/self/exe", ignored).string();
   const std::string program = !o.executable.empty() ? o.executable : "/proc/self/exe";
-  const std::string exe = !o.executable.empty() ? o.executable : !self.empty() ? self : program;
+  const std::string exe = !o.executable.empty() ? o.executable : selfPath();
   // gcs first (it records from the first instant), the sim last (it waits for all).
   std::vector<std::pair<std::string, std::vector<std::string>>> plan;
   auto node = [&](const std::string& role, const std::string& name) {
@@ -185,24 +111,24 @@ int runProcessMission(const World& world, const ProcessMissionOptions& o) {
   node("uav", "");
   node("sim", "");
 
-  std::vector<Child> children;
+  std::vector<ChildProcess> children;
   for (const auto& [name, argv] : plan) {
-    const pid_t pid = spawn(program, argv);
+    const pid_t pid = spawnChild(program, argv);
     if (pid < 0) {
       std::fprintf(stderr, "airground mission: cannot start node %s: %s\n", name.c_str(), std::strerror(errno));
-      stopAll(children, o.grace_s);
+      stopChildren(children, o.grace_s);
       return 2;
     }
     children.push_back({name, pid, true, 0});
   }
-  Child* gcs = &children.front();
+  ChildProcess* gcs = &children.front();
   std::vector<bool> restarted(children.size(), false);
   const auto start = SteadyClock::now();
   int result = -1;
   bool stopping = false;
   while (anyRunning(children)) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
-    reap(children);
+    reapChildren(children);
     if (stopping) continue;
     const bool interrupted = o.interrupt && o.interrupt->load();
     const double wall = std::chrono::duration<double>(SteadyClock::now() - start).count();
@@ -210,7 +136,7 @@ int runProcessMission(const World& world, const ProcessMissionOptions& o) {
     if (interrupted) why = "interrupted";
     if (o.wall_limit_s > 0 && wall > o.wall_limit_s) why = "wall-clock limit reached";
     for (std::size_t k = 0; k < children.size(); ++k) {
-      Child& c = children[k];
+      ChildProcess& c = children[k];
       if (c.running || restarted[k] || !WIFSIGNALED(c.status) || WTERMSIG(c.status) != SIGKILL) continue;
       bool restart = false;
       for (const Fault& f : faults) restart = restart || (f.node == c.name && f.kind == "restart");
@@ -219,7 +145,7 @@ int runProcessMission(const World& world, const ProcessMissionOptions& o) {
       std::vector<std::string> argv = plan[k].second;
       for (std::size_t a = 0; a + 1 < argv.size(); ++a)
         if (argv[a] == "--kill-at") argv.erase(argv.begin() + a, argv.begin() + a + 2);
-      const pid_t pid = spawn(program, argv);
+      const pid_t pid = spawnChild(program, argv);
       restarted[k] = true;
       if (pid > 0)
         c.pid = pid, c.running = true, c.status = 0;
@@ -231,7 +157,7 @@ int runProcessMission(const World& world, const ProcessMissionOptions& o) {
       bool expected_death = false;  // an injected kill is the test, not a failure
       for (const Fault& f : faults) expected_death = expected_death || (f.node == c.name && f.kind == "kill");
       if (expected_death && WIFSIGNALED(c.status) && WTERMSIG(c.status) == SIGKILL) continue;
-      why = "node " + c.name + " " + describe(c.status);
+      why = "node " + c.name + " " + describeExit(c.status);
       result = 3;
       break;
     }
@@ -240,7 +166,7 @@ int runProcessMission(const World& world, const ProcessMissionOptions& o) {
       const auto end = SteadyClock::now();
       while (anyRunning(children) && std::chrono::duration<double>(SteadyClock::now() - end).count() < o.grace_s) {
         std::this_thread::sleep_for(std::chrono::milliseconds(20));
-        reap(children);
+        reapChildren(children);
       }
       if (anyRunning(children)) {
         std::string left;
@@ -249,7 +175,7 @@ int runProcessMission(const World& world, const ProcessMissionOptions& o) {
         std::fprintf(stderr, "airground mission: stopping the nodes still running after the report:%s\n", left.c_str());
       }
       stopping = true;
-      stopAll(children, o.grace_s);
+      stopChildren(children, o.grace_s);
       break;
     }
     if (!why.empty()) {
@@ -257,7 +183,7 @@ int runProcessMission(const World& world, const ProcessMissionOptions& o) {
       stopping = true;
       // The gcs first, so it writes the report of what it saw; then the rest.
       kill(gcs->pid, SIGTERM);
-      stopAll(children, o.grace_s);
+      stopChildren(children, o.grace_s);
     }
   }
   // A node that failed before the mission ended outranks what the gcs made of it.
