@@ -54,6 +54,25 @@ TEST(Scheduler, DeliversWhatAStepPublishedBeforeTheNextStep) {
   EXPECT_EQ(seen_by_consumer, (std::vector<TimeNs>{0, 10'000'000, 20'000'000}));
 }
 
+TEST(Scheduler, ProfilesEachTaskAndTheDeliveries) {
+  InProcessBus bus;
+  Scheduler scheduler(bus);
+  volatile double sink = 0.0;
+  bus.subscribe<RobotPose>(topics::pose("uav"), [&](const RobotPose&) {});
+  scheduler.add({"sim/dynamics", 500.0, [&](TimeNs t) { RobotPose p; p.stamp_ns = t; bus.publish(topics::pose("uav"), p); }});
+  scheduler.add({"sim/camera", 15.0, [&](TimeNs) {
+                   for (int k = 0; k < 200000; ++k) sink = sink + 1e-9 * k;  // a frame's worth of work
+                 }});
+  scheduler.runUntil(2 * kNanosecondsPerSecond);
+  const auto profile = scheduler.profile();
+  ASSERT_EQ(profile.size(), 3u);
+  EXPECT_EQ(profile[0].first, "sim/dynamics");
+  EXPECT_EQ(profile[1].first, "sim/camera");
+  EXPECT_EQ(profile[2].first, "bus/delivery");
+  for (const auto& [name, seconds] : profile) EXPECT_GE(seconds, 0.0) << name;
+  EXPECT_GT(profile[1].second, 0.0);  // 31 steps of 200 000 additions take time on any clock
+}
+
 TEST(Scheduler, StopsBetweenInstantsWhenAsked) {
   InProcessBus bus;
   Scheduler scheduler(bus);

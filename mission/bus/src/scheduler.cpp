@@ -1,17 +1,18 @@
 #include "airground/mission/scheduler.h"
 
-#include <time.h>
-
+#include <chrono>
 #include <cmath>
 
 namespace airground::mission {
 namespace {
 
-/// The calling thread's CPU time: a step's cost whatever else the machine runs.
-std::int64_t threadCpuNs() {
-  timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-  return static_cast<std::int64_t>(t.tv_sec) * 1000000000 + t.tv_nsec;
+/// The steady clock, read around each step: the schedule runs on one thread, so a step's
+/// elapsed time is its CPU time but for preemption by other programs. (The thread's CPU
+/// clock, CLOCK_THREAD_CPUTIME_ID, is a system call of ~3.6 µs on a KVM guest: read three
+/// times a step, it would cost more than the dynamics it measures; steady_clock is ~0.1 µs.)
+std::int64_t stepClockNs() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
 }
 
 }  // namespace
@@ -46,11 +47,11 @@ TimeNs Scheduler::runUntil(TimeNs end, const std::function<bool()>& stop) {
     }
     if (next->due > now_ && stop && stop()) return now_;
     now_ = next->due;
-    const std::int64_t t0 = threadCpuNs();
+    const std::int64_t t0 = stepClockNs();
     next->task.step(now_);
-    const std::int64_t t1 = threadCpuNs();
+    const std::int64_t t1 = stepClockNs();
     bus_.deliverPending();
-    delivery_cpu_ns_ += threadCpuNs() - t1;
+    delivery_cpu_ns_ += stepClockNs() - t1;
     next->cpu_ns += t1 - t0;
     ++next->tick;
     next->due = tickTime(next->tick, next->task.rate_hz);
@@ -63,7 +64,7 @@ std::vector<std::uint64_t> Scheduler::stepCounts() const {
   return counts;
 }
 
-std::vector<std::pair<std::string, double>> Scheduler::cpuProfile() const {
+std::vector<std::pair<std::string, double>> Scheduler::profile() const {
   std::vector<std::pair<std::string, double>> profile;
   for (const auto& entry : entries_) profile.emplace_back(entry.task.name, static_cast<double>(entry.cpu_ns) * 1e-9);
   profile.emplace_back("bus/delivery", static_cast<double>(delivery_cpu_ns_) * 1e-9);

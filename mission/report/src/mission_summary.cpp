@@ -170,10 +170,10 @@ std::string summaryJson(const MissionSummary& s, const MissionRecord& record) {
                  {"simulated_over_wall", s.run.wall_s > 0 ? rounded(s.run.simulated_s / s.run.wall_s, 0.01) : 0.0},
                  {"cpu_s", rounded(s.run.cpu_s, 1e-3)},
                  {"simulated_over_cpu", s.run.cpu_s > 0 ? rounded(s.run.simulated_s / s.run.cpu_s, 0.01) : 0.0}};
-  if (!s.run.task_cpu_s.empty()) {
+  if (!s.run.task_seconds.empty()) {
     ordered_json tasks = ordered_json::object();
-    for (const auto& [name, seconds] : s.run.task_cpu_s) tasks[name] = rounded(seconds, 1e-4);
-    j["timing"]["task_cpu_s"] = tasks;
+    for (const auto& [name, seconds] : s.run.task_seconds) tasks[name] = rounded(seconds, 1e-4);
+    j["timing"]["task_seconds"] = tasks;
   }
   return j.dump(2) + "\n";
 }

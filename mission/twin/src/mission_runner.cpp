@@ -128,7 +128,7 @@ Result<MissionResult> runMission(const World& world, const MissionOptions& optio
   run.simulated_s = toSeconds(now);
   run.wall_s = wall();
   run.cpu_s = static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC;
-  run.task_cpu_s = scheduler.cpuProfile();
+  run.task_seconds = scheduler.profile();
   MissionResult result{gcs.record(), {}};
   result.summary = summarizeMission(result.record, world, run);
   return result;

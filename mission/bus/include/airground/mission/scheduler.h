@@ -38,17 +38,17 @@ public:
   /// How many times each task has been stepped, in the order tasks were added.
   std::vector<std::uint64_t> stepCounts() const;
   std::vector<std::string> taskNames() const;
-  /// A profile of the run: the CPU seconds (of the thread that runs the schedule) each
-  /// task's steps took, in the order tasks were added, then "bus/delivery", the messages
-  /// delivered between steps.
-  std::vector<std::pair<std::string, double>> cpuProfile() const;
+  /// A profile of the run: the seconds each task's steps took on the thread that runs the
+  /// schedule (its CPU time, but for preemption), in the order tasks were added, then
+  /// "bus/delivery", the messages delivered between steps (the subscribers' callbacks).
+  std::vector<std::pair<std::string, double>> profile() const;
 
 private:
   struct Entry {
     PeriodicTask task;
     std::uint64_t tick = 0;  ///< ticks done; the next is due at tickTime(tick)
     TimeNs due = 0;
-    std::int64_t cpu_ns = 0;  ///< this thread's CPU time in the task's steps
+    std::int64_t cpu_ns = 0;  ///< time in the task's steps
   };
   static TimeNs tickTime(std::uint64_t k, double rate_hz);
 

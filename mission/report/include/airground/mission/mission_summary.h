@@ -25,9 +25,10 @@ struct RunInfo {
   double simulated_s = 0.0;
   double wall_s = 0.0;
   double cpu_s = 0.0;     ///< CPU time of the process during the run (all its threads)
-  /// Where the CPU went: each scheduled task's CPU seconds ("sim/camera", "uav/control", …,
-  /// and "bus/delivery"), from the scheduler's own count; part of `timing`.
-  std::vector<std::pair<std::string, double>> task_cpu_s;
+  /// Where the time went: the seconds each scheduled task took on the scheduler's thread
+  /// ("sim/camera", "uav/control", …, and "bus/delivery"), Scheduler::profile(); its CPU
+  /// time when nothing else runs; part of `timing`.
+  std::vector<std::pair<std::string, double>> task_seconds;
   /// "in-process" (the twin's one process), or "dds" (one process per node, `--processes`).
   std::string bus = "in-process";
   /// With bus "dds": the sim's pace, simulated seconds per wall second.
