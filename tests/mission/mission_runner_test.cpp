@@ -25,11 +25,12 @@ std::string summaryWithoutTiming(const MissionResult& r) {
   return json.substr(0, json.find("\"timing\""));  // the wall clock is the only varying part
 }
 
-MissionResult run(const World& world, const std::string& allocator = "greedy") {
+MissionResult run(const World& world, const std::string& allocator = "greedy", bool perception_thread = true) {
   auto camera = makeTwinCamera(world);
   EXPECT_TRUE(camera.ok());
   MissionOptions options;
   options.allocator = allocator;
+  options.perception_thread = perception_thread;
   auto result = runMission(world, options, std::move(*camera));
   EXPECT_TRUE(result.ok()) << result.error().message;
   return std::move(*result);
@@ -58,6 +59,24 @@ TEST(MissionRunner, GivesTheSameSummaryForTheSameSeed) {
   const MissionResult a = run(world);
   EXPECT_GT(a.record.observations.size(), 0u);
   EXPECT_EQ(summaryWithoutTiming(a), summaryWithoutTiming(run(world)));
+}
+
+// Issue 14: the UAV's perception on a thread of its own changes nothing but the timing —
+// the whole mission, reaching included, where the end-of-tasks check reads the sightings.
+TEST(MissionRunner, GivesTheSameSummaryWithPerceptionOnItsOwnThread) {
+  const MissionResult threaded = run(defaultWorld(), "greedy", true);
+  const MissionResult inline_ = run(defaultWorld(), "greedy", false);
+  EXPECT_TRUE(threaded.summary.success);
+  EXPECT_GT(threaded.record.observations.size(), 100u);
+  EXPECT_EQ(summaryWithoutTiming(threaded), summaryWithoutTiming(inline_));
+  ASSERT_EQ(threaded.record.observations.size(), inline_.record.observations.size());
+  for (std::size_t k = 0; k < threaded.record.observations.size(); ++k) {
+    const TargetObservation &a = threaded.record.observations[k], &b = inline_.record.observations[k];
+    EXPECT_EQ(a.stamp_ns, b.stamp_ns);
+    EXPECT_EQ(a.marker_id, b.marker_id);
+    EXPECT_EQ(a.position.x, b.position.x);
+    EXPECT_EQ(a.position.y, b.position.y);
+  }
 }
 
 std::string fileText(const std::filesystem::path& path) {

@@ -293,6 +293,7 @@ int runUav(DdsBus& bus, const World& world, const NodeProcessOptions&, Process& 
   if (process.interrupted() && (*uav)->phase() != Phase::kDone)
     (*uav)->abort(process.clock().value_or(0), MissionOutcome::kInterrupted,
                   "interrupted (in phase " + std::string(phaseName((*uav)->phase())) + ")");
+  (*uav)->finishPerception();  // the last frame's sightings reach the ground station
   process.announce(NodeStatus::State::kStopped);
   process.linger(0.5);
   return rc;

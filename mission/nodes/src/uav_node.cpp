@@ -49,6 +49,7 @@ UavNode::UavNode(Bus& bus, const World& world, std::unique_ptr<MarkerLocator> lo
   if (locator_) bus_.subscribe<CameraFrame>(topics::image(name_), [this](const CameraFrame& f) { processFrame(f); });
   for (const auto& ugv : world_.ugvs)
     bus_.subscribe<RobotPose>(topics::pose(ugv.name), [this](const RobotPose& p) { ugv_poses_[p.robot] = p; });
+  if (locator_ && params_.perception_thread) perception_ = std::thread([this] { perceptionLoop(); });
   bus_.subscribe<ReachedEvent>(topics::reached(), [this](const ReachedEvent& e) {
     // A robot giving up ends nothing: the coordinator gives the target to another robot,
     // and abandons it only when none is left.
@@ -74,6 +75,7 @@ void UavNode::fail(TimeNs now, const std::string& reason) {
 }
 
 void UavNode::abort(TimeNs now, MissionOutcome outcome, const std::string& reason) {
+  collectPerception();
   if (auto t = machine_.end(outcome, reason)) announce(*t, now);
 }
 
@@ -126,6 +128,7 @@ void UavNode::control(TimeNs now) {
   situation.centroid_known = ugvCentroid().has_value();
   situation.targets = published_targets_;
   situation.given_up = given_up_.size();
+  if (before == Phase::kReaching) collectPerception();  // the check reads every sighting so far
   situation.all_tasks_ended = before == Phase::kReaching && allTasksEnded();
   std::optional<std::vector<Eigen::Vector3d>> lanes;
   if (before == Phase::kTakeOff && situation.trajectory_done) {  // lanes that cannot be flown end it here
@@ -215,20 +218,71 @@ std::optional<Eigen::Isometry3d> UavNode::bodyPoseAt(TimeNs t) const {
   return pose;
 }
 
+UavNode::~UavNode() {
+  if (!perception_.joinable()) return;
+  {
+    std::lock_guard<std::mutex> lock(perception_mutex_);
+    stopping_ = true;
+  }
+  perception_wake_.notify_all();
+  perception_.join();
+}
+
 void UavNode::processFrame(const CameraFrame& frame) {
   // Search from the coverage on (the locator sets a = f·d/z from the measured height).
   const Phase p = phase();
   if (p != Phase::kCoverage && p != Phase::kToCentroid && p != Phase::kReaching) return;
   const auto i_T_b = bodyPoseAt(frame.stamp_ns);
   if (!i_T_b) return;
-  for (const LocatedMarker& m : locator_->locate(frame, *i_T_b)) {
+  if (!perception_.joinable()) return takeIn(frame.stamp_ns, locator_->locate(frame, *i_T_b));
+  collectPerception();  // the previous frame first: markers are fused in frame order
+  {
+    std::lock_guard<std::mutex> lock(perception_mutex_);
+    job_.frame = frame;  // a copy: the bus's frame lives only for this call
+    job_.i_T_b = *i_T_b;
+    job_waiting_ = true;
+    job_done_ = false;
+  }
+  job_given_ = true;
+  perception_wake_.notify_all();
+}
+
+void UavNode::takeIn(TimeNs stamp, const std::vector<LocatedMarker>& found) {
+  for (const LocatedMarker& m : found) {
     fusion_.add(m.id, {m.position, m.distance_to_image_centre_px, m.reprojection_error_px});
     bus_.publish(topics::targetObservations(),
-                 TargetObservation{frame.stamp_ns, name_, m.id, toMessage(m.position), m.reprojection_error_px});
+                 TargetObservation{stamp, name_, m.id, toMessage(m.position), m.reprojection_error_px});
+  }
+}
+
+void UavNode::collectPerception() {
+  if (!job_given_) return;
+  std::unique_lock<std::mutex> lock(perception_mutex_);
+  perception_wake_.wait(lock, [this] { return job_done_; });
+  job_given_ = false;
+  const std::vector<LocatedMarker> found = std::move(job_.found);
+  const TimeNs stamp = job_.frame.stamp_ns;
+  lock.unlock();
+  takeIn(stamp, found);
+}
+
+void UavNode::perceptionLoop() {
+  std::unique_lock<std::mutex> lock(perception_mutex_);
+  while (true) {
+    perception_wake_.wait(lock, [this] { return job_waiting_ || stopping_; });
+    if (stopping_) return;
+    job_waiting_ = false;
+    lock.unlock();  // the job is the thread's until it says done
+    std::vector<LocatedMarker> found = locator_->locate(job_.frame, job_.i_T_b);
+    lock.lock();
+    job_.found = std::move(found);
+    job_done_ = true;
+    perception_wake_.notify_all();
   }
 }
 
 void UavNode::publishTargets(TimeNs now) {
+  collectPerception();
   TargetList list;
   list.stamp_ns = now;
   for (const auto& [id, estimate] : params_.robust_fusion ? fusion_.robustEstimates() : fusion_.meanEstimates()) {

@@ -51,7 +51,9 @@ Result<MissionResult> runMission(const World& world, const MissionOptions& optio
   InProcessBus bus;
   auto sim = SimNode::create(bus, world, {}, std::move(camera.renderer));
   if (!sim) return sim.error();
-  auto uav = UavNode::create(bus, world, std::move(camera.locator));
+  UavParams uav_params;
+  uav_params.perception_thread = options.perception_thread;
+  auto uav = UavNode::create(bus, world, std::move(camera.locator), uav_params);
   if (!uav) return uav.error();
   std::vector<std::string> ugv_names;
   for (const auto& g : world.ugvs) ugv_names.push_back(g.name);
@@ -121,6 +123,7 @@ Result<MissionResult> runMission(const World& world, const MissionOptions& optio
                                      : MissionOutcome::kTimeLimit,
                   reason);
   }
+  (*uav)->finishPerception();
   bus.deliverPending();
 
   RunInfo run = runInfo(world, options.world_name, options.planner, options.allocator);

@@ -10,12 +10,15 @@
 // Publishes:  uav/cmd_actuators, uav/desired_pose, targets/observations, targets/list,
 //             mission/phase.
 
+#include <condition_variable>
 #include <deque>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "airground/control/quadrotor/quadrotor_controller.h"
@@ -45,6 +48,11 @@ struct UavParams {
   /// fusion (Huber, outliers rejected, off-centre sightings down-weighted).
   bool robust_fusion = false;
   std::size_t pose_history = 32;   ///< motion-capture poses kept to date camera frames
+  /// Search each frame on a thread of its own, as a UAV's computer does beside its
+  /// controller: the frame is handed over when it arrives and its markers are taken in
+  /// before anything reads them (the next frame, the target list, the end-of-tasks check),
+  /// always in frame order, so the run is the same, bit for bit, as with false.
+  bool perception_thread = true;
 };
 
 class UavNode final : public Node {
@@ -62,6 +70,13 @@ public:
   const std::string& endReason() const { return machine_.reason(); }
   /// Ends the mission now (time limit, failure elsewhere): lands no more, says why.
   void abort(TimeNs now, MissionOutcome outcome, const std::string& reason);
+  /// Takes in the markers of the frame still being searched (at the end of a run, before
+  /// the record is read).
+  void finishPerception() { collectPerception(); }
+
+  ~UavNode() override;
+  UavNode(const UavNode&) = delete;
+  UavNode& operator=(const UavNode&) = delete;
 
 private:
   UavNode(Bus& bus, const World& world, std::unique_ptr<MarkerLocator> locator, UavParams params,
@@ -69,6 +84,11 @@ private:
 
   void control(TimeNs now);
   void processFrame(const CameraFrame& frame);
+  /// Fuses a searched frame's markers and publishes them as observations.
+  void takeIn(TimeNs stamp, const std::vector<LocatedMarker>& found);
+  /// Waits for the frame on the perception thread, if any, and takes its markers in.
+  void collectPerception();
+  void perceptionLoop();
   void announce(const UavTransition& t, TimeNs now);
   void fail(TimeNs now, const std::string& reason);
   bool startTrajectory(std::vector<Eigen::Vector3d> waypoints, double speed, TimeNs now);
@@ -95,6 +115,21 @@ private:
   std::set<int> ended_tasks_;  ///< reached or abandoned
   std::set<int> given_up_;     ///< abandoned
   std::size_t published_targets_ = 0;
+
+  // The perception thread (UavParams::perception_thread): one frame at a time.
+  struct PerceptionJob {
+    CameraFrame frame;
+    Eigen::Isometry3d i_T_b = Eigen::Isometry3d::Identity();
+    std::vector<LocatedMarker> found;
+  };
+  std::thread perception_;
+  std::mutex perception_mutex_;
+  std::condition_variable perception_wake_;
+  PerceptionJob job_;
+  bool job_given_ = false;   ///< a frame handed over and not yet taken in (main thread's view)
+  bool job_waiting_ = false; ///< under the mutex: the thread has a frame to search
+  bool job_done_ = false;    ///< under the mutex: the thread's result is in job_.found
+  bool stopping_ = false;    ///< under the mutex
 };
 
 /// Lanes over the world's area for the UAV's camera at its coverage altitude: the

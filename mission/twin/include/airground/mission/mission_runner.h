@@ -40,6 +40,9 @@ struct MissionOptions {
   /// Wall-clock seconds after which the run ends with the reason "wall-clock limit S s
   /// (...)" and the record so far, whatever the simulated time; 0: no limit.
   double wall_limit_s = 0.0;
+  /// The UAV searches its frames on a second thread (UavParams::perception_thread): the
+  /// same summary, using both cores.
+  bool perception_thread = true;
 };
 
 struct MissionResult {
