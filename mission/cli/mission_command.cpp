@@ -112,7 +112,14 @@ int runMissionCommand(const MissionCommandOptions& o) {
     if (!o.dds_config.empty()) p.common_args.insert(p.common_args.end(), {"--dds-config", o.dds_config});
     p.out = o.out;
     p.faults = o.faults;
-    p.wall_limit_s = o.max_wall_s;
+    // The ground station ends the mission at the limit (outcome wall_clock_limit, the report
+    // written, every node stopping); the supervisor stops the children only if that fails.
+    if (o.max_wall_s > 0) {
+      char limit[32];
+      std::snprintf(limit, sizeof limit, "%.17g", o.max_wall_s);
+      p.gcs_args = {"--max-wall", limit};
+      p.wall_limit_s = o.max_wall_s + 30.0;
+    }
     p.interrupt = &interrupt;
     p.quiet = o.quiet;
     const int rc = runProcessMission(*world, p);
@@ -215,6 +222,7 @@ int runNodeCommand(const NodeCommandOptions& o) {
   p.quiet = o.quiet;
   p.interrupt = &interrupt;
   p.kill_at_s = o.kill_at;
+  p.max_wall_s = o.max_wall;
   p.cut_at_s = o.cut_at;
   p.cut_for_s = o.cut_for;
   const int rc = runNodeProcess(world, p);

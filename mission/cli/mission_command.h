@@ -47,6 +47,7 @@ struct NodeCommandOptions {
   double lease = 1.0;
   std::vector<std::string> remap;  ///< FROM:=TO
   std::int64_t random_world = -1;  ///< ≥ 0: bench mission's random world of this seed
+  double max_wall = 0.0;  ///< gcs: wall-clock limit of the mission (0: none)
   double kill_at = -1.0;  ///< fault injection (tests): SIGKILL itself at this simulated time
   double cut_at = -1.0;   ///< fault injection: cut the link at this simulated time…
   double cut_for = 5.0;   ///< …for this many wall seconds

@@ -64,6 +64,8 @@ void addMissionCommands(CLI::App& app, CLI::App& bench, int& exit_code) {
   one->add_flag("--wall-clock", node->wall_clock, "Run on this computer's clock, not the sim's (next to real robots)");
   one->add_option("--remap", node->remap, "Topic remapping FROM:=TO, e.g. ugv0/scan:=scan (repeatable)");
   one->add_flag("--quiet", node->quiet, "gcs: no summary on standard output");
+  one->add_option("--max-wall", node->max_wall, "gcs: end the mission after this many wall seconds (0: never)")
+      ->check(CLI::NonNegativeNumber);
   one->add_option("--kill-at", node->kill_at, "Fault injection (tests): SIGKILL this process at this simulated time (s)");
   one->add_option("--cut-at", node->cut_at, "Fault injection (tests): cut this process's link at this simulated time (s)");
   one->add_option("--cut-for", node->cut_for, "Fault injection (tests): wall seconds the link stays cut")

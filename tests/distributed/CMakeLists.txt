@@ -63,7 +63,10 @@ add_test(NAME Processes.AGroundRobotsLinkCutForFiveSeconds
 # The UAV lost during the coverage: the ground station ends the mission with that reason.
 add_test(NAME Processes.TheUavLostEndsTheMission
          COMMAND ${_processes_test} --domain 178 --fault uav:kill@40 --expect-outcome uav_lost)
-set_tests_properties(Processes.TheUavLostEndsTheMission Processes.AGroundRobotKilledDuringReachingHandsItsTargetOn
+# --max-wall: the ground station ends the mission with that outcome, every node stops.
+add_test(NAME Processes.TheWallClockLimitEndsTheMission
+         COMMAND ${_processes_test} --domain 179 --max-wall 10 --expect-outcome wall_clock_limit)
+set_tests_properties(Processes.TheWallClockLimitEndsTheMission Processes.TheUavLostEndsTheMission Processes.AGroundRobotKilledDuringReachingHandsItsTargetOn
   Processes.ThirtyPercentPacketLossOnEveryProcess Processes.TheCoordinatorKilledAndRestartedDuringReaching
   Processes.AGroundRobotsLinkCutForFiveSeconds PROPERTIES TIMEOUT 400 RESOURCE_LOCK airground_processes)
 endif()

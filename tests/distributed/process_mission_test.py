@@ -51,6 +51,7 @@ def main():
     ap.add_argument("--timeout", type=float, default=600)
     ap.add_argument("--fault", action="append", default=[], help="passed on: NODE:kill@T, ...")
     ap.add_argument("--dds-config", help="passed on (e.g. Cyclone's XmitLossiness)")
+    ap.add_argument("--max-wall", help="passed on: the mission's wall-clock limit (s)")
     ap.add_argument("--lost", help="ROBOT@T: robot killed at T; its loss must be acted on within 3 s wall")
     ap.add_argument("--expect-outcome", default="all_targets_reached",
                     help="the mission's outcome; anything but all_targets_reached is a failed mission (exit 1)")
@@ -70,6 +71,8 @@ def main():
         command += ["--fault", f]
     if args.dds_config:
         command += ["--dds-config", args.dds_config]
+    if args.max_wall:
+        command += ["--max-wall", args.max_wall]
     mission = subprocess.Popen(command, start_new_session=True)
     listener = None
     if args.listener:

@@ -282,7 +282,8 @@ int runUav(DdsBus& bus, const World& world, const NodeProcessOptions&, Process& 
   }
   process.announce(NodeStatus::State::kRunning);
   const TimeNs limit = static_cast<TimeNs>(std::llround(world.mission.time_limit * 1e9));
-  const int rc = process.follow(**uav, [&] { return (*uav)->phase() == Phase::kDone; }, [&](TimeNs now) {
+  // Its own end, or the ground station's (the wall-clock limit).
+  const int rc = process.follow(**uav, [&] { return (*uav)->phase() == Phase::kDone || process.ended(); }, [&](TimeNs now) {
     if (now >= limit && (*uav)->phase() != Phase::kDone) {
       char reason[128];
       std::snprintf(reason, sizeof reason, "time limit %.0f s (in phase %s)", world.mission.time_limit,
@@ -290,7 +291,7 @@ int runUav(DdsBus& bus, const World& world, const NodeProcessOptions&, Process& 
       (*uav)->abort(now, MissionOutcome::kTimeLimit, reason);
     }
   });
-  if (process.interrupted() && (*uav)->phase() != Phase::kDone)
+  if (process.interrupted() && (*uav)->phase() != Phase::kDone && !process.ended())
     (*uav)->abort(process.clock().value_or(0), MissionOutcome::kInterrupted,
                   "interrupted (in phase " + std::string(phaseName((*uav)->phase())) + ")");
   (*uav)->finishPerception();  // the last frame's sightings reach the ground station
@@ -386,8 +387,21 @@ int runGcs(DdsBus& bus, const World& world, const NodeProcessOptions& o, Process
   // (the ground robots: with a zero Twist) stops.
   const std::string uav = world.uav.name;
   bool uav_lost = false;
+  bool out_of_wall_time = false;
   int rc = process.follow(gcs, [&] { return process.ended(); }, [&](TimeNs now) {
-    if (uav_lost || !process.lost(uav)) return;
+    if (o.max_wall_s > 0.0 && !out_of_wall_time && !uav_lost && secondsSince(start) > o.max_wall_s) {
+      out_of_wall_time = true;  // the same end as the in-process run's --max-wall
+      const MissionRecord& r = gcs.record();
+      int reached = 0;
+      for (const auto& e : r.task_ends) reached += e.outcome == TaskOutcome::kReached;
+      char reason[192];
+      std::snprintf(reason, sizeof reason, "wall-clock limit %.0f s (in phase %s, %zu targets found, %d reached)",
+                    o.max_wall_s, r.phases.empty() ? "idle" : phaseName(r.phases.back().phase),
+                    r.targets.targets.size(), reached);
+      bus.publish(topics::missionPhase(), MissionPhase{now, Phase::kDone, reason, MissionOutcome::kWallClockLimit});
+      return;
+    }
+    if (uav_lost || out_of_wall_time || !process.lost(uav)) return;
     uav_lost = true;
     char reason[96];
     std::snprintf(reason, sizeof reason, "UAV lost (no liveliness from node %s for %.1f s)", uav.c_str(),

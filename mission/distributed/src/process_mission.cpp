@@ -95,6 +95,7 @@ int runProcessMission(const World& world, const ProcessMissionOptions& o) {
     argv.insert(argv.end(), o.common_args.begin(), o.common_args.end());
     if (role == "gcs" && !o.out.empty()) argv.insert(argv.end(), {"--out", o.out});
     if (role == "gcs" && o.quiet) argv.push_back("--quiet");
+    if (role == "gcs") argv.insert(argv.end(), o.gcs_args.begin(), o.gcs_args.end());
     const std::string node_name = name.empty() ? role : name;
     for (const Fault& f : faults) {
       if (f.node != node_name) continue;

@@ -36,6 +36,9 @@ struct NodeProcessOptions {
   std::string planner = "gd-dwa";
   std::string allocator = "greedy";
   std::string out;  ///< gcs: the report folder (empty: no report)
+  /// gcs: ends the mission after this many wall seconds, outcome wall_clock_limit, and every
+  /// node stops (0: never).
+  double max_wall_s = 0.0;
   bool quiet = false;
   const std::atomic<bool>* interrupt = nullptr;
   // Fault injection, for tests (as Cyclone's own Internal/Test settings): at the simulated

@@ -21,7 +21,8 @@ struct ProcessMissionOptions {
   /// planner, allocator, domain, rate, DDS configuration).
   std::vector<std::string> common_args;
   std::string out;  ///< passed to the gcs
-  double wall_limit_s = 0.0;  ///< 0: none
+  std::vector<std::string> gcs_args;  ///< more arguments for the gcs only (its --max-wall)
+  double wall_limit_s = 0.0;  ///< the supervisor's: every child is stopped after it (0: none)
   double grace_s = 5.0;       ///< wall seconds a child has to end before it is killed
   const std::atomic<bool>* interrupt = nullptr;
   bool quiet = false;
