@@ -1,6 +1,6 @@
 # airground_calib: intrinsic calibration, camera-to-body (hand-eye) calibration,
 # calibration-file I/O and the synthetic calibration data they are validated on (rendered
-# through the datasets library's renderer).
+# through airground_render).
 add_library(airground_calib
   src/calibration_pattern.cpp
   src/pattern_detector.cpp
@@ -15,7 +15,7 @@ add_library(airground_calib
 )
 target_include_directories(airground_calib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(airground_calib
-  PUBLIC airground_datasets airground_perception airground_core airground_visp airground_opencv
+  PUBLIC airground_render airground_perception airground_core airground_visp airground_opencv
   PRIVATE yaml-cpp airground_warnings)
 
 # The `airground calib` subcommands.

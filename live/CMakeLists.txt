@@ -42,8 +42,8 @@ add_executable(airground_live_match tools/live_match.cpp)
 target_link_libraries(airground_live_match PRIVATE airground_live CLI11::CLI11 airground_warnings)
 set_target_properties(airground_live_match PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
-# The acceptance video: the dataset renderer over a field of markers, the camera flying.
+# The acceptance video: the renderer over a field of markers, the camera flying.
 add_executable(airground_live_test_video tools/live_test_video.cpp)
 target_link_libraries(airground_live_test_video PRIVATE
-  airground_live airground_datasets airground_calib CLI11::CLI11 airground_warnings)
+  airground_live airground_render airground_calib CLI11::CLI11 airground_warnings)
 set_target_properties(airground_live_test_video PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

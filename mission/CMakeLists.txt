@@ -39,7 +39,7 @@ foreach(part IN LISTS AIRGROUND_MISSION_PARTS)
   target_include_directories(airground_mission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${part}/include)
 endforeach()
 target_link_libraries(airground_mission
-  PUBLIC airground_core airground_control airground_perception airground_datasets Eigen3::Eigen
+  PUBLIC airground_core airground_control airground_perception airground_render Eigen3::Eigen
   PRIVATE airground_calib yaml-cpp nlohmann_json::nlohmann_json airground_warnings)
 
 # One process per node over Cyclone DDS (its own library: the twin does not need DDS).

@@ -65,7 +65,7 @@ std::string outOfRange(std::initializer_list<NumericBound> bounds) {
   return "";
 }
 
-bool prepare(const SynthOptions& o, const PatternOptions& pattern, PatternSpec& spec, datasets::Optics& optics) {
+bool prepare(const SynthOptions& o, const PatternOptions& pattern, PatternSpec& spec, render::Optics& optics) {
   const std::string bad = outOfRange({{"--pixel-noise", o.pixel_noise, 0.0}, {"--blur", o.blur, 0.0}});
   if (!bad.empty()) {
     std::cerr << "calib synth: " << bad << "\n";
@@ -124,7 +124,7 @@ int runSynthIntrinsics(const SynthOptions& o) {
 int runSynthExtrinsics(const SynthOptions& o) {
   SyntheticPosePairsParams params;
   PatternSpec spec;
-  datasets::Optics optics;
+  render::Optics optics;
   const std::string bad = outOfRange({{"--pairs", static_cast<double>(o.pairs), 1.0},
                                       {"--translation-noise", o.translation_noise, 0.0},
                                       {"--rotation-noise", o.rotation_noise_deg, 0.0}});
@@ -182,7 +182,7 @@ int runSynthExtrinsics(const SynthOptions& o) {
       // The image shows the true pose; the tool's pose estimate carries the image noise.
       entry.cTo.reset();
       entry.image = (std::filesystem::path("images") / numbered("pair", i)).string();
-      datasets::Optics view_optics = optics;
+      render::Optics view_optics = optics;
       view_optics.seed = rng();
       if (!cv::imwrite((dir / entry.image).string(),
                        scene->render(synthetic[i].cTo_true, cam, camera.image_size, view_optics))) {

@@ -51,7 +51,7 @@ Result<ChessboardScene> ChessboardScene::create(const PatternSpec& spec, const v
   // (row + col) is even (OpenCV's layout), in an N × N grid (markers are square) padded white.
   const int squares_x = spec.cols + 1, squares_y = spec.rows + 1;
   const int n = std::max(squares_x, squares_y);
-  datasets::SceneMarker board;
+  render::SceneMarker board;
   board.cells = cv::Mat(n, n, CV_8UC1, cv::Scalar(255));
   for (int r = 0; r < squares_y; ++r) {
     for (int c = 0; c < squares_x; ++c) {
@@ -73,7 +73,7 @@ Result<ChessboardScene> ChessboardScene::create(const PatternSpec& spec, const v
   board.y = iTm[1][3];
   board.yaw = std::atan2(iTm[1][0], iTm[0][0]);
 
-  datasets::Scene scene;
+  render::Scene scene;
   const double reach = board.paperHalfSideM() * std::sqrt(2.0) + params.floor_margin_m;
   scene.floor.x_min = board.x - reach;
   scene.floor.x_max = board.x + reach;
@@ -83,7 +83,7 @@ Result<ChessboardScene> ChessboardScene::create(const PatternSpec& spec, const v
   scene.markers.push_back(board);
   // The truth is taken from the marker as placed, so that it is the drawn board exactly.
   const vpHomogeneousMatrix iTo_drawn = scene.markers.front().iTm() * mTo;
-  return ChessboardScene(spec, iTo_drawn, datasets::SceneRenderer(std::move(scene), params.render));
+  return ChessboardScene(spec, iTo_drawn, render::SceneRenderer(std::move(scene), params.render));
 }
 
 std::vector<cv::Point2d> ChessboardScene::project(const vpHomogeneousMatrix& cTo,
@@ -92,19 +92,19 @@ std::vector<cv::Point2d> ChessboardScene::project(const vpHomogeneousMatrix& cTo
   for (const cv::Point3f& P : patternPoints(spec_)) {
     const vpColVector X = cTo * vpColVector(std::vector<double>{P.x, P.y, P.z, 1.0});
     cv::Point2d p(-1.0, -1.0);
-    datasets::projectToPixel(camera, X[0], X[1], X[2], p.x, p.y);
+    render::projectToPixel(camera, X[0], X[1], X[2], p.x, p.y);
     pixels.push_back(p);
   }
   return pixels;
 }
 
 cv::Mat ChessboardScene::render(const vpHomogeneousMatrix& cTo, const vpCameraParameters& camera, cv::Size size,
-                                const datasets::Optics& optics,
+                                const render::Optics& optics,
                                 const std::vector<cv::Point2d>& point_offsets_px) const {
   // The noise of Optics is added after the corner displacement, as a sensor adds it.
-  datasets::Optics clean = optics;
+  render::Optics clean = optics;
   clean.noise_sigma = 0.0;
-  const datasets::RenderedFrame frame = renderer_.render(iTo_ * cTo.inverse(), camera, static_cast<unsigned>(size.width),
+  const render::RenderedFrame frame = renderer_.render(iTo_ * cTo.inverse(), camera, static_cast<unsigned>(size.width),
                                                          static_cast<unsigned>(size.height), clean);
   cv::Mat image;
   vpImageConvert::convert(frame.image, image);
@@ -122,7 +122,7 @@ cv::Mat ChessboardScene::render(const vpHomogeneousMatrix& cTo, const vpCameraPa
     const cv::Size grid = patternGridSize(spec_);
     auto field = [&](double u, double v) {
       double x, y;
-      datasets::pixelToRay(camera, u, v, x, y);
+      render::pixelToRay(camera, u, v, x, y);
       const cv::Vec3d X = Hinv * cv::Vec3d(x, y, 1.0);
       if (X[2] <= 0.0) return cv::Point2d(0.0, 0.0);
       return interpolateGrid(point_offsets_px, grid, X[0] / X[2] / spec_.square_m, X[1] / X[2] / spec_.square_m);

@@ -148,7 +148,7 @@ Result<SyntheticIntrinsics> makeSyntheticIntrinsics(const SyntheticIntrinsicsPar
     }
     std::vector<cv::Point2d> drawn = scene->project(cTo, *camera);
     for (size_t k = 0; k < offsets.size(); ++k) drawn[k] += offsets[k];
-    datasets::Optics optics = params.optics;
+    render::Optics optics = params.optics;
     optics.seed = rng();
     set.images.push_back(scene->render(cTo, *camera, params.camera.image_size, optics, offsets));
     set.points_px.push_back(std::move(drawn));

@@ -5,9 +5,9 @@
 #include <cstdio>
 
 #include "airground/datasets/dataset_format.h"
-#include "airground/datasets/lens_distortion.h"
-#include "airground/datasets/scene_renderer.h"
-#include "airground/datasets/synthetic_frames.h"
+#include "airground/render/lens_distortion.h"
+#include "airground/render/scene_renderer.h"
+#include "airground/render/synthetic_frames.h"
 #include "airground/perception/camera_file.h"
 #include "airground/perception/image_file.h"
 #include "progress_bar.h"
@@ -47,7 +47,7 @@ Result<DatasetCamera> readCamera(const std::string& path) {
     const vpCameraParameters& i = model->intrinsics;
     // OpenCV's k1 is ViSP's kud (both distort undistorted metres); kdu is fitted to its inverse.
     if (k[0] != 0.0)
-      c.intrinsics = cameraWithFittedKdu(i.get_px(), i.get_py(), i.get_u0(), i.get_v0(), k[0], c.width, c.height);
+      c.intrinsics = render::cameraWithFittedKdu(i.get_px(), i.get_py(), i.get_u0(), i.get_v0(), k[0], c.width, c.height);
   }
   if (c.intrinsics.get_projModel() == vpCameraParameters::ProjWithKannalaBrandtDistortion)
     return makeError(path + ": Kannala-Brandt distortion is not modelled by the renderer");
@@ -57,20 +57,20 @@ Result<DatasetCamera> readCamera(const std::string& path) {
 }  // namespace
 
 int runGenerate(const GenerateOptions& o) {
-  auto preset = parsePreset(o.preset);
+  auto preset = render::parsePreset(o.preset);
   if (!preset) return fail("--preset: " + preset.error().message);
-  PresetParams params = presetParams(*preset);
+  render::PresetParams params = render::presetParams(*preset);
   if (!o.dictionary.empty()) params.dictionary = o.dictionary;
   if (o.marker_side_m) {
     if (!std::isfinite(*o.marker_side_m) || *o.marker_side_m <= 0.0)
       return fail("--marker-size: must be positive and finite (metres)");
     params.marker_side_m = *o.marker_side_m;
   }
-  auto generator = [&]() -> Result<SyntheticFrameGenerator> {
-    if (o.camera_file.empty()) return SyntheticFrameGenerator::create(params, o.seed);
+  auto generator = [&]() -> Result<render::SyntheticFrameGenerator> {
+    if (o.camera_file.empty()) return render::SyntheticFrameGenerator::create(params, o.seed);
     auto cam = readCamera(o.camera_file);
     if (!cam) return cam.error();
-    return SyntheticFrameGenerator::create(params, o.seed, cam->intrinsics, cam->width, cam->height);
+    return render::SyntheticFrameGenerator::create(params, o.seed, cam->intrinsics, cam->width, cam->height);
   }();
   if (!generator) return fail(generator.error().message);
 
@@ -90,8 +90,8 @@ int runGenerate(const GenerateOptions& o) {
 
   ProgressBar bar("generate " + o.preset, o.frames, o.progress);
   for (std::size_t k = 0; k < o.frames; ++k) {
-    const SyntheticFrame f = generator->frame(k);
-    const RenderedFrame r = f.render();
+    const render::SyntheticFrame f = generator->frame(k);
+    const render::RenderedFrame r = f.render();
     auto added = writer->add(r.image, r.truth);
     if (!added) {
       bar.finish();

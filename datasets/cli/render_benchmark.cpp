@@ -10,32 +10,32 @@
 #include <visp3/core/vpImagePoint.h>
 #include <visp3/robot/vpImageSimulator.h>
 
-#include "airground/datasets/scene_renderer.h"
-#include "airground/datasets/synthetic_frames.h"
+#include "airground/render/scene_renderer.h"
+#include "airground/render/synthetic_frames.h"
 
 namespace airground::datasets {
 namespace {
 
 /// A preset frame (fixed seed) and its renderer, built once per benchmark: the preset's own
-/// RenderParams (what `dataset generate` renders) changed by `adjust`.
+/// render::RenderParams (what `dataset generate` renders) changed by `adjust`.
 struct PresetFixture {
-  SyntheticFrame frame;
-  SceneRenderer renderer;
+  render::SyntheticFrame frame;
+  render::SceneRenderer renderer;
   template <typename Adjust>
-  PresetFixture(Preset preset, Adjust adjust)
-      : frame(SyntheticFrameGenerator::create(presetParams(preset), 7)->frame(3)),
+  PresetFixture(render::Preset preset, Adjust adjust)
+      : frame(render::SyntheticFrameGenerator::create(render::presetParams(preset), 7)->frame(3)),
         renderer(frame.scene, [&] {
-          RenderParams p = frame.render_params;
+          render::RenderParams p = frame.render_params;
           adjust(p);
           return p;
         }()) {}
 };
 
 template <typename Adjust>
-void renderFrames(benchmark::State& state, Preset preset, Adjust adjust) {
+void renderFrames(benchmark::State& state, render::Preset preset, Adjust adjust) {
   const PresetFixture fx(preset, adjust);
   vpImage<unsigned char> image;
-  FrameTruth truth;
+  render::FrameTruth truth;
   for (auto _ : state) {
     fx.renderer.render(fx.frame.iTc, fx.frame.cam, fx.frame.width, fx.frame.height,
                        fx.frame.optics, image, truth);
@@ -46,26 +46,26 @@ void renderFrames(benchmark::State& state, Preset preset, Adjust adjust) {
 
 /// The dataset frame: the paper preset as generated (2×2 rays per pixel, blur, noise).
 void BM_RenderPaper320x240(benchmark::State& state) {
-  renderFrames(state, Preset::Paper, [](RenderParams&) {});
+  renderFrames(state, render::Preset::Paper, [](render::RenderParams&) {});
 }
 /// The same with the scalar floor pass (the reference the vectorised one must match).
 void BM_RenderPaper320x240Scalar(benchmark::State& state) {
-  renderFrames(state, Preset::Paper, [](RenderParams& p) { p.vectorised = false; });
+  renderFrames(state, render::Preset::Paper, [](render::RenderParams& p) { p.vectorised = false; });
 }
 /// One ray per pixel (the simulated UAV camera's sampling; its mip filter still
 /// anti-aliases the floor texture, obstacles stay 2×2).
 void BM_RenderPaper320x240OneRay(benchmark::State& state) {
-  renderFrames(state, Preset::Paper, [](RenderParams& p) { p.supersampling = 1; });
+  renderFrames(state, render::Preset::Paper, [](render::RenderParams& p) { p.supersampling = 1; });
 }
 /// Stress preset as generated: distortion, shadows, occluders, motion blur (several poses).
 void BM_RenderStress320x240(benchmark::State& state) {
-  renderFrames(state, Preset::Stress, [](RenderParams&) {});
+  renderFrames(state, render::Preset::Stress, [](render::RenderParams&) {});
 }
 
 /// Baseline: ViSP's vpImageSimulator projecting one textured square (the floor's texture at
 /// level 0) into the same 320×240 camera, bilinear interpolation.
 void BM_VispImageSimulator320x240(benchmark::State& state) {
-  const PresetFixture fx(Preset::Paper, [](RenderParams&) {});
+  const PresetFixture fx(render::Preset::Paper, [](render::RenderParams&) {});
   vpImage<unsigned char> texture(1024, 1024);
   for (unsigned r = 0; r < texture.getHeight(); ++r)
     for (unsigned c = 0; c < texture.getWidth(); ++c)

@@ -23,8 +23,8 @@
 #include <visp3/core/vpRxyzVector.h>
 
 #include "airground/calib/extrinsics_file.h"
-#include "airground/datasets/marker_cells.h"
-#include "airground/datasets/scene_renderer.h"
+#include "airground/render/marker_cells.h"
+#include "airground/render/scene_renderer.h"
 #include "airground/live/marker_frame_processor.h"
 #include "airground/perception/camera_file.h"
 
@@ -58,8 +58,8 @@ vpHomogeneousMatrix cameraPose(double t) {
   return vpHomogeneousMatrix(vpTranslationVector(x, y, z), turn * down);
 }
 
-Result<datasets::Scene> markerField(const VideoSpec& spec) {
-  datasets::Scene scene;
+Result<render::Scene> markerField(const VideoSpec& spec) {
+  render::Scene scene;
   scene.floor.x_min = -5.0;
   scene.floor.x_max = 5.0;
   scene.floor.y_min = -2.5;
@@ -69,9 +69,9 @@ Result<datasets::Scene> markerField(const VideoSpec& spec) {
   int id = 0;
   for (int row = 0; row < 2; ++row) {
     for (int col = 0; col < 8; ++col, ++id) {
-      Result<cv::Mat> cells = datasets::arucoMarkerCells("4X4_50", id);
+      Result<cv::Mat> cells = render::arucoMarkerCells("4X4_50", id);
       if (!cells) return cells.error();
-      datasets::SceneMarker m;
+      render::SceneMarker m;
       m.id = id;
       m.dictionary = "4X4_50";
       m.cells = *cells;
@@ -106,12 +106,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "airground_live_test_video: cannot create '%s': %s\n", dir.c_str(), ec.message().c_str());
     return 1;
   }
-  Result<datasets::Scene> scene = markerField(spec);
+  Result<render::Scene> scene = markerField(spec);
   if (!scene) {
     std::fprintf(stderr, "airground_live_test_video: %s\n", scene.error().message.c_str());
     return 1;
   }
-  const datasets::SceneRenderer renderer(std::move(*scene));
+  const render::SceneRenderer renderer(std::move(*scene));
   const vpCameraParameters cam(spec.focal_px, spec.focal_px, 0.5 * (spec.width - 1), 0.5 * (spec.height - 1));
 
   perception::CameraModel model;
@@ -140,12 +140,12 @@ int main(int argc, char** argv) {
 
   const auto frames = static_cast<std::int64_t>(std::llround(spec.fps * spec.seconds));
   vpImage<unsigned char> image;
-  datasets::FrameTruth frame_truth;
+  render::FrameTruth frame_truth;
   cv::Mat grey;
   for (std::int64_t k = 0; k < frames; ++k) {
     const double t = static_cast<double>(k) / spec.fps;
     const vpHomogeneousMatrix iTc = cameraPose(t);
-    datasets::Optics optics;
+    render::Optics optics;
     optics.blur_sigma_px = 0.5;
     optics.noise_sigma = 2.0;
     optics.seed = spec.seed + static_cast<std::uint64_t>(k);
@@ -154,7 +154,7 @@ int main(int argc, char** argv) {
     video.write(grey);
 
     nlohmann::json markers = nlohmann::json::array();
-    for (const datasets::MarkerTruth& m : frame_truth.markers) {
+    for (const render::MarkerTruth& m : frame_truth.markers) {
       nlohmann::json corners = nlohmann::json::array();
       for (const vpImagePoint& c : m.corners) corners.push_back({c.get_u(), c.get_v()});
       markers.push_back({{"id", m.id}, {"corners", corners}, {"fully_visible", m.fully_visible},

@@ -1,10 +1,7 @@
 add_executable(test_datasets
-  scene_renderer_test.cpp
-  synthetic_frames_test.cpp
   dataset_format_test.cpp
   detection_evaluation_test.cpp
   eval_report_test.cpp
-  lens_distortion_test.cpp
 )
 target_link_libraries(test_datasets PRIVATE airground_datasets airground_datasets_cli GTest::gtest_main
                       airground_warnings)

@@ -16,7 +16,7 @@
 #include "airground/datasets/dataset_format.h"
 #include "airground/datasets/dataset_loader.h"
 #include "airground/datasets/detection_evaluation.h"
-#include "airground/datasets/synthetic_frames.h"
+#include "airground/render/synthetic_frames.h"
 
 namespace airground::datasets {
 namespace {
@@ -26,24 +26,24 @@ namespace fs = std::filesystem;
 /// for the whole suite, and removes the folder.
 class PresetEvaluation {
 public:
-  PresetEvaluation(Preset preset, std::uint64_t seed, int n, std::vector<std::string> detectors,
+  PresetEvaluation(render::Preset preset, std::uint64_t seed, int n, std::vector<std::string> detectors,
                    bool known_altitude = true, unsigned width = 0, unsigned height = 0) {
     dir_ = airground::test::uniqueTempDir("accuracy");
-    PresetParams params = presetParams(preset);
+    render::PresetParams params = render::presetParams(preset);
     if (width > 0) {
       // The same optics at another resolution: the focal length scales with the width.
       params.focal_px *= static_cast<double>(width) / params.width;
       params.width = width;
       params.height = height;
     }
-    auto gen = SyntheticFrameGenerator::create(params, seed);
+    auto gen = render::SyntheticFrameGenerator::create(params, seed);
     DatasetInfo info;
     info.camera = DatasetCamera{gen->camera(), gen->params().width, gen->params().height};
     info.dictionary = gen->params().dictionary;
     info.marker_side_m = gen->params().marker_side_m;
     auto w = DatasetWriter::create(dir_.string(), info);
     for (int k = 0; k < n; ++k) {
-      const RenderedFrame f = gen->frame(k).render();
+      const render::RenderedFrame f = gen->frame(k).render();
       (void)w->add(f.image, f.truth);
     }
     (void)w->finish();
@@ -62,31 +62,31 @@ private:
 };
 
 const EvaluationResult& paper() {
-  static const PresetEvaluation e(Preset::Paper, 2026, 60, {"robust", "opencv"});
+  static const PresetEvaluation e(render::Preset::Paper, 2026, 60, {"robust", "opencv"});
   return e.result();
 }
 const EvaluationResult& stress() {
-  static const PresetEvaluation e(Preset::Stress, 2027, 40, {"robust", "opencv"});
+  static const PresetEvaluation e(render::Preset::Stress, 2027, 40, {"robust", "opencv"});
   return e.result();
 }
 
 // Any view (issue 12): tilts 0-70 degrees, 0.3-5 m, with the marker side unknown to the
 // robust detector, at 640×480 and 1920×1080.
 const EvaluationResult& oblique() {
-  static const PresetEvaluation e(Preset::Oblique, 2028, 60, {"robust", "opencv"}, false);
+  static const PresetEvaluation e(render::Preset::Oblique, 2028, 60, {"robust", "opencv"}, false);
   return e.result();
 }
 const EvaluationResult& obliqueHd() {
-  static const PresetEvaluation e(Preset::Oblique, 2029, 8, {"robust", "opencv"}, false, 1920, 1080);
+  static const PresetEvaluation e(render::Preset::Oblique, 2029, 8, {"robust", "opencv"}, false, 1920, 1080);
   return e.result();
 }
 // The harder strokes (issue 12), with the altitude known and unknown.
 const EvaluationResult& strokesKnown() {
-  static const PresetEvaluation e(Preset::Strokes, 2030, 80, {"robust"}, true);
+  static const PresetEvaluation e(render::Preset::Strokes, 2030, 80, {"robust"}, true);
   return e.result();
 }
 const EvaluationResult& strokesUnknown() {
-  static const PresetEvaluation e(Preset::Strokes, 2030, 80, {"robust"}, false);
+  static const PresetEvaluation e(render::Preset::Strokes, 2030, 80, {"robust"}, false);
   return e.result();
 }
 

@@ -15,7 +15,7 @@
 #include "visp_images.h"
 #include "airground/datasets/dataset_format.h"
 #include "airground/datasets/dataset_loader.h"
-#include "airground/datasets/synthetic_frames.h"
+#include "airground/render/synthetic_frames.h"
 
 namespace airground::datasets {
 namespace {
@@ -37,7 +37,7 @@ private:
 
 /// Writes a small paper dataset of n frames into dir.
 void writeDataset(const std::string& dir, int n) {
-  auto gen = SyntheticFrameGenerator::create(presetParams(Preset::Paper), 5);
+  auto gen = render::SyntheticFrameGenerator::create(render::presetParams(render::Preset::Paper), 5);
   ASSERT_TRUE(gen.ok());
   DatasetInfo info;
   info.camera = DatasetCamera{gen->camera(), 320, 240};
@@ -47,7 +47,7 @@ void writeDataset(const std::string& dir, int n) {
   auto w = DatasetWriter::create(dir, info);
   ASSERT_TRUE(w.ok()) << w.error().message;
   for (int k = 0; k < n; ++k) {
-    const RenderedFrame f = gen->frame(k).render();
+    const render::RenderedFrame f = gen->frame(k).render();
     ASSERT_TRUE(w->add(f.image, f.truth).ok());
   }
   ASSERT_TRUE(w->finish().ok());
@@ -70,7 +70,7 @@ void expectSameMatrix(const vpHomogeneousMatrix& a, const vpHomogeneousMatrix& b
 TEST(DatasetFormat, WriteThenReadGivesBackTheSameTruthExactly) {
   TempDir tmp;
   writeDataset(tmp.str("d"), 3);
-  auto gen = SyntheticFrameGenerator::create(presetParams(Preset::Paper), 5);
+  auto gen = render::SyntheticFrameGenerator::create(render::presetParams(render::Preset::Paper), 5);
   auto d = readAirgroundDataset(tmp.str("d"));
   ASSERT_TRUE(d.ok()) << d.error().message;
   ASSERT_EQ(d->frames.size(), 3u);
@@ -346,9 +346,9 @@ TEST(DatasetFormat, ACustomDictionaryFileIsCopiedSoTheFolderReadsOnItsOwn) {
     cv::Ptr<cv::FileStorage> fs = cv::makePtr<cv::FileStorage>(custom, cv::FileStorage::WRITE);
     cv::aruco::getPredefinedDictionary(cv::aruco::DICT_5X5_50)->writeDictionary(fs);
   }
-  PresetParams params = presetParams(Preset::Clean);
+  render::PresetParams params = render::presetParams(render::Preset::Clean);
   params.dictionary = custom;
-  auto gen = SyntheticFrameGenerator::create(params, 5);
+  auto gen = render::SyntheticFrameGenerator::create(params, 5);
   ASSERT_TRUE(gen.ok()) << gen.error().message;
   DatasetInfo info;
   info.camera = DatasetCamera{gen->camera(), 320, 240};
@@ -357,7 +357,7 @@ TEST(DatasetFormat, ACustomDictionaryFileIsCopiedSoTheFolderReadsOnItsOwn) {
   {
     auto w = DatasetWriter::create(tmp.str("d"), info);
     ASSERT_TRUE(w.ok()) << w.error().message;
-    const RenderedFrame f = gen->frame(0).render();
+    const render::RenderedFrame f = gen->frame(0).render();
     ASSERT_FALSE(f.truth.markers.empty());
     ASSERT_TRUE(w->add(f.image, f.truth).ok());
     ASSERT_TRUE(w->finish().ok());

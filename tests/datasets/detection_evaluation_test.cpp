@@ -10,7 +10,7 @@
 #include "airground/datasets/dataset_format.h"
 #include "airground/datasets/dataset_loader.h"
 #include "airground/datasets/detection_evaluation.h"
-#include "airground/datasets/synthetic_frames.h"
+#include "airground/render/synthetic_frames.h"
 
 namespace airground::datasets {
 namespace {
@@ -20,17 +20,17 @@ class TempDataset {
 public:
   explicit TempDataset(int n) {
     dir_ = airground::test::uniqueTempDir("eval");
-    PresetParams p = presetParams(Preset::Clean);
+    render::PresetParams p = render::presetParams(render::Preset::Clean);
     p.markers_min = 2;
     p.markers_max = 2;
-    auto gen = SyntheticFrameGenerator::create(p, 3);
+    auto gen = render::SyntheticFrameGenerator::create(p, 3);
     DatasetInfo info;
     info.camera = DatasetCamera{gen->camera(), 320, 240};
     info.dictionary = "4X4_50";
     info.marker_side_m = 0.1;
     auto w = DatasetWriter::create(dir_.string(), info);
     for (int k = 0; k < n; ++k) {
-      const RenderedFrame f = gen->frame(k).render();
+      const render::RenderedFrame f = gen->frame(k).render();
       (void)w->add(f.image, f.truth);
     }
     (void)w->finish();

@@ -8,7 +8,7 @@
 
 #include "process_temp_dir.h"
 
-#include "airground/datasets/lens_distortion.h"
+#include "airground/render/lens_distortion.h"
 #include "airground/mission/error_budget.h"
 
 namespace airground::mission {
@@ -262,7 +262,7 @@ TEST(WorldFile, GivesKduTheBestInverseOfKudWhenOnlyKudIsGiven) {
   const auto world = parseWorld(yaml, "w.yaml");
   ASSERT_TRUE(world.ok()) << world.error().message;
   EXPECT_DOUBLE_EQ(world->camera.kud, 0.05);
-  EXPECT_DOUBLE_EQ(world->camera.kdu, datasets::fitInverseKdu(320, 320, 159.5, 119.5, 0.05, 320, 240));
+  EXPECT_DOUBLE_EQ(world->camera.kdu, render::fitInverseKdu(320, 320, 159.5, 119.5, 0.05, 320, 240));
   EXPECT_LT(world->camera.kdu, 0.0);
   const auto given = parseWorld(replaced(yaml, "{kud: 0.05}", "{kud: 0.05, kdu: -0.04}"), "w.yaml");
   ASSERT_TRUE(given.ok());

@@ -1,12 +1,12 @@
 // The issue-2 acceptance figures of the robust detector on the datasets renderer's `paper`
-// preset (airground::datasets::SyntheticFrameGenerator): fixed seed, a few hundred markers.
+// preset (airground::render::SyntheticFrameGenerator): fixed seed, a few hundred markers.
 
 #include <cstdio>
 
 #include <gtest/gtest.h>
 #include <visp3/core/vpImageConvert.h>
 
-#include "airground/datasets/synthetic_frames.h"
+#include "airground/render/synthetic_frames.h"
 #include "airground/perception/marker_dictionary.h"
 #include "airground/perception/robust_marker_detector.h"
 #include "detection_matching.h"
@@ -18,9 +18,9 @@ constexpr int kFrames = 120;
 constexpr std::uint64_t kSeed = 2;
 
 // The frame's truth as the matcher's scene: fully visible markers only.
-test::Scene toScene(const datasets::RenderedFrame& frame) {
+test::Scene toScene(const render::RenderedFrame& frame) {
   test::Scene scene;
-  for (const datasets::MarkerTruth& m : frame.truth.markers) {
+  for (const render::MarkerTruth& m : frame.truth.markers) {
     if (!m.fully_visible) continue;
     test::SceneMarker marker;
     marker.id = m.id;
@@ -29,7 +29,7 @@ test::Scene toScene(const datasets::RenderedFrame& frame) {
                                       static_cast<float>(m.corners[i].get_v()));
     }
     marker.side_px = cv::norm(marker.corners[1] - marker.corners[0]);
-    marker.perturbed = m.has(datasets::perturbation::kStrokes);
+    marker.perturbed = m.has(render::perturbation::kStrokes);
     scene.markers.push_back(marker);
   }
   return scene;
@@ -38,8 +38,8 @@ test::Scene toScene(const datasets::RenderedFrame& frame) {
 class RobustDetectorOnPaperFrames : public ::testing::Test {
 protected:
   static void SetUpTestSuite() {
-    const datasets::PresetParams preset = datasets::presetParams(datasets::Preset::Paper);
-    auto generator = datasets::SyntheticFrameGenerator::create(preset, kSeed);
+    const render::PresetParams preset = render::presetParams(render::Preset::Paper);
+    auto generator = render::SyntheticFrameGenerator::create(preset, kSeed);
     ASSERT_TRUE(generator.ok()) << generator.error().message;
     RobustMarkerDetectorParams params;
     params.dictionary = *predefinedDictionary(preset.dictionary);
@@ -50,7 +50,7 @@ protected:
         expectedMarkerSidePx(preset.focal_px, preset.marker_side_m, preset.altitude_m.min)};
     RobustMarkerDetector detector(params);
     for (int k = 0; k < kFrames; ++k) {
-      const datasets::RenderedFrame frame = generator->frame(static_cast<std::uint64_t>(k)).render();
+      const render::RenderedFrame frame = generator->frame(static_cast<std::uint64_t>(k)).render();
       detector.detect(frame.image);
       test::scoreFrame(toScene(frame), detector.detections(), score_);
     }

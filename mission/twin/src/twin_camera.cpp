@@ -5,7 +5,7 @@
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "airground/datasets/scene_renderer.h"
+#include "airground/render/scene_renderer.h"
 #include "airground/mission/camera_marker_locator.h"
 #include "airground/mission/twin_scene.h"
 
@@ -16,9 +16,9 @@ Result<TwinCamera> makeTwinCamera(const World& world) {
   if (!scene) return scene.error();
   // Shared: the renderer is built once (the floor texture) and the std::function is copyable;
   // so are the image and truth it renders into (no allocation per frame).
-  auto renderer = std::make_shared<datasets::SceneRenderer>(std::move(*scene));
+  auto renderer = std::make_shared<render::SceneRenderer>(std::move(*scene));
   auto image = std::make_shared<vpImage<unsigned char>>();
-  auto truth = std::make_shared<datasets::FrameTruth>();
+  auto truth = std::make_shared<render::FrameTruth>();
   const vpCameraParameters cam = cameraParameters(world.camera);
   const CameraSpec spec = world.camera;
   const std::uint64_t seed = world.seed;
@@ -26,7 +26,7 @@ Result<TwinCamera> makeTwinCamera(const World& world) {
   TwinCamera camera;
   camera.renderer = [renderer, image, truth, cam, spec, seed, errors](const Eigen::Isometry3d& i_T_c, const Eigen::Vector3d& velocity,
                                                std::uint64_t index, CameraFrame& frame) {
-    datasets::Optics optics;
+    render::Optics optics;
     optics.blur_sigma_px = 0.5;  // the AR.Drone's small lens is not perfectly sharp
     optics.noise_sigma = errors.image_noise.value_or(2.0);
     optics.illumination_gradient = errors.lighting_gradient;

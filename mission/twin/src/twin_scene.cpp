@@ -3,15 +3,15 @@
 #include <cmath>
 #include <random>
 
-#include "airground/datasets/marker_cells.h"
-#include "airground/datasets/synthetic_frames.h"
+#include "airground/render/marker_cells.h"
+#include "airground/render/synthetic_frames.h"
 
 namespace airground::mission {
 
 
-Result<datasets::Scene> twinScene(const World& world, const TwinSceneParams& params) {
+Result<render::Scene> twinScene(const World& world, const TwinSceneParams& params) {
   std::mt19937_64 rng(world.seed ^ 0x5CE4Eull);
-  datasets::Scene scene;
+  render::Scene scene;
   Eigen::Vector2d lo = world.area.boundary.front(), hi = lo;
   for (const auto& p : world.area.boundary) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
   scene.floor.x_min = lo.x() - params.floor_border;
@@ -23,9 +23,9 @@ Result<datasets::Scene> twinScene(const World& world, const TwinSceneParams& par
 
   for (std::size_t i = 0; i < world.markers.size(); ++i) {
     const MarkerSpec& m = world.markers[i];
-    auto cells = datasets::arucoMarkerCells(world.marker_dictionary, m.id);
+    auto cells = render::arucoMarkerCells(world.marker_dictionary, m.id);
     if (!cells) return makeError("world field 'markers[" + std::to_string(i) + "].id': " + cells.error().message);
-    datasets::SceneMarker marker;
+    render::SceneMarker marker;
     marker.id = m.id;
     marker.dictionary = world.marker_dictionary;
     marker.cells = *cells;
@@ -39,10 +39,10 @@ Result<datasets::Scene> twinScene(const World& world, const TwinSceneParams& par
     marker.yaw = m.yaw;
     // Paper Fig. 6: curves from inside the black border out across the margin, touching the
     // border as the objects that defeat the classic detector do.
-    datasets::MarginStrokeStyle style;
+    render::MarginStrokeStyle style;
     style.margin_modules = marker.margin_modules;
     style.thickness_modules = params.stroke_thickness_modules;
-    marker.strokes = datasets::paperMarginStrokes(rng, m.strokes, m.size, marker.moduleM(), style);
+    marker.strokes = render::paperMarginStrokes(rng, m.strokes, m.size, marker.moduleM(), style);
     scene.markers.push_back(std::move(marker));
   }
 
@@ -50,7 +50,7 @@ Result<datasets::Scene> twinScene(const World& world, const TwinSceneParams& par
   std::uniform_real_distribution<double> ux(lo.x(), hi.x()), uy(lo.y(), hi.y()), r(0.006, 0.03), a(0.0, M_PI);
   const int blobs = static_cast<int>(params.blobs_per_m2 * (hi - lo).prod());
   for (int k = 0; k < blobs; ++k) {
-    datasets::DistractorBlob b;
+    render::DistractorBlob b;
     b.x = ux(rng);
     b.y = uy(rng);
     b.radius_a = r(rng);
@@ -63,7 +63,7 @@ Result<datasets::Scene> twinScene(const World& world, const TwinSceneParams& par
   }
 
   for (const auto& o : world.obstacles) {
-    datasets::Obstacle prism;
+    render::Obstacle prism;
     Polygon p = outline(o);
     double area2 = 0.0;  // the renderer wants counter-clockwise footprints
     for (std::size_t k = 0; k < p.size(); ++k) {

@@ -10,7 +10,7 @@
 
 #include "airground/core/yaml_reader.h"
 #include "airground/calib/extrinsics_file.h"
-#include "airground/datasets/lens_distortion.h"
+#include "airground/render/lens_distortion.h"
 #include "airground/mission/twin_scene.h"
 #include "airground/mission/visp_conversions.h"
 #include "airground/perception/camera_file.h"
@@ -166,7 +166,7 @@ CameraSpec readCamera(YamlMap r) {
     // Without kdu, the best inverse of kud over the image: the twin renders with kud's
     // exact inverse, and the UAV undistorts its detections through ViSP with kdu.
     c.kdu = d->has("kdu") ? d->number("kdu", -10.0, 10.0)
-                          : datasets::fitInverseKdu(c.px, c.py, c.u0, c.v0, c.kud, static_cast<unsigned>(c.width),
+                          : render::fitInverseKdu(c.px, c.py, c.u0, c.v0, c.kud, static_cast<unsigned>(c.width),
                                                     static_cast<unsigned>(c.height));
     d->finish();
   }

@@ -1,8 +1,8 @@
 #pragma once
-// A printed chessboard lying on the floor of a datasets::Scene, rendered through the dataset
-// renderer (datasets::SceneRenderer, the renderer `airground dataset generate` uses), with
+// A printed chessboard lying on the floor of a render::Scene, rendered through the dataset
+// renderer (render::SceneRenderer, the renderer `airground dataset generate` uses), with
 // its exact truth: the pattern points projected with the same camera model the renderer's
-// rays come from (datasets::projectToPixel, ViSP's px py u0 v0 kud).
+// rays come from (render::projectToPixel, ViSP's px py u0 v0 kud).
 //
 // Corner noise of known size is put into the images themselves: after rendering, the image
 // is resampled through a smooth displacement field that moves every chessboard corner by
@@ -18,14 +18,14 @@
 #include "airground/calib/calibration_pattern.h"
 #include "airground/calib/pinhole_camera.h"
 #include "airground/core/result.h"
-#include "airground/datasets/scene_renderer.h"
+#include "airground/render/scene_renderer.h"
 
 namespace airground::calib {
 
 /// The dataset renderer's defaults with 2 × 2 samples per pixel on the floor, which puts
 /// edges within a few hundredths of a pixel of the projection on oblique views.
-inline datasets::RenderParams supersampledRender() {
-  datasets::RenderParams params;
+inline render::RenderParams supersampledRender() {
+  render::RenderParams params;
   params.supersampling = 2;
   return params;
 }
@@ -39,7 +39,7 @@ struct ChessboardSceneParams {
   double ink_grey = 20.0;
   /// Floor seen around the paper, metres beyond the paper on every side.
   double floor_margin_m = 0.15;
-  datasets::RenderParams render = supersampledRender();
+  render::RenderParams render = supersampledRender();
 };
 
 class ChessboardScene {
@@ -53,7 +53,7 @@ public:
   /// point_offsets_px, when not empty, holds one pixel offset per pattern point
   /// (patternPoints order) by which the image moves that point.
   cv::Mat render(const vpHomogeneousMatrix& cTo, const vpCameraParameters& camera, cv::Size size,
-                 const datasets::Optics& optics,
+                 const render::Optics& optics,
                  const std::vector<cv::Point2d>& point_offsets_px = {}) const;
 
   /// The true pixel of every pattern point (no offsets); false where a point is behind the camera.
@@ -63,11 +63,11 @@ public:
   const vpHomogeneousMatrix& iTo() const { return iTo_; }
 
 private:
-  ChessboardScene(PatternSpec spec, vpHomogeneousMatrix iTo, datasets::SceneRenderer renderer)
+  ChessboardScene(PatternSpec spec, vpHomogeneousMatrix iTo, render::SceneRenderer renderer)
       : spec_(std::move(spec)), iTo_(iTo), renderer_(std::move(renderer)) {}
   PatternSpec spec_;
   vpHomogeneousMatrix iTo_;
-  datasets::SceneRenderer renderer_;
+  render::SceneRenderer renderer_;
 };
 
 /// ViSP's model (the renderer's) of a PinholeCamera with k1 only; errors for any other

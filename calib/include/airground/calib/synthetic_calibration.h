@@ -15,7 +15,7 @@
 #include "airground/calib/calibration_pattern.h"
 #include "airground/calib/chessboard_scene.h"
 #include "airground/calib/pinhole_camera.h"
-#include "airground/datasets/scene_renderer.h"
+#include "airground/render/scene_renderer.h"
 
 namespace airground::calib {
 
@@ -79,7 +79,7 @@ struct SyntheticIntrinsicsParams {
   PatternSpec pattern = {PatternKind::chessboard, 22, 17, 0.011, 0.0, "DICT_4X4_50"};
   int views = 20;
   double corner_noise_px = 0.3;     ///< σ per image axis of the offset of every point
-  datasets::Optics optics;          ///< blur and intensity noise (seeded per view from rng)
+  render::Optics optics;          ///< blur and intensity noise (seeded per view from rng)
   ChessboardSceneParams scene;
   TargetPoseSamplingParams poses;
 };

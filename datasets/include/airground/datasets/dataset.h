@@ -10,7 +10,7 @@
 
 #include <visp3/core/vpCameraParameters.h>
 
-#include "airground/datasets/ground_truth.h"
+#include "airground/datasets/frame_truth.h"
 
 namespace airground::datasets {
 

@@ -18,7 +18,7 @@
 #include <visp3/core/vpHomogeneousMatrix.h>
 
 #include "airground/core/result.h"
-#include "airground/datasets/ground_truth.h"
+#include "airground/datasets/frame_truth.h"
 
 namespace airground::datasets {
 

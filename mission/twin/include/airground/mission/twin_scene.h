@@ -4,8 +4,8 @@
 // dark blobs on the floor, and the obstacles as prisms. Seeded by the world's seed.
 
 #include "airground/core/result.h"
-#include "airground/datasets/scene.h"
-#include "airground/datasets/synthetic_frames.h"
+#include "airground/render/scene.h"
+#include "airground/render/synthetic_frames.h"
 #include "airground/mission/world.h"
 
 namespace airground::mission {
@@ -19,10 +19,10 @@ struct TwinSceneParams {
   double blobs_per_m2 = 4.0;       ///< dark distractors on the floor
   /// Width of a marker's strokes (world field `strokes`), in modules: below a/b, the robust
   /// detector's premise; the paper preset's range.
-  datasets::Range stroke_thickness_modules{0.3, 0.8};
+  render::Range stroke_thickness_modules{0.3, 0.8};
 };
 
 /// Fails naming the marker whose id the dictionary does not hold.
-Result<datasets::Scene> twinScene(const World& world, const TwinSceneParams& params = {});
+Result<render::Scene> twinScene(const World& world, const TwinSceneParams& params = {});
 
 }  // namespace airground::mission

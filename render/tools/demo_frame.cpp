@@ -10,32 +10,32 @@
 #include <visp3/core/vpImageConvert.h>
 #include <visp3/core/vpXmlParserCamera.h>
 
-#include "airground/datasets/synthetic_frames.h"
+#include "airground/render/synthetic_frames.h"
 
 int main(int argc, char** argv) {
-  using namespace airground::datasets;
+  using namespace airground;
   if (argc != 2) {
     std::fprintf(stderr, "usage: airground_demo_frame DIR\n");
     return 2;
   }
   const std::string dir = argv[1];
-  PresetParams params = presetParams(Preset::Paper);
+  render::PresetParams params = render::presetParams(render::Preset::Paper);
   params.altitude_m = {0.9, 1.1};
   params.markers_min = 3;
   params.markers_max = 4;
-  auto generator = SyntheticFrameGenerator::create(params, 2026);
+  auto generator = render::SyntheticFrameGenerator::create(params, 2026);
   if (!generator) {
     std::fprintf(stderr, "airground_demo_frame: %s\n", generator.error().message.c_str());
     return 1;
   }
   // The first frame with three markers in full view, with and without strokes.
   for (std::uint64_t k = 0; k < 1000; ++k) {
-    const SyntheticFrame f = generator->frame(k);
+    const render::SyntheticFrame f = generator->frame(k);
     int full = 0, with_strokes = 0;
-    for (const SceneMarker& m : f.scene.markers) with_strokes += !m.strokes.empty();
+    for (const render::SceneMarker& m : f.scene.markers) with_strokes += !m.strokes.empty();
     if (with_strokes == 0 || with_strokes == static_cast<int>(f.scene.markers.size())) continue;
-    const RenderedFrame r = f.render();
-    for (const MarkerTruth& t : r.truth.markers) full += t.fully_visible;
+    const render::RenderedFrame r = f.render();
+    for (const render::MarkerTruth& t : r.truth.markers) full += t.fully_visible;
     if (full < 3) continue;
     cv::Mat out;
     vpImageConvert::convert(r.image, out);

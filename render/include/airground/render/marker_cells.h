@@ -8,7 +8,7 @@
 
 #include "airground/core/result.h"
 
-namespace airground::datasets {
+namespace airground::render {
 
 /// Cells of marker `id` of an ArUco dictionary: a predefined name ("4X4_50", "DICT_4X4_50",
 /// "APRILTAG_36h11", …) or a custom dictionary file (perception/marker_dictionary.h), one
@@ -20,4 +20,4 @@ Result<cv::Mat> arucoMarkerCells(const std::string& dictionary, int id);
 /// Number of markers in that dictionary.
 Result<int> arucoDictionarySize(const std::string& dictionary);
 
-}  // namespace airground::datasets
+}  // namespace airground::render

@@ -1,4 +1,4 @@
-#include "airground/datasets/synthetic_frames.h"
+#include "airground/render/synthetic_frames.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,10 +8,10 @@
 #include <visp3/core/vpRxyzVector.h>
 #include <visp3/core/vpTranslationVector.h>
 
-#include "airground/datasets/lens_distortion.h"
-#include "airground/datasets/marker_cells.h"
+#include "airground/render/lens_distortion.h"
+#include "airground/render/marker_cells.h"
 
-namespace airground::datasets {
+namespace airground::render {
 namespace {
 
 /// SplitMix64 finaliser: decorrelates the seeds of consecutive frames.
@@ -405,4 +405,4 @@ SyntheticFrame SyntheticFrameGenerator::frame(std::uint64_t index) const {
   return f;
 }
 
-}  // namespace airground::datasets
+}  // namespace airground::render

@@ -9,7 +9,7 @@
 
 #include <visp3/core/vpCameraParameters.h>
 
-namespace airground::datasets {
+namespace airground::render {
 
 /// The kdu that best inverts `kud` over a width×height image: least squares, over the
 /// image's pixels (every `step`-th one when the image is large), of the gap between ViSP's
@@ -31,4 +31,4 @@ struct DistortionRoundTrip {
 DistortionRoundTrip distortionRoundTrip(const vpCameraParameters& cam, unsigned width,
                                         unsigned height);
 
-}  // namespace airground::datasets
+}  // namespace airground::render

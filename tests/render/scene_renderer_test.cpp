@@ -11,11 +11,11 @@
 #include <visp3/core/vpRxyzVector.h>
 #include <visp3/core/vpTranslationVector.h>
 
-#include "airground/datasets/marker_cells.h"
-#include "airground/datasets/scene_renderer.h"
-#include "airground/datasets/synthetic_frames.h"
+#include "airground/render/marker_cells.h"
+#include "airground/render/scene_renderer.h"
+#include "airground/render/synthetic_frames.h"
 
-namespace airground::datasets {
+namespace airground::render {
 namespace {
 
 bool sameImage(const vpImage<unsigned char>& a, const vpImage<unsigned char>& b) {
@@ -325,4 +325,4 @@ TEST(SceneRenderer, ShadowDarkensTheMarkerAndIsReported) {
 }
 
 }  // namespace
-}  // namespace airground::datasets
+}  // namespace airground::render

@@ -1,4 +1,4 @@
-#include "airground/datasets/scene.h"
+#include "airground/render/scene.h"
 
 #include <cmath>
 
@@ -6,9 +6,9 @@
 #include <visp3/core/vpRxyzVector.h>
 #include <visp3/core/vpTranslationVector.h>
 
-#include "airground/datasets/ground_truth.h"
+#include "airground/render/ground_truth.h"
 
-namespace airground::datasets {
+namespace airground::render {
 
 vpHomogeneousMatrix SceneMarker::iTm() const {
   return vpHomogeneousMatrix(vpTranslationVector(x, y, 0.0),
@@ -27,4 +27,4 @@ bool MarkerTruth::has(const std::string& name) const {
   return false;
 }
 
-}  // namespace airground::datasets
+}  // namespace airground::render

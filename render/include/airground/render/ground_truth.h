@@ -10,7 +10,7 @@
 #include <visp3/core/vpHomogeneousMatrix.h>
 #include <visp3/core/vpImagePoint.h>
 
-namespace airground::datasets {
+namespace airground::render {
 
 /// Names of the perturbations a marker can carry (breakdown keys of `dataset eval`).
 namespace perturbation {
@@ -32,7 +32,7 @@ struct MarkerTruth {
   vpHomogeneousMatrix iTm;     ///< pose of the marker in the inertial frame
   bool fully_visible = false;  ///< all corners inside the image and nothing occludes it
   double occluded_fraction = 0.0;  ///< fraction of its black square hidden by obstacles
-  std::vector<std::string> perturbations;  ///< names from airground::datasets::perturbation
+  std::vector<std::string> perturbations;  ///< names from airground::render::perturbation
 
   bool has(const std::string& name) const;
 };
@@ -51,4 +51,4 @@ struct FrameTruth {
   std::vector<MarkerTruth> markers;  ///< markers in view (at least one corner in the image)
 };
 
-}  // namespace airground::datasets
+}  // namespace airground::render

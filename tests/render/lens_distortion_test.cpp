@@ -1,9 +1,9 @@
 #include <gtest/gtest.h>
 
-#include "airground/datasets/lens_distortion.h"
-#include "airground/datasets/synthetic_frames.h"
+#include "airground/render/lens_distortion.h"
+#include "airground/render/synthetic_frames.h"
 
-namespace airground::datasets {
+namespace airground::render {
 namespace {
 
 constexpr unsigned kWidth = 320, kHeight = 240;
@@ -44,4 +44,4 @@ TEST(LensDistortion, StressPresetCameraCarriesTheFittedKdu) {
 }
 
 }  // namespace
-}  // namespace airground::datasets
+}  // namespace airground::render

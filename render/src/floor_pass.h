@@ -8,7 +8,7 @@
 // x86-64 CPUs with AVX2 render() computes 8 pixels at once with the same float
 // operations in the same order (no FMA), falling back to pixel() for the groups it cannot
 // take (a ray that misses the floor, a tap at the texture's border, a mip level change
-// inside the group). tests/datasets checks that both give the same image. Internal to the
+// inside the group). tests/render checks that both give the same image. Internal to the
 // renderer.
 
 #include <vector>
@@ -18,7 +18,7 @@
 #include "camera_rays.h"
 #include "floor_texture.h"
 
-namespace airground::datasets {
+namespace airground::render {
 
 class FloorPass {
 public:
@@ -63,4 +63,4 @@ private:
   bool indexable_;     // the texture is small enough for the vector path's 32-bit offsets
 };
 
-}  // namespace airground::datasets
+}  // namespace airground::render

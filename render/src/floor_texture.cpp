@@ -5,7 +5,7 @@
 
 #include <opencv2/imgproc.hpp>
 
-namespace airground::datasets {
+namespace airground::render {
 namespace {
 
 constexpr int kMaxLevels = 9;
@@ -307,4 +307,4 @@ float FloorTexture::bilinearAtBorder(const Level& L, int c, int r, float fu, flo
          (at(r + 1, c) * (1 - fu) + at(r + 1, c + 1) * fu) * fv;
 }
 
-}  // namespace airground::datasets
+}  // namespace airground::render

@@ -7,9 +7,9 @@
 
 #include <visp3/core/vpCameraParameters.h>
 
-#include "airground/datasets/scene_renderer.h"
+#include "airground/render/scene_renderer.h"
 
-namespace airground::datasets {
+namespace airground::render {
 
 /// The rays of every pixel of one camera, computed once.
 struct CameraRays {
@@ -64,4 +64,4 @@ struct CameraRays {
   }
 };
 
-}  // namespace airground::datasets
+}  // namespace airground::render

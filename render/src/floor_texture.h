@@ -11,9 +11,9 @@
 
 #include <opencv2/core.hpp>
 
-#include "airground/datasets/scene.h"
+#include "airground/render/scene.h"
 
-namespace airground::datasets {
+namespace airground::render {
 
 /// log2 of a positive float to about ±0.005 (exponent bits plus a quadratic in the
 /// mantissa): chooses mip levels, where only smoothness and monotonicity matter.
@@ -116,4 +116,4 @@ private:
   float outside_ = 150.0f;
 };
 
-}  // namespace airground::datasets
+}  // namespace airground::render

@@ -1,4 +1,4 @@
-#include "airground/datasets/scene_renderer.h"
+#include "airground/render/scene_renderer.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,7 +14,7 @@
 #include "floor_pass.h"
 #include "floor_texture.h"
 
-namespace airground::datasets {
+namespace airground::render {
 
 bool projectToPixel(const vpCameraParameters& cam, double xc, double yc, double zc, double& u,
                     double& v) {
@@ -586,4 +586,4 @@ void SceneRenderer::render(const vpHomogeneousMatrix& iTc, const vpCameraParamet
   acc.convertTo(out, CV_8U);  // rounds and saturates
 }
 
-}  // namespace airground::datasets
+}  // namespace airground::render

@@ -15,7 +15,7 @@
 #include <opencv2/core.hpp>
 #include <visp3/core/vpHomogeneousMatrix.h>
 
-namespace airground::datasets {
+namespace airground::render {
 
 /// The look of the bare floor, generated as a sum of value-noise octaves over a base grey.
 struct Floor {
@@ -112,4 +112,4 @@ struct Scene {
 /// (top-left, top-right, bottom-right, bottom-left): (∓s/2, ±s/2, 0).
 std::array<cv::Point3d, 4> markerCornersInMarkerFrame(double side_m);
 
-}  // namespace airground::datasets
+}  // namespace airground::render

@@ -1,4 +1,4 @@
-#include "airground/datasets/marker_cells.h"
+#include "airground/render/marker_cells.h"
 
 #include <algorithm>
 #include <cctype>
@@ -8,7 +8,7 @@
 
 #include "airground/perception/marker_dictionary.h"
 
-namespace airground::datasets {
+namespace airground::render {
 
 Result<cv::Mat> arucoMarkerCells(const std::string& dictionary, int id) {
   auto dict = perception::loadDictionary(dictionary);
@@ -32,4 +32,4 @@ Result<int> arucoDictionarySize(const std::string& dictionary) {
   return (*dict)->bytesList.rows;
 }
 
-}  // namespace airground::datasets
+}  // namespace airground::render

@@ -1,4 +1,4 @@
-#include "airground/datasets/lens_distortion.h"
+#include "airground/render/lens_distortion.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,9 +6,9 @@
 #include <visp3/core/vpMeterPixelConversion.h>
 #include <visp3/core/vpPixelMeterConversion.h>
 
-#include "airground/datasets/scene_renderer.h"
+#include "airground/render/scene_renderer.h"
 
-namespace airground::datasets {
+namespace airground::render {
 namespace {
 
 /// Pixel stride that keeps the fit to about 10^5 samples on large images.
@@ -64,4 +64,4 @@ DistortionRoundTrip distortionRoundTrip(const vpCameraParameters& cam, unsigned 
   return e;
 }
 
-}  // namespace airground::datasets
+}  // namespace airground::render

@@ -7,7 +7,7 @@
 #include <immintrin.h>
 #endif
 
-namespace airground::datasets {
+namespace airground::render {
 
 FloorPass::FloorPass(const FloorTexture& texture, const CameraRays& rays, const cv::Matx33d& R,
                      const cv::Vec3d& C, int supersampling, float mip_bias)
@@ -230,4 +230,4 @@ bool FloorPass::pixels8(const Row&, unsigned, float*) const { return false; }
 
 #endif
 
-}  // namespace airground::datasets
+}  // namespace airground::render

@@ -4,11 +4,11 @@
 
 #include <opencv2/aruco.hpp>
 
-#include "airground/datasets/marker_cells.h"
-#include "airground/datasets/scene_renderer.h"
-#include "airground/datasets/synthetic_frames.h"
+#include "airground/render/marker_cells.h"
+#include "airground/render/scene_renderer.h"
+#include "airground/render/synthetic_frames.h"
 
-namespace airground::datasets {
+namespace airground::render {
 namespace {
 
 bool sameImage(const vpImage<unsigned char>& a, const vpImage<unsigned char>& b) {
@@ -92,4 +92,4 @@ TEST(MarkerCells, AprilTagFamiliesAreDrawnAsAprilTagDrawsThem) {
 }
 
 }  // namespace
-}  // namespace airground::datasets
+}  // namespace airground::render

@@ -29,10 +29,10 @@
 #include <visp3/core/vpHomogeneousMatrix.h>
 
 #include "airground/core/result.h"
-#include "airground/datasets/scene.h"
-#include "airground/datasets/scene_renderer.h"
+#include "airground/render/scene.h"
+#include "airground/render/scene_renderer.h"
 
-namespace airground::datasets {
+namespace airground::render {
 
 enum class Preset { Paper, Stress, Clean, Oblique, Strokes };
 
@@ -154,4 +154,4 @@ std::vector<MarginStroke> paperMarginStrokes(std::mt19937_64& rng, int count, do
 /// kud, ViSP's kdu is fitted to its exact inverse (lens_distortion.h).
 vpCameraParameters presetCamera(const PresetParams& params);
 
-}  // namespace airground::datasets
+}  // namespace airground::render

@@ -25,10 +25,10 @@
 #include <visp3/core/vpHomogeneousMatrix.h>
 #include <visp3/core/vpImage.h>
 
-#include "airground/datasets/ground_truth.h"
-#include "airground/datasets/scene.h"
+#include "airground/render/ground_truth.h"
+#include "airground/render/scene.h"
 
-namespace airground::datasets {
+namespace airground::render {
 
 /// The per-frame optics and exposure.
 struct Optics {
@@ -112,4 +112,4 @@ bool projectToPixel(const vpCameraParameters& cam, double xc, double yc, double 
 /// inverse of projectToPixel (Newton on the radial model).
 void pixelToRay(const vpCameraParameters& cam, double u, double v, double& x, double& y);
 
-}  // namespace airground::datasets
+}  // namespace airground::render

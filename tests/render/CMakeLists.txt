@@ -1,0 +1,9 @@
+# The renderer: exact geometry (corners against independent projections), the floor pass's
+# vector path against its scalar reference, lens distortion, the presets' frames.
+add_executable(test_render
+  scene_renderer_test.cpp
+  synthetic_frames_test.cpp
+  lens_distortion_test.cpp
+)
+target_link_libraries(test_render PRIVATE airground_render GTest::gtest_main airground_warnings)
+gtest_discover_tests(test_render DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)
