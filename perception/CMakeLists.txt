@@ -37,4 +37,4 @@ add_library(airground_perception_cli
 target_include_directories(airground_perception_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(airground_perception_cli
   PUBLIC airground_perception CLI11::CLI11
-  PRIVATE nlohmann_json::nlohmann_json benchmark::benchmark airground_warnings)
+  PRIVATE airground_render nlohmann_json::nlohmann_json benchmark::benchmark airground_warnings)

@@ -5,18 +5,16 @@
 #include <map>
 #include <optional>
 #include <memory>
-#include <random>
 #include <regex>
 #include <string>
 #include <vector>
 
 #include <benchmark/benchmark.h>
-#include <opencv2/aruco.hpp>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include "airground/perception/marker_detector_factory.h"
+#include "airground/render/synthetic_frames.h"
 
 namespace airground::perception {
 namespace {
@@ -27,70 +25,28 @@ struct BenchFrame {
   double marker_side_px = 0.0;  ///< 0 when the sides vary (an oblique view): no known-a run
 };
 
-// A frame like the downward camera's: a textured floor, dark distractor blobs and a grid of
-// 4X4_50 markers with a white margin of 1.5 modules, slightly blurred and noisy. Markers are
-// 0.1 m seen from 1 m by a camera of focal 0.8·width px, so 25.6 px on 320×240.
-// With oblique: the same frame seen as a plane tilted away from the camera, its far edge
-// 0.45 as wide as its near one (about 55 degrees), so marker sides vary across the frame.
+// The frames come from the renderer's presets (render/): the paper preset seen straight
+// down from 1 m by a camera of focal 0.8·width px, so that every marker's side is known,
+// 0.08·width px (25.6 px on 320×240): a textured floor, dark blobs, 10 cm 4X4_50 markers
+// with a 1.5-module margin, half of them with strokes across it, blur and noise. With
+// oblique: the oblique preset (views 0–80° from the vertical), whose sides vary across the
+// frame: no known-size run.
 BenchFrame composeFrame(int width, int height, std::uint64_t seed, bool oblique = false) {
-  std::mt19937_64 rng(seed);
-  const double side = 0.08 * width;
-  const double module = side / 6.0;  // 4 data bits + 2 border bits
-  cv::Mat floor(height / 8 + 1, width / 8 + 1, CV_8UC1);
-  cv::theRNG().state = rng();  // cv::randu/randn draw from OpenCV's RNG: seed it from ours
-  cv::randu(floor, 90, 170);
-  cv::Mat image;
-  cv::resize(floor, image, cv::Size(width, height), 0, 0, cv::INTER_CUBIC);
-
-  std::uniform_real_distribution<double> u01(0.0, 1.0);
-  for (int k = 0; k < 12; ++k) {
-    const cv::Point centre(static_cast<int>(u01(rng) * width), static_cast<int>(u01(rng) * height));
-    cv::ellipse(image, centre, cv::Size(static_cast<int>(side * (0.2 + 0.4 * u01(rng))),
-                                        static_cast<int>(side * (0.2 + 0.4 * u01(rng)))),
-                u01(rng) * 180.0, 0, 360, cv::Scalar(25 + 30 * u01(rng)), cv::FILLED, cv::LINE_AA);
+  render::PresetParams params = render::presetParams(oblique ? render::Preset::Oblique : render::Preset::Paper);
+  params.width = static_cast<unsigned>(width);
+  params.height = static_cast<unsigned>(height);
+  params.focal_px = 0.8 * width;
+  if (!oblique) {
+    params.altitude_m = {1.0, 1.0};
+    params.tilt_max_deg = 0.0;
+    params.markers_min = params.markers_max = 4;
   }
-
-  const cv::Ptr<cv::aruco::Dictionary> dictionary =
-      cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
-  const int side_px = static_cast<int>(std::lround(side));
-  const int margin_px = static_cast<int>(std::lround(1.5 * module));
-  const int pitch = side_px + 2 * margin_px + static_cast<int>(side);
-  int id = 0;
-  for (int y = margin_px + 4; y + side_px + 2 * margin_px < height; y += pitch) {
-    for (int x = margin_px + 4; x + side_px + 2 * margin_px < width; x += pitch) {
-      cv::Mat marker;
-      cv::aruco::drawMarker(dictionary, id++ % 50, side_px, marker, 1);
-      cv::rectangle(image, cv::Rect(x, y, side_px + 2 * margin_px, side_px + 2 * margin_px),
-                    cv::Scalar(235), cv::FILLED);
-      marker = marker * (200.0 / 255.0) + 30.0;  // print contrast: black 30, white 230
-      marker.copyTo(image(cv::Rect(x + margin_px, y + margin_px, side_px, side_px)));
-    }
-  }
-  if (oblique) {
-    const float w = static_cast<float>(width - 1), h = static_cast<float>(height - 1);
-    const cv::Point2f from[4] = {{0, 0}, {w, 0}, {w, h}, {0, h}};
-    const float inset = 0.5f * (1.0f - 0.45f) * w;
-    const cv::Point2f to[4] = {{inset, 0.15f * h}, {w - inset, 0.15f * h}, {w, h}, {0, h}};
-    cv::Mat tilted;
-    cv::warpPerspective(image, tilted, cv::getPerspectiveTransform(from, to), image.size(),
-                        cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(128));
-    image = tilted;
-  }
-  cv::GaussianBlur(image, image, cv::Size(0, 0), 0.6);
-  cv::Mat noise(image.size(), CV_16SC1);
-  cv::randn(noise, 0, 2.0);
-  cv::Mat noisy;
-  image.convertTo(noisy, CV_16SC1);
-  noisy += noise;
-  noisy.convertTo(image, CV_8UC1);
-
+  auto generator = render::SyntheticFrameGenerator::create(params, seed);  // 4X4_50 exists: cannot fail
+  const render::RenderedFrame rendered = generator->frame(0).render();
   BenchFrame frame;
   frame.name = std::to_string(width) + "x" + std::to_string(height) + (oblique ? "-oblique" : "");
-  frame.marker_side_px = oblique ? 0.0 : side;
-  frame.image.resize(static_cast<unsigned>(height), static_cast<unsigned>(width));
-  for (int r = 0; r < height; ++r)
-    std::copy(image.ptr<unsigned char>(r), image.ptr<unsigned char>(r) + width,
-              frame.image[static_cast<unsigned>(r)]);
+  frame.marker_side_px = oblique ? 0.0 : params.focal_px * params.marker_side_m / 1.0;
+  frame.image = rendered.image;
   return frame;
 }
 

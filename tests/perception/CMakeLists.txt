@@ -22,6 +22,6 @@ add_executable(test_perception
   robust_detector_paper_frames_test.cpp
 )
 target_link_libraries(test_perception PRIVATE
-  airground_perception airground_perception_cli airground_datasets airground_opencv GTest::gtest_main
+  airground_perception airground_perception_cli airground_render airground_datasets airground_opencv GTest::gtest_main
   airground_warnings)
 gtest_discover_tests(test_perception DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60)

@@ -1,10 +1,10 @@
 #pragma once
-// Test-only renderer of the issue-2 synthetic check: a downward camera over a textured
-// floor with dark distractor blobs and ArUco markers with a white margin, a few degrees of
-// tilt, optional dark curved strokes that cross the margin and touch the black border
-// (paper Fig. 6), Gaussian blur and noise. Rendered supersampled and area-averaged, so the
-// projected corners are the exact truth in OpenCV's pixel convention (centre of pixel
-// (0,0) at (0,0)).
+// Test frames of a downward camera over a textured floor with dark distractor blobs and
+// ArUco markers with a white margin, optional dark curved strokes across the margin that
+// touch the black border (paper Fig. 6), Gaussian blur and noise: the renderer's paper
+// preset (render/, the frames every other part of the project draws), with the options
+// below, and each marker's truth in the form these tests use. The corners are the exact
+// projections of the markers' 3D corners (pixel centres at integer coordinates).
 
 #include <array>
 #include <random>
@@ -18,12 +18,12 @@ namespace airground::perception::test {
 struct SceneOptions {
   int width = 320;
   int height = 240;
-  double focal_px = 256.0;
+  double focal_px = 256.0;  ///< principal point at the image centre, (w − 1)/2, (h − 1)/2
   double marker_side_m = 0.10;
   double margin_modules = 1.5;  ///< white margin around the black border
-  double depth_min_m = 0.8;
+  double depth_min_m = 0.8;     ///< the camera's altitude over the floor
   double depth_max_m = 1.6;
-  double max_tilt_deg = 5.0;
+  double max_tilt_deg = 5.0;    ///< the camera's roll and pitch, each within ±this
   double blur_sigma_min_px = 0.4;
   double blur_sigma_max_px = 0.9;
   double noise_sigma_min = 1.0;
@@ -31,8 +31,6 @@ struct SceneOptions {
   int markers = 3;
   /// Probability that a marker gets 1-3 strokes (0.3-0.8 module thick).
   double stroke_probability = 0.5;
-  int distractor_blobs = 8;
-  int supersampling = 4;
 };
 
 struct SceneMarker {
@@ -47,11 +45,11 @@ struct SceneMarker {
 
 struct Scene {
   cv::Mat image;  ///< CV_8U grey
-  std::vector<SceneMarker> markers;
+  std::vector<SceneMarker> markers;  ///< the markers wholly in view
 };
 
-/// Renders one frame; all randomness comes from rng. Marker ids are drawn from the
-/// dictionary without repetition within a frame.
+/// Renders one frame of `dictionary` (a predefined OpenCV dictionary); the frame's seed is
+/// drawn from rng.
 Scene renderScene(const cv::aruco::Dictionary& dictionary, const SceneOptions& options,
                   std::mt19937_64& rng);
 
