@@ -12,6 +12,11 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(AIRGROUND_BUILD_TESTS "Build the test suite" ON)
+# The libraries are shared, with a SONAME (what a Debian user links against); the installed
+# program finds them through a relative RUNPATH (cmake/AirgroundInstall.cmake).
+option(BUILD_SHARED_LIBS "Build the project's libraries as shared libraries" ON)
+# The ABI of a 0.x release may change with every minor version: libairground_core.so.0.1.
+set(AIRGROUND_SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 # Issue 16's tools against bad input (README, Tests): a sanitizer build runs the suite with
 # every report fatal; the fuzz build (clang only) adds the libFuzzer targets of tests/fuzz.
 set(AIRGROUND_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined (empty: none)")
@@ -52,18 +57,34 @@ find_package(TIFF REQUIRED)
 find_package(JPEG REQUIRED)
 find_package(PNG REQUIRED)
 
-# Warnings for our own targets only (third-party headers are system includes).
-add_library(airground_warnings INTERFACE)
-target_compile_options(airground_warnings INTERFACE -Wall -Wextra -Wpedantic)
+include(cmake/AirgroundInstall.cmake)
 
-# ViSP's targets carry only library names; give its headers as system includes.
+# Warnings for our own targets only (third-party headers are system includes). Exported
+# (a static build's libraries name it) but empty outside the build tree.
+add_library(airground_warnings INTERFACE)
+target_compile_options(airground_warnings INTERFACE
+  $<BUILD_INTERFACE:-Wall> $<BUILD_INTERFACE:-Wextra> $<BUILD_INTERFACE:-Wpedantic>)
+
+# ViSP's targets carry only library names; give its headers as system includes. Exported
+# as airground::visp and airground::opencv with the libraries only: the installed config
+# (cmake/airgroundConfig.cmake.in) finds ViSP and OpenCV again on the user's machine and
+# adds their include folders, so no path of this machine is written into the export.
 add_library(airground_visp INTERFACE)
-target_include_directories(airground_visp SYSTEM INTERFACE ${VISP_INCLUDE_DIRS})
+foreach(dir IN LISTS VISP_INCLUDE_DIRS)
+  target_include_directories(airground_visp SYSTEM INTERFACE $<BUILD_INTERFACE:${dir}>)
+endforeach()
 target_link_libraries(airground_visp INTERFACE ${VISP_LIBRARIES})
 
 add_library(airground_opencv INTERFACE)
-target_include_directories(airground_opencv SYSTEM INTERFACE ${OpenCV_INCLUDE_DIRS})
+foreach(dir IN LISTS OpenCV_INCLUDE_DIRS)
+  target_include_directories(airground_opencv SYSTEM INTERFACE $<BUILD_INTERFACE:${dir}>)
+endforeach()
 target_link_libraries(airground_opencv INTERFACE ${OpenCV_LIBS})
+
+set_target_properties(airground_warnings PROPERTIES EXPORT_NAME warnings)
+set_target_properties(airground_visp PROPERTIES EXPORT_NAME visp)
+set_target_properties(airground_opencv PROPERTIES EXPORT_NAME opencv)
+install(TARGETS airground_warnings airground_visp airground_opencv EXPORT airgroundTargets)
 
 add_subdirectory(core)
 add_subdirectory(control)
@@ -72,6 +93,7 @@ add_subdirectory(datasets)
 add_subdirectory(live)
 add_subdirectory(calib)
 add_subdirectory(mission)
+include(cmake/AirgroundPackage.cmake)   # config, pkg-config, docs, msgs
 
 if(AIRGROUND_BUILD_TESTS OR AIRGROUND_FUZZ)
   enable_testing()

@@ -13,13 +13,14 @@ add_library(airground_calib
   src/extrinsics_file.cpp
   src/pose_pairs_file.cpp
 )
-target_include_directories(airground_calib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+airground_library(airground_calib calib INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(airground_calib
   PUBLIC airground_datasets airground_perception airground_core airground_visp airground_opencv
   PRIVATE yaml-cpp airground_warnings)
 
 # The `airground calib` subcommands.
-add_library(airground_calib_cli
+# Internal to the program (not installed): a static library.
+add_library(airground_calib_cli STATIC
   cli/calib_commands.cpp
   cli/intrinsics_command.cpp
   cli/extrinsics_command.cpp

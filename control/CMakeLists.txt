@@ -21,13 +21,14 @@ add_library(airground_control
   src/evaluation/planner_episode.cpp
   src/evaluation/coverage_flight.cpp
 )
-target_include_directories(airground_control PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+airground_library(airground_control control INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(airground_control
   PUBLIC airground_core Eigen3::Eigen
   PRIVATE airground_warnings)
 
 # The `airground bench planners` and `airground bench flight` subcommands.
-add_library(airground_control_cli
+# Internal to the program (not installed): a static library.
+add_library(airground_control_cli STATIC
   cli/control_commands.cpp
 )
 target_include_directories(airground_control_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)

@@ -13,7 +13,7 @@ add_library(airground_datasets
   src/dataset_loader.cpp
   src/detection_evaluation.cpp
 )
-target_include_directories(airground_datasets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+airground_library(airground_datasets datasets INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(airground_datasets
   PUBLIC airground_perception airground_core airground_visp airground_opencv
          nlohmann_json::nlohmann_json
@@ -34,7 +34,8 @@ add_custom_target(airground_demo ALL
   DEPENDS ${AIRGROUND_DEMO_DIR}/frame.png ${AIRGROUND_DEMO_DIR}/camera.xml)
 
 # `airground dataset generate|eval` and `airground bench render`.
-add_library(airground_datasets_cli
+# Internal to the program (not installed): a static library.
+add_library(airground_datasets_cli STATIC
   cli/dataset_commands.cpp
   cli/generate_command.cpp
   cli/eval_command.cpp

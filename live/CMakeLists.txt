@@ -21,14 +21,15 @@ add_library(airground_live
   src/v4l2_frame_source.cpp
   src/video_file_source.cpp
 )
-target_include_directories(airground_live PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+airground_library(airground_live live INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(airground_live
   PUBLIC airground_perception airground_datasets airground_core airground_visp airground_opencv Eigen3::Eigen
          nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE yaml-cpp airground_warnings)
 
 # The `airground live` subcommand.
-add_library(airground_live_cli
+# Internal to the program (not installed): a static library.
+add_library(airground_live_cli STATIC
   cli/live_commands.cpp
   cli/live_run.cpp
 )

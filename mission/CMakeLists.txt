@@ -34,9 +34,11 @@ add_library(airground_mission
   twin/src/twin_camera.cpp
   twin/src/twin_scene.cpp
 )
+set(mission_include_dirs)
 foreach(part IN LISTS AIRGROUND_MISSION_PARTS)
-  target_include_directories(airground_mission PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${part}/include)
+  list(APPEND mission_include_dirs ${CMAKE_CURRENT_SOURCE_DIR}/${part}/include)
 endforeach()
+airground_library(airground_mission mission INCLUDE_DIRS ${mission_include_dirs})
 target_link_libraries(airground_mission
   PUBLIC airground_core airground_control airground_perception airground_datasets Eigen3::Eigen
   PRIVATE airground_calib yaml-cpp nlohmann_json::nlohmann_json airground_warnings)
@@ -51,7 +53,8 @@ file(READ ${CMAKE_CURRENT_SOURCE_DIR}/worlds/paper_hardware.yaml AIRGROUND_PAPER
 configure_file(cli/default_world.h.in ${CMAKE_CURRENT_BINARY_DIR}/generated/default_world.h @ONLY)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/worlds/default.yaml
   ${CMAKE_CURRENT_SOURCE_DIR}/worlds/paper_hardware.yaml)
-add_library(airground_mission_cli
+# Internal to the program (not installed): a static library.
+add_library(airground_mission_cli STATIC
   cli/mission_commands.cpp
   cli/mission_command.cpp
   cli/allocation_bench.cpp
@@ -64,7 +67,6 @@ target_link_libraries(airground_mission_cli
 
 # The one program: every library's subcommands wired together.
 add_executable(airground app/main.cpp)
-target_compile_definitions(airground PRIVATE AIRGROUND_VERSION="${PROJECT_VERSION}")
 target_link_libraries(airground PRIVATE
   airground_perception_cli
   airground_datasets_cli
@@ -74,3 +76,5 @@ target_link_libraries(airground PRIVATE
   airground_live_cli
   CLI11::CLI11 airground_warnings)
 set_target_properties(airground PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+airground_install_rpath(airground ${CMAKE_INSTALL_BINDIR})
+install(TARGETS airground RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR} COMPONENT runtime)

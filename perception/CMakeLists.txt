@@ -22,13 +22,14 @@ add_library(airground_perception
   src/robust_marker_detector.cpp
   src/threshold_components.cpp
 )
-target_include_directories(airground_perception PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+airground_library(airground_perception perception INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(airground_perception
   PUBLIC airground_core airground_visp airground_opencv Eigen3::Eigen
   PRIVATE pugixml::pugixml airground_warnings PkgConfig::STB TIFF::TIFF JPEG::JPEG PNG::PNG)
 
 # The `airground detect` and `airground bench detect` subcommands.
-add_library(airground_perception_cli
+# Internal to the program (not installed): a static library.
+add_library(airground_perception_cli STATIC
   cli/bench_detect_command.cpp
   cli/detect_command.cpp
   cli/detect_debug.cpp

@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "airground/core/result.h"
+#include "airground/core/version.h"
 
 #include "calib_commands.h"
 #include "dataset_commands.h"
@@ -32,7 +33,9 @@ std::string commandPath(CLI::App& app) {
 
 int main(int argc, char** argv) {
   CLI::App app{"airground — cooperative air-ground target search"};
-  app.set_version_flag("--version", AIRGROUND_VERSION);
+  // The version, then the dependencies' (the ones airground was built against).
+  app.set_version_flag("--version", std::string("airground ") + airground::kVersion + "\n" +
+                                        airground::kDependencyVersions);
   app.require_subcommand(1);
 
   CLI::App* bench = app.add_subcommand("bench", "Reproducible benchmarks (Google Benchmark)");

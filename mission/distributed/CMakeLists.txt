@@ -21,7 +21,8 @@ add_library(airground_distributed
   src/process_mission.cpp
   src/dds_latency.cpp
 )
-target_include_directories(airground_distributed PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+# Its public headers do not include the generated types, which stay inside the library.
+airground_library(airground_distributed distributed INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(airground_distributed
   PUBLIC airground_mission
-  PRIVATE airground_ros_types CycloneDDS::ddsc Eigen3::Eigen nlohmann_json::nlohmann_json airground_warnings)
+  PRIVATE $<BUILD_INTERFACE:airground_ros_types> CycloneDDS::ddsc Eigen3::Eigen nlohmann_json::nlohmann_json airground_warnings)

@@ -51,3 +51,8 @@ set_tests_properties(App.TableOneRobustReadsTheStrokedMarkersTheClassicDetectorM
   TIMEOUT 300)
 app_error_test(TableOneOnAMissingWorldNamesTheFile 2 "^airground bench table1: [^\n]*no_such_world.yaml"
                bench table1 --world ${CMAKE_CURRENT_BINARY_DIR}/no_such_world.yaml)
+
+# `airground --version`: the project's version, then each dependency's on its own line.
+add_test(NAME App.VersionNamesTheDependencies COMMAND airground --version)
+set_tests_properties(App.VersionNamesTheDependencies PROPERTIES PASS_REGULAR_EXPRESSION
+  "^airground ${PROJECT_VERSION}\nViSP [0-9.]+\nOpenCV [0-9.]+\nEigen [0-9.]+\nCyclone DDS [0-9.]+\nyaml-cpp [0-9.]+\n")
