@@ -13,7 +13,7 @@ endif()
 
 option(AIRGROUND_BUILD_TESTS "Build the test suite" ON)
 # The libraries are shared, with a SONAME (what a Debian user links against); the installed
-# program finds them through a relative RUNPATH (cmake/AirgroundInstall.cmake).
+# program and Python module find them through a relative RUNPATH (cmake/AirgroundInstall.cmake).
 option(BUILD_SHARED_LIBS "Build the project's libraries as shared libraries" ON)
 # The ABI of a 0.x release may change with every minor version: libairground_core.so.0.1.
 set(AIRGROUND_SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
@@ -24,6 +24,15 @@ option(AIRGROUND_FUZZ "Build the libFuzzer targets of tests/fuzz (clang; implies
 # Tests of bad inputs whose fixes are on other branches of issue 16: registered but disabled
 # until the fixes are merged, so that every commit's suite passes.
 option(AIRGROUND_PENDING_FIXES "Enable the bad-input tests that need issue 16's parser fixes" OFF)
+
+# The Python module (python/): pybind11 and NumPy, for Debian's interpreter by default. Off
+# in sanitizer and fuzz builds, whose instrumented module a plain interpreter cannot load.
+if(AIRGROUND_SANITIZE OR AIRGROUND_FUZZ)
+  set(airground_python_default OFF)
+else()
+  set(airground_python_default ON)
+endif()
+option(AIRGROUND_BUILD_PYTHON "Build the Python module airground (pybind11, NumPy)" ${airground_python_default})
 
 if(AIRGROUND_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -93,6 +102,9 @@ add_subdirectory(datasets)
 add_subdirectory(live)
 add_subdirectory(calib)
 add_subdirectory(mission)
+if(AIRGROUND_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
 include(cmake/AirgroundPackage.cmake)   # config, pkg-config, docs, msgs
 
 if(AIRGROUND_BUILD_TESTS OR AIRGROUND_FUZZ)

@@ -14,6 +14,7 @@ packages=(
   libstb-dev libtiff-dev libjpeg-dev libpng-dev   # image headers read before decoding
   opencv-doc                 # real test photos (tests/perception/real_photos_test.cpp)
   python3                    # tests/probe/bad_input_probe.py (standard library only)
+  pybind11-dev python3-dev python3-numpy   # the Python module (python/), for /usr/bin/python3
   clang libclang-rt-14-dev   # the libFuzzer targets (scripts/fuzz.sh)
   chromium-headless-shell    # the mission report as a browser draws it (tests/mission/report_browser_test.cpp)
 )
