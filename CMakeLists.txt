@@ -105,7 +105,7 @@ add_subdirectory(mission)
 if(AIRGROUND_BUILD_PYTHON)
   add_subdirectory(python)
 endif()
-include(cmake/AirgroundPackage.cmake)   # config, pkg-config, docs, msgs
+include(cmake/AirgroundPackage.cmake)   # config, pkg-config, docs, msgs, CPack
 
 if(AIRGROUND_BUILD_TESTS OR AIRGROUND_FUZZ)
   enable_testing()

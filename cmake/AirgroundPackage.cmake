@@ -1,6 +1,7 @@
 # What `cmake --install` puts besides the libraries (cmake/AirgroundInstall.cmake) and the
 # program: the CMake package (airgroundConfig.cmake, its version, the exported targets), a
-# pkg-config file, the docs, the ROS 2 interface package and the IDL.
+# pkg-config file, the docs, the ROS 2 interface package and the IDL; and the Debian package
+# CPack makes from it all (`cpack -G DEB` in the build folder).
 
 get_property(AIRGROUND_LIBRARY_TARGETS GLOBAL PROPERTY AIRGROUND_LIBRARIES)
 set(AIRGROUND_EXPORTED_NAMES)
@@ -42,8 +43,32 @@ install(FILES ${PROJECT_BINARY_DIR}/cmake/airground.pc
 # interface package's msg/ and package.xml) and the IDL the DDS types are generated from.
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT doc)
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR} COMPONENT doc)
+install(DIRECTORY examples/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples COMPONENT doc)
 install(DIRECTORY msgs/airground_msgs/msg DESTINATION ${CMAKE_INSTALL_DATADIR}/airground_msgs
         COMPONENT runtime)
 install(FILES msgs/airground_msgs/package.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/airground_msgs
         COMPONENT runtime)
 install(DIRECTORY msgs/idl/ DESTINATION ${CMAKE_INSTALL_DATADIR}/airground/idl COMPONENT runtime)
+
+# The Debian package: one airground_<version>_<arch>.deb with the program, the libraries,
+# the headers and CMake package, the Python module, docs and messages, installed into /usr.
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME airground)
+set(CPACK_PACKAGE_VENDOR "airground")
+set(CPACK_PACKAGE_CONTACT "airground maintainers <airground@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY
+    "Cooperative air-ground target search: robust fiducial markers, calibration, planners")
+set(CPACK_PACKAGE_DESCRIPTION
+    "The airground program, its C++ libraries (CMake package airground, pkg-config airground),\nthe Python module airground and the ROS 2 interface files of the mission's messages.")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION science)
+# The shared libraries' dependencies from dpkg-shlibdeps; the Python module needs
+# Debian's interpreter and NumPy, the mission's figures gnuplot; building against the
+# package needs the -dev packages its CMake config finds.
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_DEBIAN_PACKAGE_GENERATE_SHLIBS ON)
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "python3 (>= 3.11), python3 (<< 3.12), python3-numpy")
+set(CPACK_DEBIAN_PACKAGE_RECOMMENDS
+    "gnuplot-nox | gnuplot, libvisp-dev, libopencv-dev, libopencv-contrib-dev, libeigen3-dev, libyaml-cpp-dev, nlohmann-json3-dev")
+include(CPack)

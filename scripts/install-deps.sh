@@ -15,6 +15,7 @@ packages=(
   opencv-doc                 # real test photos (tests/perception/real_photos_test.cpp)
   python3                    # tests/probe/bad_input_probe.py (standard library only)
   pybind11-dev python3-dev python3-numpy   # the Python module (python/), for /usr/bin/python3
+  dpkg-dev file              # the Debian package: cpack -G DEB runs dpkg-shlibdeps (tests/install)
   clang libclang-rt-14-dev   # the libFuzzer targets (scripts/fuzz.sh)
   chromium-headless-shell    # the mission report as a browser draws it (tests/mission/report_browser_test.cpp)
 )
