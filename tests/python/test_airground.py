@@ -6,6 +6,7 @@ Run by ctest with Debian's interpreter:
     AIRGROUND=build/airground PYTHONPATH=build/python /usr/bin/python3 -m unittest test_airground
 """
 
+import ast
 import json
 import math
 import os
@@ -291,9 +292,11 @@ class ModuleTest(unittest.TestCase):
         stubs = os.path.join(os.path.dirname(airground.__file__), "__init__.pyi")
         with open(stubs, encoding="utf-8") as f:
             text = f.read()
+        stubbed = {node.name for node in ast.parse(text).body
+                   if isinstance(node, (ast.FunctionDef, ast.ClassDef))}
         for name in airground.__all__:
             self.assertTrue(getattr(airground, name).__doc__, name)
-            self.assertTrue(f"def {name}(" in text or f"class {name}" in text, name)
+            self.assertIn(name, stubbed)
 
 
 if __name__ == "__main__":
