@@ -13,7 +13,7 @@ add_library(airground_render
   src/marker_cells.cpp
   src/synthetic_frames.cpp
 )
-target_include_directories(airground_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+airground_library(airground_render render INCLUDE_DIRS ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(airground_render
   PUBLIC airground_perception airground_core airground_visp airground_opencv
   PRIVATE airground_warnings)

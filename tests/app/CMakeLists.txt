@@ -61,3 +61,8 @@ app_error_test(BenchMissionNoJobsNamesTheOption 2 "^airground bench mission: --j
 app_error_test(BenchMissionJobsWithProcessesNamesTheOption 2 "^airground bench mission: --jobs 2: with --processes"
                bench mission --jobs 2 --processes)
 app_error_test(BenchMergeWithoutPartsNamesTheArgument 2 "^airground bench merge: parts is required" bench merge)
+
+# `airground --version`: the project's version, then each dependency's on its own line.
+add_test(NAME App.VersionNamesTheDependencies COMMAND airground --version)
+set_tests_properties(App.VersionNamesTheDependencies PROPERTIES PASS_REGULAR_EXPRESSION
+  "^airground ${PROJECT_VERSION}\nViSP [0-9.]+\nOpenCV [0-9.]+\nEigen [0-9.]+\nCyclone DDS [0-9.]+\nyaml-cpp [0-9.]+\n")
