@@ -195,8 +195,10 @@ void printStudy(const Study& s) {
               static_cast<unsigned long long>(s.first_seed + end - 1));
   if (s.shard.count > 1) std::printf(" (shard %d/%d of %d worlds)", s.shard.index, s.shard.count, s.worlds);
   std::printf(", planner %s, allocator %s, detector %s\n", s.planner.c_str(), s.allocator.c_str(), s.detector.c_str());
-  std::printf("%.0f s simulated in %.0f s wall (%.1fx real time), %.0f s CPU, %d job%s\n", s.simulatedSeconds(), s.wall_s,
-              s.wall_s > 0 ? s.simulatedSeconds() / s.wall_s : 0.0, s.cpuSeconds(), s.jobs, s.jobs == 1 ? "" : "s");
+  std::printf("%.0f s simulated in %.0f s wall (%.1fx real time)", s.simulatedSeconds(), s.wall_s,
+              s.wall_s > 0 ? s.simulatedSeconds() / s.wall_s : 0.0);
+  if (s.bus != "dds") std::printf(", %.0f s CPU", s.cpuSeconds());  // over DDS each node has its own
+  std::printf(", %d job%s\n", s.jobs, s.jobs == 1 ? "" : "s");
   for (const auto& r : s.runs)
     if (!r.success) std::printf("  failed: seed %llu: %s\n", static_cast<unsigned long long>(r.seed), r.reason.c_str());
 }

@@ -20,7 +20,7 @@ struct WorldRun {
   std::string reason;  ///< the end reason; on failure with what was detected and reached
   double simulated_s = 0.0;
   double wall_s = 0.0;
-  double cpu_s = 0.0;
+  double cpu_s = 0.0;  ///< the run's CPU time; 0 over DDS (each node process has its own)
 };
 
 /// Shard `index` of `count` (1-based, as Slurm's array indices and GNU parallel's {%}).
