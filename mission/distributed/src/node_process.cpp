@@ -275,7 +275,13 @@ int runUav(DdsBus& bus, const World& world, const NodeProcessOptions&, Process& 
     process.fail(camera.error().message);
     return 2;
   }
-  auto uav = UavNode::create(bus, world, std::move(camera->locator));
+  // Detection inline, on the node's one thread: `mission --processes` puts every node on one
+  // host, where a second busy thread in the UAV takes a core from the ground robots' planners
+  // (with 30 % packet loss on 2 cores their loops then lag). The in-process twin, where
+  // nothing else waits, searches on its own thread.
+  UavParams uav_params;
+  uav_params.perception_thread = false;
+  auto uav = UavNode::create(bus, world, std::move(camera->locator), uav_params);
   if (!uav) {
     process.fail(uav.error().message);
     return 2;
