@@ -274,6 +274,23 @@ struct ImagePolygon {
     return true;
   }
 
+  /// holds() of the point (u, v).
+  bool holds(double u, double v, double margin) const {
+    if (edges.empty() || u < u_min || u > u_max || v < v_min || v > v_max) return false;
+    for (const cv::Vec3d& e : edges)
+      if (e[0] * u + e[1] * v > e[2] - margin) return false;
+    return true;
+  }
+
+  /// misses() of the point (u, v).
+  bool misses(double u, double v, double margin) const {
+    if (u < u_min - margin || u > u_max + margin || v < v_min - margin || v > v_max + margin) return true;
+    if (edges.empty()) return false;
+    for (const cv::Vec3d& e : edges)
+      if (e[0] * u + e[1] * v > e[2] + margin) return true;
+    return false;
+  }
+
   /// Whether the rectangle lies outside by more than margin: separated along an axis of the
   /// rectangle or an edge normal of the polygon (the separating axis theorem: exact for two
   /// convex polygons).
@@ -561,9 +578,17 @@ void SceneRenderer::Impl::renderPose(const Pose& pose, const CameraRays& rays, d
         continue;
       }
       here.clear();
+      std::size_t here_k = 0;
       for (std::size_t k = 0; k < in_view.size(); ++k)
-        if (boxes[k].contains(c, r)) here.push_back(&prisms[in_view[k]]);
+        if (boxes[k].contains(c, r)) {
+          here.push_back(&prisms[in_view[k]]);
+          here_k = k;
+        }
       if (here.empty()) continue;
+      // One prism whose front faces are known: the face whose image holds a sub-ray's point
+      // is the face the ray enters by (see frontFaces), and a point outside all of them is
+      // a ray that misses the prism; only the points within kMargin of an edge cast.
+      const std::vector<ImagePolygon>* by_face = here.size() == 1 && !faces[here_k].empty() ? &faces[here_k] : nullptr;
       const std::size_t i = static_cast<std::size_t>(r) * w + c;
       // Neighbour rays give the sub-pixel ray offsets (locally linear camera model).
       const std::size_t ir = c + 1 < static_cast<int>(w) ? i + 1 : i - 1;
@@ -574,14 +599,34 @@ void SceneRenderer::Impl::renderPose(const Pose& pose, const CameraRays& rays, d
       const double dxv = (rays.x[id] - rays.x[i]) * sd, dyv = (rays.y[id] - rays.y[i]) * sd;
       double shade_sum = 0.0;
       int hits = 0;
-      if (seesOnlyTop(*here.front(), here.size(), R, C, rays.x[i], rays.y[i], dxu, dyu, dxv, dyv,
-                      0.5 * (ss_obstacle - 1.0) / ss_obstacle)) {
+      if (!by_face && seesOnlyTop(*here.front(), here.size(), R, C, rays.x[i], rays.y[i], dxu, dyu, dxv, dyv,
+                                  0.5 * (ss_obstacle - 1.0) / ss_obstacle)) {
         hits = ss_obstacle * ss_obstacle;  // what casting its rays gives, without casting them
         shade_sum = hits * static_cast<double>(here.front()->shade[0]);
       } else {
         for (int a = 0; a < ss_obstacle; ++a)
           for (int b = 0; b < ss_obstacle; ++b) {
             const double ou = (b + 0.5) / ss_obstacle - 0.5, ov = (a + 0.5) / ss_obstacle - 0.5;
+            if (by_face) {
+              // The sub-ray's point: its offsets are in pixels (an undistorted camera's rays
+              // are linear in the pixel), within the rays' float rounding (~1e-5 px).
+              const double su = c + ou, sv = r + ov;
+              const ImagePolygon* in = nullptr;
+              bool outside = true;
+              for (const ImagePolygon& f : *by_face) {
+                if (f.holds(su, sv, kMargin)) {
+                  in = &f;
+                  break;
+                }
+                outside = outside && f.misses(su, sv, kMargin);
+              }
+              if (in) {
+                ++hits;
+                shade_sum += in->shade;
+                continue;
+              }
+              if (outside) continue;
+            }
             const cv::Vec3d dc(rays.x[i] + ou * dxu + ov * dxv, rays.y[i] + ou * dyu + ov * dyv, 1.0);
             const cv::Vec3d d = R * dc;
             double best = std::numeric_limits<double>::infinity();
