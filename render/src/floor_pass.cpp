@@ -81,29 +81,6 @@ float FloorPass::pixel(const Row& row, unsigned c) const {
   return sum * inv_ss2_;
 }
 
-void FloorPass::render(cv::Mat& out, bool vectorised) const {
-  const unsigned w = rays_.width, h = rays_.height;
-  const bool vector = vectorised && indexable_ && vectorisedAvailable();
-  static_assert(kLevelStep == CameraRays::knot_step, "the rays hold the knots' rays");
-  std::vector<float> knots(rays_.knots_per_row);
-  for (unsigned r = 0; r < h; ++r) {
-    unsigned j = 0;
-    if (vector)
-      for (; j + 8 <= knots.size(); j += 8) levels8(r, j, knots.data() + j);
-    for (; j < knots.size(); ++j) knots[j] = levelAt(r, std::min(j * kLevelStep, w - 1));
-    const std::size_t i = static_cast<std::size_t>(r) * w;
-    const Row row{rays_.x.data() + i,  rays_.y.data() + i,  rays_.xu.data() + i, rays_.yu.data() + i,
-                  rays_.xv.data() + i, rays_.yv.data() + i, knots.data()};
-    float* o = out.ptr<float>(static_cast<int>(r));
-    unsigned c = 0;
-    if (vector)
-      for (; c + kLevelStep <= w; c += kLevelStep)
-        if (!pixels8(row, c, o + c))
-          for (unsigned j = c; j < c + kLevelStep; ++j) o[j] = pixel(row, j);
-    for (; c < w; ++c) o[c] = pixel(row, c);
-  }
-}
-
 #ifdef AIRGROUND_FLOOR_AVX2
 
 bool FloorPass::vectorisedAvailable() {
@@ -127,55 +104,79 @@ AIRGROUND_AVX2 inline __m256 byteAt(__m256i word, int shift) {
   return _mm256_cvtepi32_ps(_mm256_and_si256(_mm256_srli_epi32(word, shift), _mm256_set1_epi32(0xFF)));
 }
 
-/// Bilinear taps of one mip level at 8 points (level-0 texel coordinates); false when a tap
-/// falls outside the level (FloorTexture::bilinear's border case).
-AIRGROUND_AVX2 inline bool bilinear8(const FloorTexture::Level& L, __m256 tx,
-                                                      __m256 ty, __m256& value) {
+/// Bilinear taps of one mip level at N groups of 8 points (level-0 texel coordinates);
+/// false when a tap falls outside the level (FloorTexture::bilinear's border case). The N
+/// groups are independent chains of dependent operations, written side by side so that
+/// the core overlaps their latencies (the gather's above all): 8 points at a time leaves
+/// it waiting.
+template <int N>
+AIRGROUND_AVX2 inline bool bilinear8(const FloorTexture::Level& L, const __m256* tx, const __m256* ty,
+                                     __m256* value) {
   const __m256 scale = _mm256_set1_ps(L.scale), half = _mm256_set1_ps(0.5f);
-  const __m256 u = _mm256_sub_ps(_mm256_mul_ps(tx, scale), half);
-  const __m256 v = _mm256_sub_ps(_mm256_mul_ps(ty, scale), half);
-  const __m256 uf = _mm256_floor_ps(u), vf = _mm256_floor_ps(v);
-  const __m256i c = _mm256_cvttps_epi32(uf), r = _mm256_cvttps_epi32(vf);  // NaN, huge: INT_MIN
-  // 0 ≤ c ≤ cols − 2 and 0 ≤ r ≤ rows − 2, as (unsigned) c < cols − 1.
   const __m256i flip = _mm256_set1_epi32(INT32_MIN);
-  const __m256i c_out = _mm256_cmpgt_epi32(_mm256_xor_si256(c, flip),
-                                           _mm256_set1_epi32((L.cols - 2) ^ INT32_MIN));
-  const __m256i r_out = _mm256_cmpgt_epi32(_mm256_xor_si256(r, flip),
-                                           _mm256_set1_epi32((L.rows - 2) ^ INT32_MIN));
-  if (!_mm256_testz_si256(_mm256_or_si256(c_out, r_out), _mm256_or_si256(c_out, r_out)))
-    return false;
-  const __m256 fu = _mm256_sub_ps(u, uf), fv = _mm256_sub_ps(v, vf);
-  // One 32-bit load per tap from the row pairs: texels (r, c), (r + 1, c), (r, c + 1), (r + 1, c + 1).
-  const __m256i index = _mm256_add_epi32(_mm256_mullo_epi32(r, _mm256_set1_epi32(L.pair_step)),
-                                         _mm256_add_epi32(c, c));
-  const __m256i taps = _mm256_i32gather_epi32(reinterpret_cast<const int*>(L.pairs), index, 1);
-  const __m256 a0 = byteAt(taps, 0), b0 = byteAt(taps, 8), a1 = byteAt(taps, 16), b1 = byteAt(taps, 24);
-  // As the scalar tap: a0 + (a1 − a0)·fu, each difference of two integers exact in float.
-  const __m256 upper = _mm256_add_ps(a0, _mm256_mul_ps(_mm256_sub_ps(a1, a0), fu));
-  const __m256 lower = _mm256_add_ps(b0, _mm256_mul_ps(_mm256_sub_ps(b1, b0), fu));
-  value = _mm256_add_ps(upper, _mm256_mul_ps(_mm256_sub_ps(lower, upper), fv));
+  __m256 u[N], v[N], uf[N], vf[N];
+  __m256i c[N], r[N], outside = _mm256_setzero_si256();
+  for (int k = 0; k < N; ++k) {
+    u[k] = _mm256_sub_ps(_mm256_mul_ps(tx[k], scale), half);
+    v[k] = _mm256_sub_ps(_mm256_mul_ps(ty[k], scale), half);
+    uf[k] = _mm256_floor_ps(u[k]), vf[k] = _mm256_floor_ps(v[k]);
+    c[k] = _mm256_cvttps_epi32(uf[k]), r[k] = _mm256_cvttps_epi32(vf[k]);  // NaN, huge: INT_MIN
+    // 0 ≤ c ≤ cols − 2 and 0 ≤ r ≤ rows − 2, as (unsigned) c < cols − 1.
+    const __m256i c_out = _mm256_cmpgt_epi32(_mm256_xor_si256(c[k], flip),
+                                             _mm256_set1_epi32((L.cols - 2) ^ INT32_MIN));
+    const __m256i r_out = _mm256_cmpgt_epi32(_mm256_xor_si256(r[k], flip),
+                                             _mm256_set1_epi32((L.rows - 2) ^ INT32_MIN));
+    outside = _mm256_or_si256(outside, _mm256_or_si256(c_out, r_out));
+  }
+  if (!_mm256_testz_si256(outside, outside)) return false;
+  __m256i taps[N];
+  for (int k = 0; k < N; ++k) {
+    // One 32-bit load per tap from the row pairs: texels (r, c), (r + 1, c), (r, c + 1), (r + 1, c + 1).
+    const __m256i index = _mm256_add_epi32(_mm256_mullo_epi32(r[k], _mm256_set1_epi32(L.pair_step)),
+                                           _mm256_add_epi32(c[k], c[k]));
+    taps[k] = _mm256_i32gather_epi32(reinterpret_cast<const int*>(L.pairs), index, 1);
+  }
+  for (int k = 0; k < N; ++k) {
+    const __m256 fu = _mm256_sub_ps(u[k], uf[k]), fv = _mm256_sub_ps(v[k], vf[k]);
+    const __m256 a0 = byteAt(taps[k], 0), b0 = byteAt(taps[k], 8), a1 = byteAt(taps[k], 16), b1 = byteAt(taps[k], 24);
+    // As the scalar tap: a0 + (a1 − a0)·fu, each difference of two integers exact in float.
+    const __m256 upper = _mm256_add_ps(a0, _mm256_mul_ps(_mm256_sub_ps(a1, a0), fu));
+    const __m256 lower = _mm256_add_ps(b0, _mm256_mul_ps(_mm256_sub_ps(b1, b0), fu));
+    value[k] = _mm256_add_ps(upper, _mm256_mul_ps(_mm256_sub_ps(lower, upper), fv));
+  }
   return true;
 }
 
-/// FloorTexture::sampleAtLevel at 8 points whose levels share one integer part.
-AIRGROUND_AVX2 inline bool trilinear8(const FloorTexture& texture, __m256 tx,
-                                                       __m256 ty, __m256 level, __m256& value) {
+/// FloorTexture::sampleAtLevel at N groups of 8 points whose levels share one integer part.
+template <int N>
+AIRGROUND_AVX2 inline bool trilinear8(const FloorTexture& texture, const __m256* tx, const __m256* ty,
+                                      const __m256* level_in, __m256* value) {
   const float top = texture.topLevel();
-  level = _mm256_min_ps(_mm256_max_ps(level, _mm256_setzero_ps()), _mm256_set1_ps(top));
-  const __m256i l0 = _mm256_cvttps_epi32(level);
-  const int first = _mm256_extract_epi32(l0, 0);
-  if (_mm256_movemask_epi8(_mm256_cmpeq_epi32(l0, _mm256_set1_epi32(first))) != -1) return false;
-  __m256 v0;
-  if (!bilinear8(texture.level(first), tx, ty, v0)) return false;
-  const __m256 f = _mm256_sub_ps(level, _mm256_cvtepi32_ps(l0));
-  if (static_cast<float>(first) >= top ||
-      _mm256_movemask_ps(_mm256_cmp_ps(f, _mm256_setzero_ps(), _CMP_GT_OQ)) == 0) {
-    value = v0;
+  __m256 level[N];
+  __m256i l0[N];
+  for (int k = 0; k < N; ++k) {
+    level[k] = _mm256_min_ps(_mm256_max_ps(level_in[k], _mm256_setzero_ps()), _mm256_set1_ps(top));
+    l0[k] = _mm256_cvttps_epi32(level[k]);
+  }
+  const int first = _mm256_extract_epi32(l0[0], 0);
+  for (int k = 0; k < N; ++k)
+    if (_mm256_movemask_epi8(_mm256_cmpeq_epi32(l0[k], _mm256_set1_epi32(first))) != -1) return false;
+  __m256 v0[N];
+  if (!bilinear8<N>(texture.level(first), tx, ty, v0)) return false;
+  __m256 f[N];
+  int blends = 0;
+  for (int k = 0; k < N; ++k) {
+    f[k] = _mm256_sub_ps(level[k], _mm256_cvtepi32_ps(l0[k]));
+    blends |= _mm256_movemask_ps(_mm256_cmp_ps(f[k], _mm256_setzero_ps(), _CMP_GT_OQ));
+  }
+  if (static_cast<float>(first) >= top || blends == 0) {
+    for (int k = 0; k < N; ++k) value[k] = v0[k];
     return true;
   }
-  __m256 v1;
-  if (!bilinear8(texture.level(first + 1), tx, ty, v1)) return false;
-  value = _mm256_add_ps(v0, _mm256_mul_ps(_mm256_sub_ps(v1, v0), f));  // f = 0: exactly v0
+  __m256 v1[N];
+  if (!bilinear8<N>(texture.level(first + 1), tx, ty, v1)) return false;
+  for (int k = 0; k < N; ++k)
+    value[k] = _mm256_add_ps(v0[k], _mm256_mul_ps(_mm256_sub_ps(v1[k], v0[k]), f[k]));  // f = 0: exactly v0
   return true;
 }
 
@@ -224,58 +225,105 @@ AIRGROUND_AVX2 void FloorPass::levels8(unsigned r, unsigned j0, float* out) cons
   _mm256_storeu_ps(out, _mm256_blendv_ps(level, _mm256_setzero_ps(), misses));
 }
 
-AIRGROUND_AVX2 bool FloorPass::pixels8(const Row& row, unsigned c0,
-                                                        float* out) const {
-  const __m256 x = _mm256_loadu_ps(row.x + c0), y = _mm256_loadu_ps(row.y + c0);
-  const __m256 dx = madd3(r00_, x, r01_, y, r02_);
-  const __m256 dy = madd3(r10_, x, r11_, y, r12_);
-  const __m256 dz = madd3(r20_, x, r21_, y, r22_);
-  if (_mm256_movemask_ps(_mm256_cmp_ps(dz, set(-1e-6f), _CMP_GE_OQ)) != 0) return false;
-  // c0 is a multiple of kLevelStep: the group shares one pair of level knots.
-  const unsigned k = c0 / kLevelStep;
+template <int N>
+AIRGROUND_AVX2 bool FloorPass::pixels8(const Row& row, unsigned c0, float* out) const {
+  // c0 is a multiple of kLevelStep: each group shares one pair of level knots.
   const __m256 lane = _mm256_setr_ps(0.0f, 1.0f, 2.0f, 3.0f, 4.0f, 5.0f, 6.0f, 7.0f);
   const __m256 f = _mm256_div_ps(lane, set(static_cast<float>(kLevelStep)));
-  const __m256 level =
-      _mm256_add_ps(set(row.knots[k]), _mm256_mul_ps(set(row.knots[k + 1] - row.knots[k]), f));
   const __m256 minus_h = set(-h_texels_);
-  __m256 value;
+  __m256 x[N], y[N], dx[N], dy[N], dz[N], level[N];
+  int misses = 0;
+  for (int k = 0; k < N; ++k) {
+    x[k] = _mm256_loadu_ps(row.x + c0 + 8 * k), y[k] = _mm256_loadu_ps(row.y + c0 + 8 * k);
+    dx[k] = madd3(r00_, x[k], r01_, y[k], r02_);
+    dy[k] = madd3(r10_, x[k], r11_, y[k], r12_);
+    dz[k] = madd3(r20_, x[k], r21_, y[k], r22_);
+    misses |= _mm256_movemask_ps(_mm256_cmp_ps(dz[k], set(-1e-6f), _CMP_GE_OQ));
+    const unsigned j = c0 / kLevelStep + k;
+    level[k] = _mm256_add_ps(set(row.knots[j]), _mm256_mul_ps(set(row.knots[j + 1] - row.knots[j]), f));
+  }
+  if (misses != 0) return false;
+  __m256 value[N];
   if (ss_ == 1) {
-    const __m256 ti = _mm256_div_ps(minus_h, dz);
-    if (!trilinear8(texture_, _mm256_add_ps(set(cx_), _mm256_mul_ps(ti, dx)),
-                    _mm256_add_ps(set(cy_), _mm256_mul_ps(ti, dy)), level, value))
-      return false;
-    _mm256_storeu_ps(out, value);
+    __m256 tx[N], ty[N];
+    for (int k = 0; k < N; ++k) {
+      const __m256 ti = _mm256_div_ps(minus_h, dz[k]);
+      tx[k] = _mm256_add_ps(set(cx_), _mm256_mul_ps(ti, dx[k]));
+      ty[k] = _mm256_add_ps(set(cy_), _mm256_mul_ps(ti, dy[k]));
+    }
+    if (!trilinear8<N>(texture_, tx, ty, level, value)) return false;
+    for (int k = 0; k < N; ++k) _mm256_storeu_ps(out + 8 * k, value[k]);
     return true;
   }
-  const __m256 xu = _mm256_loadu_ps(row.xu + c0), yu = _mm256_loadu_ps(row.yu + c0);
-  const __m256 xv = _mm256_loadu_ps(row.xv + c0), yv = _mm256_loadu_ps(row.yv + c0);
-  const __m256 sub_level = _mm256_add_ps(level, set(sub_level_));
-  __m256 sum = _mm256_setzero_ps();
+  // n×n sub-samples, the groups side by side in each; every group's sum in the scalar order.
+  __m256 xu[N], yu[N], xv[N], yv[N], sub_level[N], sum[N];
+  for (int k = 0; k < N; ++k) {
+    xu[k] = _mm256_loadu_ps(row.xu + c0 + 8 * k), yu[k] = _mm256_loadu_ps(row.yu + c0 + 8 * k);
+    xv[k] = _mm256_loadu_ps(row.xv + c0 + 8 * k), yv[k] = _mm256_loadu_ps(row.yv + c0 + 8 * k);
+    sub_level[k] = _mm256_add_ps(level[k], set(sub_level_));
+    sum[k] = _mm256_setzero_ps();
+  }
   for (int i = 0; i < ss_; ++i)
     for (int j = 0; j < ss_; ++j) {
       const float ou = (static_cast<float>(j) + 0.5f) * inv_ss_ - 0.5f;
       const float ov = (static_cast<float>(i) + 0.5f) * inv_ss_ - 0.5f;
-      const __m256 sx = _mm256_add_ps(_mm256_add_ps(x, _mm256_mul_ps(set(ou), xu)), _mm256_mul_ps(set(ov), xv));
-      const __m256 sy = _mm256_add_ps(_mm256_add_ps(y, _mm256_mul_ps(set(ou), yu)), _mm256_mul_ps(set(ov), yv));
-      const __m256 sdx = madd3(r00_, sx, r01_, sy, r02_);
-      const __m256 sdy = madd3(r10_, sx, r11_, sy, r12_);
-      const __m256 sdz = madd3(r20_, sx, r21_, sy, r22_);
-      const __m256 st = _mm256_div_ps(minus_h, sdz);
-      if (!trilinear8(texture_, _mm256_add_ps(set(cx_), _mm256_mul_ps(st, sdx)),
-                      _mm256_add_ps(set(cy_), _mm256_mul_ps(st, sdy)), sub_level, value))
-        return false;
-      sum = _mm256_add_ps(sum, value);
+      __m256 tx[N], ty[N];
+      for (int k = 0; k < N; ++k) {
+        const __m256 sx = _mm256_add_ps(_mm256_add_ps(x[k], _mm256_mul_ps(set(ou), xu[k])), _mm256_mul_ps(set(ov), xv[k]));
+        const __m256 sy = _mm256_add_ps(_mm256_add_ps(y[k], _mm256_mul_ps(set(ou), yu[k])), _mm256_mul_ps(set(ov), yv[k]));
+        const __m256 sdx = madd3(r00_, sx, r01_, sy, r02_);
+        const __m256 sdy = madd3(r10_, sx, r11_, sy, r12_);
+        const __m256 sdz = madd3(r20_, sx, r21_, sy, r22_);
+        const __m256 st = _mm256_div_ps(minus_h, sdz);
+        tx[k] = _mm256_add_ps(set(cx_), _mm256_mul_ps(st, sdx));
+        ty[k] = _mm256_add_ps(set(cy_), _mm256_mul_ps(st, sdy));
+      }
+      if (!trilinear8<N>(texture_, tx, ty, sub_level, value)) return false;
+      for (int k = 0; k < N; ++k) sum[k] = _mm256_add_ps(sum[k], value[k]);
     }
-  _mm256_storeu_ps(out, _mm256_mul_ps(sum, set(inv_ss2_)));
+  for (int k = 0; k < N; ++k) value[k] = _mm256_mul_ps(sum[k], set(inv_ss2_));
+  for (int k = 0; k < N; ++k) _mm256_storeu_ps(out + 8 * k, value[k]);
   return true;
 }
 
 #else  // no vectorised path on this architecture: pixel() renders every group
 
 bool FloorPass::vectorisedAvailable() { return false; }
+template <int N>
 bool FloorPass::pixels8(const Row&, unsigned, float*) const { return false; }
 void FloorPass::levels8(unsigned, unsigned, float*) const {}
 
 #endif
+
+// After the vector path: its templates are instantiated here, with their target.
+void FloorPass::render(cv::Mat& out, bool vectorised) const {
+  const unsigned w = rays_.width, h = rays_.height;
+  const bool vector = vectorised && indexable_ && vectorisedAvailable();
+  static_assert(kLevelStep == CameraRays::knot_step, "the rays hold the knots' rays");
+  std::vector<float> knots(rays_.knots_per_row);
+  for (unsigned r = 0; r < h; ++r) {
+    unsigned j = 0;
+    if (vector)
+      for (; j + 8 <= knots.size(); j += 8) levels8(r, j, knots.data() + j);
+    for (; j < knots.size(); ++j) knots[j] = levelAt(r, std::min(j * kLevelStep, w - 1));
+    const std::size_t i = static_cast<std::size_t>(r) * w;
+    const Row row{rays_.x.data() + i,  rays_.y.data() + i,  rays_.xu.data() + i, rays_.yu.data() + i,
+                  rays_.xv.data() + i, rays_.yv.data() + i, knots.data()};
+    float* o = out.ptr<float>(static_cast<int>(r));
+    unsigned c = 0;
+    if (vector) {
+      // Four groups at once, then one; a group the vector path cannot take goes to pixel().
+      for (; c + kGroups * kLevelStep <= w; c += kGroups * kLevelStep)
+        if (!pixels8<kGroups>(row, c, o + c))
+          for (unsigned g = c; g < c + kGroups * kLevelStep; g += kLevelStep)
+            if (!pixels8<1>(row, g, o + g))
+              for (unsigned j = g; j < g + kLevelStep; ++j) o[j] = pixel(row, j);
+      for (; c + kLevelStep <= w; c += kLevelStep)
+        if (!pixels8<1>(row, c, o + c))
+          for (unsigned j = c; j < c + kLevelStep; ++j) o[j] = pixel(row, j);
+    }
+    for (; c < w; ++c) o[c] = pixel(row, c);
+  }
+}
 
 }  // namespace airground::render

@@ -52,8 +52,11 @@ private:
   void levels8(unsigned r, unsigned j0, float* out) const;
   /// The reference: the grey of pixel c of a row.
   float pixel(const Row& row, unsigned c) const;
-  /// Pixels [c0, c0 + 8) with AVX2; false (nothing written) when the group needs pixel().
+  /// Pixels [c0, c0 + 8·N) with AVX2, N groups of 8 side by side; false (nothing written)
+  /// when a group needs pixel().
+  template <int N>
   bool pixels8(const Row& row, unsigned c0, float* out) const;
+  static constexpr int kGroups = 4;  // groups of 8 pixels per pixels8 call in a row's body
 
   const FloorTexture& texture_;
   const CameraRays& rays_;
