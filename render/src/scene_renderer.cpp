@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <mutex>
 
@@ -524,27 +525,53 @@ void SceneRenderer::Impl::renderPose(const Pose& pose, const CameraRays& rays, d
   const int box_w = all.u_max - all.u_min + 1, box_h = all.v_max - all.v_min + 1;
   std::vector<unsigned char> pixel_class(static_cast<std::size_t>(box_w) * box_h, kMixed);
   std::vector<float> pixel_shade(pixel_class.size(), 0.0f);
-  // Pixels [u0, u1] × [v0, v1]; false when mixed (nothing written).
-  auto classify = [&](int u0, int v0, int u1, int v1) {
+  // A mixed 2×2 block that one prism alone reaches: that prism (in_view's index) and the
+  // faces that reach the block (bit i: faces[k][i]); kNoPrism otherwise.
+  constexpr std::uint16_t kNoPrism = 0xFFFF;
+  const int blocks_w = (box_w + 1) / 2;
+  std::vector<std::uint16_t> block_prism(static_cast<std::size_t>(blocks_w) * ((box_h + 1) / 2), kNoPrism);
+  std::vector<std::uint64_t> block_faces(block_prism.size(), 0);
+  auto blockOf = [&](int u, int v) {
+    return static_cast<std::size_t>((v - all.v_min) / 2) * blocks_w + static_cast<std::size_t>((u - all.u_min) / 2);
+  };
+  // Pixels [u0, u1] × [v0, v1]; false when mixed (nothing written). A 2×2 block (block)
+  // also records the prism that alone reaches it, when one does.
+  auto classify = [&](int u0, int v0, int u1, int v1, bool block) {
     const double a0 = u0 - kReach, b0 = v0 - kReach, a1 = u1 + kReach, b1 = v1 + kReach;
-    int covered = 0;
+    int covered = 0, reaching = 0;
     float shade = 0.0f;
+    std::size_t reaching_k = 0;
+    std::uint64_t reaching_faces = 0;
     for (std::size_t k = 0; k < in_view.size(); ++k) {
       const PixelBox& box = boxes[k];
       if (u1 < box.u_min || u0 > box.u_max || v1 < box.v_min || v0 > box.v_max) continue;
       if (faces[k].empty()) return false;
       bool misses = true;
       const ImagePolygon* full = nullptr;
-      for (const ImagePolygon& f : faces[k]) {
+      std::uint64_t touching = 0;
+      for (std::size_t i = 0; i < faces[k].size(); ++i) {
+        const ImagePolygon& f = faces[k][i];
         if (!full && f.holds(a0, b0, a1, b1, kMargin)) full = &f;
-        misses = misses && f.misses(a0, b0, a1, b1, kMargin);
+        const bool face_misses = f.misses(a0, b0, a1, b1, kMargin);
+        misses = misses && face_misses;
+        if (!face_misses && i < 64) touching |= std::uint64_t{1} << i;
       }
       if (full) {
         shade = full->shade;
         if (++covered > 1) return false;  // which is nearer: the rays tell
       } else if (!misses) {
-        return false;
+        if (!block || faces[k].size() > 64) return false;
+        ++reaching;
+        reaching_k = k;
+        reaching_faces = touching;
       }
+    }
+    if (reaching) {
+      if (reaching == 1 && covered == 0) {
+        block_prism[blockOf(u0, v0)] = static_cast<std::uint16_t>(reaching_k);
+        block_faces[blockOf(u0, v0)] = reaching_faces;
+      }
+      return false;
     }
     for (int v = v0; v <= v1; ++v)
       for (int u = u0; u <= u1; ++u) {
@@ -557,9 +584,9 @@ void SceneRenderer::Impl::renderPose(const Pose& pose, const CameraRays& rays, d
   for (int v0 = all.v_min; v0 <= all.v_max; v0 += 8)
     for (int u0 = all.u_min; u0 <= all.u_max; u0 += 8) {
       const int u1 = std::min(u0 + 7, all.u_max), v1 = std::min(v0 + 7, all.v_max);
-      if (classify(u0, v0, u1, v1)) continue;
+      if (classify(u0, v0, u1, v1, false)) continue;
       for (int b = v0; b <= v1; b += 2)
-        for (int a = u0; a <= u1; a += 2) classify(a, b, std::min(a + 1, u1), std::min(b + 1, v1));
+        for (int a = u0; a <= u1; a += 2) classify(a, b, std::min(a + 1, u1), std::min(b + 1, v1), true);
     }
 
   const std::vector<MarkerWindow> windows = markerWindows(pose, rays, all);
@@ -587,8 +614,18 @@ void SceneRenderer::Impl::renderPose(const Pose& pose, const CameraRays& rays, d
       if (here.empty()) continue;
       // One prism whose front faces are known: the face whose image holds a sub-ray's point
       // is the face the ray enters by (see frontFaces), and a point outside all of them is
-      // a ray that misses the prism; only the points within kMargin of an edge cast.
-      const std::vector<ImagePolygon>* by_face = here.size() == 1 && !faces[here_k].empty() ? &faces[here_k] : nullptr;
+      // a ray that misses the prism; only the points within kMargin of an edge cast. The
+      // prism alone in the pixel's box, or alone to reach its block (then only the faces
+      // that reach the block can hold the point: the others miss all of it).
+      const std::vector<ImagePolygon>* by_face = nullptr;
+      std::uint64_t face_set = ~std::uint64_t{0};
+      const std::size_t block = blockOf(c, r);
+      if (block_prism[block] != kNoPrism) {
+        by_face = &faces[block_prism[block]];
+        face_set = block_faces[block];
+      } else if (here.size() == 1 && !faces[here_k].empty() && faces[here_k].size() <= 64) {
+        by_face = &faces[here_k];
+      }
       const std::size_t i = static_cast<std::size_t>(r) * w + c;
       // Neighbour rays give the sub-pixel ray offsets (locally linear camera model).
       const std::size_t ir = c + 1 < static_cast<int>(w) ? i + 1 : i - 1;
@@ -613,7 +650,9 @@ void SceneRenderer::Impl::renderPose(const Pose& pose, const CameraRays& rays, d
               const double su = c + ou, sv = r + ov;
               const ImagePolygon* in = nullptr;
               bool outside = true;
-              for (const ImagePolygon& f : *by_face) {
+              for (std::uint64_t set = face_set & (~std::uint64_t{0} >> (64 - by_face->size())); set != 0;
+                   set &= set - 1) {
+                const ImagePolygon& f = (*by_face)[static_cast<std::size_t>(__builtin_ctzll(set))];
                 if (f.holds(su, sv, kMargin)) {
                   in = &f;
                   break;
