@@ -24,6 +24,7 @@ struct CameraRays {
   std::vector<float> xu, yu, xv, yv;
   // x, y, jx, jy again at every knot_step-th pixel of each row (the last column for the
   // knots past it), knots_per_row per row: the floor pass's mip-level knots, contiguous.
+  // A multiple of 8, so that the floor pass computes every knot 8 at a time.
   static constexpr unsigned knot_step = 8;
   unsigned knots_per_row = 0;
   std::vector<float> knot_x, knot_y, knot_jx, knot_jy;
@@ -72,7 +73,7 @@ struct CameraRays {
         xv[i] = (x[down] - x[i]) * sv;
         yv[i] = (y[down] - y[i]) * sv;
       }
-    knots_per_row = w / knot_step + 2;
+    knots_per_row = (w / knot_step + 2 + 7) / 8 * 8;
     for (unsigned r = 0; r < h; ++r)
       for (unsigned j = 0; j < knots_per_row; ++j) {
         const std::size_t i = static_cast<std::size_t>(r) * w + std::min(j * knot_step, w - 1);
