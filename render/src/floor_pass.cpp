@@ -199,7 +199,11 @@ AIRGROUND_AVX2 inline __m256 fastLog2x8(__m256 x) {
 
 }  // namespace
 
-AIRGROUND_AVX2 void FloorPass::levels8(unsigned r, unsigned j0, float* out) const {
+AIRGROUND_AVX2 void FloorPass::levels8(unsigned r, float* out) const {
+  for (unsigned j0 = 0; j0 + 8 <= rays_.knots_per_row; j0 += 8) knots8(r, j0, out + j0);
+}
+
+AIRGROUND_AVX2 inline void FloorPass::knots8(unsigned r, unsigned j0, float* out) const {
   // The knots j0 … j0 + 7: pixels j·kLevelStep of row r, the last column for those past it.
   const std::size_t k = static_cast<std::size_t>(r) * rays_.knots_per_row + j0;
   const __m256 x = _mm256_loadu_ps(rays_.knot_x.data() + k), y = _mm256_loadu_ps(rays_.knot_y.data() + k);
@@ -291,7 +295,7 @@ AIRGROUND_AVX2 bool FloorPass::pixels8(const Row& row, unsigned c0, float* out) 
 bool FloorPass::vectorisedAvailable() { return false; }
 template <int N>
 bool FloorPass::pixels8(const Row&, unsigned, float*) const { return false; }
-void FloorPass::levels8(unsigned, unsigned, float*) const {}
+void FloorPass::levels8(unsigned, float*) const {}
 
 #endif
 
@@ -303,8 +307,10 @@ void FloorPass::render(cv::Mat& out, bool vectorised) const {
   std::vector<float> knots(rays_.knots_per_row);
   for (unsigned r = 0; r < h; ++r) {
     unsigned j = 0;
-    if (vector)
-      for (; j + 8 <= knots.size(); j += 8) levels8(r, j, knots.data() + j);
+    if (vector) {
+      levels8(r, knots.data());  // knots_per_row is a multiple of 8
+      j = static_cast<unsigned>(knots.size());
+    }
     for (; j < knots.size(); ++j) knots[j] = levelAt(r, std::min(j * kLevelStep, w - 1));
     const std::size_t i = static_cast<std::size_t>(r) * w;
     const Row row{rays_.x.data() + i,  rays_.y.data() + i,  rays_.xu.data() + i, rays_.yu.data() + i,

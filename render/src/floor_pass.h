@@ -47,9 +47,10 @@ private:
 
   /// The mip level of pixel c of row r, from the footprint of its ray on the floor.
   float levelAt(unsigned r, unsigned c) const;
-  /// levelAt of the knots j0 … j0 + 7 of row r (pixels j·kLevelStep, clamped to the last
-  /// column) with AVX2: the same float operations in the same order.
-  void levels8(unsigned r, unsigned j0, float* out) const;
+  /// levelAt of every knot of row r (pixels j·kLevelStep, clamped to the last column) with
+  /// AVX2, 8 at a time (knots8): the same float operations in the same order.
+  void levels8(unsigned r, float* out) const;
+  void knots8(unsigned r, unsigned j0, float* out) const;
   /// The reference: the grey of pixel c of a row.
   float pixel(const Row& row, unsigned c) const;
   /// Pixels [c0, c0 + 8·N) with AVX2, N groups of 8 side by side; false (nothing written)
