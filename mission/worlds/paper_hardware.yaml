@@ -78,3 +78,6 @@ error_sources:
   lighting: {gradient: 0.2, vignetting: 0.25}
   # Auto exposure indoors: ~15 ms, a few pixels of blur at the 0.3 m/s coverage speed.
   exposure: 0.015
+  # The bottom camera's CMOS sensor (QVGA at up to 60 fps) reads its rows in about one
+  # frame period at that rate, 1/60 s: at 0.3 m/s and 1 m, 1.5 px of shear top to bottom.
+  rolling_shutter: 0.016

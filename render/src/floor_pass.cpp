@@ -300,12 +300,12 @@ void FloorPass::levels8(unsigned, float*) const {}
 #endif
 
 // After the vector path: its templates are instantiated here, with their target.
-void FloorPass::render(cv::Mat& out, bool vectorised) const {
-  const unsigned w = rays_.width, h = rays_.height;
+void FloorPass::render(cv::Mat& out, bool vectorised, unsigned row_begin, unsigned row_end) const {
+  const unsigned w = rays_.width, h = std::min(row_end, rays_.height);
   const bool vector = vectorised && indexable_ && vectorisedAvailable();
   static_assert(kLevelStep == CameraRays::knot_step, "the rays hold the knots' rays");
   std::vector<float> knots(rays_.knots_per_row);
-  for (unsigned r = 0; r < h; ++r) {
+  for (unsigned r = row_begin; r < h; ++r) {
     unsigned j = 0;
     if (vector) {
       levels8(r, knots.data());  // knots_per_row is a multiple of 8

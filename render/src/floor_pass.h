@@ -30,9 +30,9 @@ public:
   FloorPass(const FloorTexture& texture, const CameraRays& rays, const cv::Matx33d& iRc,
             const cv::Vec3d& centre, int supersampling, float mip_bias);
 
-  /// Renders the floor into out (CV_32F, the rays' size); vectorised: use the AVX2 path
-  /// when the CPU has it.
-  void render(cv::Mat& out, bool vectorised) const;
+  /// Renders rows [row_begin, row_end) of the floor into out (CV_32F, the rays' size);
+  /// vectorised: use the AVX2 path when the CPU has it.
+  void render(cv::Mat& out, bool vectorised, unsigned row_begin = 0, unsigned row_end = ~0u) const;
 
   /// Whether this CPU runs the vectorised path.
   static bool vectorisedAvailable();

@@ -406,10 +406,10 @@ struct SceneRenderer::Impl {
     return rays;
   }
 
-  /// Renders the camera at pose into out (CV_32F); adds weight × the hidden pixels of each
-  /// marker's black square to occluded_px.
+  /// Renders rows [row_begin, row_end) of the camera at pose into out (CV_32F); adds
+  /// weight × the hidden pixels of each marker's black square there to occluded_px.
   void renderPose(const Pose& pose, const CameraRays& rays, double weight, cv::Mat& out,
-                  std::vector<double>& occluded_px) const;
+                  std::vector<double>& occluded_px, int row_begin, int row_end) const;
 
   /// Where in the image a marker's square can be (the pixels whose floor point can lie in it).
   struct MarkerWindow {
@@ -472,9 +472,11 @@ struct SceneRenderer::Impl {
     }
   }
 
-  /// Image displacement (px) during the exposure, for the number of motion samples.
-  double motionBlurPx(const vpHomogeneousMatrix& iTc, const vpCameraParameters& cam,
-                      unsigned w, unsigned h, const Optics& optics) const;
+  /// The longest image displacement (px) of floor points between duration/2 before and
+  /// after the pose's instant: the motion blur's length for the exposure, the rolling
+  /// shutter's shear for the readout.
+  double imageMotionPx(const vpHomogeneousMatrix& iTc, const vpCameraParameters& cam,
+                       unsigned w, unsigned h, const Optics& optics, double duration) const;
 
   /// The truth of the markers in view; scene_index[k] is the scene marker of truth.markers[k].
   FrameTruth groundTruth(const vpHomogeneousMatrix& iTc, const vpCameraParameters& cam,
@@ -483,16 +485,17 @@ struct SceneRenderer::Impl {
 };
 
 void SceneRenderer::Impl::renderPose(const Pose& pose, const CameraRays& rays, double weight,
-                                     cv::Mat& acc, std::vector<double>& occluded_px) const {
+                                     cv::Mat& acc, std::vector<double>& occluded_px, int row_begin,
+                                     int row_end) const {
   const unsigned w = rays.width, h = rays.height;
   const cv::Matx33d& R = pose.R;
   const cv::Vec3d& C = pose.C;
   if (C[2] <= 0.0) {
-    acc.setTo(texture.outsideGrey());  // below the floor: nothing to see
+    acc.rowRange(row_begin, row_end).setTo(texture.outsideGrey());  // below the floor: nothing to see
     return;
   }
   const FloorPass floor(texture, rays, R, C, params.supersampling, static_cast<float>(params.mip_bias));
-  floor.render(acc, params.vectorised);
+  floor.render(acc, params.vectorised, static_cast<unsigned>(row_begin), static_cast<unsigned>(row_end));
   if (prisms.empty()) return;
 
   // Obstacles: ray-cast n×n rays per pixel inside the image box of each prism in view,
@@ -509,7 +512,8 @@ void SceneRenderer::Impl::renderPose(const Pose& pose, const CameraRays& rays, d
     all = {std::min(all.u_min, box.u_min), std::min(all.v_min, box.v_min),
            std::max(all.u_max, box.u_max), std::max(all.v_max, box.v_max)};
   }
-  if (in_view.empty()) return;
+  all.v_min = std::max(all.v_min, row_begin), all.v_max = std::min(all.v_max, row_end - 1);
+  if (in_view.empty() || all.empty()) return;
 
   // The box of all prisms, classified once per pose against each prism's front faces (exact,
   // with a margin) in tiles of 8×8 pixels, a mixed tile again in blocks of 2×2: no prism
@@ -693,15 +697,15 @@ void SceneRenderer::Impl::renderPose(const Pose& pose, const CameraRays& rays, d
   }
 }
 
-double SceneRenderer::Impl::motionBlurPx(const vpHomogeneousMatrix& iTc,
-                                         const vpCameraParameters& cam, unsigned w, unsigned h,
-                                         const Optics& optics) const {
-  if (optics.exposure_s <= 0.0) return 0.0;
-  // Displacement of the image corners and centre between the start and end of the exposure,
+double SceneRenderer::Impl::imageMotionPx(const vpHomogeneousMatrix& iTc,
+                                          const vpCameraParameters& cam, unsigned w, unsigned h,
+                                          const Optics& optics, double duration) const {
+  if (!(duration > 0.0)) return 0.0;
+  // Displacement of the image corners and centre between the start and end of the duration,
   // for floor points seen there.
   double worst = 0.0;
-  const vpHomogeneousMatrix a = poseDuringExposure(iTc, optics, -0.5 * optics.exposure_s).inverse();
-  const vpHomogeneousMatrix b = poseDuringExposure(iTc, optics, 0.5 * optics.exposure_s).inverse();
+  const vpHomogeneousMatrix a = poseDuringExposure(iTc, optics, -0.5 * duration).inverse();
+  const vpHomogeneousMatrix b = poseDuringExposure(iTc, optics, 0.5 * duration).inverse();
   const Pose mid = toPose(iTc);
   for (double fu : {0.0, 0.5, 1.0})
     for (double fv : {0.0, 0.5, 1.0}) {
@@ -729,7 +733,8 @@ FrameTruth SceneRenderer::Impl::groundTruth(const vpHomogeneousMatrix& iTc,
   truth.iTc = iTc;
   truth.conditions.blur_sigma_px = optics.blur_sigma_px;
   truth.conditions.noise_sigma = optics.noise_sigma;
-  truth.conditions.motion_blur_px = motionBlurPx(iTc, cam, w, h, optics);
+  truth.conditions.motion_blur_px = imageMotionPx(iTc, cam, w, h, optics, optics.exposure_s);
+  truth.conditions.rolling_shutter_px = imageMotionPx(iTc, cam, w, h, optics, optics.rolling_shutter_s);
   truth.conditions.illumination_gradient = optics.illumination_gradient;
   const vpHomogeneousMatrix cTi = iTc.inverse();
   const double margin = params.in_view_margin_px;
@@ -816,16 +821,31 @@ void SceneRenderer::render(const vpHomogeneousMatrix& iTc, const vpCameraParamet
   if (blur_px > 0.0)
     n = std::clamp(static_cast<int>(std::ceil(blur_px * impl_->params.motion_samples_per_px)) + 1,
                    1, std::max(1, impl_->params.max_motion_samples));
+  // Rolling shutter: bands of rows, each at the instant of its middle row, so that
+  // neighbouring bands' poses move the image by a quarter of a pixel at most.
+  const int rows = static_cast<int>(height);
+  int bands = 1;
+  if (truth.conditions.rolling_shutter_px > 0.0)
+    bands = std::clamp(static_cast<int>(std::ceil(4.0 * truth.conditions.rolling_shutter_px)), 1,
+                       std::clamp(impl_->params.max_shutter_bands, 1, rows));
+  // Each band (and each motion sample) at its pose: tau after the given pose's instant.
+  auto renderAt = [&](double exposure_tau, double weight, cv::Mat& into) {
+    for (int b = 0; b < bands; ++b) {
+      const int r0 = rows * b / bands, r1 = rows * (b + 1) / bands;
+      double tau = exposure_tau;
+      if (bands > 1) tau += (0.5 * (r0 + r1 - 1) / std::max(1, rows - 1) - 0.5) * optics.rolling_shutter_s;
+      const vpHomogeneousMatrix moved = n > 1 || bands > 1 ? poseDuringExposure(iTc, optics, tau) : iTc;
+      impl_->renderPose(toPose(moved), *rays, weight, into, occluded_px, r0, r1);
+    }
+  };
   if (n == 1) {
-    impl_->renderPose(toPose(iTc), *rays, 1.0, acc, occluded_px);
+    renderAt(0.0, 1.0, acc);
   } else {
     cv::Mat& one = ws.one;
     one.create(acc.size(), CV_32F);
     acc.setTo(0.0f);
     for (int k = 0; k < n; ++k) {
-      const double tau = ((k + 0.5) / n - 0.5) * optics.exposure_s;
-      const vpHomogeneousMatrix moved = poseDuringExposure(iTc, optics, tau);
-      impl_->renderPose(toPose(moved), *rays, 1.0 / n, one, occluded_px);
+      renderAt(((k + 0.5) / n - 0.5) * optics.exposure_s, 1.0 / n, one);
       acc += one * (1.0 / n);
     }
   }

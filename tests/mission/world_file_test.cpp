@@ -121,6 +121,7 @@ TEST(WorldFile, ReadsTheErrorSourcesOffByDefault) {
   print_scale: 0.01
   lighting: {gradient: 0.3, vignetting: 0.2}
   exposure: 0.02
+  rolling_shutter: 0.016
 )", "w.yaml");
   ASSERT_TRUE(all.ok()) << all.error().message;
   const ErrorSources& e = all->error_sources;
@@ -136,6 +137,7 @@ TEST(WorldFile, ReadsTheErrorSourcesOffByDefault) {
   EXPECT_DOUBLE_EQ(e.lighting_gradient, 0.3);
   EXPECT_DOUBLE_EQ(e.vignetting, 0.2);
   EXPECT_EQ(e.exposure_s, 0.02);
+  EXPECT_DOUBLE_EQ(e.rolling_shutter_s, 0.016);
   EXPECT_TRUE(e.anyOn());
 }
 
@@ -149,6 +151,14 @@ TEST(WorldFile, RefusesANegativeErrorSizeNamingTheField) {
 TEST(WorldFile, RefusesANonFiniteErrorSizeNamingTheField) {
   const std::string e = errorOf(kMinimalWorld + "error_sources:\n  intrinsics: {focal: .nan}\n");
   EXPECT_NE(e.find("field 'error_sources.intrinsics.focal'"), std::string::npos) << e;
+}
+
+TEST(WorldFile, RefusesARollingShutterOutOfRange) {
+  for (const char* t : {"-0.01", ".inf", "0.2", "fast"}) {
+    const std::string e = errorOf(kMinimalWorld + "error_sources: {rolling_shutter: " + t + "}\n");
+    EXPECT_NE(e.find("w.yaml:16: field 'error_sources.rolling_shutter'"), std::string::npos) << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;  // one line
+  }
 }
 
 TEST(WorldFile, RefusesAnUnknownErrorSource) {
@@ -166,7 +176,7 @@ TEST(WorldFile, RefusesAJpegQualityOutOfRange) {
 TEST(WorldFile, ReadsThePaperHardwareWorldWithEverySourceOn) {
   const auto world = loadWorldFile(std::string(AIRGROUND_WORLDS_DIR) + "/paper_hardware.yaml");
   ASSERT_TRUE(world.ok()) << world.error().message;
-  EXPECT_EQ(eachSourceAlone(world->error_sources).size(), 12u);  // every source on
+  EXPECT_EQ(eachSourceAlone(world->error_sources).size(), 13u);  // every source on
   EXPECT_EQ(world->camera.width, 320);
   EXPECT_DOUBLE_EQ(world->camera.frame_rate, 15.0);
 }

@@ -275,6 +275,44 @@ TEST(SceneRenderer, MotionBlurSmearsAlongTheMotionOnly) {
   EXPECT_GT(gradient(moving.image, 0, 1), 0.85 * gradient(still.image, 0, 1));
 }
 
+/// u of the first crossing, left to right, of the grey half-way between paper and ink on
+/// row v (linear between pixel centres); NaN when none.
+double firstCrossing(const vpImage<unsigned char>& I, int v, double level) {
+  for (unsigned c = 0; c + 1 < I.getWidth(); ++c) {
+    const double a = I[v][c], b = I[v][c + 1];
+    if (a >= level && b < level) return c + (a - level) / (a - b);
+  }
+  return std::nan("");
+}
+
+TEST(SceneRenderer, RollingShutterShearsTheImageOfAMovingCamera) {
+  Scene scene = oneMarkerScene(0.0);
+  scene.markers[0].side_m = 0.4;  // 102 px at 1 m: its left edge spans rows 68–171
+  const SceneRenderer renderer(scene);
+  const vpHomogeneousMatrix iTc = downwardCamera(0, 0, 1.0);
+  Optics optics;
+  optics.blur_sigma_px = 0.6;
+  Optics rolling = optics;
+  rolling.velocity_i = cv::Vec3d(1.0, 0.0, 0.0);  // along the image's u
+  rolling.rolling_shutter_s = 0.05;               // 256 px/m · 1 m/s · 0.05 s = 12.8 px over the rows
+  const RenderedFrame global = renderer.render(iTc, camera(), kW, kH, optics);
+  const RenderedFrame sheared = renderer.render(iTc, camera(), kW, kH, rolling);
+  EXPECT_NEAR(sheared.truth.conditions.rolling_shutter_px, 12.8, 0.01);
+  const double level = 0.5 * (scene.markers[0].paper_grey + scene.markers[0].ink_grey);
+  // Row v is seen at t = (v/239 − ½)·0.05 s, the camera then at x = t·1 m/s: the floor
+  // moves by −256·x px in the image.
+  for (int v : {80, 100, 119, 140, 160}) {
+    const double ug = firstCrossing(global.image, v, level), ur = firstCrossing(sheared.image, v, level);
+    ASSERT_TRUE(std::isfinite(ug) && std::isfinite(ur)) << "row " << v;
+    const double t = (v / 239.0 - 0.5) * 0.05;
+    EXPECT_NEAR(ur - ug, -256.0 * t, 0.15) << "row " << v;
+  }
+  // Still, the rolling shutter changes nothing.
+  Optics still = optics;
+  still.rolling_shutter_s = 0.05;
+  EXPECT_TRUE(sameImage(renderer.render(iTc, camera(), kW, kH, still).image, global.image));
+}
+
 TEST(SceneRenderer, MarkerCutByTheImageEdgeIsTruncated) {
   const FrameTruth t =
       SceneRenderer(oneMarkerScene()).truth(downwardCamera(0.6, 0.0, 1.0), camera(), kW, kH);

@@ -39,6 +39,7 @@ std::string sizeText(const std::string& source, const ErrorSources& e) {
   if (source == "lighting.gradient") return number(e.lighting_gradient);
   if (source == "lighting.vignetting") return number(e.vignetting);
   if (source == "exposure") return number(*e.exposure_s) + " s";
+  if (source == "rolling_shutter") return number(e.rolling_shutter_s) + " s";
   return "";
 }
 
@@ -67,6 +68,7 @@ std::vector<std::pair<std::string, ErrorSources>> eachSourceAlone(const ErrorSou
   add("lighting.gradient", e.lighting_gradient > 0.0, [&](ErrorSources& o) { o.lighting_gradient = e.lighting_gradient; });
   add("lighting.vignetting", e.vignetting > 0.0, [&](ErrorSources& o) { o.vignetting = e.vignetting; });
   add("exposure", e.exposure_s.has_value(), [&](ErrorSources& o) { o.exposure_s = e.exposure_s; });
+  add("rolling_shutter", e.rolling_shutter_s > 0.0, [&](ErrorSources& o) { o.rolling_shutter_s = e.rolling_shutter_s; });
   return alone;
 }
 

@@ -40,6 +40,11 @@ Result<TwinCamera> makeTwinCamera(const World& world) {
       optics.velocity_i = cv::Vec3d(velocity.x(), velocity.y(), velocity.z());
       optics.exposure_s = exposure;
     }
+    // A rolling shutter: each row at its own instant of the flight (the renderer's bands).
+    if (errors.rolling_shutter_s > 0.0) {
+      optics.velocity_i = cv::Vec3d(velocity.x(), velocity.y(), velocity.z());
+      optics.rolling_shutter_s = errors.rolling_shutter_s;
+    }
     renderer->render(toVisp(i_T_c), cam, static_cast<unsigned>(spec.width), static_cast<unsigned>(spec.height),
                      optics, *image, *truth);
     frame.width = image->getWidth();

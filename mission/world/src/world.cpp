@@ -68,7 +68,7 @@ bool ErrorSources::anyOn() const {
   return intrinsics_focal > 0.0 || intrinsics_principal_point_px > 0.0 || extrinsics_rotation_deg > 0.0 ||
          extrinsics_translation_m > 0.0 || time_offset_s > 0.0 || time_jitter_s > 0.0 || image_noise.has_value() ||
          jpeg_quality.has_value() || print_scale > 0.0 || lighting_gradient > 0.0 || vignetting > 0.0 ||
-         exposure_s.has_value();
+         exposure_s.has_value() || rolling_shutter_s > 0.0;
 }
 
 std::string detectorProblem(const std::string& detector, const std::string& dictionary) {

@@ -234,6 +234,7 @@ ErrorSources readErrorSources(YamlMap r) {
     l->finish();
   }
   if (r.has("exposure")) e.exposure_s = r.number("exposure", 0.0, 0.1);
+  e.rolling_shutter_s = r.number("rolling_shutter", 0.0, 0.1, 0.0);
   r.finish();
   return e;
 }

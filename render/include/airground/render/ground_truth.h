@@ -42,6 +42,7 @@ struct FrameConditions {
   double blur_sigma_px = 0.0;
   double noise_sigma = 0.0;
   double motion_blur_px = 0.0;  ///< longest image displacement during the exposure
+  double rolling_shutter_px = 0.0;  ///< longest image displacement during the rows' readout
   double illumination_gradient = 0.0;
 };
 

@@ -40,6 +40,12 @@ struct Optics {
   cv::Vec3d velocity_i{0.0, 0.0, 0.0};
   cv::Vec3d angular_velocity_c{0.0, 0.0, 0.0};
   double exposure_s = 0.0;
+  /// Rolling shutter: the time the sensor takes to read its rows, first to last (s). Row v
+  /// is exposed (v/(h − 1) − ½)·rolling_shutter_s after the given pose's instant (the
+  /// middle row's), the camera moving with the velocities above; 0: a global shutter. The
+  /// image is rendered in bands of rows, each at its own pose, a quarter of a pixel of
+  /// image motion apart at most (RenderParams::max_shutter_bands).
+  double rolling_shutter_s = 0.0;
   /// Illumination: gain 1 + gradient·(projection of (u−u0, v−v0) on the direction)/width,
   /// and vignetting 1 − vignetting·r², r the distance to the principal point over the
   /// half-diagonal.
@@ -61,6 +67,7 @@ struct RenderParams {
   /// image, within rounding).
   bool vectorised = true;
   int max_motion_samples = 24;     ///< cap on the poses averaged for motion blur
+  int max_shutter_bands = 240;     ///< cap on the bands of rows of a rolling shutter
   double motion_samples_per_px = 2.0;  ///< poses per pixel of image motion
   int obstacle_supersampling = 2;  ///< n×n rays per pixel on obstacles
   /// The obstacle pass classifies blocks of pixels against the prisms' front faces first

@@ -137,6 +137,9 @@ struct ErrorSources {
   double vignetting = 0.0;
   /// Exposure time for the motion blur (s), replacing camera.exposure; absent: that.
   std::optional<double> exposure_s;
+  /// Rolling shutter: the sensor reads its rows over this time (s), first to last, the
+  /// frame's stamp being the middle row's instant; 0: a global shutter.
+  double rolling_shutter_s = 0.0;
 
   bool anyOn() const;
 };
