@@ -877,9 +877,14 @@ void SceneRenderer::render(const vpHomogeneousMatrix& iTc, const vpCameraParamet
     }
   }
   if (optics.exposure_gain != 1.0) acc *= optics.exposure_gain;
-  if (optics.blur_sigma_px > 0.0)
-    cv::GaussianBlur(acc, acc, cv::Size(0, 0), optics.blur_sigma_px, optics.blur_sigma_px,
-                     cv::BORDER_REFLECT);
+  if (optics.blur_sigma_px > 0.0) {
+    // The Gaussian's taps down to a thousandth of the centre's weight (a quarter of a grey
+    // level at full contrast): radius ⌊σ·√(2 ln 1000)⌋, 3×3 at the twin's σ = 0.5 where
+    // OpenCV's default for float images (8σ + 1) would take 5×5 for taps of 3·10⁻⁴.
+    const int radius = std::max(1, static_cast<int>(optics.blur_sigma_px * std::sqrt(2.0 * std::log(1000.0))));
+    cv::GaussianBlur(acc, acc, cv::Size(2 * radius + 1, 2 * radius + 1), optics.blur_sigma_px,
+                     optics.blur_sigma_px, cv::BORDER_REFLECT);
+  }
   if (optics.noise_sigma > 0.0) {
     addGaussianNoise(acc, optics.noise_sigma, optics.seed, impl_->params.vectorised);
   }
