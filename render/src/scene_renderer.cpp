@@ -506,7 +506,7 @@ void SceneRenderer::Impl::renderPose(const Pose& pose, const CameraRays& rays, d
   PixelBox all{static_cast<int>(w), static_cast<int>(h), -1, -1};
   for (std::size_t k = 0; k < prisms.size(); ++k) {
     const PixelBox box = imageBox(prisms[k], Rt, C, rays);
-    if (box.empty()) continue;
+    if (box.empty() || box.v_max < row_begin || box.v_min >= row_end) continue;  // not in these rows
     in_view.push_back(k);
     boxes.push_back(box);
     all = {std::min(all.u_min, box.u_min), std::min(all.v_min, box.v_min),
@@ -564,7 +564,7 @@ void SceneRenderer::Impl::renderPose(const Pose& pose, const CameraRays& rays, d
         shade = full->shade;
         if (++covered > 1) return false;  // which is nearer: the rays tell
       } else if (!misses) {
-        if (!block || faces[k].size() > 64) return false;
+        if (!block || faces[k].size() > 64 || k >= kNoPrism) return false;
         ++reaching;
         reaching_k = k;
         reaching_faces = touching;
@@ -822,12 +822,13 @@ void SceneRenderer::render(const vpHomogeneousMatrix& iTc, const vpCameraParamet
     n = std::clamp(static_cast<int>(std::ceil(blur_px * impl_->params.motion_samples_per_px)) + 1,
                    1, std::max(1, impl_->params.max_motion_samples));
   // Rolling shutter: bands of rows, each at the instant of its middle row, so that
-  // neighbouring bands' poses move the image by a quarter of a pixel at most.
+  // neighbouring bands' poses move the image of the floor by about a quarter of a pixel
+  // (imageMotionPx samples floor points; nearer obstacle tops move more).
   const int rows = static_cast<int>(height);
   int bands = 1;
   if (truth.conditions.rolling_shutter_px > 0.0)
     bands = std::clamp(static_cast<int>(std::ceil(4.0 * truth.conditions.rolling_shutter_px)), 1,
-                       std::clamp(impl_->params.max_shutter_bands, 1, rows));
+                       std::max(1, std::min(impl_->params.max_shutter_bands, rows)));
   // Each band (and each motion sample) at its pose: tau after the given pose's instant.
   auto renderAt = [&](double exposure_tau, double weight, cv::Mat& into) {
     for (int b = 0; b < bands; ++b) {

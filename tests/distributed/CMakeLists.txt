@@ -68,7 +68,10 @@ add_test(NAME Processes.TheWallClockLimitEndsTheMission
          COMMAND ${_processes_test} --domain 179 --max-wall 10 --expect-outcome wall_clock_limit)
 set_tests_properties(Processes.TheWallClockLimitEndsTheMission Processes.TheUavLostEndsTheMission Processes.AGroundRobotKilledDuringReachingHandsItsTargetOn
   Processes.ThirtyPercentPacketLossOnEveryProcess Processes.TheCoordinatorKilledAndRestartedDuringReaching
-  Processes.AGroundRobotsLinkCutForFiveSeconds PROPERTIES TIMEOUT 400 RESOURCE_LOCK airground_processes)
+  Processes.AGroundRobotsLinkCutForFiveSeconds PROPERTIES TIMEOUT 400 RESOURCE_LOCK airground_processes
+  # Six processes at 4x real time on two cores: alone, so that no other test takes their
+  # cores (beside a mission test, one robot under 30 % loss once lagged into an obstacle).
+  RUN_SERIAL TRUE)
 endif()
 airground_error_test(Mission.ProcessesBadFault 2 "^airground mission: --fault: 'ugv1:explode@3' is not NODE:kill@T"
                      mission --processes --fault ugv1:explode@3 --out mission_bad_fault)

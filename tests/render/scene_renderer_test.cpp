@@ -305,7 +305,9 @@ TEST(SceneRenderer, RollingShutterShearsTheImageOfAMovingCamera) {
     const double ug = firstCrossing(global.image, v, level), ur = firstCrossing(sheared.image, v, level);
     ASSERT_TRUE(std::isfinite(ug) && std::isfinite(ur)) << "row " << v;
     const double t = (v / 239.0 - 0.5) * 0.05;
-    EXPECT_NEAR(ur - ug, -256.0 * t, 0.15) << "row " << v;
+    // A band of rows spans a quarter of a pixel of motion: a row is within an eighth of a
+    // pixel of its own instant's image, plus the crossing's interpolation.
+    EXPECT_NEAR(ur - ug, -256.0 * t, 0.2) << "row " << v;
   }
   // Still, the rolling shutter changes nothing.
   Optics still = optics;
@@ -402,6 +404,19 @@ TEST(SceneRenderer, ObstacleTilesRenderWhatCastingEveryRayGives) {
     ++frames;
   }
   EXPECT_GT(occluded, 0);  // the comparison covered the occlusion truth
+  // A rolling shutter: the tiles start at each band's first row (odd ones too).
+  Optics rolling = optics;
+  rolling.velocity_i = cv::Vec3d(0.7, -0.4, 0.1);
+  rolling.rolling_shutter_s = 0.03;
+  for (const vpHomogeneousMatrix& iTc : {downwardCamera(0.1, 0.05, 1.0, 0.7), downwardCamera(0.25, -0.1, 0.45, -0.4, 0.9, 0.2)}) {
+    const RenderedFrame a = tiled.render(iTc, camera(), kW, kH, rolling);
+    const RenderedFrame b = every_ray.render(iTc, camera(), kW, kH, rolling);
+    EXPECT_GT(a.truth.conditions.rolling_shutter_px, 2.0);  // many bands
+    EXPECT_TRUE(sameImage(a.image, b.image)) << "rolling shutter";
+    ASSERT_EQ(a.truth.markers.size(), b.truth.markers.size());
+    for (std::size_t k = 0; k < a.truth.markers.size(); ++k)
+      EXPECT_EQ(a.truth.markers[k].occluded_fraction, b.truth.markers[k].occluded_fraction) << "rolling shutter";
+  }
   // With distortion the tiles step aside (every pixel casts): still the same image.
   const RenderedFrame a = tiled.render(downwardCamera(0.0, 0.0, 1.0), camera(0.2), kW, kH, optics);
   const RenderedFrame b = every_ray.render(downwardCamera(0.0, 0.0, 1.0), camera(0.2), kW, kH, optics);

@@ -42,7 +42,9 @@ struct FrameConditions {
   double blur_sigma_px = 0.0;
   double noise_sigma = 0.0;
   double motion_blur_px = 0.0;  ///< longest image displacement during the exposure
-  double rolling_shutter_px = 0.0;  ///< longest image displacement during the rows' readout
+  /// Longest image displacement of floor points during the rows' readout (the shear; not
+  /// in the dataset format: no preset has a rolling shutter).
+  double rolling_shutter_px = 0.0;
   double illumination_gradient = 0.0;
 };
 

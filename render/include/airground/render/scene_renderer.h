@@ -43,8 +43,10 @@ struct Optics {
   /// Rolling shutter: the time the sensor takes to read its rows, first to last (s). Row v
   /// is exposed (v/(h − 1) − ½)·rolling_shutter_s after the given pose's instant (the
   /// middle row's), the camera moving with the velocities above; 0: a global shutter. The
-  /// image is rendered in bands of rows, each at its own pose, a quarter of a pixel of
-  /// image motion apart at most (RenderParams::max_shutter_bands).
+  /// image is rendered in bands of rows, each at its own pose, about a quarter of a pixel
+  /// of the floor's image motion apart (at most RenderParams::max_shutter_bands bands).
+  /// The truth (FrameTruth) stays the projection at the given pose: the markers' corners
+  /// are where a global shutter would see them.
   double rolling_shutter_s = 0.0;
   /// Illumination: gain 1 + gradient·(projection of (u−u0, v−v0) on the direction)/width,
   /// and vignetting 1 − vignetting·r², r the distance to the principal point over the
