@@ -63,6 +63,28 @@ TEST_F(CoordinatorTest, GivesEachRobotItsNearestTargetWhenReachingStarts) {
   EXPECT_EQ(latest["ugv0"].round, 1u);
 }
 
+// A restarted coordinator: the phase and the targets (transient local) come before any
+// robot's pose; each robot joins the allocation when its first pose arrives.
+TEST_F(CoordinatorTest, AllocatesAgainWhenARobotsFirstPoseComesDuringTheReachingPhase) {
+  CoordinatorNode coordinator(bus, {"ugv0", "ugv1"}, std::make_unique<GreedyAllocator>());
+  targets({{4, {1, 3, 0}}, {9, {1, 0, 0}}});
+  phase(Phase::kReaching);
+  bus.deliverPending();
+  ASSERT_EQ(latest.size(), 2u);
+  EXPECT_EQ(latest["ugv0"].target_id, -1);  // nobody known yet: no task
+  pose("ugv0", 0, 0);
+  bus.deliverPending();
+  EXPECT_EQ(latest["ugv0"].target_id, 9);
+  pose("ugv1", 0, 3);
+  bus.deliverPending();
+  EXPECT_EQ(latest["ugv1"].target_id, 4);
+  EXPECT_EQ(latest["ugv0"].target_id, 9);
+  const auto rounds = coordinator.rounds();
+  pose("ugv1", 0.1, 3);  // a later pose is no new round
+  bus.deliverPending();
+  EXPECT_EQ(coordinator.rounds(), rounds);
+}
+
 TEST_F(CoordinatorTest, GivesTheRemainingTargetToTheRobotThatFinishes) {
   CoordinatorNode coordinator(bus, {"ugv0", "ugv1"}, std::make_unique<GreedyAllocator>());
   pose("ugv0", 0, 0);

@@ -47,8 +47,15 @@ CoordinatorNode::CoordinatorNode(Bus& bus, std::vector<std::string> ugvs, std::u
     onTaskEnd(e);
     if (reaching_) allocate(e.stamp_ns);  // paper: update the whole allocation on every reach
   });
+  // A robot first heard of during the reaching phase (a restarted coordinator gets the
+  // phase and the targets from their writers' history before any pose) was left out of
+  // the round: allocate again with it.
   for (const auto& ugv : ugvs_)
-    bus_.subscribe<RobotPose>(topics::pose(ugv), [this](const RobotPose& p) { positions_[p.robot] = p.position; });
+    bus_.subscribe<RobotPose>(topics::pose(ugv), [this](const RobotPose& p) {
+      const bool first = positions_.count(p.robot) == 0;
+      positions_[p.robot] = p.position;
+      if (first && reaching_ && !lost_.count(p.robot)) allocate(p.stamp_ns);
+    });
   // A ground robot's process lost (its liveliness lease ran out) gets no task, and its
   // target goes to the others at once (Algorithm 1 re-run); back, it rejoins.
   bus_.subscribe<NodeStatus>(topics::nodes(), [this](const NodeStatus& s) {
