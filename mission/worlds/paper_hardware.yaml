@@ -81,3 +81,6 @@ error_sources:
   # The bottom camera's CMOS sensor (QVGA at up to 60 fps) reads its rows in about one
   # frame period at that rate, 1/60 s: at 0.3 m/s and 1 m, 1.5 px of shear top to bottom.
   rolling_shutter: 0.016
+  # Prints laid on the lab floor curl: a 15 cm sheet with one edge ~5 mm off the floor is
+  # tilted by atan(5/150), about 2 degrees.
+  marker_tilt: 2

@@ -202,7 +202,9 @@ FloorTexture::FloorTexture(const Scene& scene) {
   cv::Mat tex(h, w, CV_32F, cv::Scalar(f.base_grey));
   addNoiseOctaves(f, tex);
   drawBlobs(scene, tex);
-  for (const SceneMarker& m : scene.markers) drawMarker(f, m, tex);
+  // A marker that is not flat is a plane of its own (the renderer's MarkerPlane).
+  for (const SceneMarker& m : scene.markers)
+    if (m.flat()) drawMarker(f, m, tex);
 
   // Shadows on a coarse grid (their edges are soft), then multiplied into the texture.
   std::vector<std::pair<std::vector<cv::Point2f>, std::pair<double, double>>> shadows;

@@ -11,8 +11,18 @@
 namespace airground::render {
 
 vpHomogeneousMatrix SceneMarker::iTm() const {
-  return vpHomogeneousMatrix(vpTranslationVector(x, y, 0.0),
-                             vpRotationMatrix(vpRxyzVector(0.0, 0.0, yaw)));
+  const vpHomogeneousMatrix flat_pose(vpTranslationVector(x, y, z), vpRotationMatrix(vpRxyzVector(0.0, 0.0, yaw)));
+  if (tilt == 0.0) return flat_pose;
+  // The tilt about the in-plane axis (cos a, sin a, 0) of M: Rz(a)·Rx(tilt)·Rz(−a).
+  const vpRotationMatrix axis(vpRxyzVector(0.0, 0.0, tilt_axis));
+  const vpRotationMatrix turn = axis * vpRotationMatrix(vpRxyzVector(tilt, 0.0, 0.0)) * axis.inverse();
+  return flat_pose * vpHomogeneousMatrix(vpTranslationVector(0.0, 0.0, 0.0), turn);
+}
+
+double SceneMarker::restingHeight() const {
+  // A point p of the paper rises by sin(tilt)·(p·b), b the in-plane unit vector normal to
+  // the axis; its lowest point is the corner that maximises |p·b| = h(|b_x| + |b_y|).
+  return std::sin(std::abs(tilt)) * paperHalfSideM() * (std::abs(std::cos(tilt_axis)) + std::abs(std::sin(tilt_axis)));
 }
 
 std::array<cv::Point3d, 4> markerCornersInMarkerFrame(double side_m) {

@@ -391,12 +391,70 @@ struct SceneRenderer::Impl {
   mutable std::mutex rays_mutex;
   mutable std::shared_ptr<const CameraRays> rays;
 
+  /// A marker that does not lie flat (SceneMarker::flat()): its paper as a plane of its own
+  /// with its own texture (a FloorTexture of the paper alone, in M's x and y), drawn over
+  /// the floor before the obstacles.
+  struct MarkerPlane {
+    std::size_t marker;
+    FloorTexture texture;
+    cv::Matx33d iRm;
+    cv::Vec3d origin, normal;  // the marker's centre and z_M, in I
+    double half;               // half side of the paper square
+  };
+  std::vector<MarkerPlane> planes;
+
+  static FloorTexture paperTexture(const SceneMarker& m, const Floor& floor) {
+    Scene paper;
+    const double half = m.paperHalfSideM();
+    paper.floor.x_min = -half - 2.0 * floor.texel_m, paper.floor.x_max = half + 2.0 * floor.texel_m;
+    paper.floor.y_min = -half - 2.0 * floor.texel_m, paper.floor.y_max = half + 2.0 * floor.texel_m;
+    paper.floor.texel_m = floor.texel_m;
+    paper.floor.octaves.clear();
+    paper.floor.base_grey = paper.floor.outside_grey = m.paper_grey;
+    paper.light.obstacles_cast_shadows = false;
+    SceneMarker flat = m;
+    flat.x = flat.y = flat.yaw = flat.tilt = flat.tilt_axis = flat.z = 0.0;
+    paper.markers.push_back(std::move(flat));
+    return FloorTexture(paper);
+  }
+
   Impl(Scene s, RenderParams p) : scene(std::move(s)), params(p), texture(scene) {
     for (const Obstacle& o : scene.obstacles) prisms.push_back(makePrism(o, scene.light));
-    for (const SceneMarker& m : scene.markers) {
+    for (std::size_t k = 0; k < scene.markers.size(); ++k) {
+      const SceneMarker& m = scene.markers[k];
       marker_cos.push_back(std::cos(m.yaw));
       marker_sin.push_back(std::sin(m.yaw));
+      if (m.flat()) continue;
+      const vpHomogeneousMatrix iTm = m.iTm();
+      cv::Matx33d R;
+      for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) R(i, j) = iTm[i][j];
+      planes.push_back({k, paperTexture(m, scene.floor), R, cv::Vec3d(iTm[0][3], iTm[1][3], iTm[2][3]),
+                        cv::Vec3d(R(0, 2), R(1, 2), R(2, 2)), m.paperHalfSideM()});
     }
+  }
+
+  /// Draws the paper of a marker that is not flat over rows [row_begin, row_end) of the
+  /// floor in out: n×n sub-rays per pixel (RenderParams::supersampling, at least 2 for
+  /// its anti-aliased outline), each that meets the paper from its printed side taking the
+  /// paper's texture there (filtered over its share of the pixel's footprint on the
+  /// paper's plane, and darkened by the floor's shadows beneath it), the others the floor.
+  void drawMarkerPlane(const MarkerPlane& plane, const Pose& pose, const CameraRays& rays, cv::Mat& out,
+                       int row_begin, int row_end) const;
+
+  /// The marker's square (side_m) hit by the ray from the camera centre along d, in M's
+  /// (x, y); false when the ray misses its plane, meets it from behind or outside the square.
+  static bool hitsSquare(const MarkerPlane& plane, const cv::Vec3d& C, const cv::Vec3d& d, double half_side,
+                         double& xm, double& ym, cv::Vec3d* at = nullptr) {
+    const double denom = plane.normal.dot(d);
+    if (!(denom < -1e-12)) return false;  // parallel, or the paper's back
+    const double t = plane.normal.dot(plane.origin - C) / denom;
+    if (!(t > 0.0)) return false;
+    const cv::Vec3d X = C + t * d;
+    const cv::Vec3d q = plane.iRm.t() * (X - plane.origin);
+    xm = q[0], ym = q[1];
+    if (at) *at = X;
+    return std::abs(xm) <= half_side && std::abs(ym) <= half_side;
   }
 
   std::shared_ptr<const CameraRays> raysFor(const vpCameraParameters& cam, unsigned w,
@@ -432,7 +490,11 @@ struct SceneRenderer::Impl {
         // The square's corners on the floor: in front of an undistorted camera, the image of
         // the square is the quad of its corners' images.
         const double a = (k == 0 || k == 3 ? -0.5 : 0.5) * mk.side_m, b = (k < 2 ? -0.5 : 0.5) * mk.side_m;
-        const cv::Vec3d X(mk.x + marker_cos[m] * a - marker_sin[m] * b, mk.y + marker_sin[m] * a + marker_cos[m] * b, 0.0);
+        cv::Vec3d X(mk.x + marker_cos[m] * a - marker_sin[m] * b, mk.y + marker_sin[m] * a + marker_cos[m] * b, 0.0);
+        if (!mk.flat()) {
+          const vpColVector Xi = mk.iTm() * vpColVector{a, b, 0.0, 1.0};
+          X = cv::Vec3d(Xi[0], Xi[1], Xi[2]);
+        }
         const cv::Vec3d q = Rt * (X - pose.C);
         everywhere = q[2] < 1e-3;
         if (everywhere) break;
@@ -464,6 +526,13 @@ struct SceneRenderer::Impl {
       if (!win.holds(u, v)) continue;
       const std::size_t m = win.marker;
       const SceneMarker& mk = scene.markers[m];
+      if (!mk.flat()) {
+        // The ray's point on the marker's own plane.
+        const auto plane = std::find_if(planes.begin(), planes.end(), [m](const MarkerPlane& p) { return p.marker == m; });
+        double xm, ym;
+        if (plane != planes.end() && hitsSquare(*plane, pose.C, d, 0.5 * mk.side_m, xm, ym)) occluded_px[m] += share;
+        continue;
+      }
       const double ex = X - mk.x, ey = Y - mk.y;
       const double cs = marker_cos[m], sn = marker_sin[m];
       const double xm = cs * ex + sn * ey;
@@ -496,6 +565,7 @@ void SceneRenderer::Impl::renderPose(const Pose& pose, const CameraRays& rays, d
   }
   const FloorPass floor(texture, rays, R, C, params.supersampling, static_cast<float>(params.mip_bias));
   floor.render(acc, params.vectorised, static_cast<unsigned>(row_begin), static_cast<unsigned>(row_end));
+  for (const MarkerPlane& plane : planes) drawMarkerPlane(plane, pose, rays, acc, row_begin, row_end);
   if (prisms.empty()) return;
 
   // Obstacles: ray-cast n×n rays per pixel inside the image box of each prism in view,
@@ -693,6 +763,96 @@ void SceneRenderer::Impl::renderPose(const Pose& pose, const CameraRays& rays, d
       occludedTruth(pose, rays, c, r, weight * hits / n, windows, occluded_px);
       const float cover = static_cast<float>(hits / n);
       out[c] = out[c] * (1.0f - cover) + static_cast<float>(shade_sum / hits) * cover;
+    }
+  }
+}
+
+void SceneRenderer::Impl::drawMarkerPlane(const MarkerPlane& plane, const Pose& pose, const CameraRays& rays,
+                                          cv::Mat& out, int row_begin, int row_end) const {
+  const int w = static_cast<int>(rays.width);
+  // The paper in the camera frame: its centre o, normal n and axes ex, ey. A ray (x, y, 1)
+  // meets its plane at t = n·o / n·(x, y, 1), at M's (ex·(p − o), ey·(p − o)), p = t·(x, y, 1).
+  const cv::Matx33d Rt = pose.R.t();
+  const cv::Matx33d cRm = Rt * plane.iRm;
+  const cv::Vec3d o = Rt * (plane.origin - pose.C);
+  const cv::Vec3d n(cRm(0, 2), cRm(1, 2), cRm(2, 2)), ex(cRm(0, 0), cRm(1, 0), cRm(2, 0)), ey(cRm(0, 1), cRm(1, 1), cRm(2, 1));
+  const double no = n.dot(o);
+  if (!(no < 0.0)) return;  // the camera is behind the paper's plane (or in it): it sees its back
+  // The pixels the paper can cover: the image box of the paper clipped to the space in front
+  // of the camera (z > 1e-3 m; Sutherland–Hodgman against that one plane); an undistorted
+  // camera's box in pixels, every camera's in normalised coordinates, widened per pixel by
+  // the pixel's own size.
+  constexpr double kNear = 1e-3;
+  cv::Vec3d corners[4];
+  for (int k = 0; k < 4; ++k)
+    corners[k] = o + cRm * cv::Vec3d(k == 0 || k == 3 ? -plane.half : plane.half, k < 2 ? -plane.half : plane.half, 0.0);
+  double x_min = std::numeric_limits<double>::infinity(), y_min = x_min, x_max = -x_min, y_max = -x_min;
+  auto extend = [&](const cv::Vec3d& q) {
+    x_min = std::min(x_min, q[0] / q[2]), x_max = std::max(x_max, q[0] / q[2]);
+    y_min = std::min(y_min, q[1] / q[2]), y_max = std::max(y_max, q[1] / q[2]);
+  };
+  for (int k = 0; k < 4; ++k) {
+    const cv::Vec3d& a = corners[k];
+    const cv::Vec3d& b = corners[(k + 1) % 4];
+    if (a[2] > kNear) extend(a);
+    if ((a[2] > kNear) != (b[2] > kNear)) extend(a + (b - a) * ((kNear - a[2]) / (b[2] - a[2])));
+  }
+  if (!(x_min <= x_max)) return;  // all behind the camera
+  int u_min = 0, u_max = w - 1, v_min = row_begin, v_max = row_end - 1;
+  if (!rays.distorted()) {
+    const double big = 1e6;  // pixels: far outside any image, and inside int
+    u_min = std::max(u_min, static_cast<int>(std::floor(std::max(-big, rays.u0 + rays.px * x_min))) - 1);
+    u_max = std::min(u_max, static_cast<int>(std::ceil(std::min(big, rays.u0 + rays.px * x_max))) + 1);
+    v_min = std::max(v_min, static_cast<int>(std::floor(std::max(-big, rays.v0 + rays.py * y_min))) - 1);
+    v_max = std::min(v_max, static_cast<int>(std::ceil(std::min(big, rays.v0 + rays.py * y_max))) + 1);
+  }
+  if (u_min > u_max || v_min > v_max) return;
+  const int ss = std::max(2, params.supersampling);
+  const float bias = static_cast<float>(params.mip_bias);
+  // Where the ray (x, y, 1) meets the plane, in M's (x, y); false when it meets the back.
+  auto onPaper = [&](double x, double y, double& xm, double& ym) {
+    const double denom = n[0] * x + n[1] * y + n[2];
+    if (!(denom < -1e-12)) return false;
+    const double t = no / denom;
+    const cv::Vec3d d(t * x - o[0], t * y - o[1], t - o[2]);
+    xm = ex.dot(d), ym = ey.dot(d);
+    return true;
+  };
+  for (int r = v_min; r <= v_max; ++r) {
+    float* row = out.ptr<float>(r);
+    for (int c = u_min; c <= u_max; ++c) {
+      const std::size_t i = static_cast<std::size_t>(r) * w + c;
+      const double x = rays.x[i], y = rays.y[i];
+      const double xu = rays.xu[i], yu = rays.yu[i], xv = rays.xv[i], yv = rays.yv[i];
+      const double reach_x = std::abs(xu) + std::abs(xv), reach_y = std::abs(yu) + std::abs(yv);
+      if (x + reach_x < x_min || x - reach_x > x_max || y + reach_y < y_min || y - reach_y > y_max) continue;
+      // The pixel's footprint on the paper: how far its neighbours' rays land from its own.
+      double xc, yc, xa, ya, xb, yb;
+      if (!onPaper(x, y, xc, yc) || !onPaper(x + xu, y + yu, xa, ya) || !onPaper(x + xv, y + yv, xb, yb))
+        continue;  // a ray that grazes the plane or meets its back: the floor stays
+      const double reach = plane.half + 0.5 * std::max(std::abs(xa - xc) + std::abs(xb - xc), std::abs(ya - yc) + std::abs(yb - yc));
+      if (std::abs(xc) > reach || std::abs(yc) > reach) continue;  // no sub-ray can be on the paper
+      const double du2 = (xa - xc) * (xa - xc) + (ya - yc) * (ya - yc), dv2 = (xb - xc) * (xb - xc) + (yb - yc) * (yb - yc);
+      const double footprint = std::sqrt(std::max(du2, dv2)) / ss;
+      double sum = 0.0;
+      int on_paper = 0;
+      for (int a = 0; a < ss; ++a)
+        for (int b = 0; b < ss; ++b) {
+          const double ou = (b + 0.5) / ss - 0.5, ov = (a + 0.5) / ss - 0.5;
+          double xm, ym;
+          if (!onPaper(x + ou * xu + ov * xv, y + ou * yu + ov * yv, xm, ym) || std::abs(xm) > plane.half ||
+              std::abs(ym) > plane.half)
+            continue;
+          ++on_paper;
+          sum += plane.texture.sample(xm, ym, footprint, bias);
+        }
+      if (!on_paper) continue;
+      // The floor's shadows at the point beneath the pixel's centre on the paper.
+      const double t = no / (n[0] * x + n[1] * y + n[2]);
+      const cv::Vec3d at = pose.C + pose.R * cv::Vec3d(t * x, t * y, t);
+      const float shadow = texture.shadowFactor(at[0], at[1]);
+      const double cover = static_cast<double>(on_paper) / (ss * ss);
+      row[c] = static_cast<float>(row[c] * (1.0 - cover) + shadow * (sum / on_paper) * cover);
     }
   }
 }

@@ -51,15 +51,20 @@ TEST(ErrorBudget, NamesTheLargestSourceAndWritesTheTableTheChartAndTheReport) {
   params.seeds = 1;
   const auto budget = computeErrorBudget(world, "w.yaml", params);
   ASSERT_TRUE(budget.ok()) << budget.error().message;
-  ASSERT_EQ(budget->rows.size(), 4u);
+  // The world's motion-capture noise (1 mm, 0.002 rad) is a source of its own, off in "none".
+  ASSERT_EQ(budget->rows.size(), 5u);
   EXPECT_EQ(budget->rows[0].source, "all");
   EXPECT_EQ(budget->rows[1].source, "intrinsics.focal");
   EXPECT_EQ(budget->rows[2].source, "image_noise");
-  EXPECT_EQ(budget->rows[3].source, "none");
+  EXPECT_EQ(budget->rows[3].source, "motion_capture");
+  EXPECT_EQ(budget->rows[3].size, "1 mm, 0.002 rad");
+  EXPECT_EQ(budget->rows[4].source, "none");
   EXPECT_EQ(budget->largest, "intrinsics.focal");
   EXPECT_GT(budget->rows[1].share, 0.9);
-  EXPECT_NEAR(budget->rows[1].share + budget->rows[2].share, 1.0, 1e-9);
-  EXPECT_GT(budget->rows[1].mean_error_mm, 2.0 * budget->rows[3].mean_error_mm);
+  EXPECT_NEAR(budget->rows[1].share + budget->rows[2].share + budget->rows[3].share, 1.0, 1e-9);
+  EXPECT_GT(budget->rows[1].mean_error_mm, 2.0 * budget->rows[4].mean_error_mm);
+  // Without any noise the twin's estimates are better than with the motion capture's alone.
+  EXPECT_LT(budget->rows[4].mean_error_mm, budget->rows[3].mean_error_mm);
   EXPECT_GT(budget->rows[0].detected, 0);
 
   const auto dir = airground::test::uniqueTempDir("error_budget");
@@ -71,7 +76,7 @@ TEST(ErrorBudget, NamesTheLargestSourceAndWritesTheTableTheChartAndTheReport) {
   const auto json = nlohmann::json::parse(in);
   EXPECT_EQ(json["format"], "airground-error-budget");
   EXPECT_EQ(json["largest_source"], "intrinsics.focal");
-  EXPECT_EQ(json["rows"].size(), 4u);
+  EXPECT_EQ(json["rows"].size(), 5u);
   EXPECT_EQ(json["rows"][1]["size"], "0.04");
   std::ifstream csv(dir / "error_budget.csv");
   std::string header;

@@ -202,7 +202,7 @@ TEST(MissionRunner, ErrorSourcesOfSizeZeroChangeNothing) {
   ErrorSources& e = world.error_sources;
   e.intrinsics_focal = e.intrinsics_principal_point_px = e.extrinsics_rotation_deg = e.extrinsics_translation_m = 0.0;
   e.time_offset_s = e.time_jitter_s = e.print_scale = e.lighting_gradient = e.vignetting = 0.0;
-  e.rolling_shutter_s = 0.0;
+  e.rolling_shutter_s = e.marker_tilt_deg = 0.0;
   EXPECT_EQ(summaryWithoutTiming(run(world)), summaryWithoutTiming(plain));
 }
 

@@ -122,6 +122,7 @@ TEST(WorldFile, ReadsTheErrorSourcesOffByDefault) {
   lighting: {gradient: 0.3, vignetting: 0.2}
   exposure: 0.02
   rolling_shutter: 0.016
+  marker_tilt: 3
 )", "w.yaml");
   ASSERT_TRUE(all.ok()) << all.error().message;
   const ErrorSources& e = all->error_sources;
@@ -138,6 +139,7 @@ TEST(WorldFile, ReadsTheErrorSourcesOffByDefault) {
   EXPECT_DOUBLE_EQ(e.vignetting, 0.2);
   EXPECT_EQ(e.exposure_s, 0.02);
   EXPECT_DOUBLE_EQ(e.rolling_shutter_s, 0.016);
+  EXPECT_DOUBLE_EQ(e.marker_tilt_deg, 3.0);
   EXPECT_TRUE(e.anyOn());
 }
 
@@ -161,6 +163,36 @@ TEST(WorldFile, RefusesARollingShutterOutOfRange) {
   }
 }
 
+TEST(WorldFile, RefusesAMarkerTiltOutOfRange) {
+  for (const char* t : {"-1", ".nan", "45", "steep"}) {
+    const std::string e = errorOf(kMinimalWorld + "error_sources: {marker_tilt: " + t + "}\n");
+    EXPECT_NE(e.find("w.yaml:16: field 'error_sources.marker_tilt'"), std::string::npos) << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;  // one line
+  }
+}
+
+TEST(WorldFile, ATiltedMarkerRestsOnItsLowestPointAndIsScoredAtItsCentre) {
+  auto world = parseWorld(kMinimalWorld, "w.yaml");
+  ASSERT_TRUE(world.ok()) << world.error().message;
+  ASSERT_FALSE(world->markers.empty());
+  const MarkerSpec& m = world->markers[0];
+  const MarkerPlacement flat = markerPlacement(*world, 0);
+  EXPECT_EQ(flat.centre, Eigen::Vector3d(m.position.x(), m.position.y(), 0.0));
+  EXPECT_EQ(flat.tilt, 0.0);
+  world->error_sources.marker_tilt_deg = 4.0;
+  const MarkerPlacement tilted = markerPlacement(*world, 0);
+  EXPECT_DOUBLE_EQ(tilted.tilt, 4.0 * M_PI / 180.0);
+  EXPECT_EQ(tilted.centre.head<2>(), m.position);
+  // Raised by sin(tilt)·h·(|cos a| + |sin a|): between sin(tilt)·h and √2 of it.
+  const double h = 0.5 * m.size + m.margin;
+  EXPECT_GE(tilted.centre.z(), std::sin(tilted.tilt) * h - 1e-12);
+  EXPECT_LE(tilted.centre.z(), std::sqrt(2.0) * std::sin(tilted.tilt) * h + 1e-12);
+  // The axis comes from the seed: the same world, the same axis; another seed, another.
+  EXPECT_EQ(markerPlacement(*world, 0).tilt_axis, tilted.tilt_axis);
+  world->seed += 1;
+  EXPECT_NE(markerPlacement(*world, 0).tilt_axis, tilted.tilt_axis);
+}
+
 TEST(WorldFile, RefusesAnUnknownErrorSource) {
   const std::string e = errorOf(kMinimalWorld + "error_sources: {lens_flare: 1}\n");
   EXPECT_NE(e.find("'error_sources.lens_flare' is not a known field"), std::string::npos) << e;
@@ -176,7 +208,7 @@ TEST(WorldFile, RefusesAJpegQualityOutOfRange) {
 TEST(WorldFile, ReadsThePaperHardwareWorldWithEverySourceOn) {
   const auto world = loadWorldFile(std::string(AIRGROUND_WORLDS_DIR) + "/paper_hardware.yaml");
   ASSERT_TRUE(world.ok()) << world.error().message;
-  EXPECT_EQ(eachSourceAlone(world->error_sources).size(), 13u);  // every source on
+  EXPECT_EQ(eachSourceAlone(world->error_sources).size(), 14u);  // every source on
   EXPECT_EQ(world->camera.width, 320);
   EXPECT_DOUBLE_EQ(world->camera.frame_rate, 15.0);
 }

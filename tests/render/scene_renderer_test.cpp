@@ -171,6 +171,52 @@ TEST(SceneRenderer, MarkerEdgesSitWhereTheProjectionPutsThem) {
             0.05);
 }
 
+/// oneMarkerScene's marker turned by tilt about the in-plane axis at angle axis, resting on
+/// the floor by its lowest point.
+Scene tiltedMarkerScene(double tilt, double axis, double yaw = 0.3) {
+  Scene s = oneMarkerScene(yaw);
+  SceneMarker& m = s.markers[0];
+  m.tilt = tilt;
+  m.tilt_axis = axis;
+  m.z = m.restingHeight();
+  return s;
+}
+
+TEST(SceneRenderer, ATiltedMarkerRestsOnTheFloorByItsLowestPoint) {
+  const SceneMarker m = tiltedMarkerScene(0.35, 0.4).markers[0];
+  const vpHomogeneousMatrix iTm = m.iTm();
+  double lowest = 1e9, highest = -1e9;
+  const double h = m.paperHalfSideM();
+  for (double a : {-h, h})
+    for (double b : {-h, h}) {
+      const vpColVector X = iTm * vpColVector{a, b, 0.0, 1.0};
+      lowest = std::min(lowest, X[2]);
+      highest = std::max(highest, X[2]);
+    }
+  EXPECT_NEAR(lowest, 0.0, 1e-12);
+  EXPECT_GT(highest, 0.03);  // 2·h·sin(0.35)·(|cos 0.4| + |sin 0.4|) ≈ 0.067 m
+  // z_M is turned by the tilt from the floor's normal.
+  EXPECT_NEAR(std::acos(iTm[2][2]), 0.35, 1e-12);
+  EXPECT_NEAR(iTm[0][3], m.x, 1e-15);
+  EXPECT_NEAR(iTm[1][3], m.y, 1e-15);
+}
+
+TEST(SceneRenderer, TiltedMarkerEdgesSitWhereTheProjectionPutsThem) {
+  // The paper as a plane of its own (always drawn with 2×2 sub-rays per pixel): its edges
+  // where the tilted pose projects them, from above and from the side.
+  const SceneRenderer renderer(tiltedMarkerScene(0.35, 0.4));
+  EXPECT_LT(worstEdgeOffset(renderer, downwardCamera(0.01, -0.02, 0.8, 0.1), camera()), 0.05);
+  EXPECT_LT(worstEdgeOffset(renderer, downwardCamera(0.03, 0.01, 1.0, -0.7, 0.05, -0.04), camera()), 0.05);
+  // Drawn flat instead, the same edges are pixels away from the tilted projection.
+  Scene flat = tiltedMarkerScene(0.35, 0.4);
+  const SceneRenderer tilted_truth(flat);
+  flat.markers[0].tilt = flat.markers[0].z = 0.0;
+  const SceneRenderer flat_pixels(flat);
+  const vpHomogeneousMatrix iTc = downwardCamera(0.01, -0.02, 0.8, 0.1);
+  const RenderedFrame a = tilted_truth.render(iTc, camera(), kW, kH), b = flat_pixels.render(iTc, camera(), kW, kH);
+  EXPECT_FALSE(sameImage(a.image, b.image));
+}
+
 TEST(SceneRenderer, SupersampledMarkerEdgesFollowTheLensDistortion) {
   RenderParams rp;
   rp.supersampling = 2;

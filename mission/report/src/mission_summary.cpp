@@ -51,10 +51,11 @@ MissionSummary summarizeMission(const MissionRecord& record, const World& world,
     if (e.outcome == TaskOutcome::kReached && !reached.count(e.target_id)) reached[e.target_id] = &e;
 
   double error_sum = 0.0;
-  for (const auto& m : world.markers) {
+  for (std::size_t i = 0; i < world.markers.size(); ++i) {
+    const MarkerSpec& m = world.markers[i];
     TargetScore score;
     score.id = m.id;
-    score.truth = Eigen::Vector3d(m.position.x(), m.position.y(), 0.0);
+    score.truth = markerPlacement(world, i).centre;  // the marker's centre, tilted or flat
     score.objects_in_margin = m.strokes > 0;
     if (auto it = estimates.find(m.id); it != estimates.end()) {
       score.detected = true;

@@ -40,6 +40,7 @@ std::string sizeText(const std::string& source, const ErrorSources& e) {
   if (source == "lighting.vignetting") return number(e.vignetting);
   if (source == "exposure") return number(*e.exposure_s) + " s";
   if (source == "rolling_shutter") return number(e.rolling_shutter_s) + " s";
+  if (source == "marker_tilt") return number(e.marker_tilt_deg) + " deg";
   return "";
 }
 
@@ -69,6 +70,7 @@ std::vector<std::pair<std::string, ErrorSources>> eachSourceAlone(const ErrorSou
   add("lighting.vignetting", e.vignetting > 0.0, [&](ErrorSources& o) { o.vignetting = e.vignetting; });
   add("exposure", e.exposure_s.has_value(), [&](ErrorSources& o) { o.exposure_s = e.exposure_s; });
   add("rolling_shutter", e.rolling_shutter_s > 0.0, [&](ErrorSources& o) { o.rolling_shutter_s = e.rolling_shutter_s; });
+  add("marker_tilt", e.marker_tilt_deg > 0.0, [&](ErrorSources& o) { o.marker_tilt_deg = e.marker_tilt_deg; });
   return alone;
 }
 
@@ -78,23 +80,38 @@ Result<ErrorBudget> computeErrorBudget(const World& world, const std::string& wo
   const auto alone = eachSourceAlone(world.error_sources);
   if (alone.empty())
     return makeError(world_name + ": the world turns no error source on (error_sources, docs/mission.md)");
-  std::vector<std::pair<std::string, ErrorSources>> configurations;
-  configurations.emplace_back("all", world.error_sources);
-  configurations.insert(configurations.end(), alone.begin(), alone.end());
-  configurations.emplace_back("none", ErrorSources{});
+  // The motion capture's noise (motion_capture.position_noise, orientation_noise) is a
+  // source too, though not of error_sources: on in "all" and alone, off in the others.
+  struct Configuration {
+    std::string source;
+    ErrorSources sources;
+    bool motion_capture_noise;
+  };
+  std::vector<Configuration> configurations;
+  configurations.push_back({"all", world.error_sources, true});
+  for (const auto& [name, sources] : alone) configurations.push_back({name, sources, false});
+  const MotionCaptureSpec& mocap = world.motion_capture;
+  const bool mocap_noise = mocap.position_noise > 0.0 || mocap.orientation_noise > 0.0;
+  if (mocap_noise) configurations.push_back({"motion_capture", ErrorSources{}, true});
+  configurations.push_back({"none", ErrorSources{}, false});
 
   ErrorBudget budget;
   budget.world = world_name;
   budget.seeds = params.seeds;
-  for (const auto& [source, sources] : configurations) {
+  for (const Configuration& configuration : configurations) {
+    const std::string& source = configuration.source;
     ErrorBudgetRow row;
     row.source = source;
-    if (source != "all" && source != "none") row.size = sizeText(source, world.error_sources);
+    if (source == "motion_capture")
+      row.size = number(1000.0 * mocap.position_noise) + " mm, " + number(mocap.orientation_noise) + " rad";
+    else if (source != "all" && source != "none")
+      row.size = sizeText(source, world.error_sources);
     double sum = 0.0;
     for (int k = 0; k < params.seeds; ++k) {
       World w = world;
       w.seed = world.seed + static_cast<std::uint64_t>(k);
-      w.error_sources = sources;
+      w.error_sources = configuration.sources;
+      if (!configuration.motion_capture_noise) w.motion_capture.position_noise = w.motion_capture.orientation_noise = 0.0;
       if (progress) progress(source + ", seed " + std::to_string(w.seed));
       auto camera = makeTwinCamera(w);
       if (!camera) return camera.error();

@@ -37,6 +37,10 @@ Result<render::Scene> twinScene(const World& world, const TwinSceneParams& param
     marker.x = m.position.x();
     marker.y = m.position.y();
     marker.yaw = m.yaw;
+    const MarkerPlacement lie = markerPlacement(world, i);  // not flat: error_sources.marker_tilt
+    marker.tilt = lie.tilt;
+    marker.tilt_axis = lie.tilt_axis;
+    marker.z = lie.centre.z();
     // Paper Fig. 6: curves from inside the black border out across the margin, touching the
     // border as the objects that defeat the classic detector do.
     render::MarginStrokeStyle style;

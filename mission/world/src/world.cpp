@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 
 namespace airground::mission {
 namespace {
@@ -68,7 +69,25 @@ bool ErrorSources::anyOn() const {
   return intrinsics_focal > 0.0 || intrinsics_principal_point_px > 0.0 || extrinsics_rotation_deg > 0.0 ||
          extrinsics_translation_m > 0.0 || time_offset_s > 0.0 || time_jitter_s > 0.0 || image_noise.has_value() ||
          jpeg_quality.has_value() || print_scale > 0.0 || lighting_gradient > 0.0 || vignetting > 0.0 ||
-         exposure_s.has_value() || rolling_shutter_s > 0.0;
+         exposure_s.has_value() || rolling_shutter_s > 0.0 || marker_tilt_deg > 0.0;
+}
+
+MarkerPlacement markerPlacement(const World& world, std::size_t marker) {
+  const MarkerSpec& m = world.markers.at(marker);
+  MarkerPlacement p;
+  p.centre = Eigen::Vector3d(m.position.x(), m.position.y(), 0.0);
+  const double tilt_deg = world.error_sources.marker_tilt_deg;
+  if (!(tilt_deg > 0.0)) return p;
+  // The axis' direction from the seed and the marker's index alone: the same whatever
+  // else the world turns on.
+  std::mt19937_64 rng(world.seed ^ (0x7117ull + 0x9E3779B97F4A7C15ull * (marker + 1)));
+  p.tilt_axis = std::uniform_real_distribution<double>(0.0, 2.0 * M_PI)(rng);
+  p.tilt = tilt_deg * M_PI / 180.0;
+  // A point q of the paper rises by sin(tilt)·(q·b), b the in-plane normal to the axis:
+  // the lowest is the corner that maximises |q·b| = h(|b_x| + |b_y|).
+  const double half = (1.0 + world.error_sources.print_scale) * (0.5 * m.size + m.margin);
+  p.centre.z() = std::sin(p.tilt) * half * (std::abs(std::cos(p.tilt_axis)) + std::abs(std::sin(p.tilt_axis)));
+  return p;
 }
 
 std::string detectorProblem(const std::string& detector, const std::string& dictionary) {

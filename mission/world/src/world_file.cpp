@@ -235,6 +235,7 @@ ErrorSources readErrorSources(YamlMap r) {
   }
   if (r.has("exposure")) e.exposure_s = r.number("exposure", 0.0, 0.1);
   e.rolling_shutter_s = r.number("rolling_shutter", 0.0, 0.1, 0.0);
+  e.marker_tilt_deg = r.number("marker_tilt", 0.0, 30.0, 0.0);
   r.finish();
   return e;
 }

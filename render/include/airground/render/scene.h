@@ -53,10 +53,23 @@ struct SceneMarker {
   double ink_grey = 20.0;        ///< black of the printed cells
   double x = 0.0, y = 0.0;       ///< centre on the floor, in I
   double yaw = 0.0;              ///< rotation about z_I of x_M from x_I (radians)
+  /// A marker not flat on the floor (a curled or propped-up print): its paper turned by
+  /// `tilt` (radians) about the axis through its centre that lies in its plane at
+  /// `tilt_axis` (radians) from x_M, its centre z metres above the floor (restingHeight():
+  /// the lowest point of the paper on the floor). All 0: flat, baked into the floor's
+  /// texture; otherwise the renderer draws the paper as a textured plane of its own.
+  double tilt = 0.0;
+  double tilt_axis = 0.0;
+  double z = 0.0;
   std::vector<MarginStroke> strokes;
 
-  /// Pose of the marker in the inertial frame, ITM.
+  /// Pose of the marker in the inertial frame, ITM: translation (x, y, z), then the yaw
+  /// about z_I, then the tilt about the axis.
   vpHomogeneousMatrix iTm() const;
+  bool flat() const { return tilt == 0.0 && z == 0.0; }
+  /// The centre's height at which the tilted paper's lowest point touches the floor:
+  /// sin(tilt)·h·(|cos tilt_axis| + |sin tilt_axis|), h = paperHalfSideM().
+  double restingHeight() const;
   /// Side of one module (metres).
   double moduleM() const { return side_m / cells.cols; }
   /// Half side of the paper square, margin included (metres).

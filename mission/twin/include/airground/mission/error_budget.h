@@ -43,8 +43,10 @@ struct ErrorBudget {
 /// that one alone.
 std::vector<std::pair<std::string, ErrorSources>> eachSourceAlone(const ErrorSources& sources);
 
-/// Runs the missions (2 + sources) × seeds. Fails when the world has no source on, or a
-/// run cannot start (its message).
+/// Runs the missions (2 + sources) × seeds: "all", each source of error_sources alone,
+/// the motion capture's noise alone (when the world has some: "motion_capture"), and
+/// "none" (no error source and no motion-capture noise). Fails when the world has no
+/// error source on, or a run cannot start (its message).
 Result<ErrorBudget> computeErrorBudget(const World& world, const std::string& world_name, const ErrorBudgetParams& params,
                                        const std::function<void(const std::string&)>& progress = {});
 

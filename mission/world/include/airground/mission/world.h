@@ -140,6 +140,12 @@ struct ErrorSources {
   /// Rolling shutter: the sensor reads its rows over this time (s), first to last, the
   /// frame's stamp being the middle row's instant; 0: a global shutter.
   double rolling_shutter_s = 0.0;
+  /// Markers not flat on the floor (a curled or propped-up print): each paper turned by
+  /// this angle (degrees) about an axis in its plane through its centre, the axis'
+  /// direction drawn per marker from the world's seed, the paper resting on the floor by
+  /// its lowest point (markerPlacement). The truth the estimates are scored against is
+  /// the tilted marker's centre.
+  double marker_tilt_deg = 0.0;
 
   bool anyOn() const;
 };
@@ -176,6 +182,17 @@ struct World {
   MissionSpec mission;
   ErrorSources error_sources;
 };
+
+/// Where marker i of the world truly lies: its centre in I (above the floor when
+/// error_sources.marker_tilt_deg tilts it: sin(tilt)·h·(|cos a| + |sin a|), h the printed
+/// paper's half side, so that its lowest point is on the floor), the tilt (radians) and the
+/// direction a of its axis in the marker's plane (radians from the marker's x axis).
+struct MarkerPlacement {
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+  double tilt = 0.0;
+  double tilt_axis = 0.0;
+};
+MarkerPlacement markerPlacement(const World& world, std::size_t marker);
 
 /// BTC of a camera looking straight down: C z = −B z, image top towards B x.
 Eigen::Isometry3d downwardCameraPose(double height_below_body = 0.0);
