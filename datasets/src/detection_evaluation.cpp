@@ -96,7 +96,7 @@ Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const Evaluat
   for (const std::string& d : params.detectors)
     if (std::find(std::begin(perception::kDetectorNames), std::end(perception::kDetectorNames), d) ==
         std::end(perception::kDetectorNames))
-      return makeError("--detector: unknown detector '" + d + "' (expected robust, opencv or apriltag)");
+      return makeError("--detector: unknown detector '" + d + "' (expected " + perception::kDetectorNamesText + ")");
   if (!std::isfinite(params.altitude_error_pct) || params.altitude_error_pct < 0.0 ||
       params.altitude_error_pct >= 100.0) {
     std::ostringstream value;

@@ -16,7 +16,7 @@ void addLiveCommands(CLI::App& app, CLI::App& /*bench*/, int& exit_code) {
   live->add_option("--extrinsics", options->extrinsics_file, "Camera-to-body extrinsics YAML (BTC); needed for ITM");
   live->add_option("--dict", options->dictionary, "Marker dictionary")->capture_default_str();
   live->add_option("--marker-size", options->marker_size_m, "Marker side in metres (black border included)");
-  live->add_option("--detector", options->detector, "robust|opencv|apriltag")->capture_default_str();
+  live->add_option("--detector", options->detector, "robust|opencv|aruco2014|apriltag")->capture_default_str();
   live->add_option("--altitude", options->altitude_m,
                    "Camera altitude above the markers, metres: the robust detector looks for sides a = f·d/z");
   live->add_option("--pose-source", options->pose_source, "Body poses ITB: a pose file or udp://HOST:PORT");

@@ -284,7 +284,10 @@ int runTableOne(const TableOneOptions& o) {
   };
   const PaperRow paper[] = {{false, "5/5", 85.0}, {true, "5/5", 78.0}};
   std::vector<MissionSummary> runs;
-  for (const char* detector : {"robust", "opencv"}) {
+  // The paper's detector, OpenCV 4.6's ArUco with its defaults, and the same with the single
+  // threshold window of the ArUco library the paper's [9] ran (aruco2014Parameters()).
+  const char* const detectors[] = {"robust", "opencv", "aruco2014"};
+  for (const char* detector : detectors) {
     World w = world;
     if (const std::string problem = detectorProblem(detector, w.marker_dictionary); !problem.empty()) {
       std::fprintf(stderr, "airground bench table1: %s: %s\n", name.c_str(), problem.c_str());
@@ -313,24 +316,29 @@ int runTableOne(const TableOneOptions& o) {
   nlohmann::ordered_json rows = nlohmann::ordered_json::array();
   std::ostringstream md;
   md << "| Presence of an object in the markers' margin | Markers detected: paper | twin, robust | twin, opencv "
-        "| Mean pose estimation error (mm): paper | twin, robust | twin, opencv |\n|---|---|---|---|---|---|---|\n";
+        "| twin, aruco2014 | Mean pose estimation error (mm): paper | twin, robust | twin, opencv | twin, aruco2014 |\n"
+        "|---|---|---|---|---|---|---|---|---|\n";
   for (const PaperRow& p : paper) {
-    const MarginGroup* r = group(runs[0], p.objects);
-    const MarginGroup* c = group(runs[1], p.objects);
-    if (!r || !c) continue;  // the world has no marker of this kind
-    char line[512];
-    std::snprintf(line, sizeof line, "| %s | %s | %d/%d | %d/%d | %.0f | %s | %s |\n", p.objects ? "Yes" : "No", p.detected,
-                  r->detected, r->total, c->detected, c->total, p.error_mm,
-                  r->detected ? oneDecimal(r->mean_error_mm).c_str() : "-",
-                  c->detected ? oneDecimal(c->mean_error_mm).c_str() : "-");
-    md << line;
-    rows.push_back({{"objects_in_margin", p.objects},
-                    {"paper", {{"detected", p.detected}, {"mean_error_mm", p.error_mm}}},
-                    {"robust", {{"detected", r->detected}, {"total", r->total}, {"mean_error_mm", r->mean_error_mm}}},
-                    {"opencv", {{"detected", c->detected}, {"total", c->total}, {"mean_error_mm", c->mean_error_mm}}}});
+    const MarginGroup* g[3];
+    bool all = true;
+    for (int k = 0; k < 3; ++k) all = (g[k] = group(runs[k], p.objects)) != nullptr && all;
+    if (!all) continue;  // the world has no marker of this kind
+    std::string line = std::string("| ") + (p.objects ? "Yes" : "No") + " | " + p.detected;
+    for (const MarginGroup* x : g) line += " | " + std::to_string(x->detected) + "/" + std::to_string(x->total);
+    char paper_error[32];
+    std::snprintf(paper_error, sizeof paper_error, "%.0f", p.error_mm);
+    line += std::string(" | ") + paper_error;
+    for (const MarginGroup* x : g) line += " | " + (x->detected ? oneDecimal(x->mean_error_mm) : std::string("-"));
+    md << line << " |\n";
+    nlohmann::ordered_json row{{"objects_in_margin", p.objects},
+                               {"paper", {{"detected", p.detected}, {"mean_error_mm", p.error_mm}}}};
+    for (int k = 0; k < 3; ++k)
+      row[detectors[k]] = {{"detected", g[k]->detected}, {"total", g[k]->total}, {"mean_error_mm", g[k]->mean_error_mm}};
+    rows.push_back(row);
   }
-  md << "\nThe paper's classic detector (its [9], OpenCV's ArUco) found none of the markers with an object in "
-        "their margin.\n";
+  md << "\nThe paper's classic detector (its [9], the ArUco library of 2014) found none of the markers with an "
+        "object in their margin. aruco2014 is OpenCV's ArUco with that library's single adaptive threshold (a 7-pixel "
+        "window, C = 7); opencv is OpenCV 4.6's defaults, whose extra 3-pixel window reads thin strokes.\n";
   const nlohmann::ordered_json j{{"bench", "table1"}, {"world", name}, {"rows", rows}};
   std::fputs(o.json ? (j.dump() + "\n").c_str() : md.str().c_str(), stdout);
   if (!o.out.empty()) {

@@ -3,6 +3,7 @@
 #include <limits>
 #include <memory>
 
+#include "airground/perception/marker_detector_factory.h"
 #include "allocation_bench.h"
 #include "mission_command.h"
 #include "render_benchmark.h"
@@ -20,7 +21,7 @@ void addMissionCommands(CLI::App& app, CLI::App& bench, int& exit_code) {
       ->check(CLI::IsMember({"greedy", "hungarian"}))->capture_default_str();
   run->add_option("--detector", mission->detector,
                   "The UAV's marker detector, overriding the world's mission.detector (default robust)")
-      ->check(CLI::IsMember({"robust", "opencv", "apriltag"}));
+      ->check(CLI::IsMember(perception::detectorNames()));
   run->add_option("--seed", mission->seed, "Overrides the world's seed")
       ->check(CLI::Range(std::int64_t{0}, std::numeric_limits<std::int64_t>::max()));
   run->add_option("--max-wall", mission->max_wall_s,
@@ -49,7 +50,7 @@ void addMissionCommands(CLI::App& app, CLI::App& bench, int& exit_code) {
   one->add_option("--seed", node->seed, "Overrides the world's seed")
       ->check(CLI::Range(std::int64_t{0}, std::numeric_limits<std::int64_t>::max()));
   one->add_option("--detector", node->detector, "uav: the marker detector, overriding the world's")
-      ->check(CLI::IsMember({"robust", "opencv", "apriltag"}));
+      ->check(CLI::IsMember(perception::detectorNames()));
   one->add_option("--planner", node->planner, "ugv: local planner")->check(CLI::IsMember({"gd-dwa", "dwa"}))->capture_default_str();
   one->add_option("--allocator", node->allocator, "coordinator: task allocation")
       ->check(CLI::IsMember({"greedy", "hungarian"}))->capture_default_str();
@@ -109,7 +110,7 @@ void addMissionCommands(CLI::App& app, CLI::App& bench, int& exit_code) {
   many->add_option("--allocator", missions->allocator, "Task allocation")
       ->check(CLI::IsMember({"greedy", "hungarian"}))->capture_default_str();
   many->add_option("--detector", missions->detector, "The UAV's marker detector (default robust)")
-      ->check(CLI::IsMember({"robust", "opencv", "apriltag"}));
+      ->check(CLI::IsMember(perception::detectorNames()));
   many->add_option("--out", missions->out, "Folder for the failed runs' reports");
   many->add_flag("--json", missions->json, "JSON output");
   many->add_flag("--processes", missions->processes, "Each world as one process per node over Cyclone DDS on loopback");

@@ -180,8 +180,9 @@ void addDetectCommand(CLI::App& app, int& exit_code) {
   CLI::App* cmd = app.add_subcommand("detect", "Detect fiducial markers in images (JSON lines)");
   cmd->add_option("images", options->images, "Images to read (PNG, PGM, JPEG, …)")
       ->required();
-  cmd->add_option("--detector", options->detector, "robust | opencv | apriltag")
-      ->check(CLI::IsMember({"robust", "opencv", "apriltag"}))
+  cmd->add_option("--detector", options->detector,
+                  "robust | opencv | aruco2014 (cv::aruco with the paper's [9] single threshold) | apriltag")
+      ->check(CLI::IsMember(detectorNames()))
       ->capture_default_str();
   cmd->add_option("--dict", options->dictionary,
                   "ArUco dictionary (4X4_50, …, ARUCO_ORIGINAL, APRILTAG_36h11) or dictionary "

@@ -1,5 +1,5 @@
 #pragma once
-// `airground detect IMAGE... [--detector robust|opencv|apriltag] [--dict 4X4_50]
+// `airground detect IMAGE... [--detector robust|opencv|aruco2014|apriltag] [--dict 4X4_50]
 //  [--marker-size METRES] [--camera FILE] [--altitude METRES | --marker-px PIXELS]
 //  [--debug DIR]`
 // One JSON object per image and line on `out`:

@@ -19,14 +19,15 @@ Result<std::unique_ptr<MarkerDetector>> makeMarkerDetector(const DetectorChoice&
     if (!f) return f.error();
     return std::unique_ptr<MarkerDetector>(std::make_unique<AprilTagMarkerDetector>(*f));
   }
-  if (choice.detector != "robust" && choice.detector != "opencv")
-    return makeError("unknown detector '" + choice.detector +
-                     "' (expected robust, opencv or apriltag)");
+  if (choice.detector != "robust" && choice.detector != "opencv" && choice.detector != "aruco2014")
+    return makeError("unknown detector '" + choice.detector + "' (expected " + kDetectorNamesText + ")");
   const auto dictionary =
       loadDictionary(choice.dictionary.empty() ? std::string("4X4_50") : choice.dictionary);
   if (!dictionary) return dictionary.error();
   if (choice.detector == "opencv")
     return std::unique_ptr<MarkerDetector>(std::make_unique<OpenCvArucoDetector>(*dictionary));
+  if (choice.detector == "aruco2014")
+    return std::unique_ptr<MarkerDetector>(std::make_unique<OpenCvArucoDetector>(*dictionary, aruco2014Parameters()));
   RobustMarkerDetectorParams params;
   params.dictionary = *dictionary;
   // A known side a = f·d/z is the one-scale range [a, a]; otherwise the default range.

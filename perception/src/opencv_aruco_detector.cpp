@@ -4,6 +4,13 @@
 
 namespace airground::perception {
 
+cv::Ptr<cv::aruco::DetectorParameters> aruco2014Parameters() {
+  auto p = cv::aruco::DetectorParameters::create();
+  p->adaptiveThreshWinSizeMin = p->adaptiveThreshWinSizeMax = 7;  // one window: (max − min)/step + 1
+  p->adaptiveThreshConstant = 7.0;
+  return p;
+}
+
 OpenCvArucoDetector::OpenCvArucoDetector(cv::Ptr<cv::aruco::Dictionary> dictionary)
     : OpenCvArucoDetector(std::move(dictionary), cv::aruco::DetectorParameters::create()) {}
 

@@ -43,12 +43,14 @@ app_error_test(ErrorBudgetOnAWorldWithoutSourcesNamesTheWorld 2
 app_error_test(ErrorBudgetWithoutSeedsNamesTheOption 2 "^airground bench error-budget: --seeds: Value 0 not in range"
                bench error-budget --seeds 0 --out ${out}/eb)
 # `bench table1` (issue 17): the paper's Table I from the twin. The robust detector reads both
-# stroked markers of the reference world, OpenCV's misses at least one (paper: all).
+# stroked markers of the reference world and every clean one; OpenCV 4.6's defaults miss at
+# least one stroked marker, and the paper's [9] (aruco2014: one threshold window) both, as in
+# the paper, while it reads the three clean ones.
 add_test(NAME App.TableOneRobustReadsTheStrokedMarkersTheClassicDetectorMisses
          COMMAND airground bench table1 --json)
 set_tests_properties(App.TableOneRobustReadsTheStrokedMarkersTheClassicDetectorMisses PROPERTIES
-  PASS_REGULAR_EXPRESSION "\"objects_in_margin\":true,\"paper\":{\"detected\":\"5/5\",\"mean_error_mm\":78.0},\"robust\":{\"detected\":2,\"total\":2,[^}]*},\"opencv\":{\"detected\":[01],\"total\":2"
-  TIMEOUT 300)
+  PASS_REGULAR_EXPRESSION "\"objects_in_margin\":false,\"paper\":{[^}]*},\"robust\":{\"detected\":3,\"total\":3,[^}]*},\"opencv\":{\"detected\":3,[^}]*},\"aruco2014\":{\"detected\":3,\"total\":3,[^}]*}},{\"objects_in_margin\":true,\"paper\":{\"detected\":\"5/5\",\"mean_error_mm\":78.0},\"robust\":{\"detected\":2,\"total\":2,[^}]*},\"opencv\":{\"detected\":[01],\"total\":2,[^}]*},\"aruco2014\":{\"detected\":0,\"total\":2"
+  TIMEOUT 400)
 app_error_test(TableOneOnAMissingWorldNamesTheFile 2 "^airground bench table1: [^\n]*no_such_world.yaml"
                bench table1 --world ${CMAKE_CURRENT_BINARY_DIR}/no_such_world.yaml)
 # `bench mission --shard/--jobs` and `bench merge` (issue 14): bad arguments, one line each.

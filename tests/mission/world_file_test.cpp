@@ -97,7 +97,7 @@ TEST(WorldFile, ReadsTheDetectorRobustByDefault) {
 
 TEST(WorldFile, RefusesAnUnknownDetectorNamingTheFieldAndItsLine) {
   const std::string e = errorOf(kMinimalWorld + "mission: {detector: yolo}\n");
-  EXPECT_NE(e.find("w.yaml:16: field 'mission.detector' 'yolo' is not a detector (expected robust, opencv or apriltag)"),
+  EXPECT_NE(e.find("w.yaml:16: field 'mission.detector' 'yolo' is not a detector (expected robust, opencv, aruco2014 or apriltag)"),
             std::string::npos) << e;
 }
 

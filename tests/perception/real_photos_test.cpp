@@ -120,6 +120,27 @@ TEST(ViSPAprilTagImages, RobustFindsEveryTagOpenCvFindsInTheRealPhoto) {
   expectRobustFindsWhatOpenCvFinds({path, "APRILTAG_36h11"}, 10, false);
 }
 
+// The paper's baseline [9] as the ArUco of 2014 ran it (aruco2014: one 7-pixel threshold
+// window) is a working classic detector on real photos, not a crippled one: it reads every
+// marker OpenCV 4.6's defaults read in the tutorial photos and ViSP's real AprilTag photo.
+TEST(RealPhotos, TheAruco2014BaselineReadsEveryMarkerOpenCvReads) {
+  const std::vector<std::pair<Photo, int>> photos = {
+      {{std::string(kOpenCvDocImages) + "singlemarkersoriginal.jpg", "6X6_250"}, 6},
+      {{std::string(kOpenCvDocImages) + "board.jpg", "6X6_250"}, 30},
+      {{airground::test::vispImagesPath("AprilTag/AprilTag.pgm"), "APRILTAG_36h11"}, 10}};
+  for (const auto& [photo, at_least] : photos) {
+    ASSERT_TRUE(vpIoTools::checkFilename(photo.path)) << photo.path << " not found";
+    auto image = readGreyImage(photo.path);
+    ASSERT_TRUE(image.ok()) << image.error().message;
+    const std::vector<MarkerDetection> classic = detectWith("opencv", photo, *image);
+    const std::vector<MarkerDetection> baseline = detectWith("aruco2014", photo, *image);
+    EXPECT_GE(static_cast<int>(classic.size()), at_least) << photo.path;
+    for (const MarkerDetection& c : classic)
+      EXPECT_TRUE(std::any_of(baseline.begin(), baseline.end(), [&](const MarkerDetection& b) { return b.id == c.id; }))
+          << photo.path << ": aruco2014 misses id " << c.id;
+  }
+}
+
 // The robust corners against ViSP's truth, as a set: the two conventions start at different
 // corners (OpenCV's AprilTag dictionaries read the code turned against AprilTag's own).
 void expectCornersNearTruth(const std::vector<MarkerDetection>& robust,

@@ -3,6 +3,7 @@
 #include "airground/control/geometry/polygon2d.h"
 #include "airground/mission/visp_conversions.h"
 #include "airground/perception/frames.h"
+#include "airground/perception/marker_detector_factory.h"
 
 #include <algorithm>
 #include <cmath>
@@ -91,8 +92,9 @@ MarkerPlacement markerPlacement(const World& world, std::size_t marker) {
 }
 
 std::string detectorProblem(const std::string& detector, const std::string& dictionary) {
-  if (detector != "robust" && detector != "opencv" && detector != "apriltag")
-    return "'" + detector + "' is not a detector (expected robust, opencv or apriltag)";
+  if (std::find(std::begin(perception::kDetectorNames), std::end(perception::kDetectorNames), detector) ==
+      std::end(perception::kDetectorNames))
+    return "'" + detector + "' is not a detector (expected " + perception::kDetectorNamesText + ")";
   if (detector == "apriltag" && dictionary.rfind("DICT_APRILTAG_", 0) != 0)
     return "apriltag reads AprilTag families only, and the world's marker_dictionary is " + dictionary +
            " (use e.g. DICT_APRILTAG_36h11)";

@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "airground/core/result.h"
 #include "airground/perception/marker_detector.h"
@@ -12,7 +13,8 @@
 namespace airground::perception {
 
 struct DetectorChoice {
-  /// "robust" (the paper's pipeline), "opencv" (cv::aruco baseline) or "apriltag" (ViSP).
+  /// "robust" (the paper's pipeline), "opencv" (cv::aruco baseline, OpenCV's defaults),
+  /// "aruco2014" (cv::aruco as the paper's [9] ran: aruco2014Parameters()) or "apriltag" (ViSP).
   std::string detector = "robust";
   /// ArUco dictionary name or file (marker_dictionary.h); for "apriltag", the family
   /// ("36h11", also "APRILTAG_36h11"); empty: 4X4_50, or 36h11 for "apriltag".
@@ -23,7 +25,11 @@ struct DetectorChoice {
 };
 
 /// The detectors `makeMarkerDetector` knows, for help texts.
-inline constexpr const char* kDetectorNames[] = {"robust", "opencv", "apriltag"};
+inline constexpr const char* kDetectorNames[] = {"robust", "opencv", "aruco2014", "apriltag"};
+/// The names as a help or error text: "robust, opencv, aruco2014 or apriltag".
+inline constexpr const char* kDetectorNamesText = "robust, opencv, aruco2014 or apriltag";
+/// kDetectorNames as strings (e.g. for CLI11's IsMember).
+inline std::vector<std::string> detectorNames() { return {std::begin(kDetectorNames), std::end(kDetectorNames)}; }
 
 Result<std::unique_ptr<MarkerDetector>> makeMarkerDetector(const DetectorChoice& choice);
 

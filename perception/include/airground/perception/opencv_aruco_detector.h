@@ -9,6 +9,13 @@
 
 namespace airground::perception {
 
+/// The paper's baseline [9] (Garrido-Jurado et al. 2014) as the ArUco library of its time
+/// ran it: one adaptive threshold, a 7-pixel mean window with C = 7 (ArUco 1.x's
+/// MarkerDetector defaults: ADPT_THRES, thresParam1 = thresParam2 = 7, no window range),
+/// where OpenCV 4.6 tries the windows 3, 13 and 23; every other parameter is OpenCV's
+/// default. The detector "aruco2014" of makeMarkerDetector.
+cv::Ptr<cv::aruco::DetectorParameters> aruco2014Parameters();
+
 class OpenCvArucoDetector : public MarkerDetector {
 public:
   /// OpenCV's default DetectorParameters (cornerRefinementMethod = CORNER_REFINE_NONE).
