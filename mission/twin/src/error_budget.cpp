@@ -180,12 +180,12 @@ std::string errorBudgetTable(const ErrorBudget& b) {
   char line[256];
   std::snprintf(line, sizeof line, "error budget of %s, %d seed%s\n", b.world.c_str(), b.seeds, b.seeds == 1 ? "" : "s");
   t << line;
-  std::snprintf(line, sizeof line, "%-28s %-10s %10s %10s %9s %6s\n", "source", "size", "mean (mm)", "max (mm)",
+  std::snprintf(line, sizeof line, "%-28s %-16s %10s %10s %9s %6s\n", "source", "size", "mean (mm)", "max (mm)",
                 "detected", "share");
   t << line;
   for (const ErrorBudgetRow& r : b.rows) {
     const std::string share = r.source == "all" || r.source == "none" ? "" : number(std::round(r.share * 1000.0) / 10.0) + "%";
-    std::snprintf(line, sizeof line, "%-28s %-10s %10.2f %10.2f %5d/%-3d %6s\n", r.source.c_str(), r.size.c_str(),
+    std::snprintf(line, sizeof line, "%-28s %-16s %10.2f %10.2f %5d/%-3d %6s\n", r.source.c_str(), r.size.c_str(),
                   r.mean_error_mm, r.max_error_mm, r.detected, r.total, share.c_str());
     t << line;
   }
