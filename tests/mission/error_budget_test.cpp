@@ -1,5 +1,6 @@
 #include "airground/mission/error_budget.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -57,7 +58,7 @@ TEST(ErrorBudget, NamesTheLargestSourceAndWritesTheTableTheChartAndTheReport) {
   EXPECT_EQ(budget->rows[1].source, "intrinsics.focal");
   EXPECT_EQ(budget->rows[2].source, "image_noise");
   EXPECT_EQ(budget->rows[3].source, "motion_capture");
-  EXPECT_EQ(budget->rows[3].size, "1 mm, 0.002 rad");
+  EXPECT_EQ(budget->rows[3].size, "1 mm / 0.002 rad");
   EXPECT_EQ(budget->rows[4].source, "none");
   EXPECT_EQ(budget->largest, "intrinsics.focal");
   EXPECT_GT(budget->rows[1].share, 0.9);
@@ -82,6 +83,12 @@ TEST(ErrorBudget, NamesTheLargestSourceAndWritesTheTableTheChartAndTheReport) {
   std::string header;
   std::getline(csv, header);
   EXPECT_EQ(header, "source,size,mean_error_mm,max_error_mm,detected,total,share");
+  // One row per configuration, each of 7 fields (a size with a comma would shift the
+  // chart's columns).
+  int csv_rows = 0;
+  for (std::string row; std::getline(csv, row); ++csv_rows)
+    EXPECT_EQ(std::count(row.begin(), row.end(), ','), 6) << row;
+  EXPECT_EQ(csv_rows, 5);
   std::stringstream html;
   html << std::ifstream(dir / "report.html").rdbuf();
   EXPECT_NE(html.str().find("<svg"), std::string::npos);

@@ -33,6 +33,38 @@ TEST(TwinScene, DrawsEveryMarkerWithItsMarginAndStrokes) {
   EXPECT_EQ(scene->obstacles.size(), world.obstacles.size());
 }
 
+// error_sources.marker_tilt: every print tilted by the angle, about its own axis, resting on
+// its lowest corner; the twin locates each at its tilted centre, the truth it is scored on.
+TEST(TwinScene, TiltsEveryMarkerOntoItsLowestCornerAndTheTwinLocatesItsCentre) {
+  World world = defaultWorld();
+  world.error_sources.marker_tilt_deg = 10.0;
+  auto scene = twinScene(world);
+  ASSERT_TRUE(scene.ok()) << scene.error().message;
+  auto camera = makeTwinCamera(world);
+  ASSERT_TRUE(camera.ok()) << camera.error().message;
+  for (std::size_t i = 0; i < world.markers.size(); ++i) {
+    const render::SceneMarker& m = scene->markers[i];
+    EXPECT_NEAR(m.tilt, 10.0 * M_PI / 180.0, 1e-15);
+    EXPECT_NEAR(m.z, m.restingHeight(), 1e-12);
+    const MarkerPlacement lie = markerPlacement(world, i);
+    EXPECT_NEAR(m.z, lie.centre.z(), 1e-12);
+    double lowest = 1e9;
+    const double h = m.paperHalfSideM();
+    for (double a : {-h, h})
+      for (double b : {-h, h}) lowest = std::min(lowest, (m.iTm() * vpColVector{a, b, 0.0, 1.0})[2]);
+    EXPECT_NEAR(lowest, 0.0, 1e-12) << "marker " << m.id;
+
+    const Eigen::Isometry3d i_T_b = hoverOver(world.markers[i].position + Eigen::Vector2d(0.1, -0.05),
+                                              world.uav.coverage_altitude);
+    CameraFrame frame;
+    camera->renderer(i_T_b * world.camera.body_T_camera, Eigen::Vector3d::Zero(), 0, frame);
+    const auto located = camera->locator->locate(frame, i_T_b);
+    const auto it = std::find_if(located.begin(), located.end(), [&](const LocatedMarker& l) { return l.id == m.id; });
+    ASSERT_NE(it, located.end()) << "marker " << m.id;
+    EXPECT_LT((it->position - lie.centre).norm(), 0.01) << "marker " << m.id;
+  }
+}
+
 TEST(TwinCamera, LocatesAMarkerSeenFromTheCoverageAltitudeWithinACentimetre) {
   const World world = defaultWorld();
   auto camera = makeTwinCamera(world);

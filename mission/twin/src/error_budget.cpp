@@ -81,7 +81,9 @@ Result<ErrorBudget> computeErrorBudget(const World& world, const std::string& wo
   if (alone.empty())
     return makeError(world_name + ": the world turns no error source on (error_sources, docs/mission.md)");
   // The motion capture's noise (motion_capture.position_noise, orientation_noise) is a
-  // source too, though not of error_sources: on in "all" and alone, off in the others.
+  // source too, though not of error_sources: on in "all" and alone, off in the others. (The
+  // velocity and rate noise of the motion capture stays: the controllers use it, the marker
+  // estimates do not.)
   struct Configuration {
     std::string source;
     ErrorSources sources;
@@ -103,7 +105,7 @@ Result<ErrorBudget> computeErrorBudget(const World& world, const std::string& wo
     ErrorBudgetRow row;
     row.source = source;
     if (source == "motion_capture")
-      row.size = number(1000.0 * mocap.position_noise) + " mm, " + number(mocap.orientation_noise) + " rad";
+      row.size = number(1000.0 * mocap.position_noise) + " mm / " + number(mocap.orientation_noise) + " rad";
     else if (source != "all" && source != "none")
       row.size = sizeText(source, world.error_sources);
     double sum = 0.0;

@@ -57,7 +57,10 @@ struct SceneMarker {
   /// `tilt` (radians) about the axis through its centre that lies in its plane at
   /// `tilt_axis` (radians) from x_M, its centre z metres above the floor (restingHeight():
   /// the lowest point of the paper on the floor). All 0: flat, baked into the floor's
-  /// texture; otherwise the renderer draws the paper as a textured plane of its own.
+  /// texture; otherwise the renderer draws the paper as a textured plane of its own, over
+  /// the floor and under every obstacle (no depth test between the two: an obstacle is
+  /// drawn over a raised paper edge that stands in front of it), from its printed side
+  /// only, and darkened by the floor's shadow straight below each point.
   double tilt = 0.0;
   double tilt_axis = 0.0;
   double z = 0.0;
