@@ -336,8 +336,8 @@ Result<Dataset> readAirgroundDataset(const std::string& dir) {
   const auto& dataset_dictionary = lookUp(yaml->dictionary);
   d.info.dictionary = dataset_dictionary.first;
   if (!dataset_dictionary.second)
-    return makeError(file + ":" + std::to_string(yaml->dictionary_line) + ": field 'markers.dictionary': unknown dictionary '" +
-                     d.info.dictionary + "'");
+    return makeError(file + ":" + std::to_string(yaml->dictionary_line) + ": field 'markers.dictionary': unknown dictionary " +
+                     quotedValue(d.info.dictionary));
 
   if (yaml->ground_truth == "none") {
     // A recording: its images, in name order, without ground truth.
@@ -382,7 +382,7 @@ Result<Dataset> readAirgroundDataset(const std::string& dir) {
       const auto& [used, known] = lookUp(m.dictionary);
       m.dictionary = used;
       if (!m.dictionary.empty() && !known) {
-        d.skipped.push_back({where + ": unknown dictionary '" + m.dictionary + "'"});
+        d.skipped.push_back({where + ": unknown dictionary " + quotedValue(m.dictionary)});
         bad_dictionary = true;
         break;
       }

@@ -13,6 +13,7 @@
 #include <opencv2/core.hpp>
 #include <visp3/core/vpThetaUVector.h>
 
+#include "airground/core/yaml_reader.h"
 #include "airground/datasets/dataset_format.h"
 #include "airground/perception/apriltag_detector.h"
 #include "airground/perception/floor_view.h"
@@ -117,7 +118,7 @@ Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const Evaluat
   if (dataset_dictionary.empty())
     return makeError("--dict: " + dataset.root + " does not say which marker dictionary it holds; give one");
   if (!isKnownDictionary(dataset_dictionary))
-    return makeError("--dict: unknown dictionary '" + dataset_dictionary + "'");
+    return makeError("--dict: unknown dictionary " + quotedValue(dataset_dictionary));
 
   // One localizer per (detector, dictionary), built once: the robust detector is given each
   // frame's sides with the frame (a known altitude), no new detector. It poses the markers

@@ -112,7 +112,7 @@ Result<cv::Ptr<cv::aruco::Dictionary>> predefinedDictionary(const std::string& n
 #endif
     return dictionary;
   }
-  return makeError("unknown dictionary '" + name + "' (expected e.g. 4X4_50, ARUCO_ORIGINAL, "
+  return makeError("unknown dictionary " + quotedValue(name) + " (expected e.g. 4X4_50, ARUCO_ORIGINAL, "
                    "APRILTAG_36h11, or a dictionary file)");
 }
 
