@@ -295,14 +295,14 @@ Error incompleteDataset(const std::string& frames_where, std::size_t recorded, s
 /// resolved; a dataset's truth must not make eval read files elsewhere.
 Result<std::string> pathInside(const std::string& dir, const fs::path& root, const std::string& name) {
   const fs::path p(name);
-  if (name.empty() || p.is_absolute()) return makeError("'" + name + "' is not a path inside the dataset folder");
+  if (name.empty() || p.is_absolute()) return makeError(quotedValue(name, 200) + " is not a path inside the dataset folder");
   for (const fs::path& part : p.lexically_normal())
-    if (part == "..") return makeError("'" + name + "' is not a path inside the dataset folder");
+    if (part == "..") return makeError(quotedValue(name, 200) + " is not a path inside the dataset folder");
   std::error_code ec;
   const fs::path resolved = fs::weakly_canonical(root / p, ec);
-  if (ec) return makeError("'" + name + "': " + ec.message());
+  if (ec) return makeError(quotedValue(name, 200) + ": " + ec.message());
   const auto [end, _] = std::mismatch(root.begin(), root.end(), resolved.begin(), resolved.end());
-  if (end != root.end()) return makeError("'" + name + "' leads outside the dataset folder (a link?)");
+  if (end != root.end()) return makeError(quotedValue(name, 200) + " leads outside the dataset folder (a link?)");
   return (fs::path(dir) / p).string();
 }
 

@@ -1,6 +1,7 @@
 #include "airground/mission/world.h"
 
 #include "airground/control/geometry/polygon2d.h"
+#include "airground/core/yaml_reader.h"
 #include "airground/mission/visp_conversions.h"
 #include "airground/perception/frames.h"
 #include "airground/perception/marker_detector_factory.h"
@@ -94,7 +95,7 @@ MarkerPlacement markerPlacement(const World& world, std::size_t marker) {
 std::string detectorProblem(const std::string& detector, const std::string& dictionary) {
   if (std::find(std::begin(perception::kDetectorNames), std::end(perception::kDetectorNames), detector) ==
       std::end(perception::kDetectorNames))
-    return "'" + detector + "' is not a detector (expected " + perception::kDetectorNamesText + ")";
+    return quotedValue(detector) + " is not a detector (expected " + perception::kDetectorNamesText + ")";
   if (detector == "apriltag" && dictionary.rfind("DICT_APRILTAG_", 0) != 0)
     return "apriltag reads AprilTag families only, and the world's marker_dictionary is " + dictionary +
            " (use e.g. DICT_APRILTAG_36h11)";

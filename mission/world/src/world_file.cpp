@@ -333,7 +333,7 @@ Status validateWorld(const World& w, const std::string& source) {
     return fail("area", buffer);
   }
   const int ids = dictionarySize(w.marker_dictionary);
-  if (ids == 0) return fail("marker_dictionary", "'" + w.marker_dictionary + "' is not an ArUco dictionary such as DICT_4X4_50");
+  if (ids == 0) return fail("marker_dictionary", quotedValue(w.marker_dictionary) + " is not an ArUco dictionary such as DICT_4X4_50");
   if (const std::string problem = detectorProblem(w.mission.detector, w.marker_dictionary); !problem.empty())
     return fail("mission.detector", problem);
   if (w.markers.empty()) return fail("markers", "must list at least one marker");
@@ -377,7 +377,7 @@ Status validateWorld(const World& w, const std::string& source) {
   for (std::size_t i = 0; i < w.ugvs.size(); ++i) {
     const UgvSpec& g = w.ugvs[i];
     const std::string f = "ugvs[" + std::to_string(i) + "]";
-    if (g.name.empty() || !names.insert(g.name).second) return fail(f + ".name", "'" + g.name + "' is empty or already used by another robot");
+    if (g.name.empty() || !names.insert(g.name).second) return fail(f + ".name", quotedValue(g.name) + " is empty or already used by another robot");
     if (!positive(g.radius)) return fail(f + ".radius", "must be positive");
     if (!positive(g.max_linear_speed)) return fail(f + ".max_linear_speed", "must be positive");
     if (!positive(g.max_angular_speed)) return fail(f + ".max_angular_speed", "must be positive");
