@@ -88,6 +88,52 @@ TEST(ScanSimulator, RejectsInvalidGeometry) {
   EXPECT_FALSE(ScanSimulator::create(p).ok());
 }
 
+// A scan taken from one pose, seen from another (scanSeenFrom, the UGV's answer to late
+// scans): its returns land where a scan taken from the second pose has them.
+TEST(LidarScan, SeenFromAnotherPoseMatchesTheScanTakenThere) {
+  ObstacleField field;
+  field.circles.push_back({Eigen::Vector2d(1.5, 0.5), 0.2});
+  field.circles.push_back({Eigen::Vector2d(-1.0, -0.1), 0.15});  // behind: bearings wrap past ±180°
+  Pose2D then, now;
+  now.position = Eigen::Vector2d(0.1, 0.05);
+  now.heading = 0.4;
+  const LidarScan taken = lds().simulate(then, field);
+  const LidarScan there = lds().simulate(now, field);
+  const LidarScan moved = scanSeenFrom(taken, then.position, then.heading, now.position, now.heading);
+  ASSERT_EQ(moved.size(), there.size());
+  int compared = 0, far_off = 0;
+  for (std::size_t i = 0; i < there.size(); ++i) {
+    if (!moved.isValidReturn(i) || !there.isValidReturn(i)) continue;
+    ++compared;
+    // Binned to the nearest beam: within half a beam's sweep of the surface (~1 cm at 1.5 m).
+    far_off += std::abs(moved.ranges[i] - there.ranges[i]) > 0.03;
+  }
+  EXPECT_GT(compared, 15);
+  EXPECT_EQ(far_off, 0);
+  // Unmoved, the nearest return of each circle keeps its beam: the first circle at beam 18
+  // from the origin; seen after turning by 0.4 rad (23°) it sits about 23 beams clockwise.
+  auto nearest = [](const LidarScan& s, std::size_t from, std::size_t to) {
+    std::size_t best = from;
+    for (std::size_t i = from; i < to; ++i)
+      if (s.ranges[i] < s.ranges[best]) best = i;
+    return best;
+  };
+  const std::size_t before = nearest(taken, 0, 90), after = nearest(moved, 330, 360);
+  EXPECT_NEAR(static_cast<double>(before), 18.0, 1.0);
+  EXPECT_NEAR(static_cast<double>(after) - 360.0, static_cast<double>(nearest(there, 330, 360)) - 360.0, 1.0);
+  // As the scan arrives over DDS (sensor_msgs/LaserScan's float angles): still a full
+  // circle, the returns at negative bearings wrap onto the last beams instead of vanishing.
+  LidarScan wired = taken;
+  wired.angle_increment = static_cast<float>(taken.angle_increment);
+  const LidarScan moved_wired = scanSeenFrom(wired, then.position, then.heading, now.position, now.heading);
+  EXPECT_NEAR(static_cast<double>(nearest(moved_wired, 330, 360)), static_cast<double>(after), 1.0);
+  EXPECT_TRUE(moved_wired.isValidReturn(nearest(moved_wired, 330, 360)));
+  // The same pose: the same scan.
+  const LidarScan same = scanSeenFrom(taken, then.position, then.heading, then.position, then.heading);
+  for (std::size_t i = 0; i < taken.size(); ++i)
+    if (taken.isValidReturn(i)) EXPECT_NEAR(same.ranges[i], taken.ranges[i], 1e-12) << i;
+}
+
 TEST(LidarScan, ValidationRejectsAnEmptyScan) {
   LidarScan scan;
   Status s = validateScan(scan);

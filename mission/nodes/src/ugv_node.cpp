@@ -1,5 +1,6 @@
 #include "airground/mission/ugv_node.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -26,7 +27,12 @@ double rayToPolygon(const Polygon& polygon, const Eigen::Vector2d& origin, const
 
 UgvNode::UgvNode(Bus& bus, std::string robot, const control::LocalPlanner& planner, Polygon area, UgvParams params)
     : bus_(bus), robot_(std::move(robot)), planner_(planner), area_(std::move(area)), params_(params) {
-  bus_.subscribe<RobotPose>(topics::pose(robot_), [this](const RobotPose& p) { pose_ = p; });
+  bus_.subscribe<RobotPose>(topics::pose(robot_), [this](const RobotPose& p) {
+    pose_ = p;
+    if (!recent_poses_.empty() && p.stamp_ns < recent_poses_.back().stamp_ns) recent_poses_.clear();  // a restart
+    recent_poses_.push_back(p);
+    while (recent_poses_.front().stamp_ns < p.stamp_ns - 1'000'000'000) recent_poses_.pop_front();
+  });
   bus_.subscribe<LidarScan>(topics::scan(robot_), [this](const LidarScan& s) {
     control::LidarScan scan;
     scan.angle_min = s.angle_min;
@@ -35,6 +41,7 @@ UgvNode::UgvNode(Bus& bus, std::string robot, const control::LocalPlanner& plann
     scan.range_max = s.range_max;
     scan.ranges.assign(s.ranges.begin(), s.ranges.end());
     scan_ = std::move(scan);
+    scan_stamp_ = s.stamp_ns;
   });
   bus_.subscribe<Assignment>(topics::assignment(robot_), [this](const Assignment& a) {
     // Stale: older than the one held. By stamp first, then round: a coordinator restarted
@@ -115,10 +122,23 @@ void UgvNode::drive(TimeNs now, const Eigen::Vector2d& position, const Eigen::Ve
                           pose_->linear_velocity.y * std::sin(input.pose.heading);
   input.velocity.angular = pose_->angular_velocity.z;
   input.goal = goal;
+  // The scan as seen from the pose the planner starts from: taken at its stamp, from the
+  // pose then, it is an older view when scans are lost or late (a lossy link), and a robot
+  // turning at 1.6 rad/s sees its obstacles 0.3 rad off after 0.2 s. Each return is moved
+  // into the current frame (as nav2's costmap places a scan through the transform at its
+  // stamp) and binned again by its new bearing, the nearest return per beam.
+  control::LidarScan moved;
   input.scan = &*scan_;
+  const auto then = std::find_if(recent_poses_.rbegin(), recent_poses_.rend(),
+                                 [&](const RobotPose& p) { return p.stamp_ns <= scan_stamp_; });
+  if (then != recent_poses_.rend() && then->stamp_ns != pose_->stamp_ns) {
+    moved = control::scanSeenFrom(*scan_, Eigen::Vector2d(then->position.x, then->position.y), yawOf(then->orientation),
+                                  position, input.pose.heading);
+    input.scan = &moved;
+  }
   control::LidarScan walled;
   if (params_.border_is_wall && area_.size() >= 3) {
-    walled = *scan_;
+    walled = *input.scan;
     for (std::size_t i = 0; i < walled.size(); ++i) {
       const double angle = input.pose.heading + walled.angle(i);
       const double wall = rayToPolygon(area_, position, Eigen::Vector2d(std::cos(angle), std::sin(angle)));

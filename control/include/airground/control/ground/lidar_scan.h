@@ -30,6 +30,13 @@ struct LidarScan {
   Eigen::Vector2d point(std::size_t i) const;
 };
 
+/// The scan taken from the planar pose (position_then, heading_then) in I as seen from
+/// (position_now, heading_now): every valid return moved into the new body frame and
+/// binned again by its new bearing, the nearest per beam; beams that get none are +∞ (no
+/// return). A full-circle scan wraps around. The same angles, range limits and size.
+LidarScan scanSeenFrom(const LidarScan& scan, const Eigen::Vector2d& position_then, double heading_then,
+                       const Eigen::Vector2d& position_now, double heading_now);
+
 /// Checks a scan before use: at least one beam, a positive finite angle increment, and
 /// 0 ≤ range_min < range_max, all finite. Fails with a one-line message naming the field.
 Status validateScan(const LidarScan& scan);

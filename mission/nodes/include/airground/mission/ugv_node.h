@@ -10,6 +10,7 @@
 //             held — by stamp, then round — is ignored).
 // Publishes:  <ugv>/cmd_vel (every planning cycle), targets/reached.
 
+#include <deque>
 #include <optional>
 #include <string>
 
@@ -59,7 +60,10 @@ private:
   UgvParams params_;
 
   std::optional<RobotPose> pose_;
+  /// The poses of the last second, oldest first: the pose each scan was taken from.
+  std::deque<RobotPose> recent_poses_;
   std::optional<control::LidarScan> scan_;
+  TimeNs scan_stamp_ = 0;
   Assignment assignment_;
   std::int32_t finished_target_ = -1;  ///< the task already reported (until a new round)
   bool parked_ = false;                ///< the parking of this round is over
