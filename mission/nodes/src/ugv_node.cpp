@@ -134,6 +134,11 @@ void UgvNode::drive(TimeNs now, const Eigen::Vector2d& position, const Eigen::Ve
   if (then != recent_poses_.rend() && then->stamp_ns != pose_->stamp_ns) {
     moved = control::scanSeenFrom(*scan_, Eigen::Vector2d(then->position.x, then->position.y), yawOf(then->orientation),
                                   position, input.pose.heading);
+    // What moved since: another robot may have come closer by its speed times the age.
+    const double closer = params_.moving_obstacle_speed * toSeconds(pose_->stamp_ns - scan_stamp_);
+    if (closer > 0.0)
+      for (std::size_t i = 0; i < moved.size(); ++i)
+        if (moved.isValidReturn(i)) moved.ranges[i] = std::max(moved.range_min, moved.ranges[i] - closer);
     input.scan = &moved;
   }
   control::LidarScan walled;

@@ -31,6 +31,10 @@ struct UgvParams {
   /// The search area's border is a wall for the planner: the beams that cross it end there,
   /// so a robot rounding an obstacle or another robot never drives out of the area.
   bool border_is_wall = true;
+  /// The fastest an obstacle in a scan may move (m/s): another robot. A scan older than
+  /// the pose the planner starts from has each return brought this much closer per second
+  /// of its age, so a robot crossing this one keeps its distance on a lossy link.
+  double moving_obstacle_speed = 0.22;
 };
 
 class UgvNode final : public Node {
