@@ -68,6 +68,26 @@ TEST(DynamicWindow, AdmitsOnlySpeedsThatCanStopInTheFreeLength) {
   EXPECT_TRUE(w.isAdmissible(0.0, 0.0));
 }
 
+TEST(DynamicWindow, BrakesAfterTheCommandHoldWhenItIsLongerThanAPeriod) {
+  // Over a lossy link one command may stay applied up to the base's time-out (0.5 s).
+  DynamicWindowParams p;
+  p.command_hold = 0.5;
+  const DynamicWindow w(p, {}, scanWithReturn(3.0, 0));
+  const double v = 0.2, need = v * 0.5 + v * v / (2 * 2.5);
+  EXPECT_TRUE(w.isAdmissible(v, need + 1e-9));
+  EXPECT_FALSE(w.isAdmissible(v, need - 1e-6));
+  // Shorter than the period: the period still counts.
+  p.command_hold = 0.05;
+  const DynamicWindow brief(p, {}, scanWithReturn(3.0, 0));
+  EXPECT_FALSE(brief.isAdmissible(v, v * 0.1 + v * v / 5.0 - 1e-6));
+  for (const double bad : {-0.1, std::nan("")}) {
+    p.command_hold = bad;
+    const Status s = validate(p);
+    ASSERT_FALSE(s.ok());
+    EXPECT_NE(s.error().message.find("window.command_hold"), std::string::npos) << s.error().message;
+  }
+}
+
 TEST(DynamicWindow, PredictsTheArcOfEquationFour) {
   const DynamicWindow w(DynamicWindowParams{}, {}, scanWithReturn(3.0, 0));
   const Pose2D p = w.predict(0.2, 0.0);

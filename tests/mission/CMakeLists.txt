@@ -6,6 +6,7 @@ add_executable(test_mission
   world_file_test.cpp
   world_generator_test.cpp
   coordinator_node_test.cpp
+  sim_node_test.cpp
   gcs_report_test.cpp
   mission_runner_test.cpp
   twin_camera_test.cpp

@@ -171,6 +171,18 @@ TEST(WorldFile, RefusesAMarkerTiltOutOfRange) {
   }
 }
 
+TEST(WorldFile, RefusesACommandTimeOutShorterThanAPlannerPeriodOrOutOfRange) {
+  for (const char* t : {"0.1", "0.05", "-1", ".inf", "61", "soon"}) {
+    const std::string e = errorOf(kMinimalWorld + "mission: {planner_rate: 10, command_timeout: " + t + "}\n");
+    EXPECT_NE(e.find("w.yaml:16: field 'mission.command_timeout'"), std::string::npos) << e;
+    EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  }
+  auto world = parseWorld(kMinimalWorld + "mission: {planner_rate: 10, command_timeout: 0.25}\n", "w.yaml");
+  ASSERT_TRUE(world.ok()) << world.error().message;
+  EXPECT_EQ(world->mission.command_timeout, 0.25);
+  EXPECT_EQ(parseWorld(kMinimalWorld, "w.yaml")->mission.command_timeout, 0.5);
+}
+
 TEST(WorldFile, ATiltedMarkerRestsOnItsLowestPointAndIsScoredAtItsCentre) {
   auto world = parseWorld(kMinimalWorld, "w.yaml");
   ASSERT_TRUE(world.ok()) << world.error().message;

@@ -16,6 +16,7 @@ Status validate(const DynamicWindowParams& p) {
                    detail::requirePositive("window.horizon", p.horizon),
                    detail::requirePositive("window.robot_radius", p.robot_radius),
                    detail::requireNonNegative("window.safety_margin", p.safety_margin),
+                   detail::requireNonNegative("window.command_hold", p.command_hold),
                    detail::requirePositive("window.clearance_cap", p.clearance_cap),
                    detail::requirePositive("window.goal_tolerance", p.goal_tolerance),
                    detail::requireFinite("window.min_linear_speed", p.min_linear_speed)})
@@ -116,7 +117,8 @@ double DynamicWindow::freeLength(double v, double omega) const {
 
 bool DynamicWindow::isAdmissible(double v, double free_length) const {
   const double s = std::abs(v);
-  return s * params_.control_period + s * s / (2.0 * params_.max_linear_acceleration) <= free_length;
+  const double held = std::max(params_.control_period, params_.command_hold);
+  return s * held + s * s / (2.0 * params_.max_linear_acceleration) <= free_length;
 }
 
 }  // namespace airground::control

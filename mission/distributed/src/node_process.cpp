@@ -355,7 +355,8 @@ int runUgv(DdsBus& bus, const World& world, const NodeProcessOptions& o, Process
   const UgvSpec* spec = nullptr;
   for (const auto& g : world.ugvs)
     if (g.name == process.name()) spec = &g;
-  auto planner = makeLocalPlanner(o.planner, *spec, world.mission);
+  // Its commands cross DDS, best effort: one may be the last to arrive for a while.
+  auto planner = makeLocalPlanner(o.planner, *spec, world.mission, CommandLink::kLossy);
   if (!planner) {
     process.fail(planner.error().message);
     return 2;
@@ -363,6 +364,7 @@ int runUgv(DdsBus& bus, const World& world, const NodeProcessOptions& o, Process
   UgvParams p;
   p.planner_rate = world.mission.planner_rate;
   p.reach_radius = world.mission.reach_radius;
+  p.command_resend_rate = 3.0 * world.mission.planner_rate;
   UgvNode ugv(bus, process.name(), **planner, world.area.boundary, p);
   GuardedUgv guarded(bus, ugv, [&] { return process.lost("coordinator"); });
   process.announce(NodeStatus::State::kRunning);

@@ -77,8 +77,9 @@ SimNode::SimNode(Bus& bus, const World& world, SimParams params, CameraRenderer 
     uav_input_.torque = {c.torque.x, c.torque.y, c.torque.z};
   });
   for (auto& ugv : ugvs_)
-    bus_.subscribe<VelocityCommand>(topics::velocityCommand(ugv.name), [&ugv](const VelocityCommand& c) {
+    bus_.subscribe<VelocityCommand>(topics::velocityCommand(ugv.name), [this, &ugv](const VelocityCommand& c) {
       ugv.command = {c.linear, c.angular};
+      ugv.command_at = now_;  // geometry_msgs/Twist has no stamp: the base times it on arrival
     });
 }
 
@@ -86,6 +87,7 @@ std::vector<PeriodicTask> SimNode::tasks() {
   const double dt = 1.0 / world_.mission.dynamics_rate;
   std::vector<PeriodicTask> tasks = {
       {"sim/dynamics", world_.mission.dynamics_rate, [this, dt](TimeNs now) {
+         now_ = now;
          stepDynamics(dt);
          const ErrorSources& e = world_.error_sources;
          if (e.time_offset_s > 0.0 || e.time_jitter_s > 0.0) {
@@ -119,7 +121,12 @@ void SimNode::stepDynamics(double dt) {
     uav_.attitude = Eigen::Quaterniond(Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()));
     uav_.angular_velocity.setZero();
   }
+  const TimeNs timeout = static_cast<TimeNs>(world_.mission.command_timeout * 1e9);
   for (auto& ugv : ugvs_) {
+    // A base drives on at its last command until the command times out, then stops (at
+    // its acceleration limits), as diff_drive_controller does after cmd_vel_timeout: a
+    // planner whose commands are lost, or that died, leaves its robot standing.
+    if (now_ - ugv.command_at > timeout) ugv.command = {};
     auto state = ugv.model.step(ugv.state, ugv.command, dt);
     if (!state) {
       failure_ = ugv.name + " dynamics: " + state.error().message;

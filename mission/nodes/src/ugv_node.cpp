@@ -61,11 +61,20 @@ UgvNode::UgvNode(Bus& bus, std::string robot, const control::LocalPlanner& plann
 }
 
 std::vector<PeriodicTask> UgvNode::tasks() {
-  return {{robot_ + "/plan", params_.planner_rate, [this](TimeNs now) { plan(now); }}};
+  std::vector<PeriodicTask> tasks = {{robot_ + "/plan", params_.planner_rate, [this](TimeNs now) { plan(now); }}};
+  if (params_.command_resend_rate > 0.0)
+    tasks.push_back({robot_ + "/resend", params_.command_resend_rate, [this](TimeNs now) {
+                       if (!last_command_) return;
+                       VelocityCommand again = *last_command_;
+                       again.stamp_ns = now;
+                       bus_.publish(topics::velocityCommand(robot_), again);
+                     }});
+  return tasks;
 }
 
 void UgvNode::publishCommand(TimeNs now, double linear, double angular) {
-  bus_.publish(topics::velocityCommand(robot_), VelocityCommand{now, robot_, linear, angular});
+  last_command_ = VelocityCommand{now, robot_, linear, angular};
+  bus_.publish(topics::velocityCommand(robot_), *last_command_);
 }
 
 void UgvNode::endTask(TimeNs now, TaskOutcome outcome) {

@@ -18,7 +18,7 @@ namespace airground::mission {
 
 
 Result<std::unique_ptr<control::LocalPlanner>> makeLocalPlanner(const std::string& name, const UgvSpec& g,
-                                                           const MissionSpec& mission) {
+                                                                const MissionSpec& mission, CommandLink link) {
   control::DynamicWindowParams w;
   w.max_linear_speed = g.max_linear_speed;
   w.max_angular_speed = g.max_angular_speed;
@@ -26,6 +26,7 @@ Result<std::unique_ptr<control::LocalPlanner>> makeLocalPlanner(const std::strin
   w.max_angular_acceleration = g.max_angular_accel;
   w.robot_radius = g.radius;
   w.control_period = 1.0 / mission.planner_rate;
+  if (link == CommandLink::kLossy) w.command_hold = mission.command_timeout;
   w.goal_tolerance = 0.5 * mission.reach_radius;  // the node decides "reached", not the planner
   if (name == "gd-dwa") {
     auto p = control::GdDwaPlanner::create(w);

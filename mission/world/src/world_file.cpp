@@ -276,6 +276,11 @@ World readWorld(YamlMap top, const Context& ctx) {
     w.mission.time_limit = m->number("time_limit", 1.0, 86400.0, w.mission.time_limit);
     w.mission.dynamics_rate = m->number("dynamics_rate", 500.0, 10000.0, w.mission.dynamics_rate);
     w.mission.planner_rate = m->number("planner_rate", 0.1, 1000.0, w.mission.planner_rate);
+    if (auto t = m->optional("command_timeout")) {
+      w.mission.command_timeout = t->number(0.001, 60.0);
+      if (!(w.mission.command_timeout > 1.0 / w.mission.planner_rate))
+        t->fail("must be longer than one planner period, 1/mission.planner_rate: the base would stop between two commands");
+    }
     if (auto d = m->optional("detector")) {
       w.mission.detector = d->string(kMaxName);
       if (const std::string problem = detectorProblem(w.mission.detector, w.marker_dictionary); !problem.empty())

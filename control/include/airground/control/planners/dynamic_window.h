@@ -26,6 +26,11 @@ struct DynamicWindowParams {
   double max_linear_acceleration = 2.5;   ///< [m/s²], also the braking deceleration
   double max_angular_acceleration = 3.2;  ///< [rad/s²]
   double control_period = 0.1;            ///< planner cycle [s]; the window is ± acceleration × period
+  /// The longest the base may go on applying one command [s], when the next ones can be
+  /// lost (a lossy link): its command time-out, after which it stops (diff_drive_controller's
+  /// cmd_vel_timeout). The admissibility test brakes after max(control_period, command_hold).
+  /// 0: one control period, for a link that loses nothing (the in-process twin).
+  double command_hold = 0.0;
   double horizon = 1.5;                   ///< prediction time of the objectives [s]
   int linear_samples = 11;                ///< window discretisation along v (DWA's grid; GD-DWA's step unit)
   int angular_samples = 21;               ///< window discretisation along ω
@@ -73,7 +78,8 @@ public:
   double freeLength(double v, double omega) const;
 
   /// Admissible (Fox et al.): after one more control period at v the robot can still brake
-  /// at max_linear_acceleration within free_length: v·T + v²/(2a) ≤ free_length.
+  /// at max_linear_acceleration within free_length: v·T + v²/(2a) ≤ free_length, with T the
+  /// longest the command may stay applied, max(control_period, command_hold).
   bool isAdmissible(double v, double free_length) const;
 
 private:

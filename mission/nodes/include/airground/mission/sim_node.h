@@ -58,10 +58,13 @@ private:
     control::UnicycleModel model;
     control::UnicycleState state;
     control::VelocityCommand command;
+    TimeNs command_at = 0;  ///< the sim's time when `command` came
   };
   SimNode(Bus& bus, const World& world, SimParams params, CameraRenderer camera,
           control::QuadrotorModel uav_model, std::vector<Ugv> ugvs, control::ScanSimulator scanner);
 
+  /// One step of every model from now_; a ground robot whose newest command is older than
+  /// the world's mission.command_timeout is stopped first (its base's time-out).
   void stepDynamics(double dt);
   void publishMotionCapture(TimeNs now);
   void publishScans(TimeNs now);
@@ -80,6 +83,7 @@ private:
   std::mt19937_64 rng_;
   std::optional<std::string> failure_;
   std::uint64_t frames_ = 0;
+  TimeNs now_ = 0;  ///< the dynamics' time: when a command that comes now was received
   /// With a camera clock error (world error_sources time_offset, time_jitter): the UAV's
   /// true states of the last seconds, so that a frame stamped now shows an earlier instant.
   struct PastState {

@@ -8,7 +8,8 @@
 //
 // Subscribes: <ugv>/odom, <ugv>/scan, <ugv>/assignment (an assignment older than the one
 //             held — by stamp, then round — is ignored).
-// Publishes:  <ugv>/cmd_vel (every planning cycle), targets/reached.
+// Publishes:  <ugv>/cmd_vel (every planning cycle, and again at command_resend_rate),
+//             targets/reached.
 
 #include <deque>
 #include <optional>
@@ -35,6 +36,10 @@ struct UgvParams {
   /// the pose the planner starts from has each return brought this much closer per second
   /// of its age, so a robot crossing this one keeps its distance on a lossy link.
   double moving_obstacle_speed = 0.22;
+  /// Hz; 0: off. Over a lossy link the newest command is sent again at this rate between
+  /// planning cycles, as a command stream over radio is, so that a lost command is
+  /// replaced before the next cycle instead of leaving the base on the one before.
+  double command_resend_rate = 0.0;
 };
 
 class UgvNode final : public Node {
@@ -74,6 +79,7 @@ private:
   double best_distance_ = 0.0;
   TimeNs best_distance_at_ = 0;
   control::PlanStatus last_status_ = control::PlanStatus::kInvalidInput;
+  std::optional<VelocityCommand> last_command_;  ///< what the resend task sends again
 };
 
 }  // namespace airground::mission

@@ -68,10 +68,18 @@ struct TwinCamera {
   std::vector<std::unique_ptr<MarkerLocator>> more_locators;
 };
 
+/// How the planner's commands reach the base.
+enum class CommandLink {
+  kLossless,  ///< in-process: every command arrives one planner period after the last
+  kLossy,     ///< over DDS: one command may stay applied until the base's time-out
+};
+
 /// The local planner `name` (gd-dwa | dwa) for ground robot `g`, at the mission's planner
-/// rate; fails naming --planner.
+/// rate; over a lossy link its admissibility test holds each command for the mission's
+/// command_timeout. Fails naming --planner.
 Result<std::unique_ptr<control::LocalPlanner>> makeLocalPlanner(const std::string& name, const UgvSpec& g,
-                                                                const MissionSpec& mission);
+                                                                const MissionSpec& mission,
+                                                                CommandLink link = CommandLink::kLossless);
 
 /// Fails (one line naming the option or the world field) before running when an option
 /// or a parameter is invalid; a run that cannot finish ends with its reason in the summary.
