@@ -19,11 +19,11 @@ vpHomogeneousMatrix SceneMarker::iTm() const {
   return flat_pose * vpHomogeneousMatrix(vpTranslationVector(0.0, 0.0, 0.0), turn);
 }
 
-double SceneMarker::restingHeight() const {
-  // A point p of the paper rises by sin(tilt)·(p·b), b the in-plane unit vector normal to
-  // the axis; its lowest point is the corner that maximises |p·b| = h(|b_x| + |b_y|).
-  return std::sin(std::abs(tilt)) * paperHalfSideM() * (std::abs(std::cos(tilt_axis)) + std::abs(std::sin(tilt_axis)));
+double paperRestingHeight(double tilt, double tilt_axis, double half_side_m) {
+  return std::sin(std::abs(tilt)) * half_side_m * (std::abs(std::cos(tilt_axis)) + std::abs(std::sin(tilt_axis)));
 }
+
+double SceneMarker::restingHeight() const { return paperRestingHeight(tilt, tilt_axis, paperHalfSideM()); }
 
 std::array<cv::Point3d, 4> markerCornersInMarkerFrame(double side_m) {
   const double h = 0.5 * side_m;

@@ -5,6 +5,7 @@
 #include "airground/mission/visp_conversions.h"
 #include "airground/perception/frames.h"
 #include "airground/perception/marker_detector_factory.h"
+#include "airground/render/scene.h"
 
 #include <algorithm>
 #include <cmath>
@@ -85,10 +86,9 @@ MarkerPlacement markerPlacement(const World& world, std::size_t marker) {
   std::mt19937_64 rng(world.seed ^ (0x7117ull + 0x9E3779B97F4A7C15ull * (marker + 1)));
   p.tilt_axis = std::uniform_real_distribution<double>(0.0, 2.0 * M_PI)(rng);
   p.tilt = tilt_deg * M_PI / 180.0;
-  // A point q of the paper rises by sin(tilt)·(q·b), b the in-plane normal to the axis:
-  // the lowest is the corner that maximises |q·b| = h(|b_x| + |b_y|).
+  // Resting on the floor by its lowest corner, as the renderer draws it.
   const double half = (1.0 + world.error_sources.print_scale) * (0.5 * m.size + m.margin);
-  p.centre.z() = std::sin(p.tilt) * half * (std::abs(std::cos(p.tilt_axis)) + std::abs(std::sin(p.tilt_axis)));
+  p.centre.z() = render::paperRestingHeight(p.tilt, p.tilt_axis, half);
   return p;
 }
 

@@ -70,14 +70,21 @@ struct SceneMarker {
   /// about z_I, then the tilt about the axis.
   vpHomogeneousMatrix iTm() const;
   bool flat() const { return tilt == 0.0 && z == 0.0; }
-  /// The centre's height at which the tilted paper's lowest point touches the floor:
-  /// sin(tilt)·h·(|cos tilt_axis| + |sin tilt_axis|), h = paperHalfSideM().
+  /// The centre's height at which the tilted paper's lowest point touches the floor
+  /// (paperRestingHeight of its tilt, axis and paperHalfSideM()).
   double restingHeight() const;
   /// Side of one module (metres).
   double moduleM() const { return side_m / cells.cols; }
   /// Half side of the paper square, margin included (metres).
   double paperHalfSideM() const { return 0.5 * side_m + margin_modules * moduleM(); }
 };
+
+/// The height of the centre of a square paper of half side `half_side_m`, turned by `tilt`
+/// about the in-plane axis at `tilt_axis` from its x axis, that rests on the floor by its
+/// lowest point: sin|tilt|·h·(|cos tilt_axis| + |sin tilt_axis|). A point p of the paper
+/// rises by sin(tilt)·(p·b), b the in-plane unit normal to the axis; the lowest point is the
+/// corner that maximises |p·b| = h(|b_x| + |b_y|).
+double paperRestingHeight(double tilt, double tilt_axis, double half_side_m);
 
 /// A dark blob on the floor (not on the markers' paper): a filled ellipse.
 struct DistractorBlob {
