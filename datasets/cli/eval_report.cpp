@@ -149,14 +149,16 @@ std::string altitudeMode(const EvaluationResult& result, const EvaluationParams&
   if (!params.known_altitude) return "unknown (the robust detector searches its side range)";
   const auto [robust, given] = robustFramesWithAltitude(result);
   if (!altitudeKnown(result, params))
-    return "unknown (no frame gives a camera height: the robust detector searches its side range)";
+    return "unknown (no frame gives a camera height, with markers of the dataset's side: the robust detector "
+           "searches its side range)";
   std::string mode = "known (robust detector given a = f*d/z from the camera height";
   if (params.altitude_error_pct > 0.0)
     mode += ", with a uniform +-" + num(params.altitude_error_pct, 1) + "% error per frame, seed " +
             std::to_string(params.altitude_error_seed);
   if (given < robust)
     mode += "; on " + std::to_string(given) + " of " + std::to_string(robust) +
-            " frames, the others without a camera height searched its side range";
+            " frames, the others (no camera height, or markers of another side than the dataset's) searched its side "
+            "range";
   return mode + ")";
 }
 

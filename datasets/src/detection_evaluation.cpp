@@ -193,7 +193,13 @@ Result<EvaluationResult> evaluateDetectors(const Dataset& dataset, const Evaluat
       perception::FrameContext context;
       const double altitude_error = altitudeErrorFactor(params, f);
       const double altitude = frame.truth ? frameAltitude(truth) * altitude_error : 0.0;
-      if (name == "robust" && camera && params.known_altitude && altitude > 0.0) {
+      // The altitude gives a side only to markers of the dataset's side: an oblique set
+      // draws each marker to subtend its own angle, so its markers' sides are not known.
+      const double side = dataset.info.marker_side_m;
+      const bool of_the_dataset_side = std::all_of(truth.markers.begin(), truth.markers.end(), [&](const MarkerTruth& m) {
+        return std::abs(m.side_m - side) <= 1e-6 * side;
+      });
+      if (name == "robust" && camera && params.known_altitude && altitude > 0.0 && of_the_dataset_side) {
         context.camera_height_m = altitude;
         // A camera pose that tilts the view: the sides the floor in view allows (the
         // paper's a = f·d/z at each floor depth), unless one a covers them.

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -209,6 +210,20 @@ TEST(AccuracyOblique, At1920x1080RobustRecallAtEveryViewAngleAtLeastOpenCvsAndAl
   expectRobustNotBelowOpenCvAtAnyViewAngle(obliqueHd());
 }
 
+// An oblique set draws each marker to subtend its own angle: the camera height gives the
+// side of none of them, and the robust detector searches its range (as with the altitude
+// unknown) instead of taking a = f·d/z for the dataset's nominal side.
+TEST(AccuracyOblique, TheCameraHeightGivesNoSideToMarkersOfAnotherSideThanTheDatasets) {
+  static const PresetEvaluation known(render::Preset::Oblique, 2028, 6, {"robust"}, true);
+  ASSERT_EQ(known.result().frames.size(), 6u);
+  for (const FrameRecord& f : known.result().frames) EXPECT_FALSE(f.altitude_given) << "frame " << f.frame;
+  const auto read = select(known.result(), "robust");
+  EXPECT_EQ(summarize(read).detected, summarize(read).markers);
+  // The paper set's markers are all of its side: there the height gives a.
+  EXPECT_TRUE(std::all_of(paper().frames.begin(), paper().frames.end(),
+                          [](const FrameRecord& f) { return f.detector != "robust" || f.altitude_given; }));
+}
+
 TEST(AccuracyOblique, RobustReadsNoWrongIdAndCornersWithinAFifthOfAPixelRms) {
   for (const EvaluationResult* r : {&oblique(), &obliqueHd()}) {
     EXPECT_EQ(summarize(select(*r, "robust")).wrong_ids, 0u);
@@ -217,10 +232,11 @@ TEST(AccuracyOblique, RobustReadsNoWrongIdAndCornersWithinAFifthOfAPixelRms) {
   }
 }
 
-// Issue 12's acceptance on the harder strokes, not met yet (session 7): stroked recall 93.4%
-// (85/91) with the camera pose known (the floor's side range) and unknown, the misses 10-13 px
-// markers but one; clean 100% both; corner RMS 0.235 px known (one marker whose corner a blob
-// hides reads at 1.74 px), 0.197 px unknown. Run them with --gtest_also_run_disabled_tests.
+// Issue 12's acceptance on the harder strokes, not met yet (session 13): stroked recall 97.8%
+// (89/91) with the camera pose known (the floor's side range) and unknown, the two misses
+// markers of 10.6 and 12.0 px; clean 100% both; corner RMS 0.203 px both. Session 7 had
+// 85/91 and 0.235 / 0.197 px, before the quad filter took foreshortened sides (shortest /
+// longest ≥ 0.5, from 0.7). Run them with --gtest_also_run_disabled_tests.
 TEST(AccuracyStrokes, DISABLED_StrokedRecallWithTheAltitudeKnownAndUnknown) {
   for (const EvaluationResult* r : {&strokesKnown(), &strokesUnknown()}) {
     const DetectorSummary s = summarize(select(*r, "robust", [](const MarkerRecord& m) { return m.fully_visible && withStrokes(m); }));

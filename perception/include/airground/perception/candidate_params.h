@@ -94,8 +94,10 @@ struct RobustCandidateParams {
   /// sides measure up to about 2 px less than the marker's.
   double side_slack_px = 2.0;
   /// Stage 6. Smallest accepted ratio of shortest to longest side (rejects thin shapes
-  /// when a range of sides is searched).
-  double min_side_ratio = 0.7;
+  /// when a range of sides is searched). 0.5: a marker seen at up to 60° from head-on
+  /// (cos 60°), whose outline a stroke may shorten further; 0.7 lost 2.5 points of the
+  /// stroked markers on the `strokes` preset (dataset eval, 400 frames, seed 1).
+  double min_side_ratio = 0.5;
   /// Stage 6. Quads with a corner closer than this to the image border are dropped (as
   /// OpenCV's minDistanceToBorder, 3 px): a marker the border cuts has an outline that
   /// follows the border, not its edges, and its corners and pose would be wrong.
