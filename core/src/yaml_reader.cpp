@@ -37,18 +37,35 @@ std::string numberText(double v) {
 bool isFlowOrSpace(char c) { return c == ' ' || c == '\t' || c == '[' || c == '{' || c == ',' || c == ':'; }
 
 /// Refuses a duplicated or empty key anywhere in the tree (yaml-cpp keeps both pairs of a
-/// duplicated key; `node[key]` returns one of them). The depth was bounded before parsing.
-void checkKeys(const YAML::Node& node, const std::string& source, const std::string& path) {
+/// duplicated key; `node[key]` returns one of them). The text's nesting was bounded before
+/// parsing, but an alias nests what its anchor holds: an alias inside its own anchor makes
+/// yaml-cpp's tree a cycle (fuzzing found it), and aliases of aliases grow it exponentially.
+/// So the walk stops past max_depth levels, or past `budget` nodes.
+struct KeyWalk {
+  const std::string& source;
+  int max_depth;
+  std::size_t budget;
+};
+
+void checkKeys(const YAML::Node& node, KeyWalk& walk, const std::string& path, int depth) {
+  if (walk.budget-- == 0)
+    throw YamlFailure{walk.source + ": aliases ('*') expand the tree past its limit of nodes"};
+  if (depth > walk.max_depth) {
+    const int line = node.Mark().line;
+    throw YamlFailure{walk.source + (line >= 0 ? ":" + std::to_string(line + 1) : std::string()) +
+                      ": an alias ('*') nests the tree deeper than " + std::to_string(walk.max_depth) +
+                      " levels (an alias inside its own anchor?)"};
+  }
   if (node.IsSequence()) {
     std::size_t i = 0;
-    for (const YAML::Node& item : node) checkKeys(item, source, path + "[" + std::to_string(i++) + "]");
+    for (const YAML::Node& item : node) checkKeys(item, walk, path + "[" + std::to_string(i++) + "]", depth + 1);
     return;
   }
   if (!node.IsMap()) return;
   std::map<std::string, int> seen;  // key → 0-based line
   for (const auto& kv : node) {
     const int line = kv.first.Mark().line;
-    const std::string at = source + ":" + std::to_string(line + 1) + ": ";
+    const std::string at = walk.source + ":" + std::to_string(line + 1) + ": ";
     if (!kv.first.IsScalar() || kv.first.Scalar().empty())
       throw YamlFailure{at + (path.empty() ? std::string("a key") : "a key in '" + path + "'") +
                         " is empty or not a name"};
@@ -57,7 +74,7 @@ void checkKeys(const YAML::Node& node, const std::string& source, const std::str
     if (auto [it, fresh] = seen.emplace(key, line); !fresh)
       throw YamlFailure{at + "field '" + full + "' is given twice (first on line " +
                         std::to_string(it->second + 1) + ")"};
-    checkKeys(kv.second, source, full);
+    checkKeys(kv.second, walk, full, depth + 1);
   }
 }
 
@@ -388,7 +405,9 @@ Result<YamlDocument> YamlDocument::parse(const std::string& text, const std::str
                      ": a second YAML document (after '---'); a file holds one");
   }
   try {
-    checkKeys(documents[0], source, "");
+    // A text of n bytes holds fewer than n nodes of its own; aliases may reuse them.
+    KeyWalk walk{source, limits.max_depth, 16 * text.size() + 4096};
+    checkKeys(documents[0], walk, "", 0);
   } catch (const YamlFailure& failure) {
     return makeError(failure.message);
   }

@@ -195,6 +195,23 @@ TEST(YamlReader, RefusesDeepNestingBeforeParsing) {  // F02
   EXPECT_EQ(yamlNestingDepth("a: {b: [1, [2]]}\nc:\n  d:\n    - - e\n", 100), 4);
 }
 
+// Fuzzing found it (fuzz_world): an alias inside its own anchor makes yaml-cpp's tree a
+// cycle, which the key check walked until the stack overflowed.
+TEST(YamlReader, RefusesAnAliasInsideItsOwnAnchor) {
+  const std::string e = parseError("a:\n  s: &x\n    t: *x\n");
+  EXPECT_NE(e.find("f.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("an alias ('*') nests the tree deeper than 64 levels"), std::string::npos) << e;
+  EXPECT_EQ(e.find('\n'), std::string::npos) << e;
+  // Aliases of aliases: each level doubles the tree (a "billion laughs").
+  std::string laughs = "l0: &l0 [x, x]\n";
+  for (int i = 1; i < 40; ++i)
+    laughs += "l" + std::to_string(i) + ": &l" + std::to_string(i) + " [*l" + std::to_string(i - 1) + ", *l" +
+              std::to_string(i - 1) + "]\n";
+  EXPECT_EQ(parseError(laughs), "f.yaml: aliases ('*') expand the tree past its limit of nodes");
+  // An alias that repeats a finished anchor is fine.
+  EXPECT_TRUE(YamlDocument::parse("a: &p {x: 1}\nb: *p\n", "f.yaml").ok());
+}
+
 TEST(YamlReader, RefusesTextThatIsNotYamlAtItsLine) {
   const std::string e = parseError("a: 1\nb: [1\n");
   EXPECT_NE(e.find("not valid YAML"), std::string::npos) << e;
