@@ -1,5 +1,7 @@
 #include "airground/mission/sim_node.h"
 
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include "airground/control/planners/gd_dwa_planner.h"
@@ -20,7 +22,10 @@ double ugv0SpeedAt(TimeNs at_ms, double command_timeout, TimeNs period_ms = 0, T
   world.mission.command_timeout = command_timeout;
   InProcessBus bus;
   auto sim = SimNode::create(bus, world);
-  EXPECT_TRUE(sim.ok()) << sim.error().message;
+  if (!sim.ok()) {
+    ADD_FAILURE() << sim.error().message;
+    return -1.0;
+  }
   Scheduler scheduler(bus);
   scheduler.add(**sim);
   if (period_ms > 0)
@@ -45,22 +50,45 @@ TEST(SimNode, AGroundBaseStopsWhenItsCommandTimesOut) {
 }
 
 TEST(UgvNode, SendsItsNewestCommandAgainAtTheResendRate) {
-  InProcessBus bus;
   control::DynamicWindowParams w;
   auto planner = control::GdDwaPlanner::create(w);
   ASSERT_TRUE(planner.ok());
-  int commands = 0;
-  bus.subscribe<VelocityCommand>(topics::velocityCommand("ugv0"), [&](const VelocityCommand&) { ++commands; });
   for (const double resend : {0.0, 30.0}) {
-    commands = 0;
+    InProcessBus bus;
+    int commands = 0;
+    bus.subscribe<VelocityCommand>(topics::velocityCommand("ugv0"), [&](const VelocityCommand&) { ++commands; });
     UgvParams params;
     params.command_resend_rate = resend;
     UgvNode ugv(bus, "ugv0", *planner, {}, params);
     Scheduler scheduler(bus);
     scheduler.add(ugv);
-    scheduler.runUntil(1000 * kMs - 1);  // ticks at 0, 0.1, ... 0.9 s (and 0, 1/30, ... 29/30 s)
-    EXPECT_EQ(commands, resend == 0.0 ? 10 : 40) << resend;
+    // Plans at 0, 0.1, ... 0.9 s; resends at 1/30 and 2/30 s after each (the tick that
+    // falls on a plan sends nothing more).
+    scheduler.runUntil(1000 * kMs - 1);
+    EXPECT_EQ(commands, resend == 0.0 ? 10 : 30) << resend;
   }
+}
+
+TEST(UgvNode, ResendsOnlyTheCommandOfThisCycle) {
+  // The node's tasks held back (as GuardedUgv does while the coordinator is lost): its last
+  // command, from before, is not sent again once it is older than a period.
+  control::DynamicWindowParams w;
+  auto planner = control::GdDwaPlanner::create(w);
+  ASSERT_TRUE(planner.ok());
+  InProcessBus bus;
+  std::vector<TimeNs> sent;
+  bus.subscribe<VelocityCommand>(topics::velocityCommand("ugv0"), [&](const VelocityCommand& c) { sent.push_back(c.stamp_ns); });
+  UgvParams params;
+  params.command_resend_rate = 30.0;
+  UgvNode ugv(bus, "ugv0", *planner, {}, params);
+  std::vector<PeriodicTask> tasks = ugv.tasks();
+  ASSERT_EQ(tasks.size(), 2u);
+  tasks[0].step(0);             // plans at 0 s
+  tasks[1].step(0);             // the same instant: nothing more
+  tasks[1].step(33 * kMs);      // within the period: sent again
+  tasks[1].step(500 * kMs);     // 0.5 s later, no plan since: not sent
+  bus.deliverPending();
+  EXPECT_EQ(sent, (std::vector<TimeNs>{0, 33 * kMs}));
 }
 
 }  // namespace

@@ -181,6 +181,11 @@ TEST(WorldFile, RefusesACommandTimeOutShorterThanAPlannerPeriodOrOutOfRange) {
   ASSERT_TRUE(world.ok()) << world.error().message;
   EXPECT_EQ(world->mission.command_timeout, 0.25);
   EXPECT_EQ(parseWorld(kMinimalWorld, "w.yaml")->mission.command_timeout, 0.5);
+  // Left out beside a slow planner: two of its periods, so the base never stops between two
+  // commands (in-process runs stay as they were).
+  auto slow = parseWorld(kMinimalWorld + "mission: {planner_rate: 1}\n", "w.yaml");
+  ASSERT_TRUE(slow.ok()) << slow.error().message;
+  EXPECT_EQ(slow->mission.command_timeout, 2.0);
 }
 
 TEST(WorldFile, ATiltedMarkerRestsOnItsLowestPointAndIsScoredAtItsCentre) {

@@ -26,7 +26,9 @@ Result<std::unique_ptr<control::LocalPlanner>> makeLocalPlanner(const std::strin
   w.max_angular_acceleration = g.max_angular_accel;
   w.robot_radius = g.radius;
   w.control_period = 1.0 / mission.planner_rate;
-  if (link == CommandLink::kLossy) w.command_hold = mission.command_timeout;
+  // The base times a command from its last copy, and the ugv node resends a command for up
+  // to one period after computing it: the command may stay applied that much longer.
+  if (link == CommandLink::kLossy) w.command_hold = mission.command_timeout + w.control_period;
   w.goal_tolerance = 0.5 * mission.reach_radius;  // the node decides "reached", not the planner
   if (name == "gd-dwa") {
     auto p = control::GdDwaPlanner::create(w);

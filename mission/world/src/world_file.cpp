@@ -1,5 +1,6 @@
 #include "airground/mission/world_file.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <limits>
@@ -280,6 +281,9 @@ World readWorld(YamlMap top, const Context& ctx) {
       w.mission.command_timeout = t->number(0.001, 60.0);
       if (!(w.mission.command_timeout > 1.0 / w.mission.planner_rate))
         t->fail("must be longer than one planner period, 1/mission.planner_rate: the base would stop between two commands");
+    } else {
+      // Not given: 0.5 s, or two planner periods for a planner slower than 4 Hz.
+      w.mission.command_timeout = std::max(0.5, 2.0 / w.mission.planner_rate);
     }
     if (auto d = m->optional("detector")) {
       w.mission.detector = d->string(kMaxName);

@@ -76,7 +76,7 @@ enum class CommandLink {
 
 /// The local planner `name` (gd-dwa | dwa) for ground robot `g`, at the mission's planner
 /// rate; over a lossy link its admissibility test holds each command for the mission's
-/// command_timeout. Fails naming --planner.
+/// command_timeout plus one period (the span of its resends). Fails naming --planner.
 Result<std::unique_ptr<control::LocalPlanner>> makeLocalPlanner(const std::string& name, const UgvSpec& g,
                                                                 const MissionSpec& mission,
                                                                 CommandLink link = CommandLink::kLossless);

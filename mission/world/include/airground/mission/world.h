@@ -157,8 +157,10 @@ struct MissionSpec {
   double planner_rate = 10.0;    ///< Hz, UGV local planners
   /// s: a ground robot's base stops when its newest velocity command is older than this,
   /// as ros2_controllers' diff_drive_controller does after cmd_vel_timeout (its default,
-  /// 0.5 s). Longer than one planner period. Over DDS (`--processes`, where commands can
-  /// be lost) the planners take it as the longest one command stays applied.
+  /// 0.5 s). Longer than one planner period; a world file that leaves it out gets 0.5 s or
+  /// two planner periods, whichever is longer. Over DDS (`--processes`, where commands can
+  /// be lost) the planners take it, plus the period over which a command is resent, as the
+  /// longest one command stays applied.
   double command_timeout = 0.5;
   /// The UAV's marker detector: "robust" (the paper's pipeline, given a = f·d/z per frame),
   /// "opencv" (cv::aruco, the paper's baseline) or "apriltag" (ViSP's AprilTag detector,
