@@ -62,12 +62,12 @@ UgvNode::UgvNode(Bus& bus, std::string robot, const control::LocalPlanner& plann
 
 std::vector<PeriodicTask> UgvNode::tasks() {
   std::vector<PeriodicTask> tasks = {{robot_ + "/plan", params_.planner_rate, [this](TimeNs now) { plan(now); }}};
+  // Only the command of this cycle, and not at the instant it went out: a command older
+  // than one period (the node was held, e.g. while the coordinator was lost) is not the
+  // planner's any more.
+  const TimeNs period = static_cast<TimeNs>(std::llround(1e9 / params_.planner_rate));
   if (params_.command_resend_rate > 0.0)
-    tasks.push_back({robot_ + "/resend", params_.command_resend_rate, [this](TimeNs now) {
-                       // Only the command of this cycle, and not at the instant it went out: a
-                       // command older than one period (the node was held, e.g. while the
-                       // coordinator was lost) is not the planner's any more.
-                       const TimeNs period = static_cast<TimeNs>(std::llround(1e9 / params_.planner_rate));
+    tasks.push_back({robot_ + "/resend", params_.command_resend_rate, [this, period](TimeNs now) {
                        if (!last_command_ || now == last_command_->stamp_ns || now - last_command_->stamp_ns >= period)
                          return;
                        VelocityCommand again = *last_command_;
