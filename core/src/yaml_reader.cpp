@@ -92,19 +92,7 @@ std::string escapedText(const std::string& text, std::size_t max_chars) {
       out += "...";
       break;
     }
-    switch (c) {
-      case '\n': out += "\\n"; break;
-      case '\r': out += "\\r"; break;
-      case '\t': out += "\\t"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
-          char hex[8];
-          std::snprintf(hex, sizeof hex, "\\x%02x", static_cast<unsigned char>(c));
-          out += hex;
-        } else {
-          out += c;
-        }
-    }
+    appendEscaped(out, c);
     ++shown;
   }
   return out;

@@ -130,8 +130,11 @@ TEST(LidarScan, SeenFromAnotherPoseMatchesTheScanTakenThere) {
   EXPECT_TRUE(moved_wired.isValidReturn(nearest(moved_wired, 330, 360)));
   // The same pose: the same scan.
   const LidarScan same = scanSeenFrom(taken, then.position, then.heading, then.position, then.heading);
-  for (std::size_t i = 0; i < taken.size(); ++i)
-    if (taken.isValidReturn(i)) EXPECT_NEAR(same.ranges[i], taken.ranges[i], 1e-12) << i;
+  for (std::size_t i = 0; i < taken.size(); ++i) {
+    if (taken.isValidReturn(i)) {
+      EXPECT_NEAR(same.ranges[i], taken.ranges[i], 1e-12) << i;
+    }
+  }
 }
 
 TEST(LidarScan, ValidationRejectsAnEmptyScan) {

@@ -32,5 +32,13 @@ TEST(OneLine, PutsAMultiLineLibraryMessageOnOneLine) {
   EXPECT_EQ(oneLine("plain"), "plain");
 }
 
+TEST(MakeError, KeepsAMessageQuotingALineBreakOnOneLine) {
+  // A path from a user's file, as the world file's camera reference gave it (fuzz_world).
+  const std::string path = std::string("/tmp/calib/\xff\r") + "a.xml";
+  EXPECT_EQ(makeError(path + ": no such file").message, "/tmp/calib/\xff\\ra.xml: no such file");
+  EXPECT_EQ(makeError(std::string("a\nb\tc\x01" "d\x7f")).message, "a\\nb\\tc\\x01d\\x7f");
+  EXPECT_EQ(makeError("plain: 'x' is not a number").message, "plain: 'x' is not a number");
+}
+
 }  // namespace
 }  // namespace airground

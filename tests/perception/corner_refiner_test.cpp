@@ -214,8 +214,12 @@ TEST(FitEdgeLine, FindsTheCleanRunWhenAStrokeOutnumbersIt) {
   EXPECT_NEAR(line->point.y - line->direction.y / line->direction.x * line->point.x, 0.0, 0.03);
   ASSERT_EQ(weights.size(), points.size());
   for (size_t i = 0; i < points.size(); ++i) {
-    if (points[i].x <= 7) EXPECT_GT(weights[i], 0.0) << "x " << points[i].x;
-    if (points[i].x >= 10) EXPECT_EQ(weights[i], 0.0) << "x " << points[i].x;
+    if (points[i].x <= 7) {
+      EXPECT_GT(weights[i], 0.0) << "x " << points[i].x;
+    }
+    if (points[i].x >= 10) {
+      EXPECT_EQ(weights[i], 0.0) << "x " << points[i].x;
+    }
   }
 }
 

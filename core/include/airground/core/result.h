@@ -41,7 +41,30 @@ private:
 using Status = Result<std::monostate>;
 inline Status okStatus() { return Status(std::monostate{}); }
 
-inline Error makeError(std::string message) { return Error{std::move(message)}; }
+/// Appends `c` to `out` as a one-line error message shows it: \n, \r, \t, \xNN for the other
+/// control characters, itself otherwise.
+inline void appendEscaped(std::string& out, char c) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  const auto u = static_cast<unsigned char>(c);
+  if (c == '\n') out += "\\n";
+  else if (c == '\r') out += "\\r";
+  else if (c == '\t') out += "\\t";
+  else if (u < 0x20 || u == 0x7f) out += std::string("\\x") + kHex[u >> 4] + kHex[u & 0xf];
+  else out += c;
+}
+
+/// An error with `message` kept on one line whatever text it quotes: a path or a value from
+/// the user's file may hold a line break (a world file naming a camera file whose name holds
+/// a carriage return: found by fuzz_world). Control characters are escaped (appendEscaped).
+inline Error makeError(std::string message) {
+  bool clean = true;
+  for (const char c : message) clean = clean && static_cast<unsigned char>(c) >= 0x20 && c != 0x7f;
+  if (clean) return Error{std::move(message)};
+  std::string out;
+  out.reserve(message.size() + 8);
+  for (const char c : message) appendEscaped(out, c);
+  return Error{std::move(out)};
+}
 
 /// A library's exception message on one line: OpenCV's span several ("OpenCV(4.6.0)
 /// file:line: error: (-4:...) ... in function '...'\n"), which would break the one-line
