@@ -58,8 +58,10 @@ bool outlineInsideQuad(const std::vector<cv::Point>& outline, cv::Point offset,
 
 // Stages 4-6 at every scale on one component; candidates inside the image border are added
 // to `candidates`.
+// With drop_thin_walls, the thin-walled holes are moved to component.thin_walled first.
 void searchComponent(const CandidateComponents& found, CandidateComponent& component,
-                     std::vector<MarkerCandidate>& candidates, CandidateDebug* debug) {
+                     std::vector<MarkerCandidate>& candidates, CandidateDebug* debug,
+                     bool drop_thin_walls) {
   const std::vector<ScaleSettings>& scales = found.scales;
   const bool closes = found.closes;
   Clock::time_point start;
@@ -80,9 +82,9 @@ void searchComponent(const CandidateComponents& found, CandidateComponent& compo
     // kept), so that larger scales still fill a superset, as the incremental filling needs.
     // Not for a component that cannot hold a marker even with every hole filled (the
     // scale loop below stops at once).
-    if (radius + 1.5 >= 0.5 * scales.front().window.min_side_px) {
+    if (drop_thin_walls && radius + 1.5 >= 0.5 * scales.front().window.min_side_px) {
       dropThinWalledHoles(alone.mask, holes, scales.front().min_hole_wall_px,
-                          scales.back().max_hole_extent_px);
+                          scales.back().max_hole_extent_px, &component.thin_walled);
     }
   }
   // Without a closing, the hole-filled mask only grows with the scale (larger scales
@@ -210,7 +212,7 @@ CandidateComponents findCandidateComponents(const cv::Mat& grey,
   // depend on the scale), and the clean markers taken as they are.
   found.selected.reserve(by_size.size());
   for (const int label : by_size) {
-    CandidateComponent c{label, isolateComponent(components, label, margin), {}, false, {}};
+    CandidateComponent c{label, isolateComponent(components, label, margin), {}, false, {}, {}};
     if (!found.closes) {
       c.holes = findHoles(c.alone.mask);
       if (!params.fill_holes) c.holes.contours.clear(), c.holes.extent_px.clear();
@@ -250,7 +252,31 @@ std::vector<MarkerCandidate> searchCandidateComponents(
       if (debug) debug->inside_marker.push_back(component.label);
       continue;
     }
-    searchComponent(found, component, candidates, debug);
+    searchComponent(found, component, candidates, debug, true);
+  }
+  return candidates;
+}
+
+std::vector<MarkerCandidate> searchWithThinWalledHoles(
+    CandidateComponents& found, const std::vector<std::array<cv::Point2f, 4>>& markers,
+    CandidateDebug* debug) {
+  std::vector<MarkerCandidate> candidates;
+  for (CandidateComponent& component : found.selected) {
+    MaskHoles& thin = component.thin_walled;
+    if (thin.contours.empty() || component.holes.outer.empty()) continue;
+    const std::vector<cv::Point>& outline = component.holes.outer.front();
+    const bool holds_a_read = std::any_of(markers.begin(), markers.end(), [&](const std::array<cv::Point2f, 4>& quad) {
+      const cv::Point2f c = 0.25f * (quad[0] + quad[1] + quad[2] + quad[3]) - cv::Point2f(component.alone.offset);
+      return cv::pointPolygonTest(outline, c, false) > 0.0;
+    });
+    if (holds_a_read) continue;
+    for (size_t h = 0; h < thin.contours.size(); ++h) {
+      component.holes.contours.push_back(std::move(thin.contours[h]));
+      component.holes.extent_px.push_back(thin.extent_px[h]);
+    }
+    thin = {};
+    if (debug) debug->thin_walled_retried.push_back(component.label);
+    searchComponent(found, component, candidates, debug, false);
   }
   return candidates;
 }

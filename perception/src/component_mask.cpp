@@ -50,7 +50,7 @@ MaskHoles findHoles(const cv::Mat& mask) {
 }
 
 void dropThinWalledHoles(const cv::Mat& mask, MaskHoles& holes, double min_wall_px,
-                         double max_extent_px) {
+                         double max_extent_px, MaskHoles* dropped) {
   if (!(min_wall_px > 0.0)) return;
   // Only holes that may be filled matter; without one, no distance transform is needed.
   if (std::none_of(holes.extent_px.begin(), holes.extent_px.end(),
@@ -60,7 +60,13 @@ void dropThinWalledHoles(const cv::Mat& mask, MaskHoles& holes, double min_wall_
   const std::vector<double> wall = holeWallThickness(mask, holes);
   size_t kept = 0;
   for (size_t h = 0; h < wall.size(); ++h) {
-    if (holes.extent_px[h] <= max_extent_px && wall[h] < min_wall_px) continue;
+    if (holes.extent_px[h] <= max_extent_px && wall[h] < min_wall_px) {
+      if (dropped) {
+        dropped->contours.push_back(std::move(holes.contours[h]));
+        dropped->extent_px.push_back(holes.extent_px[h]);
+      }
+      continue;
+    }
     if (kept != h) {
       holes.contours[kept] = std::move(holes.contours[h]);
       holes.extent_px[kept] = holes.extent_px[h];

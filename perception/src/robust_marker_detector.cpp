@@ -110,10 +110,12 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
     DecodedMarker marker;
     double side_px;
     std::array<float, 4> confidence;  ///< per corner of marker.corners
+    bool refined;                     ///< read on the refiner's corners, not the candidate's
   };
   std::vector<Found> found;
-  // Outlines already read (centre, side): the same outline found at another scale is not
-  // refined and decoded again.
+  // Outlines already read on refined corners (centre, side): the same outline found at
+  // another scale is not refined and decoded again. One read on a candidate's own corners
+  // (its refinement failed) is not counted: another candidate of the marker may refine.
   std::vector<std::pair<cv::Point2f, double>> read;
   auto alreadyRead = [&](const cv::Point2f& c, double side) {
     return std::any_of(read.begin(), read.end(), [&](const auto& r) {
@@ -136,7 +138,8 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
     std::optional<DecodedMarker> marker = decodeMarker(
         grey, refined ? refined->corners : candidate.corners, *params_.dictionary, params_.decoder);
     std::array<float, 4> confidence{};  // 0: the candidate's own corners
-    if (marker && refined) confidence = refined->confidence;
+    const bool on_refined = marker && refined;
+    if (on_refined) confidence = refined->confidence;
     // A refinement that locked onto something beside an edge (a line drawn along it, a
     // shadow) samples the cells askew: the candidate's own corners may still read.
     if (!marker && refined) marker = decodeMarker(grey, candidate.corners, *params_.dictionary, params_.decoder);
@@ -146,8 +149,8 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
     }
     std::array<float, 4> in_marker_order;  // as decodeMarker turns the corners
     for (int i = 0; i < 4; ++i) in_marker_order[i] = confidence[(i + 4 - marker->rotation) % 4];
-    found.push_back({*marker, candidate.side_px, in_marker_order});
-    read.emplace_back(c, side);
+    found.push_back({*marker, candidate.side_px, in_marker_order, on_refined});
+    if (on_refined) read.emplace_back(c, side);
     return Read::kDecoded;
   };
   // The decoding phase's entry: true when the candidate is a marker (read now or before).
@@ -165,13 +168,13 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
   auto skipped = [&](const MarkerCandidate& candidate, const char* pass, int octave) {
     if (debug) debug->decodes.push_back({candidate.corners, pass, octave, "inside a marker read"});
   };
-  // Markers do not nest: a candidate whose centre lies inside a marker already read is one
-  // of its code cells or the inside of its border.
+  // Markers do not nest: a candidate whose centre lies inside a marker already read (on
+  // refined corners) is one of its code cells or the inside of its border.
   auto insideARead = [&](const MarkerCandidate& candidate) {
     const cv::Point2f c = centre(candidate.corners);
     return std::any_of(found.begin(), found.end(), [&](const Found& f) {
       const std::vector<cv::Point2f> quad(f.marker.corners.begin(), f.marker.corners.end());
-      return cv::pointPolygonTest(quad, c, false) > 0.0;
+      return f.refined && cv::pointPolygonTest(quad, c, false) > 0.0;
     });
   };
   // 1. The classic pass: every quad outline of the classic pipeline, largest first.
@@ -254,11 +257,25 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
       if (!insideARead(full)) readCandidate(full, "search", index);
       else skipped(full, "search", index);
     }
+    // The components that read nothing with thin-walled holes left open, searched again
+    // with them filled (searchWithThinWalledHoles): every read so far, in level pixels.
+    markers.clear();
+    for (const Found& f : found) {
+      std::array<cv::Point2f, 4> quad = f.marker.corners;
+      for (cv::Point2f& p : quad) p /= static_cast<float>(factor);
+      markers.push_back(quad);
+    }
+    for (const MarkerCandidate& candidate : searchWithThinWalledHoles(components, markers, stages)) {
+      const MarkerCandidate full = toFull(candidate);
+      if (!insideARead(full)) readCandidate(full, "search, thin walls filled", index);
+      else skipped(full, "search, thin walls filled", index);
+    }
     if (debug) at_octave->decode_ms = msSince(start);
   }
 
   // One marker may come out twice (two scales, or an outline found twice): keep the read
-  // with the fewest bit errors, and of equal reads the larger outline. Markers neither nest
+  // with the fewest bit errors, of equal reads one on refined corners, and of those the
+  // larger outline. Markers neither nest
   // nor overlap: a read whose centre lies inside a kept one's outline, or whose outline holds
   // a kept one's centre, is a quad cut from that marker's cells (with a code that happens to
   // be another id), and is dropped.
@@ -268,6 +285,7 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
   };
   std::stable_sort(found.begin(), found.end(), [&](const Found& l, const Found& r) {
     if (l.marker.bit_errors != r.marker.bit_errors) return l.marker.bit_errors < r.marker.bit_errors;
+    if (l.refined != r.refined) return l.refined;
     return area(l) > area(r);
   });
   auto inside = [](const cv::Point2f& p, const std::array<cv::Point2f, 4>& quad) {

@@ -232,11 +232,12 @@ TEST(AccuracyOblique, RobustReadsNoWrongIdAndCornersWithinAFifthOfAPixelRms) {
   }
 }
 
-// Issue 12's acceptance on the harder strokes, not met yet (session 13): stroked recall 97.8%
+// Issue 12's acceptance on the harder strokes, not met yet (session 14): stroked recall 97.8%
 // (89/91) with the camera pose known (the floor's side range) and unknown, the two misses
-// markers of 10.6 and 12.0 px; clean 100% both; corner RMS 0.203 px both. Session 7 had
-// 85/91 and 0.235 / 0.197 px, before the quad filter took foreshortened sides (shortest /
-// longest ≥ 0.5, from 0.7). Run them with --gtest_also_run_disabled_tests.
+// markers of 10.6 and 12.0 px; clean 100% both; corner RMS 0.205 px (known) and 0.203 px
+// (unknown). Session 13 had the same recall and 0.203 px both; session 7 85/91 and
+// 0.235 / 0.197 px, before the quad filter took foreshortened sides (shortest / longest
+// ≥ 0.5, from 0.7). Run them with --gtest_also_run_disabled_tests.
 TEST(AccuracyStrokes, DISABLED_StrokedRecallWithTheAltitudeKnownAndUnknown) {
   for (const EvaluationResult* r : {&strokesKnown(), &strokesUnknown()}) {
     const DetectorSummary s = summarize(select(*r, "robust", [](const MarkerRecord& m) { return m.fully_visible && withStrokes(m); }));

@@ -1,5 +1,7 @@
 #include "airground/perception/candidate_detector.h"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 #include <opencv2/aruco/dictionary.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -418,6 +420,49 @@ TEST(FindCandidateComponents, TakesACleanMarkerAsItIsAndLeavesTheRestToTheSearch
     EXPECT_GE(found.components.box(found.selected[k - 1].label).area(),
               found.components.box(found.selected[k].label).area());
   }
+}
+
+// A dark 30 px square (module 5 px) on a bright floor whose code area comes within a pixel
+// of its left side, with a stroke leaving its right side (so the search runs on it): the
+// code area is a hole with a one-pixel wall, thinner than min_hole_wall_modules.
+cv::Mat squareWithAThinWalledCodeArea() {
+  cv::Mat grey(100, 120, CV_8U, cv::Scalar(200));
+  cv::rectangle(grey, cv::Rect(40, 35, 30, 30), cv::Scalar(20), cv::FILLED);
+  cv::rectangle(grey, cv::Rect(41, 40, 24, 20), cv::Scalar(200), cv::FILLED);  // 1 px wall on the left
+  cv::line(grey, {69, 50}, {95, 80}, cv::Scalar(20), 2);
+  return grey;
+}
+
+bool hasQuadNear(const std::vector<MarkerCandidate>& candidates, const cv::Rect& square) {
+  return std::any_of(candidates.begin(), candidates.end(), [&](const MarkerCandidate& c) {
+    const cv::Rect box = cv::boundingRect(std::vector<cv::Point2f>(c.corners.begin(), c.corners.end()));
+    return std::abs(box.x - square.x) <= 2 && std::abs(box.y - square.y) <= 2 &&
+           std::abs(box.width - square.width) <= 3 && std::abs(box.height - square.height) <= 3;
+  });
+}
+
+TEST(SearchWithThinWalledHoles, FillsTheHolesThePhaseBeforeLeftOpenAndFindsTheSquare) {
+  const cv::Mat grey = squareWithAThinWalledCodeArea();
+  const cv::Rect square(40, 35, 30, 30);
+  CandidateComponents found = findCandidateComponents(grey, paramsForSide(30));
+  // Left open, the hole makes the square a ring the 1.5-module opening removes.
+  EXPECT_FALSE(hasQuadNear(searchCandidateComponents(found, {}), square));
+  size_t thin = 0;
+  for (const CandidateComponent& c : found.selected) thin += c.thin_walled.contours.size();
+  EXPECT_EQ(thin, 1u);
+  CandidateDebug debug;
+  EXPECT_TRUE(hasQuadNear(searchWithThinWalledHoles(found, {}, &debug), square));
+  EXPECT_EQ(debug.thin_walled_retried.size(), 1u);
+  // Once is enough: the holes are filled now.
+  EXPECT_TRUE(searchWithThinWalledHoles(found, {}).empty());
+}
+
+TEST(SearchWithThinWalledHoles, LeavesAComponentThatHoldsAMarkerReadAlone) {
+  const cv::Mat grey = squareWithAThinWalledCodeArea();
+  CandidateComponents found = findCandidateComponents(grey, paramsForSide(30));
+  searchCandidateComponents(found, {});
+  const std::vector<std::array<cv::Point2f, 4>> read{{cv::Point2f(44, 39), {66, 39}, {66, 61}, {44, 61}}};
+  EXPECT_TRUE(searchWithThinWalledHoles(found, read).empty());
 }
 
 TEST(CandidateDebug, RecordsEachStageWithoutChangingTheCandidates) {

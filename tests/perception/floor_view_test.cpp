@@ -1,8 +1,12 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
+#include <visp3/core/vpImagePoint.h>
 #include <visp3/core/vpMeterPixelConversion.h>
+#include <visp3/core/vpPixelMeterConversion.h>
 #include <visp3/core/vpRxyzVector.h>
 
 #include "airground/perception/floor_view.h"
@@ -56,6 +60,57 @@ TEST(FloorView, ATiltedCameraSeesARangeOfSidesAroundTheStraightDownOne) {
   // The far image edge sees the floor farther than the height, the near edge nearer.
   EXPECT_LT(range->min_px, 25.6 * 0.8);
   EXPECT_GT(range->max_px, 25.6);
+}
+
+// Mean image side of a square of side d lying on the floor, centred at (X, Y), turned by
+// `turn` about the floor's normal.
+double meanSideOnFloor(const vpCameraParameters& cam, const vpHomogeneousMatrix& iTc, double X, double Y,
+                       double d, double turn) {
+  const vpHomogeneousMatrix cTi = iTc.inverse();
+  std::vector<vpImagePoint> corners;
+  for (int k = 0; k < 4; ++k) {
+    const double a = turn + k * M_PI / 2.0 + M_PI / 4.0;
+    const vpColVector p_i{X + d / std::sqrt(2.0) * std::cos(a), Y + d / std::sqrt(2.0) * std::sin(a), 0.0, 1.0};
+    const vpColVector p_c = cTi * p_i;
+    vpImagePoint ip;
+    vpMeterPixelConversion::convertPoint(cam, p_c[0] / p_c[2], p_c[1] / p_c[2], ip);
+    corners.push_back(ip);
+  }
+  double perimeter = 0.0;
+  for (int k = 0; k < 4; ++k) perimeter += vpImagePoint::distance(corners[k], corners[(k + 1) % 4]);
+  return perimeter / 4.0;
+}
+
+TEST(FloorView, TheRangeHoldsEveryMarkerOnTheFloorInViewForeshortenedAtAnyTurn) {
+  const vpCameraParameters cam(256.0, 256.0, 159.5, 119.5);
+  const vpHomogeneousMatrix iTc = cameraOverFloor(1.0, 35.0);
+  const auto range = floorSideRange(cam, iTc, 0.1, {320, 240});
+  ASSERT_TRUE(range.has_value());
+  double z_max = 0.0;
+  for (double u : {0.0, 319.0})
+    for (double v : {0.0, 239.0}) z_max = std::max(z_max, *floorDepthAt(cam, iTc, u, v));
+  double smallest = 1e9, largest = 0.0;
+  for (double u = 0.0; u <= 319.0; u += 319.0 / 8)
+    for (double v = 0.0; v <= 239.0; v += 239.0 / 8) {
+      // The floor point the pixel sees.
+      double x = 0.0, y = 0.0;
+      vpPixelMeterConversion::convertPoint(cam, u, v, x, y);
+      const double Z = *floorDepthAt(cam, iTc, u, v);
+      const vpColVector p_i = iTc * vpColVector{x * Z, y * Z, Z, 1.0};
+      for (double turn = 0.0; turn < M_PI / 2.0; turn += M_PI / 24.0) {
+        const double side = meanSideOnFloor(cam, iTc, p_i[0], p_i[1], 0.1, turn);
+        smallest = std::min(smallest, side);
+        largest = std::max(largest, side);
+        EXPECT_GE(side, range->min_px * 0.995) << u << "," << v << " turn " << turn;
+        EXPECT_LE(side, range->max_px * 1.005) << u << "," << v << " turn " << turn;
+      }
+    }
+  // Tight: the range's ends are sides some marker in view has.
+  EXPECT_NEAR(smallest, range->min_px, 0.01 * range->min_px);
+  EXPECT_NEAR(largest, range->max_px, 0.01 * range->max_px);
+  // The depths alone miss the foreshortening: the farthest marker, turned along the slope,
+  // is smaller than f·d/Z_max.
+  EXPECT_LT(smallest, 0.97 * 256.0 * 0.1 / z_max);
 }
 
 TEST(FloorView, PixelsAboveTheHorizonOrACameraUnderTheFloorSeeNoFloor) {

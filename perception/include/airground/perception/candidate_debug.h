@@ -43,6 +43,7 @@ struct CandidateDebug {
   std::vector<int> selected;       ///< stage 3: marker-sized labels, largest box first
   std::vector<double> scales_px;   ///< the scales a_k
   std::vector<int> inside_marker;  ///< labels not searched: inside a marker read (markers do not nest)
+  std::vector<int> thin_walled_retried;  ///< labels searched again with their thin-walled holes filled
   std::vector<MaskRecord> masks;   ///< stage 4: each mask the per-scale search computed
   std::vector<QuadRecord> quads;   ///< stages 5-6, clean quads first
 

@@ -23,6 +23,8 @@
 //   2. searchCandidateComponents: the per-scale morphology and quad fits on the other
 //      components, except those inside a marker the caller read from a clean quad
 //      (markers do not nest: they are its code cells, or pieces of its border).
+//   3. searchWithThinWalledHoles: the components of phase 2 that left holes open as
+//      thin-walled and hold no marker the caller read, searched again with them filled.
 // detectCandidates runs both without a decoder.
 //
 // All functions are free of globals and allocate their own buffers, so they may run
@@ -55,6 +57,8 @@ struct CandidateComponent {
   bool taken_as_is = false;
   /// That quad, when it lies inside the image border (else the component gives nothing).
   std::optional<MarkerCandidate> clean;
+  /// The holes the search left open as thin-walled (dropThinWalledHoles), for phase 3.
+  MaskHoles thin_walled;
 };
 
 /// Phase 1's output, what phase 2 searches.
@@ -87,6 +91,17 @@ bool liesInsideAMarker(const CandidateComponent& component,
 /// several scales is returned once per scale (the decoder's caller removes duplicates).
 /// The thin-walled holes of each searched component are dropped from `found`.
 std::vector<MarkerCandidate> searchCandidateComponents(
+    CandidateComponents& found, const std::vector<std::array<cv::Point2f, 4>>& markers,
+    CandidateDebug* debug = nullptr);
+
+/// Phase 3: the components phase 2 searched with thin-walled holes left open (see
+/// RobustCandidateParams::min_hole_wall_modules) and that hold the centre of none of
+/// `markers` (every marker the caller read, in the searched image's pixels), searched again
+/// (stages 4-6, every scale) with those holes filled. The wall rule weighs a wall measured
+/// in whole pixels against a fraction of a module: from a module of 2.5 px a code cell's
+/// one-pixel wall fails it as a margin piece's does, and the only way to tell them apart
+/// is whether the filled mask gives a quad that decodes. Same contract as phase 2.
+std::vector<MarkerCandidate> searchWithThinWalledHoles(
     CandidateComponents& found, const std::vector<std::array<cv::Point2f, 4>>& markers,
     CandidateDebug* debug = nullptr);
 

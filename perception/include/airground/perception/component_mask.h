@@ -45,8 +45,9 @@ MaskHoles findHoles(const cv::Mat& mask);
 /// ones that may be filled) whose wall to the outside is thinner than min_wall_px
 /// (holeWallThickness): they are open to the outside through a wall the opening removes,
 /// not enclosed (RobustCandidateParams::min_hole_wall_modules). Nothing when min_wall_px ≤ 0.
+/// With `dropped`, the holes removed are appended to it.
 void dropThinWalledHoles(const cv::Mat& mask, MaskHoles& holes, double min_wall_px,
-                         double max_extent_px);
+                         double max_extent_px, MaskHoles* dropped = nullptr);
 
 /// Stage 4: per hole of `holes` (found on `mask`), the thickness in pixels of the mask's
 /// thinnest wall between the hole and the outside: the smallest Euclidean distance to the

@@ -1,10 +1,10 @@
 #pragma once
 // The marker sides a camera of known pose can see on the floor: the paper's a = f·d/z
-// (section III-A-2) generalised to a tilted camera. A marker of side d lying on the floor
-// at depth Z along the optical axis has an image side of about f·d/Z; over the image, Z runs
-// between the depths of the nearest and the farthest floor points in view, so the sides
-// run between f·d/Z_max and f·d/Z_min. Looking straight down from height h, Z = h
-// everywhere and the range is the paper's single a = f·d/h.
+// (section III-A-2) generalised to a tilted camera. Looking straight down from height h,
+// every floor point is at depth h and the range is the paper's single a = f·d/h. A tilted
+// camera sees the floor at depths from Z_min to Z_max, and foreshortened: a marker lying on
+// the floor at depth Z has its side along the view's slope shorter than f·d/Z, and by how
+// much the projection's Jacobian at that floor point tells.
 
 #include <optional>
 
@@ -22,10 +22,12 @@ namespace airground::perception {
 std::optional<double> floorDepthAt(const vpCameraParameters& cam, const vpHomogeneousMatrix& iTc, double u,
                                    double v, double floor_z = 0.0);
 
-/// The image sides (px) of a marker of side marker_side_m lying on the floor anywhere in
-/// the image: [f·d/Z_max, f·d/Z_min] over the floor seen in the image (sampled on a 9×9
-/// grid, which bounds a depth that varies monotonically along each image line), with
-/// f = (px + py)/2; empty when no pixel sees the floor.
+/// The mean image side (px, a quarter of the perimeter) of a marker of side marker_side_m
+/// lying on the floor, at any place in the image and any turn: over the floor points seen
+/// on a 9×9 pixel grid, from d(σ1 + σ2)/2 to d·√((σ1² + σ2²)/2), σ1 and σ2 the singular
+/// values of the Jacobian from floor displacements (m) to pixels there. Straight down, both
+/// are f/Z (f = px = py). Empty when no pixel sees the floor. The depths alone,
+/// [f·d/Z_max, f·d/Z_min], left out the foreshortened markers of a tilted view.
 std::optional<MarkerSideRange> floorSideRange(const vpCameraParameters& cam, const vpHomogeneousMatrix& iTc,
                                               double marker_side_m, cv::Size image, double floor_z = 0.0);
 
