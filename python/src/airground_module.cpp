@@ -12,6 +12,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -201,6 +202,7 @@ struct Detections {
   py::object reprojection_error_px = py::none();
   py::array_t<bool> ambiguous;
   py::array_t<std::int32_t> bit_errors;
+  py::object corner_confidence = py::none();
 };
 
 Detections detect(const py::object& image, const std::string& dictionary, std::optional<double> marker_px,
@@ -262,6 +264,16 @@ Detections detect(const py::object& image, const std::string& dictionary, std::o
     }
     ambiguous(k) = d.ambiguous;
     bits(k) = d.bit_errors;
+  }
+  // The robust detector's per-corner confidence; the baselines give none.
+  if (std::all_of(found.begin(), found.end(), [](const auto& d) { return d.corner_confidence.has_value(); }) &&
+      (n > 0 || detector_name == "robust")) {
+    py::array_t<float> confidence({n, py::ssize_t{4}});
+    auto C = confidence.mutable_unchecked<2>();
+    for (py::ssize_t k = 0; k < n; ++k)
+      for (py::ssize_t c = 0; c < 4; ++c)
+        C(k, c) = (*found[static_cast<size_t>(k)].corner_confidence)[static_cast<size_t>(c)];
+    out.corner_confidence = std::move(confidence);
   }
   if (camera) {
     py::array_t<double> poses({n, py::ssize_t{4}, py::ssize_t{4}});
@@ -479,13 +491,16 @@ ids: (N,) int32; corners: (N, 4, 2) float64, pixels (u, v), in OpenCV's order TL
 the centre of pixel (0, 0) at (0, 0); poses: (N, 4, 4) float64 cTm (marker in the camera
 frame, metres; NaN where a pose could not be estimated) or None without camera and
 marker_size; reprojection_error_px: (N,) or None; ambiguous: (N,) bool (the planar pose may
-be the mirror tilt); bit_errors: (N,) int32.)doc")
+be the mirror tilt); bit_errors: (N,) int32; corner_confidence: (N, 4) float32 in [0, 1] from
+the robust detector's corner refiner (how much of each corner's two edges it fitted clean; 0
+where it kept the candidate's corners), None from the baseline detectors.)doc")
       .def_readonly("ids", &Detections::ids)
       .def_readonly("corners", &Detections::corners)
       .def_readonly("poses", &Detections::poses)
       .def_readonly("reprojection_error_px", &Detections::reprojection_error_px)
       .def_readonly("ambiguous", &Detections::ambiguous)
       .def_readonly("bit_errors", &Detections::bit_errors)
+      .def_readonly("corner_confidence", &Detections::corner_confidence)
       .def("__len__", [](const Detections& d) { return d.ids.shape(0); })
       .def("__repr__", [](const Detections& d) {
         return "Detections(ids=" + std::string(py::str(py::list(d.ids))) + ")";

@@ -74,6 +74,26 @@ TEST_F(DetectCommand, PrintsOneJsonObjectPerImageWithIdsCornersAndTime) {
   EXPECT_TRUE(err_.str().empty());
 }
 
+TEST_F(DetectCommand, GivesTheRobustDetectorsCornerConfidenceAndTheBitErrors) {
+  DetectOptions options;
+  options.images = {good_};
+  options.detector = "robust";
+  EXPECT_EQ(run(options), 0) << err_.str();
+  const auto objects = lines(out_.str());
+  ASSERT_EQ(objects.size(), 1u);
+  ASSERT_FALSE(objects[0]["detections"].empty());
+  for (const auto& d : objects[0]["detections"]) {
+    EXPECT_EQ(d["bit_errors"], 0);  // clean markers
+    ASSERT_EQ(d["corner_confidence"].size(), 4u);
+    // A clean marker's edges are fitted up to every corner.
+    for (const auto& c : d["corner_confidence"]) EXPECT_GT(c.get<double>(), 0.5);
+  }
+  // The baseline has no refiner: no confidence.
+  options.detector = "opencv";
+  EXPECT_EQ(run(options), 0);
+  for (const auto& d : lines(out_.str())[0]["detections"]) EXPECT_FALSE(d.contains("corner_confidence"));
+}
+
 TEST_F(DetectCommand, GivesPosesWithCameraAndMarkerSize) {
   const std::string camera = test::tempPath("detect_camera.yml");
   {

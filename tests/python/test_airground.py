@@ -53,6 +53,12 @@ class DetectTest(unittest.TestCase):
         self.assertEqual(found.corners.dtype, np.float64)
         expected = np.array([d["corners"] for d in cli], dtype=np.float64).reshape(-1, 4, 2)
         np.testing.assert_allclose(found.corners, expected, rtol=0, atol=1e-6)
+        self.assertEqual(list(found.bit_errors), [d["bit_errors"] for d in cli])
+        if found.corner_confidence is None:
+            self.assertTrue(all("corner_confidence" not in d for d in cli))
+        else:
+            self.assertEqual(found.corner_confidence.shape, (len(cli), 4))
+            np.testing.assert_allclose(found.corner_confidence, [d["corner_confidence"] for d in cli], atol=1e-6)
 
     @unittest.skipUnless(os.path.exists(PHOTO), "opencv-doc's photo")
     def test_photo_gives_the_cli_corners(self):
