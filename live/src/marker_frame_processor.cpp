@@ -45,7 +45,7 @@ nlohmann::json toJson(const FrameReport& report, double latency_ms) {
     nlohmann::json corners = nlohmann::json::array();
     for (const vpImagePoint& c : d.corners) corners.push_back({c.get_u(), c.get_v()});
     nlohmann::json j = {{"id", d.id}, {"corners", corners}, {"bit_errors", d.bit_errors}};
-    if (d.corner_confidence) j["corner_confidence"] = *d.corner_confidence;
+    if (d.corner_confidence) j["corner_confidence"] = d.cornerConfidenceRounded();
     if (d.cMo) {
       j["cTm"] = poseJson(*d.cMo);
       j["reprojection_error_px"] = d.reprojection_error_px;

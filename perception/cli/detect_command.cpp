@@ -28,7 +28,7 @@ nlohmann::json detectionJson(const MarkerDetection& d) {
   for (const vpImagePoint& c : d.corners) corners.push_back({c.get_u(), c.get_v()});
   j["corners"] = corners;
   j["bit_errors"] = d.bit_errors;
-  if (d.corner_confidence) j["corner_confidence"] = *d.corner_confidence;
+  if (d.corner_confidence) j["corner_confidence"] = d.cornerConfidenceRounded();
   j["ambiguous"] = d.ambiguous;
   if (d.cMo) {
     const vpHomogeneousMatrix& M = *d.cMo;

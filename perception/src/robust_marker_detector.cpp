@@ -168,13 +168,17 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
   auto skipped = [&](const MarkerCandidate& candidate, const char* pass, int octave) {
     if (debug) debug->decodes.push_back({candidate.corners, pass, octave, "inside a marker read"});
   };
-  // Markers do not nest: a candidate whose centre lies inside a marker already read (on
-  // refined corners) is one of its code cells or the inside of its border.
+  // Markers do not nest: a candidate whose centre lies inside a marker already read is one
+  // of its code cells or the inside of its border. Inside a read on unrefined corners, only
+  // a candidate of about the read's side is decoded (another outline of that marker, which
+  // may refine); a smaller one is still a cell.
   auto insideARead = [&](const MarkerCandidate& candidate) {
     const cv::Point2f c = centre(candidate.corners);
+    const double side = meanSide(candidate.corners);
     return std::any_of(found.begin(), found.end(), [&](const Found& f) {
       const std::vector<cv::Point2f> quad(f.marker.corners.begin(), f.marker.corners.end());
-      return f.refined && cv::pointPolygonTest(quad, c, false) > 0.0;
+      if (!(cv::pointPolygonTest(quad, c, false) > 0.0)) return false;
+      return f.refined || side < (1.0 - params_.same_outline_fraction) * meanSide(f.marker.corners);
     });
   };
   // 1. The classic pass: every quad outline of the classic pipeline, largest first.
@@ -200,10 +204,12 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
     }
     if (debug) debug->contour_decode_ms = msSince(start);
   }
-  // 2. The size-aware pass, in three phases per octave: its candidate components and the
+  // 2. The size-aware pass, in four phases per octave: its candidate components and the
   // clean quads among them; decoding the clean quads, largest first, so that nothing
   // inside a marker they read is searched (an outline the classic pass read counts as
-  // read); the search on what is left, and decoding its candidates. A range of sides is
+  // read); the search on what is left, and decoding its candidates; the search again, with
+  // the thin-walled holes filled, on the components that hold no marker read (any read, on
+  // refined corners or not), and decoding its candidates. A range of sides is
   // searched one octave at a time, each on the image halved as often as needed to bring
   // the octave's sides back to the range's smallest (searchOctaves): the threshold window,
   // the disks and the components then have the sizes they have for the smallest markers,
@@ -257,6 +263,7 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
       if (!insideARead(full)) readCandidate(full, "search", index);
       else skipped(full, "search", index);
     }
+    if (debug) at_octave->decode_ms = msSince(start);
     // The components that read nothing with thin-walled holes left open, searched again
     // with them filled (searchWithThinWalledHoles): every read so far, in level pixels.
     markers.clear();
@@ -265,12 +272,14 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
       for (cv::Point2f& p : quad) p /= static_cast<float>(factor);
       markers.push_back(quad);
     }
-    for (const MarkerCandidate& candidate : searchWithThinWalledHoles(components, markers, stages)) {
+    const std::vector<MarkerCandidate> retried = searchWithThinWalledHoles(components, markers, stages);
+    if (debug) start = Clock::now();  // the search's time is the stages' (masks_ms, quads_ms)
+    for (const MarkerCandidate& candidate : retried) {
       const MarkerCandidate full = toFull(candidate);
       if (!insideARead(full)) readCandidate(full, "search, thin walls filled", index);
       else skipped(full, "search, thin walls filled", index);
     }
-    if (debug) at_octave->decode_ms = msSince(start);
+    if (debug) at_octave->decode_ms += msSince(start);
   }
 
   // One marker may come out twice (two scales, or an outline found twice): keep the read

@@ -5,6 +5,7 @@
 #include "detect_command.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -86,7 +87,12 @@ TEST_F(DetectCommand, GivesTheRobustDetectorsCornerConfidenceAndTheBitErrors) {
     EXPECT_EQ(d["bit_errors"], 0);  // clean markers
     ASSERT_EQ(d["corner_confidence"].size(), 4u);
     // A clean marker's edges are fitted up to every corner.
-    for (const auto& c : d["corner_confidence"]) EXPECT_GT(c.get<double>(), 0.5);
+    for (const auto& c : d["corner_confidence"]) {
+      EXPECT_GT(c.get<double>(), 0.5);
+      EXPECT_LE(c.get<double>(), 1.0);
+      // Written to 4 decimals, not a float's 17 digits.
+      EXPECT_NEAR(c.get<double>() * 1e4, std::round(c.get<double>() * 1e4), 1e-6);
+    }
   }
   // The baseline has no refiner: no confidence.
   options.detector = "opencv";

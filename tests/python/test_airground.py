@@ -58,7 +58,8 @@ class DetectTest(unittest.TestCase):
             self.assertTrue(all("corner_confidence" not in d for d in cli))
         else:
             self.assertEqual(found.corner_confidence.shape, (len(cli), 4))
-            np.testing.assert_allclose(found.corner_confidence, [d["corner_confidence"] for d in cli], atol=1e-6)
+            expected = np.array([d["corner_confidence"] for d in cli], dtype=np.float64).reshape(-1, 4)
+            np.testing.assert_allclose(found.corner_confidence, expected, atol=1e-4)  # the CLI writes 4 decimals
 
     @unittest.skipUnless(os.path.exists(PHOTO), "opencv-doc's photo")
     def test_photo_gives_the_cli_corners(self):
@@ -69,6 +70,11 @@ class DetectTest(unittest.TestCase):
         self.assertEqual(len(found), 6)
         self.assertIsNone(found.poses)
         self.assert_same_as_cli(found, cli_detections(PHOTO, "--dict", "6X6_250"))
+        self.assertEqual(found.corner_confidence.shape, (6, 4))
+        # The baseline has no corner refiner: no confidence, as the CLI prints none.
+        baseline = airground.detect(image, dictionary="6X6_250", detector="opencv")
+        self.assertIsNone(baseline.corner_confidence)
+        self.assert_same_as_cli(baseline, cli_detections(PHOTO, "--dict", "6X6_250", "--detector", "opencv"))
 
     @unittest.skipUnless(os.path.exists(PHOTO), "opencv-doc's photo")
     def test_bgr_and_non_contiguous_images_give_the_same_corners(self):

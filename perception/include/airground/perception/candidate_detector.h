@@ -24,8 +24,9 @@
 //      components, except those inside a marker the caller read from a clean quad
 //      (markers do not nest: they are its code cells, or pieces of its border).
 //   3. searchWithThinWalledHoles: the components of phase 2 that left holes open as
-//      thin-walled and hold no marker the caller read, searched again with them filled.
-// detectCandidates runs both without a decoder.
+//      thin-walled and hold no marker the caller read, searched again with them filled
+//      (nothing to do when the pipeline closes: holes are then judged per scale).
+// detectCandidates runs phases 1 and 2 without a decoder.
 //
 // All functions are free of globals and allocate their own buffers, so they may run
 // concurrently on different images.
@@ -98,9 +99,11 @@ std::vector<MarkerCandidate> searchCandidateComponents(
 /// RobustCandidateParams::min_hole_wall_modules) and that hold the centre of none of
 /// `markers` (every marker the caller read, in the searched image's pixels), searched again
 /// (stages 4-6, every scale) with those holes filled. The wall rule weighs a wall measured
-/// in whole pixels against a fraction of a module: from a module of 2.5 px a code cell's
-/// one-pixel wall fails it as a margin piece's does, and the only way to tell them apart
-/// is whether the filled mask gives a quad that decodes. Same contract as phase 2.
+/// in whole pixels against min_hole_wall_modules modules: once that is more than a pixel
+/// (from a module of 2.5 px at the default 0.4) a code cell's one-pixel wall fails it as a
+/// margin piece's does, and the only way to tell them apart is whether the filled mask
+/// gives a quad that decodes. Nothing is retried when the pipeline closes (phase 2 then
+/// judges the holes per scale and keeps none aside). Same contract as phase 2.
 std::vector<MarkerCandidate> searchWithThinWalledHoles(
     CandidateComponents& found, const std::vector<std::array<cv::Point2f, 4>>& markers,
     CandidateDebug* debug = nullptr);

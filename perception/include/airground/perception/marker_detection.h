@@ -2,6 +2,8 @@
 // One detected fiducial marker in one image.
 
 #include <array>
+#include <cmath>
+#include <cstddef>
 #include <optional>
 
 #include <visp3/core/vpHomogeneousMatrix.h>
@@ -23,6 +25,14 @@ struct MarkerDetection {
   /// image border hid them, the corner is extrapolated. Empty from the baseline detectors,
   /// and where the refinement failed and the candidate's own corners were kept (then 0).
   std::optional<std::array<float, 4>> corner_confidence;
+  /// corner_confidence as the JSON outputs write it: to 4 decimals (a float's 0.8 would
+  /// print as 0.800000011920929).
+  std::array<double, 4> cornerConfidenceRounded() const {
+    std::array<double, 4> out{};
+    if (corner_confidence)
+      for (std::size_t i = 0; i < 4; ++i) out[i] = std::round(static_cast<double>((*corner_confidence)[i]) * 1e4) / 1e4;
+    return out;
+  }
   /// Pose of the marker in the camera frame (CTM), when a camera and marker size are set.
   std::optional<vpHomogeneousMatrix> cMo;
   /// RMS reprojection error of the four corners under cMo, in pixels.
