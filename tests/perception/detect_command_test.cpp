@@ -97,7 +97,9 @@ TEST_F(DetectCommand, GivesTheRobustDetectorsCornerConfidenceAndTheBitErrors) {
   // The baseline has no refiner: no confidence.
   options.detector = "opencv";
   EXPECT_EQ(run(options), 0);
-  for (const auto& d : lines(out_.str())[0]["detections"]) EXPECT_FALSE(d.contains("corner_confidence"));
+  const auto baseline = lines(out_.str());  // kept: a range-for over a temporary's element dangles
+  ASSERT_EQ(baseline.size(), 1u);
+  for (const auto& d : baseline[0]["detections"]) EXPECT_FALSE(d.contains("corner_confidence"));
 }
 
 TEST_F(DetectCommand, GivesPosesWithCameraAndMarkerSize) {
