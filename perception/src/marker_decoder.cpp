@@ -9,12 +9,22 @@
 
 namespace airground::perception {
 
+double cellSampleFraction(double mean_side_px, int cells, const MarkerDecoderParams& params) {
+  const double f = std::max(0.0, params.cell_sample_fraction);
+  if (!(params.cell_edge_margin_px > 0.0)) return f;
+  const double module = mean_side_px / std::max(1, cells);
+  // Samples span f·module about the centre: their edge is (1 - f)·module/2 from the cell's.
+  return std::clamp(1.0 - 2.0 * params.cell_edge_margin_px / module, 0.0, f);
+}
+
 cv::Mat sampleCellMeans(const cv::Mat& grey, const std::array<cv::Point2f, 4>& corners,
                         int cells, const MarkerDecoderParams& params) {
   const cv::Point2f unit[4] = {{0.f, 0.f}, {1.f, 0.f}, {1.f, 1.f}, {0.f, 1.f}};
   const cv::Matx33d H(cv::getPerspectiveTransform(unit, corners.data()));
-  const int n = std::max(1, params.samples_per_cell_axis);
-  const double f = params.cell_sample_fraction;
+  double perimeter = 0.0;
+  for (int i = 0; i < 4; ++i) perimeter += cv::norm(corners[(i + 1) % 4] - corners[i]);
+  const double f = cellSampleFraction(perimeter / 4.0, cells, params);
+  const int n = f > 0.0 ? std::max(1, params.samples_per_cell_axis) : 1;
 
   cv::Mat means(cells, cells, CV_64F);
   for (int r = 0; r < cells; ++r) {

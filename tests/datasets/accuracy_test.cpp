@@ -232,13 +232,11 @@ TEST(AccuracyOblique, RobustReadsNoWrongIdAndCornersWithinAFifthOfAPixelRms) {
   }
 }
 
-// Issue 12's acceptance on the harder strokes, not met yet (session 14): stroked recall 97.8%
-// (89/91) with the camera pose known (the floor's side range) and unknown, the two misses
-// markers of 10.6 and 12.0 px; clean 100% both; corner RMS 0.205 px (known) and 0.203 px
-// (unknown). Session 13 had the same recall and 0.203 px both; session 7 85/91 and
-// 0.235 / 0.197 px, before the quad filter took foreshortened sides (shortest / longest
-// ≥ 0.5, from 0.7). Run them with --gtest_also_run_disabled_tests.
-TEST(AccuracyStrokes, DISABLED_StrokedRecallWithTheAltitudeKnownAndUnknown) {
+// Issue 12's acceptance on the harder strokes: stroked recall ≥ 99% with the camera pose
+// known (the floor's side range) and unknown: 91/91 both since session 15, when the decoder
+// began to sample small markers' cells a pixel inside their edges (89/91 before, the two
+// misses markers of 10.6 and 10.8 px).
+TEST(AccuracyStrokes, StrokedRecallWithTheAltitudeKnownAndUnknown) {
   for (const EvaluationResult* r : {&strokesKnown(), &strokesUnknown()}) {
     const DetectorSummary s = summarize(select(*r, "robust", [](const MarkerRecord& m) { return m.fully_visible && withStrokes(m); }));
     EXPECT_GE(s.markers, 80u);
@@ -247,6 +245,10 @@ TEST(AccuracyStrokes, DISABLED_StrokedRecallWithTheAltitudeKnownAndUnknown) {
   }
 }
 
+// Not met yet (session 15): clean 94/94 both, no wrong id, pose median within 0.5%, but
+// corner RMS 0.208 px (known) and 0.206 px (unknown), from a few markers of 12-18 px whose
+// corner a stroke touches (0.86 px at worst). Session 14: 0.205 / 0.203 px, with 2 fewer
+// markers read. Run it with --gtest_also_run_disabled_tests.
 TEST(AccuracyStrokes, DISABLED_CleanRecallNoWrongIdCornersAndPose) {
   for (const EvaluationResult* r : {&strokesKnown(), &strokesUnknown()}) {
     const char* mode = r == &strokesKnown() ? " (altitude known)" : " (altitude unknown)";

@@ -137,5 +137,50 @@ TEST(DecodeMarker, DecodesOtherPredefinedAndCustomDictionaries) {
   }
 }
 
+TEST(CellSampleFraction, KeepsTheSamplesAPixelInsideEachCell) {
+  const MarkerDecoderParams params;  // fraction 0.5, margin 1 px
+  EXPECT_DOUBLE_EQ(cellSampleFraction(72.0, 6, params), 0.5);        // 12 px cells: the fraction
+  EXPECT_NEAR(cellSampleFraction(18.0, 6, params), 1.0 / 3.0, 1e-12);  // 3 px: 1 px each side
+  EXPECT_DOUBLE_EQ(cellSampleFraction(11.0, 6, params), 0.0);        // 1.8 px: the centre only
+  MarkerDecoderParams no_margin;
+  no_margin.cell_edge_margin_px = 0.0;
+  EXPECT_DOUBLE_EQ(cellSampleFraction(11.0, 6, no_margin), 0.5);
+}
+
+// A marker of 11 px (cells of 1.83 px, not on the pixel grid) blurred as a camera does: with
+// the samples a pixel inside the cells, every id reads at σ = 0.6 px (50 of 50, against 43
+// with the samples over half of each cell, as for a large marker, which reach the
+// neighbouring cells' blur); at σ = 0.7 px, 48 against 32. Never a wrong id.
+TEST(DecodeMarker, ReadsASmallBlurredMarkerFromTheCentresOfItsCells) {
+  const auto dict = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
+  constexpr int kScale = 8, kSmallSide = 11, kAt = 7;
+  const MarkerDecoderParams defaults;
+  MarkerDecoderParams spread;
+  spread.cell_edge_margin_px = 0.0;
+  for (const double sigma : {0.6, 0.7}) {
+    int read = 0, read_spread = 0;
+    for (int id = 0; id < dict->bytesList.rows; ++id) {
+      cv::Mat fine(25 * kScale, 25 * kScale, CV_8U, cv::Scalar(220)), marker;
+      dict->drawMarker(id, kSmallSide * kScale, marker, 1);
+      marker = marker * (200.0 / 255.0) + 20;
+      marker.copyTo(fine(cv::Rect(kAt * kScale, kAt * kScale, marker.cols, marker.rows)));
+      cv::Mat small;
+      cv::resize(fine, small, cv::Size(), 1.0 / kScale, 1.0 / kScale, cv::INTER_AREA);
+      cv::GaussianBlur(small, small, cv::Size(0, 0), sigma);
+      const float lo = kAt - 0.5f, hi = kAt + kSmallSide - 0.5f;
+      const std::array<cv::Point2f, 4> corners{{{lo, lo}, {hi, lo}, {hi, hi}, {lo, hi}}};
+      for (const MarkerDecoderParams* params : std::array<const MarkerDecoderParams*, 2>{&defaults, &spread}) {
+        const auto m = decodeMarker(small, corners, *dict, *params);
+        EXPECT_FALSE(m && m->id != id) << "id " << id << " sigma " << sigma;
+        (params == &spread ? read_spread : read) += m && m->id == id;
+      }
+    }
+    if (sigma == 0.6) {
+      EXPECT_EQ(read, dict->bytesList.rows);
+    }
+    EXPECT_GT(read, read_spread) << "sigma " << sigma;
+  }
+}
+
 }  // namespace
 }  // namespace airground::perception

@@ -24,6 +24,13 @@ struct MarkerDecoderParams {
   double cell_sample_fraction = 0.5;
   /// Samples per cell along each axis within that square (n² bilinear samples per cell).
   int samples_per_cell_axis = 3;
+  /// The samples also stay this many pixels inside the cell's edges, whatever the fraction
+  /// above says: on a small marker blur spreads each cell over about a pixel of its
+  /// neighbours, and samples near its edges read them. A cell under twice this (a marker of
+  /// 6 bits under 12 px) is read at its centre only. 0 keeps the fraction at every size.
+  /// With 0.5 alone, 2 of the 91 stroked markers of the accuracy suite's `strokes` set
+  /// (10.6 and 10.8 px, modules of 1.8 px) did not decode on their candidates' corners.
+  double cell_edge_margin_px = 1.0;
   /// Fraction of border cells allowed to read white (OpenCV's default is 0.35; lower is
   /// stricter against false positives on textured ground).
   double max_border_error_rate = 0.2;
@@ -50,10 +57,14 @@ struct DecodedMarker {
 
 /// Mean grey level of each of the cells×cells cells of the quad (corners clockwise in the
 /// image, corner 0 at cell (0,0)), sampled through the homography that maps the unit
-/// square onto the quad. CV_64F, cells×cells, row-major; empty when a sample falls outside
+/// square onto the quad, over the central cellSampleFraction of each cell. CV_64F, cells×cells, row-major; empty when a sample falls outside
 /// the image.
 cv::Mat sampleCellMeans(const cv::Mat& grey, const std::array<cv::Point2f, 4>& corners,
                         int cells, const MarkerDecoderParams& params);
+
+/// The fraction of a cell sampled on a quad with this mean side: cell_sample_fraction, less
+/// where that would bring the samples within cell_edge_margin_px of the cell's edges.
+double cellSampleFraction(double mean_side_px, int cells, const MarkerDecoderParams& params);
 
 /// Otsu's threshold (Otsu 1979) of a set of values: the split that maximises the
 /// between-class variance. Returns the mean of the two values around the split.
