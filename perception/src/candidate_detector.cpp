@@ -247,7 +247,12 @@ std::vector<MarkerCandidate> searchCandidateComponents(
     CandidateDebug* debug) {
   std::vector<MarkerCandidate> candidates;
   for (CandidateComponent& component : found.selected) {
-    if (component.taken_as_is) continue;
+    // A clean quad at the image border gives nothing at any scale; one that read is the
+    // marker; one that did not may be a stroke and the marker's border, to open.
+    if (component.taken_as_is &&
+        (!component.clean || std::find(markers.begin(), markers.end(), component.clean->corners) != markers.end())) {
+      continue;
+    }
     if (liesInsideAMarker(component, markers)) {  // markers do not nest
       if (debug) debug->inside_marker.push_back(component.label);
       continue;
@@ -285,10 +290,11 @@ std::vector<MarkerCandidate> detectCandidates(const cv::Mat& grey,
                                               const RobustCandidateParams& params) {
   CandidateComponents found = findCandidateComponents(grey, params);
   std::vector<MarkerCandidate> candidates;
+  std::vector<std::array<cv::Point2f, 4>> clean;  // as if each read, as a marker would
   for (const CandidateComponent& component : found.selected) {
-    if (component.clean) candidates.push_back(*component.clean);
+    if (component.clean) candidates.push_back(*component.clean), clean.push_back(component.clean->corners);
   }
-  const std::vector<MarkerCandidate> searched = searchCandidateComponents(found, {});
+  const std::vector<MarkerCandidate> searched = searchCandidateComponents(found, clean);
   candidates.insert(candidates.end(), searched.begin(), searched.end());
   return candidates;
 }

@@ -386,8 +386,6 @@ TEST(SearchCandidateComponents, DoesNotSearchInsideAMarkerTheCallerRead) {
   drawMarkerAt(grey, 4, 72, {60, 40});
   RobustCandidateParams params;
   params.side_px = {8, 80};
-  const size_t unread = detectCandidates(grey, params).size();
-  ASSERT_GT(unread, 1u);
   // The robust detector's decoding phase, with every clean quad reading as a marker: the
   // clean quads in order, except those inside a marker read.
   CandidateComponents found = findCandidateComponents(grey, params);
@@ -399,12 +397,12 @@ TEST(SearchCandidateComponents, DoesNotSearchInsideAMarkerTheCallerRead) {
   const cv::Rect box = cv::boundingRect(std::vector<cv::Point2f>(markers[0].begin(), markers[0].end()));
   EXPECT_NEAR(box.width, 72, 3);
   EXPECT_TRUE(searchCandidateComponents(found, markers).empty());
-  // A clean quad that does not read leaves the inside searched: the clean quads and the
-  // search's candidates are detectCandidates' (which runs without a decoder).
-  CandidateComponents unchecked = findCandidateComponents(grey, params);
-  size_t clean = 0;
-  for (const CandidateComponent& c : unchecked.selected) clean += c.clean ? 1 : 0;
-  EXPECT_EQ(clean + searchCandidateComponents(unchecked, {}).size(), unread);
+  // A clean quad that does not read leaves its component and the squares inside it to the
+  // search (a stroke joined to a border may outline a quad larger than the marker).
+  CandidateComponents unread = findCandidateComponents(grey, params);
+  EXPECT_GT(searchCandidateComponents(unread, {}).size(), 1u);
+  // detectCandidates, without a decoder, takes every clean quad as read: the outline alone.
+  EXPECT_EQ(detectCandidates(grey, params).size(), 1u);
 }
 
 TEST(FindCandidateComponents, TakesACleanMarkerAsItIsAndLeavesTheRestToTheSearch) {

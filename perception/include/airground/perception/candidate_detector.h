@@ -54,7 +54,7 @@ struct CandidateComponent {
   /// dropped when fill_holes is off).
   MaskHoles holes;
   /// Its outline already is a marker-sized quad (take_clean_quads_directly): taken as it is,
-  /// never searched per scale.
+  /// and searched per scale only if that quad is not read.
   bool taken_as_is = false;
   /// That quad, when it lies inside the image border (else the component gives nothing).
   std::optional<MarkerCandidate> clean;
@@ -87,8 +87,10 @@ bool liesInsideAMarker(const CandidateComponent& component,
                        const std::vector<std::array<cv::Point2f, 4>>& markers);
 
 /// Phase 2: the per-scale search (stages 4-6, scales in increasing order) on the components
-/// of `found` that were not taken as they are and lie inside none of `markers` (the clean
-/// quads the caller read). Returns quads in clockwise image order; an outline found at
+/// of `found` whose clean quad is not one of `markers` (the clean quads the caller read) and
+/// that lie inside none of them. A clean quad that does not read is searched like any other
+/// component: a stroke joined to a marker's border may still outline a quad, larger than
+/// the marker, which the opening removes. Returns quads in clockwise image order; an outline found at
 /// several scales is returned once per scale (the decoder's caller removes duplicates).
 /// The thin-walled holes of each searched component are dropped from `found`.
 std::vector<MarkerCandidate> searchCandidateComponents(
@@ -109,7 +111,8 @@ std::vector<MarkerCandidate> searchWithThinWalledHoles(
     CandidateDebug* debug = nullptr);
 
 /// The whole pipeline on a grey (CV_8U) image, without a decoder: the clean quads, then
-/// the search's candidates on every other component.
+/// the search's candidates on every other component, each clean quad taken as read (the
+/// components inside it are not searched).
 std::vector<MarkerCandidate> detectCandidates(const cv::Mat& grey,
                                               const RobustCandidateParams& params);
 
