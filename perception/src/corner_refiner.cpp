@@ -14,12 +14,23 @@ namespace airground::perception {
 namespace {
 
 constexpr double kHuberC = 1.345;  // Huber's constant (95% efficiency), in pixels
-// Points inside a side's robust line by more than half the band, or rejected by it, that make
-// fitEdgeLine search for the edge under the strokes: two, which the points' noise (σ ≈ 0.1 px)
-// seldom gives, where a compromise between a clean run and a stroke's leaves the clean one
-// inside, and a line on the stroke's run rejects the clean one.
+// Points inside a side's robust line by more than half the band, rejected by it, or kept by
+// it and outside it by more than half the band, that make fitEdgeLine search for the edge
+// under the strokes: two, which the points' noise (σ ≈ 0.1 px) seldom gives, where a
+// compromise between a clean run and a stroke's leaves the clean one inside and the
+// stroke's outside, and a line on the stroke's run rejects the clean one.
 constexpr size_t kInsideToSearch = 2;
 constexpr double kInsideToSearchBy = 0.5;
+// A robust line whose points scatter about it by more than this many times their own noise,
+// and more than this fraction of the band (0.08 px at the default band: the noise estimate
+// of a dozen points is itself noisy), is bent by a smooth stroke along its run: search too.
+constexpr double kBentScatterNoise = 3.0;
+constexpr double kBentScatterBand = 0.2;
+// The search's band is 3σ of the points' noise, but at least this fraction of edge_band_px
+// (0.15 px at its default): below it, blur and pixel sampling leave a straight edge's points
+// off a line.
+constexpr double kMinScoreBandFraction = 0.375;
+constexpr double kRefitBandOfScoreBand = 1.5;
 
 double median(std::vector<double> values) {
   const auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
@@ -214,8 +225,33 @@ std::optional<Line2> fitEdgeLine(const std::vector<cv::Point2d>& points, const c
     if (final_weights) *final_weights = std::move(robust_weights);  // called once, on return
     return robust;
   };
+  auto outsideKept = [&](const Line2& l, double by) {
+    signedResiduals(points, l, outward_normal, residuals);
+    size_t n = 0;
+    for (size_t i = 0; i < points.size(); ++i) n += residuals[i] > by && robust_weights[i] > 0.0 ? 1 : 0;
+    return n;
+  };
+  // The points' own noise, from their second differences along the normal (a line's
+  // vanish; σ√6 for white noise; a smooth stroke's are small too).
+  double noise = band;
+  if (points.size() >= 5) {
+    std::vector<double> second;
+    for (size_t i = 1; i + 1 < points.size(); ++i)
+      second.push_back(std::abs((points[i - 1] - 2.0 * points[i] + points[i + 1]).dot(outward_normal)));
+    noise = 1.4826 * median(second) / std::sqrt(6.0);
+  }
+  // The robust line's scatter about itself (RMS of the points it keeps): the points' noise
+  // on a straight edge; more where the line bends across a smooth stroke's run.
+  auto scatter = [&](const Line2& l) {
+    signedResiduals(points, l, outward_normal, residuals);
+    double sum = 0.0, weight = 0.0;
+    for (size_t i = 0; i < points.size(); ++i) sum += robust_weights[i] * residuals[i] * residuals[i], weight += robust_weights[i];
+    return weight > 0.0 ? std::sqrt(sum / weight) : 0.0;
+  };
   if (robust && insideCount(*robust, kInsideToSearchBy * band) < kInsideToSearch &&
-      std::count(robust_weights.begin(), robust_weights.end(), 0.0) < static_cast<std::ptrdiff_t>(kInsideToSearch)) {
+      std::count(robust_weights.begin(), robust_weights.end(), 0.0) < static_cast<std::ptrdiff_t>(kInsideToSearch) &&
+      outsideKept(*robust, kInsideToSearchBy * band) < kInsideToSearch &&
+      !(scatter(*robust) > std::max(kBentScatterNoise * noise, kBentScatterBand * band))) {
     return keepRobust();
   }
   // The edge's lower envelope: of the lines through two points at least a quarter of the
@@ -227,6 +263,10 @@ std::optional<Line2> fitEdgeLine(const std::vector<cv::Point2d>& points, const c
   double extent = 0.0;
   for (const cv::Point2d& p : points) extent = std::max(extent, cv::norm(p - points.front()));
   const double min_base = 0.25 * extent;
+  // The band the score counts a point on a line within: down to 3σ of the points' own
+  // noise, so that a line leaning across a smooth stroke's run does not collect as many
+  // points as the edge's own straight run.
+  const double score_band = std::clamp(3.0 * noise, kMinScoreBandFraction * band, band);
   std::optional<Line2> best;
   double best_score = -std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < points.size(); ++i) {
@@ -238,8 +278,8 @@ std::optional<Line2> fitEdgeLine(const std::vector<cv::Point2d>& points, const c
       signedResiduals(points, l, outward_normal, residuals);
       double score = 0.0;
       for (const double r : residuals) {
-        const double u = r / band;
-        score += u < -1.0 ? -2.0 : u < 1.0 ? (1.0 - u * u) * (1.0 - u * u) : 0.0;
+        const double u = r / score_band;
+        score += r < -band ? -2.0 : std::abs(u) < 1.0 ? (1.0 - u * u) * (1.0 - u * u) : 0.0;
       }
       // Angle between the line and the expected direction, 0 to 90°.
       const double cosine = std::min(1.0, std::abs(l.direction.dot(expected_direction)));
@@ -248,8 +288,13 @@ std::optional<Line2> fitEdgeLine(const std::vector<cv::Point2d>& points, const c
     }
   }
   if (!best) return keepRobust();
-  // Least squares on the band's points, then Tukey on them alone: the strokes' points
-  // outside the band take no part, whatever their number.
+  // Least squares on the points within 1.5 times the search's band (at most the band), then
+  // Tukey on them alone: the strokes' points outside it take no part, whatever their number.
+  // With edge_band_px, a smooth stroke's first points bend the line again (accuracy suite's
+  // strokes set: corner RMS 0.190 px against 0.178); with the search's band itself, too few
+  // points of a real edge remain (ViSP's AprilTag photo, tag 8: 0.57 px off the truth
+  // against 0.31).
+  const double refit_band = std::min(band, kRefitBandOfScoreBand * score_band);
   std::vector<bool> use(points.size());
   std::vector<double> weights(points.size());
   Line2 line = *best;
@@ -257,7 +302,7 @@ std::optional<Line2> fitEdgeLine(const std::vector<cv::Point2d>& points, const c
     signedResiduals(points, line, outward_normal, residuals);
     size_t used = 0;
     for (size_t i = 0; i < points.size(); ++i) {
-      use[i] = std::abs(residuals[i]) <= band;
+      use[i] = std::abs(residuals[i]) <= refit_band;
       weights[i] = use[i] ? 1.0 : 0.0;
       used += use[i] ? 1 : 0;
     }

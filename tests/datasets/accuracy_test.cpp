@@ -245,11 +245,11 @@ TEST(AccuracyStrokes, StrokedRecallWithTheAltitudeKnownAndUnknown) {
   }
 }
 
-// Not met yet (session 15): clean 94/94 both, no wrong id, pose median within 0.5%, but
-// corner RMS 0.208 px (known) and 0.206 px (unknown), from a few markers of 12-18 px whose
-// corner a stroke touches (0.86 px at worst). Session 14: 0.205 / 0.203 px, with 2 fewer
-// markers read. Run it with --gtest_also_run_disabled_tests.
-TEST(AccuracyStrokes, DISABLED_CleanRecallNoWrongIdCornersAndPose) {
+// Clean 94/94 both, no wrong id, pose median within 0.5%, corner RMS 0.178 px (known) and
+// 0.182 px (unknown) since session 15, when the refiner's one-sided search began to take
+// the sides a smooth stroke bends (0.208 / 0.206 px before; the worst marker, 0.86 px, is
+// unchanged: a stroke along a 12 px marker's side that no test tells from the edge).
+TEST(AccuracyStrokes, CleanRecallNoWrongIdCornersAndPose) {
   for (const EvaluationResult* r : {&strokesKnown(), &strokesUnknown()}) {
     const char* mode = r == &strokesKnown() ? " (altitude known)" : " (altitude unknown)";
     const DetectorSummary c = summarize(select(*r, "robust", [](const MarkerRecord& m) { return m.fully_visible && clean(m); }));

@@ -95,14 +95,18 @@ std::optional<Line2> fitLineRobust(const std::vector<cv::Point2d>& points,
 /// The line of one side of a dark square from its edge points, knowing that an object in
 /// the bright margin can only move a point outward (along `outward_normal`): a dark stroke
 /// touching the border hides the true edge and leaves the rising edge at the stroke's far
-/// side. The robust fit (fitLineRobust) is kept unless two or more points lie inside its
-/// line by more than half params.edge_band_px, or two or more are rejected by it, which the
-/// points' noise seldom gives: then strokes may have pulled the line off the clean points,
-/// or outnumbered them. The line is then, of those through two of the
-/// points, the one with the most points on it (Tukey-weighted, the band for constant), the
-/// fewest inside it by more than the band and the smallest angle to `expected_direction`
-/// (unit; the opposite side's), refitted (Tukey, as fitLineRobust) on the points within its band alone. Same
-/// contract as fitLineRobust.
+/// side. The robust fit (fitLineRobust) is kept unless, of its points, two or more lie inside
+/// its line by more than half params.edge_band_px, two or more are rejected, two or more it
+/// keeps lie outside it by more than half the band, or their scatter about it is more than
+/// three times the points' own noise (σ from their second differences, which a line does
+/// not change) and more than a fifth of the band: none of which the points' noise on a
+/// straight edge often gives, while a stroke that pulls the line off the clean points, or
+/// outnumbers them, or bends it smoothly along its run, gives one. The line is then, of
+/// those through two of the points, the one with the most points on it (Tukey-weighted, with
+/// for constant 3σ of the points' noise, between 0.375 band and the band), the fewest inside
+/// it by more than the band and the smallest angle to `expected_direction` (unit; the
+/// opposite side's), refitted (Tukey, as fitLineRobust) on the points within that constant
+/// of it alone. Same contract as fitLineRobust.
 std::optional<Line2> fitEdgeLine(const std::vector<cv::Point2d>& points, const cv::Point2d& outward_normal,
                                  const cv::Point2d& expected_direction, const CornerRefinerParams& params,
                                  std::vector<double>* weights = nullptr);
