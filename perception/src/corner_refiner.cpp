@@ -240,8 +240,8 @@ std::optional<Line2> fitEdgeLine(const std::vector<cv::Point2d>& points, const c
       second.push_back(std::abs((points[i - 1] - 2.0 * points[i] + points[i + 1]).dot(outward_normal)));
     noise = 1.4826 * median(second) / std::sqrt(6.0);
   }
-  // The robust line's scatter about itself (RMS of the points it keeps): the points' noise
-  // on a straight edge; more where the line bends across a smooth stroke's run.
+  // The robust line's scatter about itself (RMS of the points, weighed as it weighs them):
+  // the points' noise on a straight edge; more where it bends across a smooth stroke's run.
   auto scatter = [&](const Line2& l) {
     signedResiduals(points, l, outward_normal, residuals);
     double sum = 0.0, weight = 0.0;

@@ -400,7 +400,14 @@ TEST(SearchCandidateComponents, DoesNotSearchInsideAMarkerTheCallerRead) {
   // A clean quad that does not read leaves its component and the squares inside it to the
   // search (a stroke joined to a border may outline a quad larger than the marker).
   CandidateComponents unread = findCandidateComponents(grey, params);
-  EXPECT_GT(searchCandidateComponents(unread, {}).size(), 1u);
+  CandidateDebug searched;
+  EXPECT_GT(searchCandidateComponents(unread, {}, &searched).size(), 1u);
+  int outline = -1;  // the outline's component
+  for (const CandidateComponent& c : unread.selected)
+    if (c.clean && c.clean->corners == markers[0]) outline = c.label;
+  ASSERT_GE(outline, 1);
+  EXPECT_TRUE(std::any_of(searched.masks.begin(), searched.masks.end(),
+                          [&](const MaskRecord& m) { return m.label == outline; }));
   // detectCandidates, without a decoder, takes every clean quad as read: the outline alone.
   EXPECT_EQ(detectCandidates(grey, params).size(), 1u);
 }

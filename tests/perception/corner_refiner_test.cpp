@@ -227,9 +227,10 @@ TEST(FitEdgeLine, FindsTheCleanRunWhenAStrokeOutnumbersIt) {
 // (their offsets along the outward normal, 1.01 px apart, as logged): the edge is straight to 0.05 px
 // over 13 points, then a stroke leaving the side near its end lifts the last three to 0.45,
 // 1.12 and 1.22 px. The robust line keeps enough weight on them to lean 0.3 px off the edge
-// at that end, with no point inside it by more than 0.2 px nor any rejected; two of the
-// points it keeps lie outside it by more than 0.2 px, which is what sends fitEdgeLine to
-// its one-sided search.
+// at that end, with one point inside it by more than 0.2 px and none rejected, which did
+// not send fitEdgeLine to its one-sided search before session 15; two points it keeps lie
+// outside it by more than 0.2 px, and the points scatter about it by 0.14 px, four times
+// their own noise: either sends it there now.
 TEST(FitEdgeLine, KeepsTheEdgeWhereAStrokeLiftsTheEndOfTheSide) {
   const double offsets[] = {0.000,  -0.000, -0.037, -0.021, -0.010, 0.006, 0.026, -0.007,
                             -0.033, -0.047, -0.019, -0.045, 0.033,  0.445, 1.120, 1.215};
@@ -248,20 +249,21 @@ TEST(FitEdgeLine, KeepsTheEdgeWhereAStrokeLiftsTheEndOfTheSide) {
 }
 
 // The edge y = 0 (noise ±0.03 px) over 8 points, then a curved stroke leaving the far end
-// of the side lifts the next 8 smoothly, to 0.9 px: no point lies far from the robust line,
-// which leans 0.5 px off the edge at that end, but its scatter about itself is several times
-// the points' own noise (their second differences), which sends fitEdgeLine to its
-// one-sided search; that counts points on a line within the points' noise, not the band.
+// of the side lifts the next 8 smoothly, to 0.7 px. The robust line leans 0.4 px off the
+// edge at that end, yet no point lies inside it by more than 0.2 px, none is rejected and
+// one only lies outside it by more than 0.2 px: only the points' scatter about it (0.12 px,
+// 3.3 times their own noise, from their second differences) sends fitEdgeLine to its
+// one-sided search, which counts points on a line within that noise, not the band.
 TEST(FitEdgeLine, KeepsTheEdgeWhereACurvedStrokeBendsTheRobustLine) {
   const double noise[] = {0.02, -0.03, 0.01, 0.03, -0.02, 0.0, -0.01, 0.02,
                           -0.02, 0.01, 0.0, -0.01, 0.02, -0.02, 0.01, 0.0};
   std::vector<cv::Point2d> points;
-  for (int i = 0; i < 16; ++i) points.emplace_back(i, noise[i] + (i > 7 ? 0.9 * (i - 7) * (i - 7) / 64.0 : 0.0));
+  for (int i = 0; i < 16; ++i) points.emplace_back(i, noise[i] + (i > 7 ? 0.7 * (i - 7) * (i - 7) / 64.0 : 0.0));
   const CornerRefinerParams params;
   auto heightAt = [](const Line2& l, double x) { return l.point.y + (x - l.point.x) * l.direction.y / l.direction.x; };
   const auto robust = fitLineRobust(points, params);
   ASSERT_TRUE(robust.has_value());
-  EXPECT_GT(heightAt(*robust, 15.0), 0.4);
+  EXPECT_GT(heightAt(*robust, 15.0), 0.3);
   const auto line = fitEdgeLine(points, {0.0, 1.0}, {1.0, 0.0}, params);
   ASSERT_TRUE(line.has_value());
   EXPECT_NEAR(heightAt(*line, 0.0), 0.0, 0.05);

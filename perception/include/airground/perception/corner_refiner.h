@@ -105,8 +105,10 @@ std::optional<Line2> fitLineRobust(const std::vector<cv::Point2d>& points,
 /// those through two of the points, the one with the most points on it (Tukey-weighted, with
 /// for constant 3σ of the points' noise, between 0.375 band and the band), the fewest inside
 /// it by more than the band and the smallest angle to `expected_direction` (unit; the
-/// opposite side's), refitted (Tukey, as fitLineRobust) on the points within that constant
-/// of it alone. Same contract as fitLineRobust.
+/// opposite side's), refitted (Tukey, as fitLineRobust) on the points within 1.5 times that
+/// constant (at most the band) of it alone. The noise estimate takes the points as evenly
+/// spaced along the side, as sideEdgePoints gives them but for the positions where it found
+/// no edge. Same contract as fitLineRobust.
 std::optional<Line2> fitEdgeLine(const std::vector<cv::Point2d>& points, const cv::Point2d& outward_normal,
                                  const cv::Point2d& expected_direction, const CornerRefinerParams& params,
                                  std::vector<double>* weights = nullptr);
