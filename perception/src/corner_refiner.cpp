@@ -215,21 +215,11 @@ std::optional<Line2> fitEdgeLine(const std::vector<cv::Point2d>& points, const c
   if (points.size() < min_points) return std::nullopt;
   const double band = params.edge_band_px;
   std::vector<double> residuals;
-  auto insideCount = [&](const Line2& l, double by) {
-    signedResiduals(points, l, outward_normal, residuals);
-    return static_cast<size_t>(std::count_if(residuals.begin(), residuals.end(), [&](double r) { return r < -by; }));
-  };
   std::vector<double> robust_weights;
   const std::optional<Line2> robust = fitLineRobust(points, params, &robust_weights);
   auto keepRobust = [&]() {
     if (final_weights) *final_weights = std::move(robust_weights);  // called once, on return
     return robust;
-  };
-  auto outsideKept = [&](const Line2& l, double by) {
-    signedResiduals(points, l, outward_normal, residuals);
-    size_t n = 0;
-    for (size_t i = 0; i < points.size(); ++i) n += residuals[i] > by && robust_weights[i] > 0.0 ? 1 : 0;
-    return n;
   };
   // The points' own noise, from their second differences along the normal (a line's
   // vanish; σ√6 for white noise; a smooth stroke's are small too).
@@ -240,19 +230,28 @@ std::optional<Line2> fitEdgeLine(const std::vector<cv::Point2d>& points, const c
       second.push_back(std::abs((points[i - 1] - 2.0 * points[i] + points[i + 1]).dot(outward_normal)));
     noise = 1.4826 * median(second) / std::sqrt(6.0);
   }
-  // The robust line's scatter about itself (RMS of the points, weighed as it weighs them):
-  // the points' noise on a straight edge; more where it bends across a smooth stroke's run.
-  auto scatter = [&](const Line2& l) {
-    signedResiduals(points, l, outward_normal, residuals);
+  if (robust) {
+    // One pass over the robust line's residuals: the points inside it and (of those it
+    // keeps) outside it by more than half the band, those it rejects, and their scatter
+    // about it (RMS, weighed as it weighs them): the points' noise on a straight edge, more
+    // where the line bends across a smooth stroke's run.
+    signedResiduals(points, *robust, outward_normal, residuals);
+    const double by = kInsideToSearchBy * band;
+    size_t inside = 0, rejected = 0, outside = 0;
     double sum = 0.0, weight = 0.0;
-    for (size_t i = 0; i < points.size(); ++i) sum += robust_weights[i] * residuals[i] * residuals[i], weight += robust_weights[i];
-    return weight > 0.0 ? std::sqrt(sum / weight) : 0.0;
-  };
-  if (robust && insideCount(*robust, kInsideToSearchBy * band) < kInsideToSearch &&
-      std::count(robust_weights.begin(), robust_weights.end(), 0.0) < static_cast<std::ptrdiff_t>(kInsideToSearch) &&
-      outsideKept(*robust, kInsideToSearchBy * band) < kInsideToSearch &&
-      !(scatter(*robust) > std::max(kBentScatterNoise * noise, kBentScatterBand * band))) {
-    return keepRobust();
+    for (size_t i = 0; i < points.size(); ++i) {
+      const double r = residuals[i], w = robust_weights[i];
+      inside += r < -by ? 1 : 0;
+      rejected += w == 0.0 ? 1 : 0;
+      outside += r > by && w > 0.0 ? 1 : 0;
+      sum += w * r * r;
+      weight += w;
+    }
+    const double scatter = weight > 0.0 ? std::sqrt(sum / weight) : 0.0;
+    if (inside < kInsideToSearch && rejected < kInsideToSearch && outside < kInsideToSearch &&
+        !(scatter > std::max(kBentScatterNoise * noise, kBentScatterBand * band))) {
+      return keepRobust();
+    }
   }
   // The edge's lower envelope: of the lines through two points at least a quarter of the
   // points' extent apart, the one with the most points on it (each weighing as Tukey's
