@@ -118,7 +118,7 @@ void searchComponent(const CandidateComponents& found, CandidateComponent& compo
       for (size_t h = 0; h < holes.contours.size(); ++h) {
         const int extent = holes.extent_px[h];
         if (extent > filled_up_to && extent <= s.max_hole_extent_px) {
-          cv::drawContours(filled, holes.contours, static_cast<int>(h), cv::Scalar(255), cv::FILLED);
+          fillContour(filled, holes.contours[h]);
           grew = true;
         }
       }

@@ -80,7 +80,8 @@ void dropThinWalledHoles(const cv::Mat& mask, MaskHoles& holes, double min_wall_
 std::vector<double> holeWallThickness(const cv::Mat& mask, const MaskHoles& holes) {
   // Distance to the outside only: the holes count as inside.
   cv::Mat solid = mask.clone();
-  cv::drawContours(solid, holes.contours, -1, cv::Scalar(255), cv::FILLED);
+  // One hole at a time: drawContours on all of them at once costs the square of their number.
+  for (const std::vector<cv::Point>& hole : holes.contours) fillContour(solid, hole);
   cv::Mat distance;
   cv::distanceTransform(solid, distance, cv::DIST_L2, cv::DIST_MASK_5, CV_32F);
   std::vector<double> wall;
@@ -94,11 +95,15 @@ std::vector<double> holeWallThickness(const cv::Mat& mask, const MaskHoles& hole
   return wall;
 }
 
+void fillContour(cv::Mat& mask, const std::vector<cv::Point>& contour) {
+  if (contour.empty()) return;
+  const std::vector<cv::Mat> one{cv::Mat(contour)};  // a header on the points, no copy
+  cv::drawContours(mask, one, 0, cv::Scalar(255), cv::FILLED);
+}
+
 void fillHoles(cv::Mat& mask, const MaskHoles& holes, double max_extent_px) {
   for (size_t i = 0; i < holes.contours.size(); ++i) {
-    if (holes.extent_px[i] <= max_extent_px) {
-      cv::drawContours(mask, holes.contours, static_cast<int>(i), cv::Scalar(255), cv::FILLED);
-    }
+    if (holes.extent_px[i] <= max_extent_px) fillContour(mask, holes.contours[i]);
   }
 }
 

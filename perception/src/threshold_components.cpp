@@ -1,6 +1,8 @@
 #include "airground/perception/threshold_components.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
 
 #include <opencv2/imgproc.hpp>
 
@@ -36,17 +38,26 @@ int DarkComponents::area(int label) const { return stats.ptr<int>(label)[cv::CC_
 DarkComponents labelDarkComponents(const cv::Mat& dark) {
   DarkComponents components;
   // cv::connectedComponentsWithStats gives the same, but its statistics cost five times
-  // the labelling itself; one pass over the labels computes the boxes and areas.
+  // the labelling itself; one pass over the labels computes the boxes and areas. A label
+  // comes in runs along a row: each run updates its label's statistics once, and the
+  // background between runs is skipped eight pixels at a time on the binary image.
   const int n = cv::connectedComponents(dark, components.labels, 8, CV_32S);
   std::vector<int> x0(n, dark.cols), y0(n, dark.rows), x1(n, -1), y1(n, -1), area(n, 0);
   for (int r = 0; r < dark.rows; ++r) {
     const int* lab = components.labels.ptr<int>(r);
-    for (int c = 0; c < dark.cols; ++c) {
-      const int l = lab[c];
-      if (l == 0) continue;
-      ++area[l];
-      x0[l] = std::min(x0[l], c);
-      x1[l] = std::max(x1[l], c);
+    const unsigned char* d = dark.ptr<unsigned char>(r);
+    int c = 0;
+    while (c < dark.cols) {
+      std::uint64_t eight = 0;
+      while (c + 8 <= dark.cols && (std::memcpy(&eight, d + c, 8), eight == 0)) c += 8;
+      while (c < dark.cols && d[c] == 0) ++c;
+      if (c == dark.cols) break;
+      const int l = lab[c];  // a dark pixel: a label ≥ 1
+      const int start = c;
+      while (c < dark.cols && lab[c] == l) ++c;
+      area[l] += c - start;
+      x0[l] = std::min(x0[l], start);
+      x1[l] = std::max(x1[l], c - 1);
       y0[l] = std::min(y0[l], r);
       y1[l] = r;
     }

@@ -86,6 +86,40 @@ TEST(LabelDarkComponents, GivesEachBlobItsBoxAndArea) {
   EXPECT_EQ(components.area(3 - big), 16);
 }
 
+
+TEST(LabelDarkComponents, HasTheStatisticsOfConnectedComponentsWithStats) {
+  // Random dark pixels at several densities (runs of every length, the eight-pixel skip
+  // at and off its alignment, widths that are not multiples of eight), thresholded
+  // texture, and a real photo when the documentation package is there.
+  cv::RNG rng(11);
+  std::vector<cv::Mat> images;
+  for (const cv::Size size : {cv::Size(320, 240), cv::Size(97, 61), cv::Size(5, 7), cv::Size(1, 9), cv::Size(17, 1)}) {
+    for (const int percent : {0, 3, 30, 70, 100}) {
+      cv::Mat noise(size, CV_8U);
+      rng.fill(noise, cv::RNG::UNIFORM, 0, 100);
+      images.push_back(noise < percent);
+    }
+    cv::Mat grey(size, CV_8U);
+    rng.fill(grey, cv::RNG::UNIFORM, 0, 256);
+    cv::GaussianBlur(grey, grey, cv::Size(5, 5), 1.5);
+    images.push_back(thresholdDarkAdaptive(grey, 3, 2.0));
+  }
+  const cv::Mat photo = cv::imread("/usr/share/doc/opencv-doc/opencv4/html/singlemarkersoriginal.jpg", cv::IMREAD_GRAYSCALE);
+  if (!photo.empty()) images.push_back(thresholdDarkAdaptive(photo, 15, 7.0));
+  for (const cv::Mat& dark : images) {
+    cv::Mat labels, stats, centroids;
+    const int n = cv::connectedComponentsWithStats(dark, labels, stats, centroids, 8, CV_32S);
+    const DarkComponents components = labelDarkComponents(dark);
+    ASSERT_EQ(components.count(), n) << dark.size();
+    EXPECT_EQ(cv::countNonZero(components.labels != labels), 0) << dark.size();
+    for (int l = 1; l < n; ++l) {
+      EXPECT_EQ(components.box(l), cv::Rect(stats.at<int>(l, cv::CC_STAT_LEFT), stats.at<int>(l, cv::CC_STAT_TOP),
+                                            stats.at<int>(l, cv::CC_STAT_WIDTH), stats.at<int>(l, cv::CC_STAT_HEIGHT)))
+          << dark.size() << " label " << l;
+      EXPECT_EQ(components.area(l), stats.at<int>(l, cv::CC_STAT_AREA)) << dark.size() << " label " << l;
+    }
+  }
+}
 TEST(SelectComponentsOfMarkerSize, DropsComponentsTooSmallToBeAMarker) {
   cv::Mat dark = cv::Mat::zeros(60, 60, CV_8U);
   cv::rectangle(dark, cv::Rect(2, 2, 20, 20), cv::Scalar(255), cv::FILLED);  // 400 px
@@ -200,6 +234,34 @@ TEST(HoleWallThickness, IsTheThinnestDarkWallBetweenAHoleAndTheOutside) {
   }
   EXPECT_TRUE(code_area);
   EXPECT_TRUE(margin_piece);
+}
+
+TEST(FillContour, FillsWhatDrawContoursFillsForThatContour) {
+  // The holes of a thresholded noise image's largest component: thousands of them, many
+  // sharing a one-pixel wall, each filled alone and all filled (fillHoles), against
+  // cv::drawContours(mask, contours, i, 255, FILLED) for each.
+  cv::RNG rng(5);
+  cv::Mat grey(120, 150, CV_8U);
+  rng.fill(grey, cv::RNG::UNIFORM, 0, 256);
+  const DarkComponents components = labelDarkComponents(thresholdDarkAdaptive(grey, 5, 20.0));
+  int largest = 1;
+  for (int l = 1; l < components.count(); ++l)
+    if (components.area(l) > components.area(largest)) largest = l;
+  const cv::Mat mask = isolateComponent(components, largest, 1).mask;
+  const MaskHoles holes = findHoles(mask);
+  ASSERT_GE(holes.contours.size(), 100u);
+  cv::Mat reference = mask.clone();
+  for (size_t h = 0; h < holes.contours.size(); ++h) {
+    cv::Mat alone = mask.clone(), expected = mask.clone();
+    fillContour(alone, holes.contours[h]);
+    cv::drawContours(expected, holes.contours, static_cast<int>(h), cv::Scalar(255), cv::FILLED);
+    ASSERT_EQ(cv::countNonZero(alone != expected), 0) << "hole " << h;
+    cv::drawContours(reference, holes.contours, static_cast<int>(h), cv::Scalar(255), cv::FILLED);
+  }
+  cv::Mat filled = mask.clone();
+  fillHoles(filled, holes, 1e9);
+  EXPECT_EQ(cv::countNonZero(filled != reference), 0);
+  EXPECT_GT(cv::countNonZero(filled), cv::countNonZero(mask));
 }
 
 TEST(CleanComponentMask, LeavesAMarginPieceWalledOnlyByTheThinRingUnfilled) {

@@ -55,6 +55,13 @@ void dropThinWalledHoles(const cv::Mat& mask, MaskHoles& holes, double min_wall_
 /// wall one pixel thick.
 std::vector<double> holeWallThickness(const cv::Mat& mask, const MaskHoles& holes);
 
+/// Sets `mask` to 255 inside the closed contour and on it, as
+/// cv::drawContours(mask, contours, i, 255, cv::FILLED) does for contours[i], but in time
+/// linear in that contour: OpenCV 4.6's drawContours readies a structure for every contour of
+/// the array it is given on each call, so filling the holes of a component one at a time
+/// took the square of their number (thousands in a noise image: 0.16 s per frame).
+void fillContour(cv::Mat& mask, const std::vector<cv::Point>& contour);
+
 /// Stage 4: sets the mask inside every hole whose extent is at most max_extent_px.
 void fillHoles(cv::Mat& mask, const MaskHoles& holes, double max_extent_px);
 
