@@ -38,20 +38,36 @@ Status validate(const RobustMarkerDetectorParams& params) {
 MarkerSideRange imageSideRange(cv::Size image_size) {
   const double larger = std::max(image_size.width, image_size.height);
   const double smaller = std::min(image_size.width, image_size.height);
-  const double min_px = std::max(10.0, ContourCandidateParams{}.min_perimeter_rate * larger / 4.0);
+  const double min_px = std::max(kSmallestSearchedSidePx, ContourCandidateParams{}.min_perimeter_rate * larger / 4.0);
   return {min_px, std::max(min_px, smaller)};
 }
+
+namespace {
+
+// A range that reaches above the smallest side searched starts there: an octave spent on
+// smaller sides would put the markers just above them on the image halved, too small
+// there to read (strokes preset, 400 frames, seed 1, frame 177: the floor in view gave
+// [5.3, 23.3] px, searched as [5.3, 10.6] at full resolution and [10.6, 23.3] halved, which
+// lost a stroked marker of 10.5 px). A range wholly below it is searched as given.
+MarkerSideRange fromSmallestSearched(MarkerSideRange range) {
+  if (range.min_px < kSmallestSearchedSidePx && range.max_px > kSmallestSearchedSidePx) {
+    range.min_px = kSmallestSearchedSidePx;
+  }
+  return range;
+}
+
+}  // namespace
 
 MarkerSideRange searchedSideRange(const RobustMarkerDetectorParams& params, cv::Size image_size,
                                   std::optional<MarkerSideRange> expected_sides_px) {
   if (expected_sides_px && std::isfinite(expected_sides_px->max_px) && expected_sides_px->min_px > 0.0 &&
       expected_sides_px->max_px >= expected_sides_px->min_px)
-    return *expected_sides_px;
+    return fromSmallestSearched(*expected_sides_px);
   if (params.altitude_m) {
     const double a = expectedMarkerSidePx(params.focal_px, params.marker_side_m, *params.altitude_m);
     return {a, a};
   }
-  if (params.side_range_px) return *params.side_range_px;
+  if (params.side_range_px) return fromSmallestSearched(*params.side_range_px);
   return imageSideRange(image_size);
 }
 

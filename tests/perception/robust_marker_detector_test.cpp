@@ -301,6 +301,25 @@ TEST(SearchedSideRange, SidesGivenWithTheImageWinOverTheAltitudeAndTheRange) {
     EXPECT_DOUBLE_EQ(searchedSideRange(p, cv::Size(320, 240), bad).max_px, 120.0);
 }
 
+TEST(SearchedSideRange, ARangeThatReachesAboveTenPixelsStartsThere) {
+  RobustMarkerDetectorParams p = defaultParams();
+  // The floor in view of strokes preset frame 177 (seed 1): [5.3, 23.3] px would be
+  // searched as [5.3, 10.6] at full resolution and [10.6, 23.3] on the image halved.
+  const MarkerSideRange floor = searchedSideRange(p, {320, 240}, MarkerSideRange{5.3, 23.3});
+  EXPECT_DOUBLE_EQ(floor.min_px, kSmallestSearchedSidePx);
+  EXPECT_DOUBLE_EQ(floor.max_px, 23.3);
+  ASSERT_EQ(searchOctaves(floor, p.octave_ratio).size(), 1u);  // all at full resolution
+  // A range or a side wholly below it is searched as asked.
+  EXPECT_DOUBLE_EQ(searchedSideRange(p, {320, 240}, MarkerSideRange{6.0, 9.0}).min_px, 6.0);
+  EXPECT_DOUBLE_EQ(searchedSideRange(p, {320, 240}, MarkerSideRange{8.0, 8.0}).min_px, 8.0);
+  EXPECT_DOUBLE_EQ(searchedSideRange(p, {320, 240}, MarkerSideRange{6.0, 10.0}).min_px, 6.0);
+  // The parameters' range too.
+  p.altitude_m.reset();
+  p.side_range_px = MarkerSideRange{4.0, 120.0};
+  EXPECT_DOUBLE_EQ(searchedSideRange(p, {320, 240}).min_px, kSmallestSearchedSidePx);
+  EXPECT_DOUBLE_EQ(searchedSideRange(p, {320, 240}).max_px, 120.0);
+}
+
 TEST(SearchedSideRange, FollowsTheImageWhenNothingTellsTheSize) {
   RobustMarkerDetectorParams p = defaultParams();
   p.altitude_m.reset();

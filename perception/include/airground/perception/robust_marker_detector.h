@@ -89,6 +89,11 @@ struct RobustMarkerDetectorParams {
 /// the field.
 Status validate(const RobustMarkerDetectorParams& params);
 
+/// The smallest marker side searched, in pixels, unless a single side or a range wholly
+/// below it is asked for: a 6-bit marker under 10 px has modules under 1.7 px, which blur
+/// and pixel sampling leave unreadable.
+inline constexpr double kSmallestSearchedSidePx = 10.0;
+
 /// Marker sides searched in an image of this size when nothing tells the size: from
 /// max(10 px, OpenCV's smallest perimeter, 3% of the larger side, over 4) to the smaller
 /// side of the image.
@@ -96,7 +101,8 @@ MarkerSideRange imageSideRange(cv::Size image_size);
 
 /// The side range a detector with these parameters searches in an image of this size:
 /// the sides given with the image (finite, 0 < min <= max), else [a, a] for a known
-/// altitude, side_range_px when set, else imageSideRange(image_size).
+/// altitude, side_range_px when set, else imageSideRange(image_size). A range (given with
+/// the image, or side_range_px) that reaches above kSmallestSearchedSidePx starts there.
 MarkerSideRange searchedSideRange(const RobustMarkerDetectorParams& params, cv::Size image_size,
                                   std::optional<MarkerSideRange> expected_sides_px = std::nullopt);
 
