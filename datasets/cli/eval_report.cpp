@@ -10,6 +10,7 @@
 
 #include "airground/core/input_file.h"
 #include "airground/core/run_program.h"
+#include "airground/perception/robust_marker_detector.h"
 
 namespace airground::datasets {
 namespace fs = std::filesystem;
@@ -42,6 +43,8 @@ std::string bandName(double lo, double band) {
 std::string sectionTitle(const std::string& section) {
   if (section == "distance_m") return "distance (m)";
   if (section == "view_angle_deg") return "view angle (deg from head-on)";
+  if (section == "side_px") return "marker side (px, mean of the true outline's sides)";
+  if (section == "perturbation_from_10px") return "perturbation, markers of 10 px and more";
   return section;
 }
 
@@ -61,6 +64,25 @@ std::vector<Group> groups(const EvaluationResult& result, const EvaluationParams
                    return r.distance_m >= lo && r.distance_m < lo + band;
                  }});
   }
+  // By side in pixels, in bands that narrow where recall falls: blur and pixel sampling
+  // make markers under about 10 px unreadable, and the robust detector, given no size,
+  // searches from 10 px (perception::kSmallestSearchedSidePx). The perturbation groups
+  // again for the markers of 10 px and more.
+  static constexpr double kSideEdges[] = {0.0, 10.0, 12.5, 15.0, 20.0, 30.0, 50.0, 100.0, 200.0, HUGE_VAL};
+  for (std::size_t b = 0; b + 1 < std::size(kSideEdges); ++b) {
+    const double lo = kSideEdges[b], hi = kSideEdges[b + 1];
+    const auto in = [lo, hi](const MarkerRecord& r) { return r.side_px >= lo && r.side_px < hi; };
+    if (std::none_of(result.markers.begin(), result.markers.end(), in)) continue;
+    char key[32];
+    if (std::isinf(hi)) std::snprintf(key, sizeof key, "%g-", lo);
+    else std::snprintf(key, sizeof key, "%g-%g", lo, hi);
+    g.push_back({"side_px", key, in});
+  }
+  for (const std::string& p : perturbationGroups(result))
+    g.push_back({"perturbation_from_10px", p,
+                 [p](const MarkerRecord& r) {
+                   return r.side_px >= perception::kSmallestSearchedSidePx && inPerturbationGroup(r, p);
+                 }});
   // By view angle only where the views differ (an oblique set); a downward set has one band.
   const std::vector<double> angles = viewAngleBands(result, params.view_angle_band_deg);
   if (angles.size() > 1) {

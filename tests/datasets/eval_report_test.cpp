@@ -2,6 +2,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <tuple>
 
 #include "process_temp_dir.h"
 #include "airground/datasets/detection_evaluation.h"
@@ -46,17 +47,23 @@ TEST(EvaluationReport, DetectionsOnlyReportWritesEveryFileAndItsPlots) {
     EXPECT_TRUE(fs::exists(dir / f)) << f;
 }
 
-/// One frame with a fully visible marker found and a partial one missed.
-EvaluationResult withAPartialMarker() {
+/// The robust detector on one frame with ground truth, and no marker yet.
+EvaluationResult oneRobustFrame() {
   EvaluationResult r;
   r.detectors = {"robust"};
   r.dataset = "synthetic";
   FrameRecord f;
   f.detector = "robust";
   f.has_truth = true;
-  f.altitude_given = true;
-  f.detections = 1;
   r.frames = {f};
+  return r;
+}
+
+/// One frame with a fully visible marker found and a partial one missed.
+EvaluationResult withAPartialMarker() {
+  EvaluationResult r = oneRobustFrame();
+  r.frames[0].altitude_given = true;
+  r.frames[0].detections = 1;
   MarkerRecord seen, cut;
   seen.detector = cut.detector = "robust";
   seen.fully_visible = seen.detected = seen.has_pose = true;
@@ -154,6 +161,37 @@ TEST(EvaluationReport, PlotsAreDrawnInAFolderWhoseNameHasAQuoteAndASpace) {
   ASSERT_TRUE(written.ok()) << written.error().message;
   for (const char* f : {"recall_vs_distance.png", "recall_vs_distance.svg", "corner_error.png", "pose_error.svg"})
     EXPECT_TRUE(fs::exists(dir / f)) << f;
+}
+
+TEST(EvaluationReport, BreaksRecallDownByMarkerSideAndByPerturbationFrom10Px) {
+  EvaluationResult r = oneRobustFrame();
+  // A stroked marker of 8 px missed, one of 11 px read, a clean one of 25 px read and one of 260 px missed.
+  for (const auto& [side, detected, stroked] : {std::tuple{8.0, false, true}, std::tuple{11.0, true, true},
+                                                std::tuple{25.0, true, false}, std::tuple{260.0, false, false}}) {
+    MarkerRecord m;
+    m.detector = "robust";
+    m.fully_visible = true;
+    m.side_px = side;
+    m.detected = detected;
+    if (stroked) m.perturbations = {"strokes"};
+    r.markers.push_back(m);
+  }
+  const std::string table = evaluationTable(r, EvaluationParams{});
+  EXPECT_NE(table.find("by marker side (px"), std::string::npos) << table;
+  EXPECT_NE(table.find("  0-10 (n=1)                              0.0%"), std::string::npos) << table;
+  EXPECT_NE(table.find("  10-12.5 (n=1)                           100.0%"), std::string::npos) << table;
+  EXPECT_NE(table.find("  20-30 (n=1)                             100.0%"), std::string::npos) << table;
+  EXPECT_NE(table.find("  200- (n=1)                              0.0%"), std::string::npos) << table;
+  EXPECT_EQ(table.find("  12.5-15 ("), std::string::npos) << table;  // no marker there, no row
+  // Of the stroked markers, only the one of 11 px counts from 10 px: all read.
+  EXPECT_NE(table.find("by perturbation, markers of 10 px and more"), std::string::npos) << table;
+  const std::size_t from_10 = table.find("by perturbation, markers of 10 px and more");
+  EXPECT_NE(table.find("  strokes (n=1)                           100.0%", from_10), std::string::npos) << table;
+  EXPECT_NE(table.find("  strokes (n=2)                           50.0%"), std::string::npos) << table;
+  const nlohmann::json j = evaluationJson(r, EvaluationParams{});
+  EXPECT_EQ(j["detectors"]["robust"]["by_side_px"]["10-12.5"]["recall"], 1.0);
+  EXPECT_EQ(j["detectors"]["robust"]["by_side_px"]["0-10"]["markers"], 1);
+  EXPECT_EQ(j["detectors"]["robust"]["by_perturbation_from_10px"]["clean"]["recall"], 0.5);
 }
 
 }  // namespace
