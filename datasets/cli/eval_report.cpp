@@ -66,8 +66,8 @@ std::vector<Group> groups(const EvaluationResult& result, const EvaluationParams
   }
   // By side in pixels, in bands that narrow where recall falls: blur and pixel sampling
   // make markers under about 10 px unreadable, and the robust detector, given no size,
-  // searches from 10 px (perception::kSmallestSearchedSidePx). The perturbation groups
-  // again for the markers of 10 px and more.
+  // searches from at least 10 px (perception::kSmallestSearchedSidePx). The perturbation
+  // groups again for the markers of 10 px and more (those that hold any).
   static constexpr double kSideEdges[] = {0.0, 10.0, 12.5, 15.0, 20.0, 30.0, 50.0, 100.0, 200.0, HUGE_VAL};
   for (std::size_t b = 0; b + 1 < std::size(kSideEdges); ++b) {
     const double lo = kSideEdges[b], hi = kSideEdges[b + 1];
@@ -78,11 +78,12 @@ std::vector<Group> groups(const EvaluationResult& result, const EvaluationParams
     else std::snprintf(key, sizeof key, "%g-%g", lo, hi);
     g.push_back({"side_px", key, in});
   }
-  for (const std::string& p : perturbationGroups(result))
-    g.push_back({"perturbation_from_10px", p,
-                 [p](const MarkerRecord& r) {
-                   return r.side_px >= perception::kSmallestSearchedSidePx && inPerturbationGroup(r, p);
-                 }});
+  for (const std::string& p : perturbationGroups(result)) {
+    const auto in = [p](const MarkerRecord& r) {
+      return r.side_px >= perception::kSmallestSearchedSidePx && inPerturbationGroup(r, p);
+    };
+    if (std::any_of(result.markers.begin(), result.markers.end(), in)) g.push_back({"perturbation_from_10px", p, in});
+  }
   // By view angle only where the views differ (an oblique set); a downward set has one band.
   const std::vector<double> angles = viewAngleBands(result, params.view_angle_band_deg);
   if (angles.size() > 1) {

@@ -44,9 +44,9 @@ MarkerSideRange imageSideRange(cv::Size image_size) {
 
 namespace {
 
-// A range that reaches above the smallest side searched starts there: an octave spent on
-// smaller sides would put the markers just above them on the image halved, too small
-// there to read (strokes preset, 400 frames, seed 1, frame 177: the floor in view gave
+// A range that reaches above the smallest side searched starts there: markers under it
+// do not read (kSmallestSearchedSidePx), and an octave spent on them would put the
+// markers just above on the image halved, too small there to read (strokes preset, 400 frames, seed 1, frame 177: the floor in view gave
 // [5.3, 23.3] px, searched as [5.3, 10.6] at full resolution and [10.6, 23.3] halved, which
 // lost a stroked marker of 10.5 px). A range wholly below it is searched as given.
 MarkerSideRange fromSmallestSearched(MarkerSideRange range) {

@@ -192,6 +192,11 @@ TEST(EvaluationReport, BreaksRecallDownByMarkerSideAndByPerturbationFrom10Px) {
   EXPECT_EQ(j["detectors"]["robust"]["by_side_px"]["10-12.5"]["recall"], 1.0);
   EXPECT_EQ(j["detectors"]["robust"]["by_side_px"]["0-10"]["markers"], 1);
   EXPECT_EQ(j["detectors"]["robust"]["by_perturbation_from_10px"]["clean"]["recall"], 0.5);
+  // A perturbation with no marker of 10 px or more has no row there.
+  r.markers[1].perturbations = {"truncated"};  // the 11 px one
+  const std::string again = evaluationTable(r, EvaluationParams{});
+  EXPECT_NE(again.find("  strokes (n=1)                           0.0%"), std::string::npos) << again;  // the 8 px one
+  EXPECT_EQ(again.find("  strokes (n=0)"), std::string::npos) << again;
 }
 
 }  // namespace

@@ -104,6 +104,8 @@ TEST(LabelDarkComponents, HasTheStatisticsOfConnectedComponentsWithStats) {
     cv::GaussianBlur(grey, grey, cv::Size(5, 5), 1.5);
     images.push_back(thresholdDarkAdaptive(grey, 3, 2.0));
   }
+  // A region of a larger image: rows that are not contiguous in memory.
+  images.push_back(images[2](cv::Rect(3, 2, 50, 40)));  // 320×240 at 30%
   const cv::Mat photo = cv::imread("/usr/share/doc/opencv-doc/opencv4/html/singlemarkersoriginal.jpg", cv::IMREAD_GRAYSCALE);
   if (!photo.empty()) images.push_back(thresholdDarkAdaptive(photo, 15, 7.0));
   for (const cv::Mat& dark : images) {
@@ -262,6 +264,11 @@ TEST(FillContour, FillsWhatDrawContoursFillsForThatContour) {
   fillHoles(filled, holes, 1e9);
   EXPECT_EQ(cv::countNonZero(filled != reference), 0);
   EXPECT_GT(cv::countNonZero(filled), cv::countNonZero(mask));
+  // And what holeWallThickness drew before, every hole in one call: the holes of one
+  // component do not nest, so filling them together or one by one gives the same mask.
+  cv::Mat together = mask.clone();
+  cv::drawContours(together, holes.contours, -1, cv::Scalar(255), cv::FILLED);
+  EXPECT_EQ(cv::countNonZero(filled != together), 0);
 }
 
 TEST(CleanComponentMask, LeavesAMarginPieceWalledOnlyByTheThinRingUnfilled) {

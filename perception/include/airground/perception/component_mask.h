@@ -56,10 +56,12 @@ void dropThinWalledHoles(const cv::Mat& mask, MaskHoles& holes, double min_wall_
 std::vector<double> holeWallThickness(const cv::Mat& mask, const MaskHoles& holes);
 
 /// Sets `mask` to 255 inside the closed contour and on it, as
-/// cv::drawContours(mask, contours, i, 255, cv::FILLED) does for contours[i], but in time
-/// linear in that contour: OpenCV 4.6's drawContours readies a structure for every contour of
-/// the array it is given on each call, so filling the holes of a component one at a time
-/// took the square of their number (thousands in a noise image: 0.16 s per frame).
+/// cv::drawContours(mask, contours, i, 255, cv::FILLED) does for contours[i], at a cost that
+/// does not depend on the other contours of `contours`: OpenCV 4.6's drawContours readies a
+/// structure for every contour of the array it is given on each call. Filling the holes of
+/// a component one at a time through it grew with the square of their number: on a 362×362
+/// uniform-noise image (components of 2 000–3 500 holes) the robust detector took 162 ms per
+/// frame, 42 ms with this.
 void fillContour(cv::Mat& mask, const std::vector<cv::Point>& contour);
 
 /// Stage 4: sets the mask inside every hole whose extent is at most max_extent_px.

@@ -49,7 +49,8 @@ struct RobustMarkerDetectorParams {
   /// Camera altitude z above the ground, in metres; when set, a = f·d/z (paper, III.A.3).
   std::optional<double> altitude_m;
   /// Used when altitude_m is not set: the range of marker sides the size-aware pass
-  /// searches, in pixels. Unset, it follows each image (imageSideRange).
+  /// searches, in pixels (from kSmallestSearchedSidePx when it reaches above it). Unset, it
+  /// follows each image (imageSideRange).
   std::optional<MarkerSideRange> side_range_px;
 
   /// Run the classic contour pass before the size-aware one (see the header comment). With
