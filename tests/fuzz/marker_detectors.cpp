@@ -3,12 +3,17 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include <opencv2/core/utility.hpp>
+
 #include "airground/perception/camera_model.h"
 #include "airground/perception/marker_detector_factory.h"
 
 namespace airground::fuzz {
 
 MarkerDetectors::MarkerDetectors() {
+  // OpenCV's parallel loops would spread each input over every core and make a run's speed
+  // depend on the machine's load (118 → 167 executions/s for detector_raw_image, 60 s).
+  cv::setNumThreads(0);
   for (const char* name : perception::kDetectorNames) {
     perception::DetectorChoice choice;  // default dictionary, no size: the general mode
     choice.detector = name;

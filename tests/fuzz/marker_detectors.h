@@ -1,6 +1,7 @@
 #pragma once
-// The three detectors of `airground detect --detector` (robust, opencv, apriltag) with pose
-// estimation on, run in turn on one image by the detector fuzz targets.
+// The four detectors of `airground detect --detector` (robust, opencv, aruco2014, apriltag)
+// with pose estimation on, run in turn on one image by the detector fuzz targets, on the
+// calling thread only (OpenCV's own threads off): one fuzzing job is one core.
 
 #include <memory>
 #include <vector>
