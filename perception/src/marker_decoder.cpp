@@ -74,6 +74,24 @@ double otsuThreshold(const cv::Mat& values) {
   return threshold;
 }
 
+double otsuSeparability(const cv::Mat& values, double threshold) {
+  double sum = 0.0, square_sum = 0.0, above_sum = 0.0;
+  int above = 0;
+  const int n = static_cast<int>(values.total());
+  for (auto it = values.begin<double>(); it != values.end<double>(); ++it) {
+    sum += *it;
+    square_sum += *it * *it;
+    if (*it > threshold) above_sum += *it, ++above;
+  }
+  if (n == 0 || above == 0 || above == n) return 0.0;
+  const double mean = sum / n;
+  const double total_variance = square_sum / n - mean * mean;
+  if (!(total_variance > 0.0)) return 0.0;
+  const double w1 = static_cast<double>(above) / n, w0 = 1.0 - w1;
+  const double m1 = above_sum / above, m0 = (sum - above_sum) / (n - above);
+  return std::min(1.0, w0 * w1 * (m1 - m0) * (m1 - m0) / total_variance);
+}
+
 int countBorderErrors(const cv::Mat& bits, int border_bits) {
   int errors = 0;
   for (int r = 0; r < bits.rows; ++r) {
@@ -109,8 +127,11 @@ std::optional<DecodedMarker> decodeMarker(const cv::Mat& grey,
     }
   }
   const int dark_count = cells * cells - bright_count;
-  if (bright_count == 0 || dark_count == 0 ||
-      bright_sum / bright_count - dark_sum / dark_count < params.min_cell_contrast) {
+  if (bright_count == 0 || dark_count == 0) return std::nullopt;
+  const double contrast = bright_sum / bright_count - dark_sum / dark_count;
+  if (contrast < params.min_cell_contrast) return std::nullopt;
+  if (contrast < params.full_cell_contrast &&
+      otsuSeparability(means, threshold) < params.min_low_contrast_separability) {
     return std::nullopt;
   }
 

@@ -204,10 +204,12 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
   if (params_.contour_pass) {
     ContourCandidateParams contours = params_.contours;
     if (size_known) {
+      // The classic pipeline's own thresholds (its three windows), only the outlines of
+      // about the known side: a single window of the size-aware pass's size loses, where the
+      // contrast is low, markers those thresholds find (`paper` frames with the contrast cut
+      // to a tenth, side known: 429 of 633 clean markers read against OpenCV's 600; 629 with
+      // the three windows, and every marker OpenCV reads).
       const double a = candidate_params.side_px.min_px;
-      const int window = std::max(3, oddKernelSize(candidate_params.threshold_window_modules * a /
-                                                   candidate_params.marker_bits));
-      contours.window_min_px = contours.window_max_px = window;
       const double larger = std::max(grey.cols, grey.rows);
       contours.min_perimeter_rate = params_.known_size_perimeter_range.min_px * 4.0 * a / larger;
       contours.max_perimeter_rate = params_.known_size_perimeter_range.max_px * 4.0 * a / larger;

@@ -1,5 +1,7 @@
 #include "airground/perception/marker_decoder.h"
 
+#include <cmath>
+
 #include <gtest/gtest.h>
 #include <opencv2/aruco.hpp>
 #include <opencv2/imgproc.hpp>
@@ -34,6 +36,18 @@ TEST(OtsuThreshold, SplitsTwoClusters) {
   const double t = otsuThreshold(values);
   EXPECT_GT(t, 30);
   EXPECT_LT(t, 190);
+}
+
+TEST(OtsuSeparability, IsOneForTwoLevelsAndLowerAsTheValuesSpread) {
+  const cv::Mat two = (cv::Mat_<double>(1, 6) << 20, 20, 20, 200, 200, 200);
+  EXPECT_DOUBLE_EQ(otsuSeparability(two, otsuThreshold(two)), 1.0);
+  // Evenly spread values split in the middle: σ_B² / σ_T² → 3/4 (Otsu 1979).
+  cv::Mat even(1, 1000, CV_64F);
+  for (int i = 0; i < even.cols; ++i) even.at<double>(0, i) = i;
+  EXPECT_NEAR(otsuSeparability(even, otsuThreshold(even)), 0.75, 0.01);
+  const cv::Mat flat = (cv::Mat_<double>(1, 4) << 50, 50, 50, 50);
+  EXPECT_EQ(otsuSeparability(flat, 50.0), 0.0);
+  EXPECT_EQ(otsuSeparability(two, 250.0), 0.0);  // nothing above the threshold
 }
 
 TEST(CountBorderErrors, CountsWhiteCellsInTheBorderRing) {
@@ -114,6 +128,59 @@ TEST(DecodeMarker, RejectsAPlainDarkSquare) {
   canvas(cv::Rect(kOrigin, kOrigin, kSide, kSide)).setTo(30);
   const float lo = kOrigin - 0.5f, hi = kOrigin + kSide - 0.5f;
   EXPECT_FALSE(decodeMarker(canvas, {{{lo, lo}, {hi, lo}, {hi, hi}, {lo, hi}}}, *dict).has_value());
+}
+
+// A marker `contrast` grey levels from black to white about mid-grey, on a canvas of its
+// white: the dim or hazy scene.
+std::array<cv::Point2f, 4> drawUprightAtContrast(cv::Mat& canvas, const cv::aruco::Dictionary& dict, int id,
+                                                 double contrast) {
+  const auto corners = drawUpright(canvas, dict, id);  // 20 (black) and 220 (white)
+  canvas.convertTo(canvas, CV_8U, contrast / 200.0, 128.0 - 120.0 * contrast / 200.0);
+  return corners;
+}
+
+TEST(DecodeMarker, ReadsAMarkerDownToTenGreyLevelsOfContrastAsOpenCvDoes) {
+  const auto dict = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
+  for (const double contrast : {12.0, 16.0, 30.0}) {
+    cv::Mat canvas;
+    const auto corners = drawUprightAtContrast(canvas, *dict, 7, contrast);
+    const auto marker = decodeMarker(canvas, corners, *dict);
+    ASSERT_TRUE(marker.has_value()) << "contrast " << contrast;
+    EXPECT_EQ(marker->id, 7);
+  }
+  cv::Mat canvas;
+  const auto corners = drawUprightAtContrast(canvas, *dict, 7, 8.0);
+  EXPECT_FALSE(decodeMarker(canvas, corners, *dict).has_value()) << "8 grey levels";
+}
+
+TEST(DecodeMarker, UnderFullContrastRejectsCellsThatDoNotSplitCleanlyInTwo) {
+  const auto dict = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
+  const cv::Mat bits = cv::aruco::Dictionary::getBitsFromByteList(dict->bytesList.row(7), 4);
+  // The code of id 7 with each cell's grey spread over a range (a texture that happens to
+  // read as a code): the same bright and dark means, but no longer two tight groups.
+  auto spread = [&](double contrast, double jitter) {
+    cv::Mat canvas;
+    drawUprightAtContrast(canvas, *dict, 7, contrast);
+    const double black = 128.0 - 0.6 * contrast, white = black + contrast;
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) {
+        const double offset = jitter * (((r * 4 + c) * 7) % 5 - 2) / 2.0;  // -jitter .. +jitter
+        paintCell(canvas, 6, r, c, static_cast<int>(std::lround((bits.at<unsigned char>(r, c) ? white : black) + offset)));
+      }
+    return canvas;
+  };
+  const float lo = kOrigin - 0.5f, hi = kOrigin + kSide - 0.5f;
+  const std::array<cv::Point2f, 4> corners{{{lo, lo}, {hi, lo}, {hi, hi}, {lo, hi}}};
+  MarkerDecoderParams params;
+  const cv::Mat tight = spread(16.0, 0.0), loose = spread(16.0, 6.0);
+  const cv::Mat tight_means = sampleCellMeans(tight, corners, 6, params);
+  const cv::Mat loose_means = sampleCellMeans(loose, corners, 6, params);
+  ASSERT_GE(otsuSeparability(tight_means, otsuThreshold(tight_means)), params.min_low_contrast_separability);
+  ASSERT_LT(otsuSeparability(loose_means, otsuThreshold(loose_means)), params.min_low_contrast_separability);
+  EXPECT_TRUE(decodeMarker(tight, corners, *dict, params).has_value());
+  EXPECT_FALSE(decodeMarker(loose, corners, *dict, params).has_value());
+  // The same spread at full contrast is a marker with uneven cells, read as before.
+  EXPECT_TRUE(decodeMarker(spread(60.0, 6.0 * 60.0 / 16.0), corners, *dict, params).has_value());
 }
 
 TEST(DecodeMarker, RejectsAQuadReachingOutOfTheImage) {

@@ -59,13 +59,10 @@ double cornerRmsDistance(const MarkerDetection& a, const std::array<vpImagePoint
 /// compare_corners: the robust corners must agree with OpenCV's to 1 px RMS per marker. Off
 /// where the photo has ground truth: there the robust corners are checked against the
 /// truth (0.5 px), and OpenCV's own error is what a comparison with them would measure.
-void expectRobustFindsWhatOpenCvFinds(const Photo& photo, int at_least, bool compare_corners = true) {
-  ASSERT_TRUE(vpIoTools::checkFilename(photo.path))
-      << photo.path << " not found: install the package scripts/install-deps.sh names";
-  auto image = readGreyImage(photo.path);
-  ASSERT_TRUE(image.ok()) << image.error().message;
-  const std::vector<MarkerDetection> classic = detectWith("opencv", photo, *image);
-  const std::vector<MarkerDetection> robust = detectWith("robust", photo, *image);
+void expectRobustFindsWhatOpenCvFindsIn(const Photo& photo, const vpImage<unsigned char>& image, int at_least,
+                                        bool compare_corners = true) {
+  const std::vector<MarkerDetection> classic = detectWith("opencv", photo, image);
+  const std::vector<MarkerDetection> robust = detectWith("robust", photo, image);
   // The photo holds what it is here for: a test on a photo OpenCV reads nothing in checks nothing.
   EXPECT_GE(static_cast<int>(classic.size()), at_least) << photo.path;
   for (const MarkerDetection& c : classic) {
@@ -91,6 +88,20 @@ void expectRobustFindsWhatOpenCvFinds(const Photo& photo, int at_least, bool com
   }
 }
 
+vpImage<unsigned char> readPhoto(const Photo& photo) {
+  EXPECT_TRUE(vpIoTools::checkFilename(photo.path))
+      << photo.path << " not found: install the package scripts/install-deps.sh names";
+  auto image = readGreyImage(photo.path);
+  EXPECT_TRUE(image.ok()) << image.error().message;
+  return image.ok() ? *image : vpImage<unsigned char>();
+}
+
+void expectRobustFindsWhatOpenCvFinds(const Photo& photo, int at_least, bool compare_corners = true) {
+  const vpImage<unsigned char> image = readPhoto(photo);
+  ASSERT_GT(image.getSize(), 0u);
+  expectRobustFindsWhatOpenCvFindsIn(photo, image, at_least, compare_corners);
+}
+
 TEST(RealPhotos, ObliqueSheetOfSixMarkersFromOpenCvsTutorial) {
   expectRobustFindsWhatOpenCvFinds({std::string(kOpenCvDocImages) + "singlemarkersoriginal.jpg", "6X6_250"}, 6);
 }
@@ -98,6 +109,36 @@ TEST(RealPhotos, ObliqueSheetOfSixMarkersFromOpenCvsTutorial) {
 TEST(RealPhotos, LargeCleanPrintOfSixMarkersFromOpenCvsTutorial) {
   // 2200×1700, markers of about 400 px: beyond any fixed side range.
   expectRobustFindsWhatOpenCvFinds({std::string(kOpenCvDocImages) + "singlemarkerssource.png", "6X6_250"}, 6);
+}
+
+// A dim or hazy scene: the photos with their contrast cut to a tenth about mid-grey
+// (g' = 128 + (g - 128) / 10), where the tutorial sheet's black and white are some 20 grey
+// levels apart. The classic pipeline's thresholds (7 levels under the local mean) and its
+// decoder (the cells' standard deviation at least 5 levels) still read its markers there;
+// the robust one must read them too. OpenCV's corners, contour pixels, wander at that
+// contrast (up to 1.2 px RMS from the robust ones): the robust corners are compared with
+// their own at full contrast instead.
+TEST(RealPhotos, RobustFindsWhatOpenCvFindsWithTheContrastCutToATenth) {
+  const std::vector<std::pair<Photo, int>> photos = {
+      {{std::string(kOpenCvDocImages) + "singlemarkersoriginal.jpg", "6X6_250"}, 6},
+      {{std::string(kOpenCvDocImages) + "board.jpg", "6X6_250"}, 30}};
+  for (const auto& [photo, at_least] : photos) {
+    const vpImage<unsigned char> full = readPhoto(photo);
+    ASSERT_GT(full.getSize(), 0u);
+    vpImage<unsigned char> dim = full;
+    for (unsigned i = 0; i < dim.getSize(); ++i)
+      dim.bitmap[i] = static_cast<unsigned char>(std::lround(128.0 + (dim.bitmap[i] - 128.0) / 10.0));
+    expectRobustFindsWhatOpenCvFindsIn(photo, dim, at_least, false);
+    const std::vector<MarkerDetection> at_full = detectWith("robust", photo, full);
+    for (const MarkerDetection& d : detectWith("robust", photo, dim)) {
+      const auto same = std::find_if(at_full.begin(), at_full.end(), [&](const MarkerDetection& f) { return f.id == d.id; });
+      ASSERT_NE(same, at_full.end()) << photo.path << ": id " << d.id << " read only at low contrast";
+      const double rms = cornerRmsDistance(d, same->corners);
+      std::printf("%s id %d: corner RMS distance, a tenth of the contrast to full contrast, %.2f px\n",
+                  photo.path.c_str(), d.id, rms);
+      EXPECT_LT(rms, 1.0) << photo.path << " id " << d.id;
+    }
+  }
 }
 
 // ViSP's AprilTag images: tags 17-60° from the line of sight. The 640×480 benchmark and

@@ -1,6 +1,8 @@
 // The issue-2 acceptance figures of the robust detector on the datasets renderer's `paper`
 // preset (airground::render::SyntheticFrameGenerator): fixed seed, a few hundred markers.
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include <gtest/gtest.h>
@@ -8,6 +10,7 @@
 
 #include "airground/render/synthetic_frames.h"
 #include "airground/perception/marker_dictionary.h"
+#include "airground/perception/opencv_aruco_detector.h"
 #include "airground/perception/robust_marker_detector.h"
 #include "detection_matching.h"
 
@@ -78,6 +81,49 @@ TEST_F(RobustDetectorOnPaperFrames, ReportsNoWrongIds) { EXPECT_EQ(score_.wrong,
 TEST_F(RobustDetectorOnPaperFrames, LocatesCornersWithinAQuarterPixelRms) {
   ASSERT_GT(score_.corner_count, 0);
   EXPECT_LE(score_.cornerRms(), 0.25);
+}
+
+// A dim scene in the paper's mode: the preset's frames with their contrast cut to a tenth
+// about mid-grey (black and white some 20 grey levels apart), the side a = f·d/z given from
+// the camera's height, as the mission gives it. Every marker the classic detector (OpenCV,
+// sizes unknown) reads there, the robust one reads too; with the size-aware pass's single
+// threshold window for its classic pass, and the decoder's former 20-level contrast floor,
+// it read 7 of the 82 markers OpenCV reads here (and 45 of the 633 clean markers of
+// `dataset generate --preset paper --frames 500 --seed 1`).
+TEST(RobustDetectorOnDimPaperFrames, ReadsEveryMarkerOpenCvReadsWithTheSideKnown) {
+  const render::PresetParams preset = render::presetParams(render::Preset::Paper);
+  auto generator = render::SyntheticFrameGenerator::create(preset, kSeed);
+  ASSERT_TRUE(generator.ok()) << generator.error().message;
+  RobustMarkerDetectorParams params;
+  params.dictionary = *predefinedDictionary(preset.dictionary);
+  RobustMarkerDetector robust(params);
+  OpenCvArucoDetector classic(*predefinedDictionary(preset.dictionary));
+  int classic_read = 0, robust_read = 0, wrong = 0;
+  for (int k = 0; k < 60; ++k) {
+    render::RenderedFrame frame = generator->frame(static_cast<std::uint64_t>(k)).render();
+    for (unsigned i = 0; i < frame.image.getSize(); ++i)
+      frame.image.bitmap[i] = static_cast<unsigned char>(std::lround(128.0 + (frame.image.bitmap[i] - 128.0) / 10.0));
+    const double a = expectedMarkerSidePx(preset.focal_px, preset.marker_side_m, frame.truth.iTc[2][3]);
+    robust.detect(frame.image, a);
+    classic.detect(frame.image);
+    const std::vector<MarkerDetection>& r = robust.detections();
+    for (const MarkerDetection& d : r) {
+      wrong += std::none_of(frame.truth.markers.begin(), frame.truth.markers.end(),
+                            [&](const render::MarkerTruth& m) { return m.id == d.id; });
+    }
+    robust_read += static_cast<int>(r.size());
+    for (const MarkerDetection& c : classic.detections()) {
+      const bool real = std::any_of(frame.truth.markers.begin(), frame.truth.markers.end(),
+                                    [&](const render::MarkerTruth& m) { return m.id == c.id && m.fully_visible; });
+      if (!real) continue;
+      ++classic_read;
+      EXPECT_TRUE(std::any_of(r.begin(), r.end(), [&](const MarkerDetection& d) { return d.id == c.id; }))
+          << "frame " << k << ": robust (a = " << a << " px) misses id " << c.id << ", which OpenCV reads";
+    }
+  }
+  std::printf("a tenth of the contrast, side known: OpenCV reads %d markers, robust %d\n", classic_read, robust_read);
+  EXPECT_GE(classic_read, 60);  // the scene is dim, not blank: the test compares something
+  EXPECT_EQ(wrong, 0);
 }
 
 }  // namespace

@@ -40,8 +40,19 @@ struct MarkerDecoderParams {
   /// 4X4_50 (capacity 1) and rounds larger capacities down to 60%.
   double error_correction_rate = 0.6;
   /// Smallest difference between the mean of bright and dark cells, in grey levels: a
-  /// candidate without that contrast holds no code.
-  double min_cell_contrast = 20.0;
+  /// candidate without that contrast holds no code. 10 is as low as OpenCV's decoder goes
+  /// (minOtsuStdDev 5: a two-level marker's standard deviation is at most half its
+  /// contrast), so that the robust detector reads what OpenCV reads in a dim or hazy scene.
+  double min_cell_contrast = 10.0;
+  /// Under this contrast the cells must also split cleanly in two: Otsu's separability
+  /// (Otsu 1979, eq. 12: between-class over total variance of the cell means) at least
+  /// min_low_contrast_separability. At low contrast a patch of texture or a drawing can
+  /// read as a code of an easy id; a marker's cells stay two tight groups.
+  double full_cell_contrast = 20.0;
+  /// Measured: every low-contrast read of the markers of the `paper` set with its contrast
+  /// cut to a tenth has 0.9 or more; the two false reads it stopped on opencv-doc's images
+  /// (ARUCO_ORIGINAL id 0), 0.83 and 0.84. At full contrast strokes take it down to 0.8.
+  double min_low_contrast_separability = 0.9;
 };
 
 /// A decoded marker.
@@ -69,6 +80,11 @@ double cellSampleFraction(double mean_side_px, int cells, const MarkerDecoderPar
 /// Otsu's threshold (Otsu 1979) of a set of values: the split that maximises the
 /// between-class variance. Returns the mean of the two values around the split.
 double otsuThreshold(const cv::Mat& values);
+
+/// Otsu's separability η = σ_B² / σ_T² (Otsu 1979, eq. 12) of a set of values split at
+/// `threshold` into the values above it and the others: 1 for two levels, 0.75 for values
+/// spread evenly, 0 when all are equal.
+double otsuSeparability(const cv::Mat& values, double threshold);
 
 /// Number of cells in the outer border_bits rings of a bit matrix (1 = white) that are not
 /// black.

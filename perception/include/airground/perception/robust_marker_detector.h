@@ -54,9 +54,9 @@ struct RobustMarkerDetectorParams {
   std::optional<MarkerSideRange> side_range_px;
 
   /// Run the classic contour pass before the size-aware one (see the header comment). With
-  /// the side a known (the paper's downward camera, `--altitude`, `--marker-px`) it runs at
-  /// one threshold window, the size-aware pass's (threshold_window_modules of a), and keeps
-  /// outlines whose perimeter lies within known_size_perimeter_range of 4a: a tilted view
+  /// the side a known (the paper's downward camera, `--altitude`, `--marker-px`) it keeps,
+  /// of the outlines at the classic pipeline's thresholds (`contours`), those whose
+  /// perimeter lies within known_size_perimeter_range of 4a: a tilted view
   /// or an altitude error puts a clean marker outside the size-aware pass's side window
   /// (on the strokes preset, 25° of tilt: 81% of clean markers read without it).
   bool contour_pass = true;
