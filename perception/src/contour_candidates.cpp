@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <opencv2/imgproc.hpp>
 
@@ -85,13 +86,27 @@ std::vector<MarkerCandidate> findContourCandidates(const cv::Mat& grey,
   // and a marker is read before the squares inside it.
   std::stable_sort(all.begin(), all.end(),
                    [](const MarkerCandidate& l, const MarkerCandidate& r) { return l.side_px > r.side_px; });
+  // Two outlines closer than the limit have centres closer than it too (the centres'
+  // distance is the norm of the corners' mean difference, at most their mean distance):
+  // only the kept outlines whose centre lies within the limit in x are compared, found in
+  // a list sorted by x. Comparing every pair cost the square of their number: 0.8 s for
+  // the 3 560 quads of a 128×97 image of a three-pixel period (found by the detector fuzz
+  // target), where cv::aruco::detectMarkers, which compares every pair, takes 2.9 s.
   std::vector<MarkerCandidate> kept;
+  std::vector<std::pair<float, std::size_t>> by_x;  // (centre x, index in kept), sorted
   for (const MarkerCandidate& c : all) {
     const double limit = params.same_outline_rate * 4.0 * c.side_px;
-    const bool seen = std::any_of(kept.begin(), kept.end(), [&](const MarkerCandidate& k) {
-      return meanCornerDistance(c.corners, k.corners) < limit;
-    });
-    if (!seen) kept.push_back(c);
+    const cv::Point2f centre = 0.25f * (c.corners[0] + c.corners[1] + c.corners[2] + c.corners[3]);
+    const float reach = static_cast<float>(limit) + 1e-3f;  // a margin for the rounding
+    bool seen = false;
+    for (auto it = std::lower_bound(by_x.begin(), by_x.end(), std::make_pair(centre.x - reach, std::size_t{0}));
+         it != by_x.end() && it->first <= centre.x + reach && !seen; ++it) {
+      seen = meanCornerDistance(c.corners, kept[it->second].corners) < limit;
+    }
+    if (seen) continue;
+    const auto at = std::upper_bound(by_x.begin(), by_x.end(), std::make_pair(centre.x, kept.size()));
+    by_x.insert(at, {centre.x, kept.size()});
+    kept.push_back(c);
   }
   return kept;
 }

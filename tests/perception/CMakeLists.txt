@@ -5,6 +5,7 @@ add_executable(test_perception
   apriltag_detector_test.cpp
   camera_file_test.cpp
   candidate_detector_test.cpp
+  contour_candidates_test.cpp
   corner_refiner_test.cpp
   bench_detect_command_test.cpp
   detect_command_test.cpp
