@@ -13,6 +13,7 @@ Bounded in time; every process it starts is killed on the way out.
 import argparse
 import json
 import os
+import shutil
 import signal
 import subprocess
 import sys
@@ -161,6 +162,10 @@ def main():
             failures.append(f"{robot} reported a task end after it was killed: {late[0]}")
     for f in failures:
         print("FAILED:", f)
+    if failures:
+        print("the runs' folders are kept in", work)
+    else:
+        shutil.rmtree(work, ignore_errors=True)  # two missions' logs and plots, some 7 MB
     return 1 if failures else 0
 
 
