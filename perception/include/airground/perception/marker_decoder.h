@@ -51,7 +51,7 @@ struct MarkerDecoderParams {
   double full_cell_contrast = 20.0;
   /// Measured: every low-contrast read of the markers of the `paper` set with its contrast
   /// cut to a tenth has 0.9 or more; the two false reads it stopped on opencv-doc's images
-  /// (ARUCO_ORIGINAL id 0), 0.83 and 0.84. At full contrast strokes take it down to 0.8.
+  /// (ARUCO_ORIGINAL id 0), 0.83 and 0.84. At full contrast strokes take it down to 0.7.
   double min_low_contrast_separability = 0.9;
 };
 
