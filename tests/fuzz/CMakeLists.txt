@@ -8,7 +8,7 @@
 # AIRGROUND_PENDING_FIXES is ON.
 set(AIRGROUND_FUZZ_TARGETS
   world dataset_yaml ground_truth camera_xml camera_yaml dictionary pose_pairs extrinsics
-  body_pose_file udp_pose_packet detector_image_file detector_raw_image)
+  body_pose_file udp_pose_packet detector_image_file detector_raw_image robust_raw_image)
 set(AIRGROUND_FUZZ_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
 add_library(airground_fuzz_support STATIC fuzz_input.cpp dataset_folder.cpp marker_detectors.cpp)

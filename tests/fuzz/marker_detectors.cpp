@@ -10,28 +10,28 @@
 
 namespace airground::fuzz {
 
-MarkerDetectors::MarkerDetectors() {
+MarkerDetectors::MarkerDetectors(std::vector<std::string> names) {
   // OpenCV's parallel loops would spread each input over every core and make a run's speed
   // depend on the machine's load (118 → 167 executions/s for detector_raw_image, 60 s).
   cv::setNumThreads(0);
-  for (const char* name : perception::kDetectorNames) {
+  for (const std::string& name : names) {
     perception::DetectorChoice choice;  // default dictionary, no size: the general mode
     choice.detector = name;
     auto detector = perception::makeMarkerDetector(choice);
     if (!detector) {
-      std::fprintf(stderr, "fuzz: detector %s: %s\n", name, detector.error().message.c_str());
+      std::fprintf(stderr, "fuzz: detector %s: %s\n", name.c_str(), detector.error().message.c_str());
       std::abort();
     }
     detectors_.push_back(std::move(*detector));
   }
 }
 
-void MarkerDetectors::detectAll(const vpImage<unsigned char>& image) {
+void MarkerDetectors::detectAll(const vpImage<unsigned char>& image, std::optional<double> expected_side_px) {
   const double w = image.getWidth(), h = image.getHeight();
   const auto camera = perception::pinholeCamera(w, w, (w - 1) / 2, (h - 1) / 2, image.getWidth(), image.getHeight());
   for (auto& detector : detectors_) {
     detector->setPoseEstimation(camera, 0.1);
-    detector->detect(image);
+    detector->detect(image, expected_side_px);
   }
 }
 

@@ -1,22 +1,27 @@
 #pragma once
-// The four detectors of `airground detect --detector` (robust, opencv, aruco2014, apriltag)
-// with pose estimation on, run in turn on one image by the detector fuzz targets, on the
-// calling thread only (OpenCV's own threads off): one fuzzing job is one core.
+// The detectors of `airground detect --detector` (robust, opencv, aruco2014, apriltag) with
+// pose estimation on, run in turn on one image by the detector fuzz targets, on the calling
+// thread only (OpenCV's own threads off): one fuzzing job is one core.
 
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include <visp3/core/vpImage.h>
 
 #include "airground/perception/marker_detector.h"
+#include "airground/perception/marker_detector_factory.h"
 
 namespace airground::fuzz {
 
 class MarkerDetectors {
 public:
-  MarkerDetectors();
-  /// Every detector on `image`, poses estimated with a camera centred on it.
-  void detectAll(const vpImage<unsigned char>& image);
+  /// The detectors named in `names`; by default all four.
+  explicit MarkerDetectors(std::vector<std::string> names = perception::detectorNames());
+  /// Every detector on `image`, poses estimated with a camera centred on it; with
+  /// `expected_side_px`, detect(I, side): the robust detector's paper mode.
+  void detectAll(const vpImage<unsigned char>& image, std::optional<double> expected_side_px = std::nullopt);
 
 private:
   std::vector<std::unique_ptr<perception::MarkerDetector>> detectors_;

@@ -1,0 +1,31 @@
+// Fuzz target: the robust detector alone — the project's own detector, in both of its modes —
+// on an arbitrary 8-bit grey image of arbitrary size. detector_raw_image runs it too, but
+// beside the three baselines, whose libraries take most of each input's time (OpenCV's
+// detector takes seconds on some images this target finds in milliseconds).
+// Bytes 0–3 give the width and height as in detector_raw_image (1 to 65536 each, the height
+// cut to keep the image within 2^17 pixels); byte 4 the mode: 0 the general mode (no size,
+// detect(I)), k > 0 the paper mode with the expected side a = k/2 px (0.5 to 127.5 px, also
+// sides larger than the image: detect(I, a)); the rest the pixels, repeated to fill the image.
+#include <algorithm>
+#include <cstdint>
+#include <optional>
+
+#include <visp3/core/vpImage.h>
+
+#include "marker_detectors.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  static airground::fuzz::MarkerDetectors detectors({"robust"});  // built once
+  if (size < 5) return 0;
+  const unsigned width = 1u + (data[0] | (unsigned{data[1]} << 8));
+  const unsigned max_height = std::max(1u, (1u << 17) / width);
+  const unsigned height = std::min(1u + (data[2] | (unsigned{data[3]} << 8)), max_height);
+  std::optional<double> side_px;
+  if (data[4] != 0) side_px = data[4] / 2.0;
+  vpImage<unsigned char> image(height, width, 0);
+  const std::size_t n = size - 5;
+  if (n > 0)
+    for (unsigned i = 0; i < image.getSize(); ++i) image.bitmap[i] = data[5 + i % n];
+  detectors.detectAll(image, side_px);
+  return 0;
+}
