@@ -48,7 +48,7 @@ for t in $targets; do
   mkdir -p "$corpus" "$artifacts"
   cp -n tests/fuzz/corpus/$t/* "$corpus"/
   max_len=65536
-  [[ $t == detector_* ]] && max_len=262144
+  [[ $t == detector_* || $t == *_raw_image ]] && max_len=262144
   echo "fuzz.sh: $t for ${seconds} s or ${runs} runs" >&2
   findings_before=$(find "$artifacts" -type f | wc -l)
   rc=0

@@ -12,8 +12,11 @@
 #include <benchmark/benchmark.h>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
+#include "airground/perception/contour_candidates.h"
 #include "airground/perception/marker_detector_factory.h"
+#include "airground/perception/threshold_components.h"
 #include "airground/render/synthetic_frames.h"
 
 namespace airground::perception {
@@ -139,6 +142,32 @@ int runBenchDetect(const BenchDetectOptions& options, std::ostream& out, std::os
           ->MinTime(options.min_time_s);
     }
   }
+  // The classic pipeline's first stage alone, as cv::aruco::detectMarkers runs it: an adaptive
+  // threshold at each of its windows (3, 13, 23 px, offset 7) and every contour of each
+  // (RETR_LIST, CHAIN_APPROX_NONE), nothing after. A detector that runs this stage to find
+  // what the classic detector finds (the robust detector's contour pass) costs at least this
+  // much: its ratio is the floor of such a design.
+  for (const BenchFrame& frame : frames) {
+    const cv::Mat grey(static_cast<int>(frame.image.getHeight()), static_cast<int>(frame.image.getWidth()),
+                       CV_8UC1, const_cast<unsigned char*>(frame.image.bitmap));
+    benchmark::RegisterBenchmark(("detect/classic-contours/" + frame.name).c_str(),
+                                 [grey](benchmark::State& state) {
+                                   const ContourCandidateParams classic;
+                                   std::size_t contours = 0;
+                                   for (auto _ : state) {
+                                     contours = 0;
+                                     for (const int window : contourThresholdWindows(classic)) {
+                                       const cv::Mat dark = thresholdDarkAdaptive(grey, window, classic.threshold_offset);
+                                       std::vector<std::vector<cv::Point>> found;
+                                       cv::findContours(dark, found, cv::RETR_LIST, cv::CHAIN_APPROX_NONE);
+                                       contours += found.size();
+                                     }
+                                   }
+                                   state.counters["contours"] = static_cast<double>(contours);
+                                 })
+        ->Unit(benchmark::kMillisecond)
+        ->MinTime(options.min_time_s);
+  }
   // One thread: OpenCV would otherwise spread detectMarkers' thresholds over its pool, and
   // Google Benchmark's CPU time counts the calling thread only.
   const int opencv_threads = cv::getNumThreads();
@@ -162,8 +191,9 @@ int runBenchDetect(const BenchDetectOptions& options, std::ostream& out, std::os
     out << std::setw(width);
     if (value) out << *value; else out << "n/a";
   };
-  out << "\nCPU time per frame (ms), one thread; ratio = robust / opencv\n"
-      << "frame            opencv  robust-known-a  ratio  robust-range  ratio\n";
+  out << "\nCPU time per frame (ms), one thread; ratio = robust / opencv; classic = the classic\n"
+      << "pipeline's thresholds and contours alone / opencv\n"
+      << "frame            opencv  robust-known-a  ratio  robust-range  ratio  classic\n";
   int status = owned.size() == expected ? 0 : 1;
   if (ran == 0) {
     err << "airground bench detect: --filter '" << options.filter << "' matches no benchmark\n";
@@ -184,6 +214,7 @@ int runBenchDetect(const BenchDetectOptions& options, std::ostream& out, std::os
     cell(ratio(known), 7);
     cell(range, 14);
     cell(ratio(range), 7);
+    cell(ratio(cpuMs("classic-contours", frame)), 9);
     out << "\n";
   }
   return status;
@@ -192,7 +223,7 @@ int runBenchDetect(const BenchDetectOptions& options, std::ostream& out, std::os
 void addBenchDetectCommand(CLI::App& bench, int& exit_code) {
   auto options = std::make_shared<BenchDetectOptions>();
   CLI::App* cmd = bench.add_subcommand(
-      "detect", "Time the robust detector (altitude known, and sides unknown) against opencv on 320x240, 640x480, 1920x1080 and an oblique 640x480 frame (one thread)");
+      "detect", "Time the robust detector (altitude known, and sides unknown) and the classic pipeline's threshold-and-contour stage against opencv on 320x240, 640x480, 1920x1080 and an oblique 640x480 frame (one thread)");
   cmd->add_option("--min-time", options->min_time_s, "Minimum seconds per benchmark")
       ->capture_default_str();
   cmd->add_option("--seed", options->seed, "Seed of the composed frames")->capture_default_str();

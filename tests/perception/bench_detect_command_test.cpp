@@ -5,6 +5,7 @@
 #include "bench_detect_command.h"
 
 #include <filesystem>
+#include <optional>
 #include <sstream>
 
 #include <gtest/gtest.h>
@@ -42,6 +43,32 @@ TEST(BenchDetectCommand, RunsOnlyTheBenchmarksTheFilterMatches) {
   EXPECT_NE(out.str().find("detect/opencv/320x240"), std::string::npos);
   EXPECT_EQ(out.str().find("detect/robust-range"), std::string::npos);
   EXPECT_EQ(out.str().find("detect/opencv/640x480"), std::string::npos);
+}
+
+// The classic pipeline's threshold-and-contour stage alone is timed on the same frame and its
+// ratio to opencv printed last in the frame's row: a number where both ran, "n/a" where they
+// did not (the test reads no time: times are the benchmark's to report, not to assert).
+TEST(BenchDetectCommand, TimesTheClassicContourStageAgainstOpenCv) {
+  BenchDetectOptions options = quickOptions();
+  options.filter = "(opencv|classic-contours)/320";
+  std::ostringstream out, err;
+  ASSERT_EQ(runBenchDetect(options, out, err), 0) << err.str();
+  EXPECT_NE(out.str().find("detect/classic-contours/320x240"), std::string::npos) << out.str();
+  std::istringstream lines(out.str());
+  std::string line;
+  std::optional<double> classic_320;
+  bool classic_640_missing = false;
+  while (std::getline(lines, line)) {
+    std::istringstream fields(line);
+    std::string frame, last, field;
+    fields >> frame;
+    while (fields >> field) last = field;
+    if (frame == "320x240" && !last.empty() && last != "n/a") classic_320 = std::stod(last);
+    if (frame == "640x480" && last == "n/a") classic_640_missing = true;
+  }
+  ASSERT_TRUE(classic_320) << out.str();
+  EXPECT_GT(*classic_320, 0.0);
+  EXPECT_TRUE(classic_640_missing) << out.str();
 }
 
 TEST(BenchDetectCommand, FilterMatchingNothingIsAnErrorNamingIt) {
