@@ -15,10 +15,11 @@
 
 #include <visp3/core/vpIoTools.h>
 
-#include "visp_images.h"
 #include "airground/perception/apriltag_detector.h"
 #include "airground/perception/image_file.h"
 #include "airground/perception/marker_detector_factory.h"
+#include "dim_image.h"
+#include "visp_images.h"
 
 namespace airground::perception {
 namespace {
@@ -126,8 +127,7 @@ TEST(RealPhotos, RobustFindsWhatOpenCvFindsWithTheContrastCutToATenth) {
     const vpImage<unsigned char> full = readPhoto(photo);
     ASSERT_GT(full.getSize(), 0u);
     vpImage<unsigned char> dim = full;
-    for (unsigned i = 0; i < dim.getSize(); ++i)
-      dim.bitmap[i] = static_cast<unsigned char>(std::lround(128.0 + (dim.bitmap[i] - 128.0) / 10.0));
+    airground::test::scaleContrastAboutMidGrey(dim, 0.1);
     expectRobustFindsWhatOpenCvFindsIn(photo, dim, at_least, false);
     const std::vector<MarkerDetection> at_full = detectWith("robust", photo, full);
     for (const MarkerDetection& d : detectWith("robust", photo, dim)) {

@@ -13,6 +13,7 @@
 #include "airground/perception/opencv_aruco_detector.h"
 #include "airground/perception/robust_marker_detector.h"
 #include "detection_matching.h"
+#include "dim_image.h"
 
 namespace airground::perception {
 namespace {
@@ -101,8 +102,7 @@ TEST(RobustDetectorOnDimPaperFrames, ReadsEveryMarkerOpenCvReadsWithTheSideKnown
   int classic_read = 0, robust_read = 0, wrong = 0;
   for (int k = 0; k < 60; ++k) {
     render::RenderedFrame frame = generator->frame(static_cast<std::uint64_t>(k)).render();
-    for (unsigned i = 0; i < frame.image.getSize(); ++i)
-      frame.image.bitmap[i] = static_cast<unsigned char>(std::lround(128.0 + (frame.image.bitmap[i] - 128.0) / 10.0));
+    airground::test::scaleContrastAboutMidGrey(frame.image, 0.1);
     const double a = expectedMarkerSidePx(preset.focal_px, preset.marker_side_m, frame.truth.iTc[2][3]);
     robust.detect(frame.image, a);
     classic.detect(frame.image);
