@@ -138,6 +138,10 @@ void searchComponent(const CandidateComponents& found, CandidateComponent& compo
     }
     if (debug) debug->masks_ms += msSince(start), start = Clock::now();
     for (const auto& outline : outlines) {
+      if (static_cast<double>(outline.size()) > s.max_outline_px) {
+        if (debug) debug->quads.push_back({{}, outline, label, s.a, false, "outline too long"});
+        continue;
+      }
       const std::optional<std::vector<cv::Point2f>> quad =
           approximateQuad(outline, s.epsilon_px, s.max_epsilon_px, s.inlier_px, s.window);
       if (quad && isMarkerQuad(*quad, s.window)) {

@@ -47,6 +47,7 @@ std::vector<ScaleSettings> scaleSettings(const RobustCandidateParams& params, do
     s.epsilon_px = params.polygon_epsilon_fraction * a;
     s.max_epsilon_px = params.polygon_epsilon_max_fraction * a;
     s.inlier_px = params.quad_fit_inlier_modules * module;
+    s.max_outline_px = params.max_outline_perimeters * 4.0 * s.window.max_side_px;
     settings.push_back(std::move(s));
   }
   return settings;

@@ -81,6 +81,14 @@ struct RobustCandidateParams {
   /// Stage 5. Outline points within this many modules of a side of the robust quad fit
   /// (fitQuadToOutline) take part in refitting that side.
   double quad_fit_inlier_modules = 1.0;
+  /// Stage 5. An outline of more points than this many perimeters of the scale's largest
+  /// side (4 × its window's max_side_px) is no quad of that scale and is not fitted: the
+  /// fit costs its length times its vertices. Measured: the outlines that gave a quad
+  /// reached 2.9 perimeters on the synthetic sets (`strokes` 80 and 400, `paper` 500,
+  /// `oblique` 100, both modes) and 9.2 on the 1 100 real images of opencv-doc and
+  /// visp-images-data; a 38×3449 stripe image the robust_raw_image fuzzer found gave, at a
+  /// side of 6 px, a 7 000-point outline whose fit took 1.4 s.
+  double max_outline_perimeters = 16.0;
 
   /// Stage 6. Relative tolerance t on each side length: sides within [a(1-t), a(1+t)]. It
   /// covers the altitude error, a few degrees of tilt and the spacing of the scales.

@@ -36,6 +36,7 @@ struct ScaleSettings {
   double max_hole_extent_px = 0.0;  ///< stage 4: holes filled up to this extent (0: none)
   double min_hole_wall_px = 0.0;    ///< stage 4: and walled off by at least this
   double epsilon_px = 0.0, max_epsilon_px = 0.0, inlier_px = 0.0;  ///< stage 5
+  double max_outline_px = 0.0;  ///< stage 5: longer outlines are not fitted (max_outline_perimeters)
 };
 
 /// The settings of every scale of params.side_px (candidateScales), in increasing a, that
