@@ -89,34 +89,43 @@ std::vector<cv::Point2d> sideEdgePoints(const cv::Mat& grey, const cv::Point2d& 
     const double t = t0 + (1.0 - 2.0 * t0) * i / n;
     const cv::Point2d base = from + t * (to - from);
     if (sampled) sampled->push_back(t);
-    // The profile is a segment: inside the image when both its ends are.
+    // The profile is a segment; the image is convex, so its samples inside the pixel
+    // centres are one run [k_lo, k_hi]. Near the image border the run is cut short: the
+    // edge is still measured if it lies inside what is left (a marker whose corner is a
+    // pixel from the border has its margin there, a few pixels wide at most), and a maximum
+    // on the cut end is rejected below as one on the window's end is.
     const cv::Point2d first = base + ((-half - 1) * h) * outward_normal;
     const cv::Point2d step = h * outward_normal;
-    const cv::Point2d last = first + static_cast<double>(profile.size() - 1) * step;
-    if (!insidePixelCentres(grey, first) || !insidePixelCentres(grey, last)) continue;
-    for (size_t k = 0; k < profile.size(); ++k) {
+    const int base_k = half + 1;  // the sample at offset 0
+    if (!insidePixelCentres(grey, base)) continue;
+    int k_lo = base_k, k_hi = base_k;
+    while (k_lo > 0 && insidePixelCentres(grey, first + static_cast<double>(k_lo - 1) * step)) --k_lo;
+    while (k_hi + 1 < static_cast<int>(profile.size()) &&
+           insidePixelCentres(grey, first + static_cast<double>(k_hi + 1) * step)) {
+      ++k_hi;
+    }
+    if (k_hi - k_lo < 3) continue;  // fewer than three differences: no maximum inside
+    for (int k = k_lo; k <= k_hi; ++k) {
       const cv::Point2d p = first + static_cast<double>(k) * step;
       profile[k] = sampleBilinearInside(grey, p.x, p.y);
     }
     // Forward differences: gradient[k] is the slope between samples k and k+1, at offset
     // (k - half - 0.5)·h.
+    const int g_lo = k_lo, g_hi = k_hi - 1;  // the differences inside the image
     int best = -1;
-    for (int k = 0; k < static_cast<int>(gradient.size()); ++k) {
+    for (int k = g_lo; k <= g_hi; ++k) {
       gradient[k] = (profile[k + 1] - profile[k]) / h;
       if (best < 0 || gradient[k] > gradient[best]) best = k;
     }
-    // A maximum on the window's edge means the edge lies beyond the window.
-    if (gradient[best] < params.min_gradient || best == 0 ||
-        best == static_cast<int>(gradient.size()) - 1) {
-      continue;
-    }
+    // A maximum on the window's end (or where the image cuts it) means the edge lies beyond.
+    if (gradient[best] < params.min_gradient || best == g_lo || best == g_hi) continue;
     // Edge = centroid of the gradient over the rising transition around the maximum. The
     // first moment of the derivative of a step blurred by any symmetric point-spread
     // function (pixel area included) is the step itself, where the parabola through the
     // peak is pulled towards pixel centres.
     int lo = best, hi = best;
-    while (lo > 0 && best - lo < reach && gradient[lo - 1] > 0.0) --lo;
-    while (hi + 1 < static_cast<int>(gradient.size()) && hi - best < reach && gradient[hi + 1] > 0.0) ++hi;
+    while (lo > g_lo && best - lo < reach && gradient[lo - 1] > 0.0) --lo;
+    while (hi < g_hi && hi - best < reach && gradient[hi + 1] > 0.0) ++hi;
     double weight = 0.0, moment = 0.0;
     for (int k = lo; k <= hi; ++k) {
       weight += gradient[k];

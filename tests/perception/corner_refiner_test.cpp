@@ -173,6 +173,28 @@ TEST(CornerRefiner, AStrokeAlongMostOfASideLeavesItsCornerOnTheCleanPart) {
   EXPECT_LT(cornerRms(refined->corners, truth), 0.2);
 }
 
+TEST(CornerRefiner, MeasuresASideWhoseMarginTheImageBorderCuts) {
+  // The left side 1.5 px from the border (the pixel area starts at -0.5: 2 px of margin):
+  // the first pass searches 6 px each side of it, beyond the image. The profiles are cut
+  // at the border and the edge is measured inside what is left.
+  const auto truth = squareCorners({16.5f, 60.0f}, 30.0, 0.0);
+  const cv::Mat image = renderQuad(truth, 0.6);
+  std::array<cv::Point2f, 4> rough;
+  for (int i = 0; i < 4; ++i) rough[i] = truth[i] + 1.0f * (cv::Point2f(16.5f, 60.0f) - truth[i]) / 15.0f;
+  const auto refined = refineMarkerCorners(image, rough);
+  ASSERT_TRUE(refined.has_value());
+  EXPECT_LT(cornerRms(refined->corners, truth), 0.1);
+}
+
+TEST(CornerRefiner, RefusesASideAlongTheImageBorder) {
+  // The border cuts the square: its outline's left side is the image's first column, where
+  // there is no edge to measure.
+  const auto whole = squareCorners({10.0f, 60.0f}, 30.0, 0.0);
+  const cv::Mat image = renderQuad(whole, 0.6);
+  const std::array<cv::Point2f, 4> outline{{{0.0f, 45.0f}, {25.0f, 45.0f}, {25.0f, 75.0f}, {0.0f, 75.0f}}};
+  EXPECT_FALSE(refineMarkerCorners(image, outline).has_value());
+}
+
 TEST(CornerRefiner, RefusesAQuadWithoutEdges) {
   const cv::Mat flat(120, 160, CV_8U, cv::Scalar(128));
   EXPECT_FALSE(refineMarkerCorners(flat, squareCorners({80, 60}, 30, 0)).has_value());
