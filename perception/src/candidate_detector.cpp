@@ -146,12 +146,13 @@ void searchComponent(const CandidateComponents& found, CandidateComponent& compo
           approximateQuad(outline, s.epsilon_px, s.max_epsilon_px, s.inlier_px, s.window);
       if (quad && isMarkerQuad(*quad, s.window)) {
         // Stage 6's border rule, as each candidate is found.
-        const MarkerCandidate candidate = clockwiseCandidate(*quad, s.a);
-        const bool inside = insideImageBorder(candidate.corners, found.image_size, found.min_border_distance_px);
-        if (inside) candidates.push_back(candidate);
+        MarkerCandidate candidate = clockwiseCandidate(*quad, s.a);
+        candidate.near_image_border =
+            !insideImageBorder(candidate.corners, found.image_size, found.min_border_distance_px);
+        candidates.push_back(candidate);
         if (debug) {
           debug->quads.push_back({std::vector<cv::Point2f>(candidate.corners.begin(), candidate.corners.end()),
-                                  {}, label, s.a, false, inside ? "" : "at the image border"});
+                                  {}, label, s.a, false, ""});
         }
       } else if (debug) {
         debug->quads.push_back({quad ? *quad : std::vector<cv::Point2f>{},
@@ -221,13 +222,14 @@ CandidateComponents findCandidateComponents(const cv::Mat& grey,
       c.holes = findHoles(c.alone.mask);
       if (!params.fill_holes) c.holes.contours.clear(), c.holes.extent_px.clear();
       if (params.take_clean_quads_directly) {
-        if (const std::optional<MarkerCandidate> direct = cleanQuad(c.alone, c.holes, scales)) {
+        if (std::optional<MarkerCandidate> direct = cleanQuad(c.alone, c.holes, scales)) {
           c.taken_as_is = true;
           // Stage 6's border rule.
-          if (insideImageBorder(direct->corners, grey.size(), params.min_border_distance_px)) c.clean = direct;
+          direct->near_image_border = !insideImageBorder(direct->corners, grey.size(), params.min_border_distance_px);
+          c.clean = direct;
           if (debug) {
             debug->quads.push_back({std::vector<cv::Point2f>(direct->corners.begin(), direct->corners.end()),
-                                    {}, label, direct->side_px, true, c.clean ? "" : "at the image border"});
+                                    {}, label, direct->side_px, true, ""});
           }
         }
       }
@@ -251,10 +253,12 @@ std::vector<MarkerCandidate> searchCandidateComponents(
     CandidateDebug* debug) {
   std::vector<MarkerCandidate> candidates;
   for (CandidateComponent& component : found.selected) {
-    // A clean quad at the image border gives nothing at any scale; one that read is the
-    // marker; one that did not may be a stroke and the marker's border, to open.
+    // A clean quad near the image border that did not read gives nothing at any scale (the
+    // border cuts it: its outline follows the border); one that read is the marker; one
+    // that did not may be a stroke and the marker's border, to open.
     if (component.taken_as_is &&
-        (!component.clean || std::find(markers.begin(), markers.end(), component.clean->corners) != markers.end())) {
+        (!component.clean || component.clean->near_image_border ||
+         std::find(markers.begin(), markers.end(), component.clean->corners) != markers.end())) {
       continue;
     }
     if (liesInsideAMarker(component, markers)) {  // markers do not nest

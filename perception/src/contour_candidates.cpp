@@ -62,7 +62,7 @@ std::vector<MarkerCandidate> quadOutlines(const cv::Mat& dark, cv::Size image_si
     if (!ok) continue;
     MarkerCandidate candidate;
     for (int i = 0; i < 4; ++i) candidate.corners[i] = cv::Point2f(polygon[i]);
-    if (!insideImageBorder(candidate.corners, image_size, params.min_border_distance_px)) continue;
+    candidate.near_image_border = !insideImageBorder(candidate.corners, image_size, params.min_border_distance_px);
     // Clockwise in the image (y down), as the decoder expects.
     const cv::Point2f d1 = candidate.corners[1] - candidate.corners[0];
     const cv::Point2f d2 = candidate.corners[2] - candidate.corners[0];

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "airground/perception/detection_debug.h"
+#include "airground/perception/quad_fit.h"
 
 namespace airground::perception {
 
@@ -141,16 +142,35 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
   };
   // Candidates that did not decode, kept so that a quad met again is not decoded again.
   std::vector<std::array<cv::Point2f, 4>> unread;
-  enum class Read { kDecoded, kOutlineAlreadyRead, kFailedBefore, kNotDecoded };
+  enum class Read { kDecoded, kOutlineAlreadyRead, kFailedBefore, kNotDecoded, kAtImageBorder };
   // Refines and decodes a candidate, once per outline.
   auto refineAndDecode = [&](const MarkerCandidate& candidate) {
     const cv::Point2f c = centre(candidate.corners);
     const double side = meanSide(candidate.corners);
     if (alreadyRead(c, side)) return Read::kOutlineAlreadyRead;
     if (std::find(unread.begin(), unread.end(), candidate.corners) != unread.end()) return Read::kFailedBefore;
+    // Most candidates near the image border are dark regions the border cuts, which do not
+    // decode: one that does not on its own corners is not refined. Refining them all made
+    // the detector 10% slower on the live test video's 1 800 frames (docs/live.md; mean
+    // 8.3 ms against 7.6 per frame, side known); with this gate its time is unchanged and
+    // it reads the same markers there.
+    if (candidate.near_image_border &&
+        !decodeMarker(grey, candidate.corners, *params_.dictionary, params_.decoder)) {
+      unread.push_back(candidate.corners);
+      return Read::kNotDecoded;
+    }
     // Refine before decoding: the refined outline samples the cells better than the
     // candidate's, whose corners the opening rounded off.
     const std::optional<RefinedCorners> refined = refineMarkerCorners(grey, candidate.corners, refiner_params_);
+    // Stage 6's border rule, on measured corners: a candidate near the image border is a
+    // marker only where the refiner found all four of its edges and put every corner inside
+    // the image (its pixel area). The outline of a marker the border cuts runs along the
+    // border, where the refiner finds no edge.
+    if (candidate.near_image_border &&
+        (!refined || !insideImageBorder(refined->corners, grey.size(), -0.5))) {
+      unread.push_back(candidate.corners);
+      return Read::kAtImageBorder;
+    }
     std::optional<DecodedMarker> marker = decodeMarker(
         grey, refined ? refined->corners : candidate.corners, *params_.dictionary, params_.decoder);
     std::array<float, 4> confidence{};  // 0: the candidate's own corners
@@ -158,7 +178,9 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
     if (on_refined) confidence = refined->confidence;
     // A refinement that locked onto something beside an edge (a line drawn along it, a
     // shadow) samples the cells askew: the candidate's own corners may still read.
-    if (!marker && refined) marker = decodeMarker(grey, candidate.corners, *params_.dictionary, params_.decoder);
+    if (!marker && refined && !candidate.near_image_border) {
+      marker = decodeMarker(grey, candidate.corners, *params_.dictionary, params_.decoder);
+    }
     if (!marker) {
       unread.push_back(candidate.corners);
       return Read::kNotDecoded;
@@ -173,8 +195,8 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
   auto readCandidate = [&](const MarkerCandidate& candidate, const char* pass, int octave) {
     const Read outcome = refineAndDecode(candidate);
     if (debug) {
-      static constexpr const char* kOutcome[] = {"decoded", "outline already read",
-                                                 "did not decode before", "did not decode"};
+      static constexpr const char* kOutcome[] = {"decoded", "outline already read", "did not decode before",
+                                                 "did not decode", "near the image border, not refined"};
       DecodeRecord record{candidate.corners, pass, octave, kOutcome[static_cast<int>(outcome)]};
       if (outcome == Read::kDecoded) record.id = found.back().marker.id, record.bit_errors = found.back().marker.bit_errors;
       debug->decodes.push_back(std::move(record));

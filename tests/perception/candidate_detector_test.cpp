@@ -410,7 +410,19 @@ TEST(DetectCandidates, DropsAMarkerTheImageBorderCuts) {
   // Inside, with the margin the corner refiner needs: kept.
   cv::Mat inside(120, 160, CV_8U, cv::Scalar(180));
   drawMarkerAt(inside, 7, 30, {8, 40});
-  EXPECT_EQ(detectCandidates(inside, paramsForSide(30)).size(), 1u);
+  const std::vector<MarkerCandidate> kept = detectCandidates(inside, paramsForSide(30));
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_FALSE(kept[0].near_image_border);
+}
+
+TEST(DetectCandidates, FlagsAMarkerNearTheImageBorder) {
+  // The whole marker, 1 px of its margin left: a candidate, flagged for the detector to
+  // keep only on refined corners (OpenCV's rule, 3 px, would drop it).
+  cv::Mat canvas(120, 160, CV_8U, cv::Scalar(180));
+  drawMarkerAt(canvas, 7, 30, {1, 40});
+  const std::vector<MarkerCandidate> found = detectCandidates(canvas, paramsForSide(30));
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_TRUE(found[0].near_image_border);
 }
 
 TEST(InsideImageBorder, NeedsEveryCornerAtTheDistanceFromEachBorder) {

@@ -34,8 +34,8 @@ struct Fig6Frame {
 
 // Paper Fig. 6: a marker with a white margin of 1.5 modules on a textured floor, with a
 // dark curved stroke on each side that crosses the margin and touches the black border;
-// slightly rotated and tilted, blurred, noisy.
-Fig6Frame renderFig6Marker(int id, std::uint64_t seed) {
+// slightly rotated and tilted, blurred, noisy. Without `strokes`, the same marker clean.
+Fig6Frame renderFig6Marker(int id, std::uint64_t seed, bool strokes = true) {
   constexpr int kScale = 8;       // drawn at 8x, then area-averaged
   constexpr int kModule = 4 * kScale;  // 4.27 px modules at the end: a ≈ 25.6 px
   const auto dict = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
@@ -57,7 +57,7 @@ Fig6Frame renderFig6Marker(int id, std::uint64_t seed) {
   code.copyTo(sheet(cv::Rect(margin_px, margin_px, code_px, code_px)));
   // One stroke per side: from the border out through the margin, curving, 0.6 module thick.
   const cv::Point2f c(sheet.cols / 2.0f, sheet.rows / 2.0f);
-  for (int side = 0; side < 4; ++side) {
+  for (int side = 0; side < (strokes ? 4 : 0); ++side) {
     const double angle = side * CV_PI / 2;
     const cv::Point2f out(static_cast<float>(std::cos(angle)), static_cast<float>(std::sin(angle)));
     const cv::Point2f along(-out.y, out.x);
@@ -212,6 +212,28 @@ TEST(RobustMarkerDetector, DropsACleanMarkerTheImageBorderCuts) {
   const std::vector<MarkerDetection> found = detector.detectOnGrey(canvas(cv::Rect(0, 6, 320, 240)).clone());
   ASSERT_EQ(found.size(), 1u);
   EXPECT_EQ(found[0].id, 4);
+}
+
+TEST(RobustMarkerDetector, ReadsAMarkerWhoseCornerIsAPixelFromTheBorder) {
+  // The clean Fig. 6 marker, rotated by 20°, the image cut on the left 0.3 to 1.3 px beyond
+  // its leftmost corner: the marker is whole, its margin cut there. Both passes flag its
+  // candidates as near the border (OpenCV's rule drops them); their corners refine on the
+  // marker's own edges, and it reads.
+  const Fig6Frame frame = renderFig6Marker(6, 3, false);
+  float left = frame.corners[0].x;
+  for (const cv::Point2f& c : frame.corners) left = std::min(left, c.x);
+  const int x0 = static_cast<int>(std::floor(left - 0.3f));
+  const cv::Mat cut = frame.image(cv::Rect(x0, 0, frame.image.cols - x0, frame.image.rows)).clone();
+  std::array<cv::Point2f, 4> truth = frame.corners;
+  for (cv::Point2f& c : truth) c.x -= static_cast<float>(x0);
+  for (const bool size_known : {true, false}) {
+    RobustMarkerDetectorParams params = defaultParams();
+    if (!size_known) params.altitude_m.reset();
+    const std::vector<MarkerDetection> found = RobustMarkerDetector(params).detectOnGrey(cut);
+    ASSERT_EQ(found.size(), 1u) << (size_known ? "side known" : "side unknown");
+    EXPECT_EQ(found[0].id, 6);
+    EXPECT_LT(cornerError(found[0], truth), 0.3) << (size_known ? "side known" : "side unknown");
+  }
 }
 
 TEST(RobustMarkerDetector, ReportsNothingOnAFloorWithoutMarkers) {

@@ -26,7 +26,8 @@ struct QuadRecord {
   double scale_px = 0.0;  ///< a of the scale (0 for a clean quad before its scale is known)
   bool clean = false;     ///< the component's outline taken as it is, without the search
   /// Empty for a candidate (handed to decoding); else why not: "no quad", isMarkerQuad's
-  /// refusal (quadRejection), or "at the image border".
+  /// refusal (quadRejection), or "outline too long". A candidate near the image border is
+  /// handed to decoding too: the border rule is judged on the refined corners.
   std::string rejected;
 };
 

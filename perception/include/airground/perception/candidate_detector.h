@@ -56,7 +56,7 @@ struct CandidateComponent {
   /// Its outline already is a marker-sized quad (take_clean_quads_directly): taken as it is,
   /// and searched per scale only if that quad is not read.
   bool taken_as_is = false;
-  /// That quad, when it lies inside the image border (else the component gives nothing).
+  /// That quad (near_image_border: it reads on refined corners or the component gives nothing).
   std::optional<MarkerCandidate> clean;
   /// The holes the search left open as thin-walled (dropThinWalledHoles), for phase 3.
   MaskHoles thin_walled;

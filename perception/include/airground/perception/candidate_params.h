@@ -106,9 +106,11 @@ struct RobustCandidateParams {
   /// (cos 60°), whose outline a stroke may shorten further; 0.7 lost 2.5 points of the
   /// stroked markers on the `strokes` preset (dataset eval, 400 frames, seed 1).
   double min_side_ratio = 0.5;
-  /// Stage 6. Quads with a corner closer than this to the image border are dropped (as
-  /// OpenCV's minDistanceToBorder, 3 px): a marker the border cuts has an outline that
-  /// follows the border, not its edges, and its corners and pose would be wrong.
+  /// Stage 6. Quads with a corner closer than this to the image border are flagged
+  /// (MarkerCandidate::near_image_border; OpenCV drops them: minDistanceToBorder, 3 px): a
+  /// marker the border cuts has an outline that follows the border, not its edges, and its
+  /// corners and pose would be wrong; the detector keeps such a candidate only on corners
+  /// the refiner measured on all four sides.
   double min_border_distance_px = 3.0;
 };
 

@@ -38,7 +38,8 @@ struct ContourCandidateParams {
   double polygon_accuracy_rate = 0.03;
   /// Shortest side, as a fraction of the perimeter (minCornerDistanceRate).
   double min_corner_distance_rate = 0.05;
-  /// Corners closer than this to the image border are dropped (minDistanceToBorder).
+  /// Candidates with a corner closer than this to the image border are flagged
+  /// MarkerCandidate::near_image_border (OpenCV drops them: minDistanceToBorder).
   double min_border_distance_px = 3.0;
   /// Candidates from different thresholds whose corners are, on average, closer than this
   /// fraction of the perimeter are one outline (minMarkerDistanceRate): kept once.

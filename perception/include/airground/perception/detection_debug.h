@@ -26,8 +26,10 @@ struct DecodeRecord {
   std::string pass;
   int octave = -1;  ///< index in RobustDetectionDebug::octaves; -1 for the contour pass
   /// "decoded", "did not decode", "inside a marker read" (not decoded: markers do not
-  /// nest), "outline already read" (the same outline at another scale or pass) or "did not
-  /// decode before" (the same quad again).
+  /// nest), "outline already read" (the same outline at another scale or pass), "did not
+  /// decode before" (the same quad again) or "near the image border, not refined" (a
+  /// corner within RobustCandidateParams::min_border_distance_px of the border, and the
+  /// refiner did not measure all four sides inside the image).
   std::string outcome;
   int id = -1;          ///< when decoded
   int bit_errors = -1;  ///< when decoded

@@ -24,6 +24,12 @@ struct MarkerCandidate {
   std::array<cv::Point2f, 4> corners;
   /// The expected side a (pixels) of the scale that produced the candidate.
   double side_px = 0.0;
+  /// A corner is closer to the image border than the stage's min_border_distance_px. The
+  /// outline of a marker the border cuts follows the border, not the marker's edges, so
+  /// such a candidate's own corners are not to be trusted: the detector keeps it only when
+  /// the corner refiner measures all four sides and the refined corners lie in the image
+  /// (RobustMarkerDetector), as a marker whose corner is a pixel from the border has them.
+  bool near_image_border = false;
 };
 
 /// The candidate of a quad (four corners) found at the scale side_px: its corners in
