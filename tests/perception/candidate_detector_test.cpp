@@ -1,6 +1,7 @@
 #include "airground/perception/candidate_detector.h"
 
 #include <algorithm>
+#include <string>
 
 #include <gtest/gtest.h>
 #include <opencv2/aruco/dictionary.hpp>
@@ -423,6 +424,41 @@ TEST(DetectCandidates, FlagsAMarkerNearTheImageBorder) {
   const std::vector<MarkerCandidate> found = detectCandidates(canvas, paramsForSide(30));
   ASSERT_EQ(found.size(), 1u);
   EXPECT_TRUE(found[0].near_image_border);
+}
+
+// How many of the search's quad records give `reason`.
+size_t quadsRefusedFor(const CandidateDebug& debug, const std::string& reason) {
+  return static_cast<size_t>(std::count_if(debug.quads.begin(), debug.quads.end(),
+                                           [&](const QuadRecord& q) { return q.rejected == reason; }));
+}
+
+TEST(SearchCandidateComponents, DoesNotFitAQuadToAnOutlineOfManyPerimeters) {
+  // Vertical stripes, 38 px wide: the pixels of the robust_raw_image fuzzer's slow input
+  // (tests/fuzz/regressions/robust_raw_image/stripes_38x3449_side6px.bin), 200 of its 3 449
+  // rows. At a = 6 px, opened components outline 2 600 px, against 16 perimeters of the
+  // largest side searched (16 × 4 × 9.5 = 608 px): not fitted. The fit costs the outline's
+  // length times its vertices: 1.2 s on the whole image.
+  static const unsigned char kPixels[] = {
+      0x04, 0xa2, 0x9f, 0xa0, 0x28, 0xa1, 0x9f, 0x00, 0x51, 0x1f, 0x98, 0x98, 0x98, 0x00, 0x93,
+      0x92, 0x94, 0x41, 0x92, 0x07, 0x93, 0x8f, 0x92, 0x9b, 0x01, 0x00, 0x00, 0x00, 0x00, 0xff,
+      0xff, 0x05, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00, 0x00,
+      0x00, 0x00, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0xff, 0x09, 0x00, 0x00, 0x00, 0x00, 0x8c,
+      0x82, 0x87, 0x82, 0x7f, 0xc6, 0x8b, 0x86, 0x85, 0x88, 0x92, 0x99, 0x99, 0x80, 0x7d, 0x79,
+      0x88};
+  cv::Mat stripes(200, 38, CV_8U);
+  for (int i = 0; i < stripes.rows * stripes.cols; ++i) stripes.data[i] = kPixels[i % sizeof kPixels];
+  RobustCandidateParams params = paramsForSide(6);
+  CandidateDebug guarded;
+  CandidateComponents found = findCandidateComponents(stripes, params, &guarded);
+  EXPECT_TRUE(searchCandidateComponents(found, {}, &guarded).empty());
+  EXPECT_GE(quadsRefusedFor(guarded, "outline too long"), 1u);
+  // Without the bound, the same outlines are fitted (and give no marker-sized quad either).
+  params.max_outline_perimeters = 1e9;
+  CandidateDebug unbounded;
+  CandidateComponents all = findCandidateComponents(stripes, params, &unbounded);
+  EXPECT_TRUE(searchCandidateComponents(all, {}, &unbounded).empty());
+  EXPECT_EQ(quadsRefusedFor(unbounded, "outline too long"), 0u);
+  EXPECT_EQ(unbounded.quads.size(), guarded.quads.size());
 }
 
 TEST(InsideImageBorder, NeedsEveryCornerAtTheDistanceFromEachBorder) {
