@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <opencv2/imgproc.hpp>
 
@@ -104,42 +105,87 @@ int countBorderErrors(const cv::Mat& bits, int border_bits) {
   return errors;
 }
 
-std::optional<DecodedMarker> decodeMarker(const cv::Mat& grey,
-                                          const std::array<cv::Point2f, 4>& corners,
+cv::Mat sharpenCellMeans(const cv::Mat& means, double strength) {
+  cv::Mat sharp(means.size(), CV_64F);
+  for (int r = 0; r < means.rows; ++r) {
+    for (int c = 0; c < means.cols; ++c) {
+      double sum = 0.0;
+      int n = 0;
+      if (r > 0) sum += means.at<double>(r - 1, c), ++n;
+      if (r + 1 < means.rows) sum += means.at<double>(r + 1, c), ++n;
+      if (c > 0) sum += means.at<double>(r, c - 1), ++n;
+      if (c + 1 < means.cols) sum += means.at<double>(r, c + 1), ++n;
+      const double m = means.at<double>(r, c);
+      sharp.at<double>(r, c) = n == 0 ? m : m + strength * (m - sum / n);
+    }
+  }
+  return sharp;
+}
+
+CellBlurFit fitCellBlur(const cv::Mat& means, const cv::Mat& bits) {
+  const int rows = means.rows, cols = means.cols;
+  auto bit = [&](int r, int c) {
+    return r < 0 || c < 0 || r >= rows || c >= cols ? 1.0 : static_cast<double>(bits.at<unsigned char>(r, c) != 0);
+  };
+  // The model's regressors at a cell: 1, b, n̄ − b; the unknowns offset, contrast, contrast·w.
+  auto regressors = [&](int r, int c) {
+    const double b = bit(r, c);
+    const double neighbours = 0.25 * (bit(r - 1, c) + bit(r + 1, c) + bit(r, c - 1) + bit(r, c + 1));
+    return cv::Vec3d(1.0, b, neighbours - b);
+  };
+  cv::Matx33d AtA = cv::Matx33d::zeros();  // normal equations
+  cv::Vec3d Aty(0.0, 0.0, 0.0);
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      const cv::Vec3d a = regressors(r, c);
+      AtA += a * a.t();
+      Aty += means.at<double>(r, c) * a;
+    }
+  }
+  CellBlurFit fit;
+  cv::Vec3d x;
+  if (!cv::solve(AtA, Aty, x, cv::DECOMP_SVD)) return fit;
+  fit.offset = x[0];
+  fit.contrast = x[1];
+  fit.mixing = x[1] != 0.0 ? x[2] / x[1] : 0.0;
+  double square_sum = 0.0;
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      const double e = x.dot(regressors(r, c)) - means.at<double>(r, c);
+      square_sum += e * e;
+    }
+  }
+  fit.residual = fit.contrast > 0.0 ? std::sqrt(square_sum / (rows * cols)) / fit.contrast
+                                    : std::numeric_limits<double>::infinity();
+  return fit;
+}
+
+namespace {
+
+double meanSide(const std::array<cv::Point2f, 4>& corners) {
+  double perimeter = 0.0;
+  for (int i = 0; i < 4; ++i) perimeter += cv::norm(corners[(i + 1) % 4] - corners[i]);
+  return perimeter / 4.0;
+}
+
+/// The cells above `threshold` as 1 (white, OpenCV's convention), the others 0.
+cv::Mat cellBits(const cv::Mat& means, double threshold) {
+  cv::Mat bits(means.size(), CV_8U);
+  for (int r = 0; r < means.rows; ++r)
+    for (int c = 0; c < means.cols; ++c) bits.at<unsigned char>(r, c) = means.at<double>(r, c) > threshold ? 1 : 0;
+  return bits;
+}
+
+/// The border check and the dictionary match of a bit matrix.
+std::optional<DecodedMarker> identifyBits(const cv::Mat& bits, const std::array<cv::Point2f, 4>& corners,
                                           const cv::aruco::Dictionary& dictionary,
                                           const MarkerDecoderParams& params) {
   const int border = params.border_bits;
-  const int cells = dictionary.markerSize + 2 * border;
-  const cv::Mat means = sampleCellMeans(grey, corners, cells, params);
-  if (means.empty()) return std::nullopt;
-
-  const double threshold = otsuThreshold(means);
-  double bright_sum = 0.0, dark_sum = 0.0;
-  int bright_count = 0;
-  cv::Mat bits(cells, cells, CV_8U);
-  for (int r = 0; r < cells; ++r) {
-    for (int c = 0; c < cells; ++c) {
-      const double m = means.at<double>(r, c);
-      const bool bright = m > threshold;
-      bits.at<unsigned char>(r, c) = bright ? 1 : 0;  // OpenCV's convention: 1 = white
-      (bright ? bright_sum : dark_sum) += m;
-      bright_count += bright ? 1 : 0;
-    }
-  }
-  const int dark_count = cells * cells - bright_count;
-  if (bright_count == 0 || dark_count == 0) return std::nullopt;
-  const double contrast = bright_sum / bright_count - dark_sum / dark_count;
-  if (contrast < params.min_cell_contrast) return std::nullopt;
-  if (contrast < params.full_cell_contrast &&
-      otsuSeparability(means, threshold) < params.min_low_contrast_separability) {
-    return std::nullopt;
-  }
-
+  const int cells = bits.rows;
   const int border_cells = cells * cells - dictionary.markerSize * dictionary.markerSize;
   if (countBorderErrors(bits, border) > params.max_border_error_rate * border_cells) {
     return std::nullopt;
   }
-
   const cv::Mat inner =
       bits(cv::Rect(border, border, dictionary.markerSize, dictionary.markerSize)).clone();
   DecodedMarker marker;
@@ -147,9 +193,65 @@ std::optional<DecodedMarker> decodeMarker(const cv::Mat& grey,
     return std::nullopt;
   }
   marker.bit_errors = dictionary.getDistanceToId(inner, marker.id, true);
+  // The code as read: the dictionary's bits of the id in the rotation nearest the inner
+  // bits (the one identify() matched), inside a black border.
+  cv::Mat code = cv::aruco::Dictionary::getBitsFromByteList(
+      dictionary.bytesList.rowRange(marker.id, marker.id + 1), dictionary.markerSize);
+  cv::Mat nearest = code.clone();
+  double nearest_distance = cv::norm(code, inner, cv::NORM_HAMMING);
+  for (int turn = 1; turn < 4; ++turn) {
+    cv::Mat turned;
+    cv::rotate(code, turned, cv::ROTATE_90_CLOCKWISE);
+    code = turned;
+    const double distance = cv::norm(code, inner, cv::NORM_HAMMING);
+    if (distance < nearest_distance) nearest_distance = distance, nearest = code;
+  }
+  marker.bits = cv::Mat::zeros(cells, cells, CV_8U);
+  nearest.copyTo(marker.bits(cv::Rect(border, border, dictionary.markerSize, dictionary.markerSize)));
   // identify() reports the rotation r of the code as read; the marker's top-left is then
   // the candidate's corner (4 - r) % 4, as in cv::aruco::detectMarkers.
   for (int i = 0; i < 4; ++i) marker.corners[i] = corners[(i + 4 - marker.rotation) % 4];
+  return marker;
+}
+
+}  // namespace
+
+std::optional<DecodedMarker> decodeMarker(const cv::Mat& grey,
+                                          const std::array<cv::Point2f, 4>& corners,
+                                          const cv::aruco::Dictionary& dictionary,
+                                          const MarkerDecoderParams& params) {
+  const int cells = dictionary.markerSize + 2 * params.border_bits;
+  const cv::Mat means = sampleCellMeans(grey, corners, cells, params);
+  if (means.empty()) return std::nullopt;
+
+  const double threshold = otsuThreshold(means);
+  const cv::Mat bits = cellBits(means, threshold);
+  const int bright_count = cv::countNonZero(bits);
+  const int dark_count = cells * cells - bright_count;
+  if (bright_count == 0 || dark_count == 0) return std::nullopt;
+  double bright_total = 0.0, dark_total = 0.0;
+  for (int r = 0; r < cells; ++r)
+    for (int c = 0; c < cells; ++c) (bits.at<unsigned char>(r, c) ? bright_total : dark_total) += means.at<double>(r, c);
+  const double contrast = bright_total / bright_count - dark_total / dark_count;
+  if (contrast < params.min_cell_contrast) return std::nullopt;
+  if (contrast < params.full_cell_contrast &&
+      otsuSeparability(means, threshold) < params.min_low_contrast_separability) {
+    return std::nullopt;
+  }
+  if (auto marker = identifyBits(bits, corners, dictionary, params)) return marker;
+
+  // The contrast checks above stand on the means as sampled; sharpening only moves cells
+  // that blur brought across the threshold.
+  if (!(meanSide(corners) / cells < params.sharpen_below_module_px)) return std::nullopt;
+  const cv::Mat sharp = sharpenCellMeans(means, params.sharpen_strength);
+  const cv::Mat sharp_bits = cellBits(sharp, otsuThreshold(sharp));
+  const int sharp_bright = cv::countNonZero(sharp_bits);
+  if (sharp_bright == 0 || sharp_bright == cells * cells) return std::nullopt;
+  auto marker = identifyBits(sharp_bits, corners, dictionary, params);
+  if (!marker) return std::nullopt;
+  const CellBlurFit fit = fitCellBlur(means, marker->bits);
+  if (!(fit.mixing >= 0.0 && fit.residual <= params.max_sharpened_fit_residual)) return std::nullopt;
+  marker->sharpened = true;
   return marker;
 }
 

@@ -1,6 +1,9 @@
 #include "airground/perception/marker_decoder.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <random>
 
 #include <gtest/gtest.h>
 #include <opencv2/aruco.hpp>
@@ -214,30 +217,43 @@ TEST(CellSampleFraction, KeepsTheSamplesAPixelInsideEachCell) {
   EXPECT_DOUBLE_EQ(cellSampleFraction(11.0, 6, no_margin), 0.5);
 }
 
-// A marker of 11 px (cells of 1.83 px, not on the pixel grid) blurred as a camera does: with
-// the samples a pixel inside the cells, every id reads at σ = 0.6 px (50 of 50, against 43
-// with the samples over half of each cell, as for a large marker, which reach the
-// neighbouring cells' blur); at σ = 0.7 px, 48 against 32. Never a wrong id.
+constexpr int kSmallSide = 11, kSmallAt = 7;
+
+// A marker of 11 px (cells of 1.83 px, not on the pixel grid) blurred as a camera does:
+// drawn 8 times larger, area-averaged down (the pixels' integration), then blurred by σ.
+cv::Mat renderSmallMarker(const cv::aruco::Dictionary& dict, int id, double sigma) {
+  constexpr int kScale = 8;
+  cv::Mat fine(25 * kScale, 25 * kScale, CV_8U, cv::Scalar(220)), marker;
+  dict.drawMarker(id, kSmallSide * kScale, marker, 1);
+  marker = marker * (200.0 / 255.0) + 20;
+  marker.copyTo(fine(cv::Rect(kSmallAt * kScale, kSmallAt * kScale, marker.cols, marker.rows)));
+  cv::Mat small;
+  cv::resize(fine, small, cv::Size(), 1.0 / kScale, 1.0 / kScale, cv::INTER_AREA);
+  cv::GaussianBlur(small, small, cv::Size(0, 0), sigma);
+  return small;
+}
+
+std::array<cv::Point2f, 4> smallMarkerCorners() {
+  const float lo = kSmallAt - 0.5f, hi = kSmallAt + kSmallSide - 0.5f;
+  return {{{lo, lo}, {hi, lo}, {hi, hi}, {lo, hi}}};
+}
+
+// With the samples a pixel inside the cells, every id reads at σ = 0.6 px (50 of 50, against
+// 43 with the samples over half of each cell, as for a large marker, which reach the
+// neighbouring cells' blur); at σ = 0.7 px, 48 against 32. Never a wrong id. Sharpening is
+// off here: this is the sampling alone.
 TEST(DecodeMarker, ReadsASmallBlurredMarkerFromTheCentresOfItsCells) {
   const auto dict = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
-  constexpr int kScale = 8, kSmallSide = 11, kAt = 7;
-  const MarkerDecoderParams defaults;
-  MarkerDecoderParams spread;
+  MarkerDecoderParams defaults;
+  defaults.sharpen_below_module_px = 0.0;
+  MarkerDecoderParams spread = defaults;
   spread.cell_edge_margin_px = 0.0;
   for (const double sigma : {0.6, 0.7}) {
     int read = 0, read_spread = 0;
     for (int id = 0; id < dict->bytesList.rows; ++id) {
-      cv::Mat fine(25 * kScale, 25 * kScale, CV_8U, cv::Scalar(220)), marker;
-      dict->drawMarker(id, kSmallSide * kScale, marker, 1);
-      marker = marker * (200.0 / 255.0) + 20;
-      marker.copyTo(fine(cv::Rect(kAt * kScale, kAt * kScale, marker.cols, marker.rows)));
-      cv::Mat small;
-      cv::resize(fine, small, cv::Size(), 1.0 / kScale, 1.0 / kScale, cv::INTER_AREA);
-      cv::GaussianBlur(small, small, cv::Size(0, 0), sigma);
-      const float lo = kAt - 0.5f, hi = kAt + kSmallSide - 0.5f;
-      const std::array<cv::Point2f, 4> corners{{{lo, lo}, {hi, lo}, {hi, hi}, {lo, hi}}};
+      const cv::Mat small = renderSmallMarker(*dict, id, sigma);
       for (const MarkerDecoderParams* params : std::array<const MarkerDecoderParams*, 2>{&defaults, &spread}) {
-        const auto m = decodeMarker(small, corners, *dict, *params);
+        const auto m = decodeMarker(small, smallMarkerCorners(), *dict, *params);
         EXPECT_FALSE(m && m->id != id) << "id " << id << " sigma " << sigma;
         (params == &spread ? read_spread : read) += m && m->id == id;
       }
@@ -247,6 +263,122 @@ TEST(DecodeMarker, ReadsASmallBlurredMarkerFromTheCentresOfItsCells) {
     }
     EXPECT_GT(read, read_spread) << "sigma " << sigma;
   }
+}
+
+// Blur beyond that turns a dark cell between bright ones grey, above the threshold: the
+// sharpened cell means read it again.
+TEST(DecodeMarker, ReadsASmallMarkerTheBlurMixesOnItsSharpenedCells) {
+  const auto dict = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
+  const MarkerDecoderParams defaults;
+  MarkerDecoderParams plain;
+  plain.sharpen_below_module_px = 0.0;
+  for (const double sigma : {0.7, 0.8, 0.9}) {
+    int read = 0, read_plain = 0, sharpened = 0;
+    for (int id = 0; id < dict->bytesList.rows; ++id) {
+      const cv::Mat small = renderSmallMarker(*dict, id, sigma);
+      const auto m = decodeMarker(small, smallMarkerCorners(), *dict, defaults);
+      const auto p = decodeMarker(small, smallMarkerCorners(), *dict, plain);
+      EXPECT_FALSE(m && m->id != id) << "id " << id << " sigma " << sigma;
+      read += m && m->id == id;
+      read_plain += p && p->id == id;
+      sharpened += m && m->sharpened;
+      if (p) {  // what reads plain reads the same way with sharpening on
+        ASSERT_TRUE(m.has_value());
+        EXPECT_FALSE(m->sharpened);
+      }
+    }
+    std::printf("sigma %.1f: %d of %d read, %d without sharpening\n", sigma, read, dict->bytesList.rows, read_plain);
+    EXPECT_EQ(read - read_plain, sharpened);
+    EXPECT_GT(read, read_plain) << "sigma " << sigma;
+  }
+}
+
+// The sharpening must not make codes: a small marker whose code is 2 or more bits from every
+// code of the dictionary, in every rotation, does not read, however it is blurred.
+TEST(DecodeMarker, SharpeningReadsNoCodeTwoBitsFromTheDictionary) {
+  const auto dict = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
+  std::mt19937 random(16);
+  int tried = 0;
+  while (tried < 200) {
+    cv::Mat bits(4, 4, CV_8U);
+    for (int k = 0; k < 16; ++k) bits.data[k] = static_cast<unsigned char>(random() & 1u);
+    int nearest = 16;
+    for (int id = 0; id < dict->bytesList.rows; ++id) nearest = std::min(nearest, dict->getDistanceToId(bits, id, true));
+    if (nearest < 2) continue;
+    ++tried;
+    const cv::aruco::Dictionary other(cv::aruco::Dictionary::getByteListFromBits(bits), 4, 0);
+    for (const double sigma : {0.5, 0.7, 0.8, 0.9}) {
+      const auto m = decodeMarker(renderSmallMarker(other, 0, sigma), smallMarkerCorners(), *dict);
+      EXPECT_FALSE(m.has_value()) << "a code " << nearest << " bits away read as id " << m->id << " at sigma "
+                                  << sigma << (m->sharpened ? ", sharpened" : "");
+    }
+  }
+}
+
+TEST(FitCellBlur, RecoversTheBlurThatMadeTheCellMeans) {
+  const auto dict = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
+  // The bits of id 5 in a black border; means made by the model with w = 0.3.
+  cv::Mat bits = cv::Mat::zeros(6, 6, CV_8U);
+  cv::aruco::Dictionary::getBitsFromByteList(dict->bytesList.rowRange(5, 6), 4).copyTo(bits(cv::Rect(1, 1, 4, 4)));
+  auto bit = [&](int r, int c) { return r < 0 || c < 0 || r > 5 || c > 5 ? 1.0 : double(bits.at<unsigned char>(r, c)); };
+  cv::Mat means(6, 6, CV_64F);
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < 6; ++c) {
+      const double n = 0.25 * (bit(r - 1, c) + bit(r + 1, c) + bit(r, c - 1) + bit(r, c + 1));
+      means.at<double>(r, c) = 30.0 + 150.0 * bit(r, c) + 150.0 * 0.3 * (n - bit(r, c));
+    }
+  const CellBlurFit fit = fitCellBlur(means, bits);
+  EXPECT_NEAR(fit.offset, 30.0, 1e-9);
+  EXPECT_NEAR(fit.contrast, 150.0, 1e-9);
+  EXPECT_NEAR(fit.mixing, 0.3, 1e-9);
+  EXPECT_NEAR(fit.residual, 0.0, 1e-9);
+  // The same means read against other bits (id 6's) leave a residual: the model does not
+  // explain them.
+  cv::Mat other = cv::Mat::zeros(6, 6, CV_8U);
+  cv::aruco::Dictionary::getBitsFromByteList(dict->bytesList.rowRange(6, 7), 4).copyTo(other(cv::Rect(1, 1, 4, 4)));
+  EXPECT_GT(fitCellBlur(means, other).residual, MarkerDecoderParams().max_sharpened_fit_residual);
+}
+
+TEST(DecodeMarker, GivesTheCodesBitsInTheCandidatesOrientation) {
+  const auto dict = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
+  cv::Mat canvas;
+  const auto corners = drawUpright(canvas, *dict, 11);
+  const cv::Mat drawn = cv::aruco::Dictionary::getBitsFromByteList(dict->bytesList.rowRange(11, 12), 4);
+  for (int turn = 0; turn < 4; ++turn) {  // the candidate's corner 0 at each of the marker's
+    std::array<cv::Point2f, 4> turned;
+    for (int i = 0; i < 4; ++i) turned[i] = corners[(i + turn) % 4];
+    const auto marker = decodeMarker(canvas, turned, *dict);
+    ASSERT_TRUE(marker.has_value());
+    EXPECT_EQ(marker->id, 11);
+    const cv::Mat plain = sampleCellMeans(canvas, turned, 6, MarkerDecoderParams()) > 120.0;  // 20 and 220 drawn
+    EXPECT_EQ(cv::countNonZero(plain / 255 != marker->bits), 0) << "turn " << turn;
+    EXPECT_EQ(cv::countNonZero(marker->bits(cv::Rect(1, 1, 4, 4))), cv::countNonZero(drawn));
+  }
+}
+
+TEST(SharpenCellMeans, UndoesABlurThatMixesEachCellWithItsNeighbours) {
+  // b: a checkerboard of 0 and 100; blur mixes w = 0.1 of each 4-neighbour into each cell.
+  cv::Mat b(6, 6, CV_64F), m(6, 6, CV_64F);
+  for (int r = 0; r < 6; ++r)
+    for (int c = 0; c < 6; ++c) b.at<double>(r, c) = (r + c) % 2 ? 100.0 : 0.0;
+  constexpr double w = 0.1;
+  for (int r = 1; r < 5; ++r)
+    for (int c = 1; c < 5; ++c)
+      m.at<double>(r, c) = (1 - 4 * w) * b.at<double>(r, c) +
+                           w * (b.at<double>(r - 1, c) + b.at<double>(r + 1, c) + b.at<double>(r, c - 1) + b.at<double>(r, c + 1));
+  for (int k = 0; k < 6; ++k)  // the grid's edge as drawn
+    m.at<double>(0, k) = b.at<double>(0, k), m.at<double>(5, k) = b.at<double>(5, k),
+    m.at<double>(k, 0) = b.at<double>(k, 0), m.at<double>(k, 5) = b.at<double>(k, 5);
+  // Inside, m is 40 or 60 (a contrast of 20); with α = 4w, 40 + 0.4 (40 - 60) = 32 and
+  // 60 + 0.4 (60 - 40) = 68: a contrast of 36.
+  const cv::Mat sharp = sharpenCellMeans(m, 4 * w);
+  EXPECT_NEAR(sharp.at<double>(2, 2), 40.0 + 0.4 * (40.0 - 60.0), 1e-9);
+  EXPECT_NEAR(sharp.at<double>(2, 3), 60.0 + 0.4 * (60.0 - 40.0), 1e-9);
+  EXPECT_GT(sharp.at<double>(2, 3) - sharp.at<double>(2, 2), m.at<double>(2, 3) - m.at<double>(2, 2));
+  // A corner cell has two neighbours: (0,0) = 0 beside (0,1) = (1,0) = 100.
+  EXPECT_NEAR(sharp.at<double>(0, 0), 0.0 + 0.4 * (0.0 - 100.0), 1e-9);
+  // Strength 0 leaves the means as they are.
+  EXPECT_EQ(cv::norm(sharpenCellMeans(m, 0.0), m, cv::NORM_INF), 0.0);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include <fstream>
 #include <map>
 #include <string>
+#include <vector>
 
 #include <visp3/core/vpIoTools.h>
 
@@ -105,6 +106,26 @@ void expectRobustFindsWhatOpenCvFinds(const Photo& photo, int at_least, bool com
 
 TEST(RealPhotos, ObliqueSheetOfSixMarkersFromOpenCvsTutorial) {
   expectRobustFindsWhatOpenCvFinds({std::string(kOpenCvDocImages) + "singlemarkersoriginal.jpg", "6X6_250"}, 6);
+}
+
+// Reading a small marker on its sharpened cell means (MarkerDecoderParams) stands on a model
+// of the blur; without checking that model against the cells as sampled, it read a code in
+// each of these photos, which hold no marker of the dictionary: a plot's legend, two
+// screenshots, a wooden board, a ChArUco board on a screen.
+TEST(RealPhotos, SharpenedReadsOfSmallCodesDoNotMakeMarkersOfNoise) {
+  const std::string examples = "/usr/share/doc/opencv-doc/examples/data/";
+  const std::vector<Photo> photos{{std::string(kOpenCvDocImages) + "plane_viz.png", "4X4_50"},
+                                  {std::string(kOpenCvDocImages) + "xcode_hello_ios_frameworks_add_dependencies.png", "4X4_50"},
+                                  {std::string(kOpenCvDocImages) + "android_package_7zip.png", "ARUCO_ORIGINAL"},
+                                  {std::string(kOpenCvDocImages) + "screen_charuco.jpg", "ARUCO_ORIGINAL"},
+                                  {examples + "board.jpg", "ARUCO_ORIGINAL"}};
+  for (const Photo& photo : photos) {
+    const vpImage<unsigned char> image = readPhoto(photo);
+    ASSERT_GT(image.getSize(), 0u);
+    for (const MarkerDetection& d : detectWith("robust", photo, image)) {
+      ADD_FAILURE() << photo.path << ": robust reads " << photo.dictionary << " id " << d.id;
+    }
+  }
 }
 
 TEST(RealPhotos, LargeCleanPrintOfSixMarkersFromOpenCvsTutorial) {

@@ -5,6 +5,9 @@
 // against the dictionary in its four rotations with error correction.
 //
 //   corners ─► sampleCellMeans ─► otsuThreshold ─► countBorderErrors ─► identify
+//
+// A small marker whose cells do not read is read once more on its cell means sharpened
+// (sharpenCellMeans), undoing the blur between neighbouring cells.
 
 #include <array>
 #include <optional>
@@ -53,7 +56,39 @@ struct MarkerDecoderParams {
   /// cut to a tenth has 0.9 or more; the two false reads it stopped on opencv-doc's images
   /// (ARUCO_ORIGINAL id 0), 0.83 and 0.84. At full contrast strokes take it down to 0.7.
   double min_low_contrast_separability = 0.9;
+  /// A marker whose module (its mean side over the cells across it) is under this many
+  /// pixels, and whose cells do not read as a code, is read once more on its cell means
+  /// sharpened (sharpenCellMeans). At that size the camera's blur (σ of 0.5 to 1 px, and
+  /// the pixels' own width) mixes each cell's centre with its neighbours: a dark cell
+  /// between bright ones reads grey, above the threshold. Above 2.5 px a cell's centre
+  /// sample is 1.25 px from its edges, beyond that blur. 0 never sharpens.
+  double sharpen_below_module_px = 2.5;
+  /// The strength α of that sharpening (sharpenCellMeans). With 0.5, 5 of the 10 markers
+  /// the `strokes` 400 set missed (8.6 to 12.6 px, modules of 1.4 to 2.1 px, blur σ up to
+  /// 0.85 px) decode on their true corners; each of them also with 0.25 and with 0.75.
+  double sharpen_strength = 0.5;
+  /// A read on the sharpened means stands on a model of the blur, so it is kept only where
+  /// that model, applied to the code read, explains the cell means as sampled (fitCellBlur):
+  /// a mixing w ≥ 0 (blur mixes cells, it never unmixes them) and a residual RMS at most
+  /// this fraction of the fitted contrast. Measured: the 5 markers of the `strokes` 400 set
+  /// the sharpening reads, 0.065 to 0.093; the 5 codes it read on opencv-doc's images
+  /// without this check (a plot, screenshots, a wooden board), 0.15 to 0.74.
+  double max_sharpened_fit_residual = 0.12;
 };
+
+/// The blur model behind sharpenCellMeans, fitted by least squares to the cell means of a
+/// read code: m(r,c) = offset + contrast·b(r,c) + contrast·w·(n̄(r,c) − b(r,c)), where b is
+/// the code's bit (1 white, its border 0) and n̄ the mean of its 4 neighbours' bits, a
+/// neighbour outside the grid counting as white (the marker's margin).
+struct CellBlurFit {
+  double offset = 0.0;
+  double contrast = 0.0;
+  /// w: the weight of the neighbours' mean in a cell's mean, relative to its own bit.
+  double mixing = 0.0;
+  /// RMS of the residuals over the contrast (infinite for a contrast ≤ 0).
+  double residual = 0.0;
+};
+CellBlurFit fitCellBlur(const cv::Mat& means, const cv::Mat& bits);
 
 /// A decoded marker.
 struct DecodedMarker {
@@ -64,6 +99,10 @@ struct DecodedMarker {
   int bit_errors = 0;
   /// Corners in OpenCV's marker order: top-left, top-right, bottom-right, bottom-left.
   std::array<cv::Point2f, 4> corners;
+  /// Read on the sharpened cell means (MarkerDecoderParams::sharpen_below_module_px).
+  bool sharpened = false;
+  /// The bits as the code reads (1 white), border included, in the candidate's orientation.
+  cv::Mat bits;
 };
 
 /// Mean grey level of each of the cells×cells cells of the quad (corners clockwise in the
@@ -85,6 +124,14 @@ double otsuThreshold(const cv::Mat& values);
 /// `threshold` into the values above it and the others: 1 for two levels, 0.75 for values
 /// spread evenly, 0 when all are equal.
 double otsuSeparability(const cv::Mat& values, double threshold);
+
+/// The cell means with the blur between neighbouring cells undone to first order, an
+/// unsharp mask on the cell grid: m'(r,c) = m(r,c) + α (m(r,c) − the mean of its 4-neighbours
+/// in the grid). If blur mixes a fraction w of each 4-neighbour into a cell's mean,
+/// m = (1 − 4w) b + w Σ b_neighbours = b − 4w (b − mean of b's neighbours), and α = 4w
+/// undoes it where the neighbours' means stand for their values. Cells on the grid's edge
+/// use the neighbours they have (the margin outside is not sampled).
+cv::Mat sharpenCellMeans(const cv::Mat& means, double strength);
 
 /// Number of cells in the outer border_bits rings of a bit matrix (1 = white) that are not
 /// black.
