@@ -10,6 +10,16 @@
 
 namespace airground::perception {
 
+namespace {
+
+double meanSide(const std::array<cv::Point2f, 4>& corners) {
+  double perimeter = 0.0;
+  for (int i = 0; i < 4; ++i) perimeter += cv::norm(corners[(i + 1) % 4] - corners[i]);
+  return perimeter / 4.0;
+}
+
+}  // namespace
+
 double cellSampleFraction(double mean_side_px, int cells, const MarkerDecoderParams& params) {
   const double f = std::max(0.0, params.cell_sample_fraction);
   if (!(params.cell_edge_margin_px > 0.0)) return f;
@@ -22,9 +32,7 @@ cv::Mat sampleCellMeans(const cv::Mat& grey, const std::array<cv::Point2f, 4>& c
                         int cells, const MarkerDecoderParams& params) {
   const cv::Point2f unit[4] = {{0.f, 0.f}, {1.f, 0.f}, {1.f, 1.f}, {0.f, 1.f}};
   const cv::Matx33d H(cv::getPerspectiveTransform(unit, corners.data()));
-  double perimeter = 0.0;
-  for (int i = 0; i < 4; ++i) perimeter += cv::norm(corners[(i + 1) % 4] - corners[i]);
-  const double f = cellSampleFraction(perimeter / 4.0, cells, params);
+  const double f = cellSampleFraction(meanSide(corners), cells, params);
   const int n = f > 0.0 ? std::max(1, params.samples_per_cell_axis) : 1;
 
   cv::Mat means(cells, cells, CV_64F);
@@ -161,12 +169,6 @@ CellBlurFit fitCellBlur(const cv::Mat& means, const cv::Mat& bits) {
 }
 
 namespace {
-
-double meanSide(const std::array<cv::Point2f, 4>& corners) {
-  double perimeter = 0.0;
-  for (int i = 0; i < 4; ++i) perimeter += cv::norm(corners[(i + 1) % 4] - corners[i]);
-  return perimeter / 4.0;
-}
 
 /// The cells above `threshold` as 1 (white, OpenCV's convention), the others 0.
 cv::Mat cellBits(const cv::Mat& means, double threshold) {
