@@ -98,11 +98,13 @@ std::vector<cv::Point2d> sideEdgePoints(const cv::Mat& grey, const cv::Point2d& 
     const cv::Point2d step = h * outward_normal;
     const int base_k = half + 1;  // the sample at offset 0
     if (!insidePixelCentres(grey, base)) continue;
+    const int k_last = static_cast<int>(profile.size()) - 1;
     int k_lo = base_k, k_hi = base_k;
-    while (k_lo > 0 && insidePixelCentres(grey, first + static_cast<double>(k_lo - 1) * step)) --k_lo;
-    while (k_hi + 1 < static_cast<int>(profile.size()) &&
-           insidePixelCentres(grey, first + static_cast<double>(k_hi + 1) * step)) {
-      ++k_hi;
+    if (insidePixelCentres(grey, first) && insidePixelCentres(grey, first + static_cast<double>(k_last) * step)) {
+      k_lo = 0, k_hi = k_last;  // both ends inside: the whole segment is (most profiles)
+    } else {
+      while (k_lo > 0 && insidePixelCentres(grey, first + static_cast<double>(k_lo - 1) * step)) --k_lo;
+      while (k_hi < k_last && insidePixelCentres(grey, first + static_cast<double>(k_hi + 1) * step)) ++k_hi;
     }
     if (k_hi - k_lo < 3) continue;  // fewer than three differences: no maximum inside
     for (int k = k_lo; k <= k_hi; ++k) {
