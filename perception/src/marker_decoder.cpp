@@ -252,7 +252,9 @@ std::optional<DecodedMarker> decodeMarker(const cv::Mat& grey,
   auto marker = identifyBits(sharp_bits, corners, dictionary, params);
   if (!marker) return std::nullopt;
   const CellBlurFit fit = fitCellBlur(means, marker->bits);
-  if (!(fit.mixing >= 0.0 && fit.residual <= params.max_sharpened_fit_residual)) return std::nullopt;
+  if (!(fit.mixing >= params.min_sharpened_mixing && fit.residual <= params.max_sharpened_fit_residual)) {
+    return std::nullopt;
+  }
   marker->sharpened = true;
   return marker;
 }

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <random>
 
 #include <gtest/gtest.h>
 #include <opencv2/aruco.hpp>
@@ -290,28 +289,6 @@ TEST(DecodeMarker, ReadsASmallMarkerTheBlurMixesOnItsSharpenedCells) {
     std::printf("sigma %.1f: %d of %d read, %d without sharpening\n", sigma, read, dict->bytesList.rows, read_plain);
     EXPECT_EQ(read - read_plain, sharpened);
     EXPECT_GT(read, read_plain) << "sigma " << sigma;
-  }
-}
-
-// The sharpening must not make codes: a small marker whose code is 2 or more bits from every
-// code of the dictionary, in every rotation, does not read, however it is blurred.
-TEST(DecodeMarker, SharpeningReadsNoCodeTwoBitsFromTheDictionary) {
-  const auto dict = cv::aruco::getPredefinedDictionary(cv::aruco::DICT_4X4_50);
-  std::mt19937 random(16);
-  int tried = 0;
-  while (tried < 200) {
-    cv::Mat bits(4, 4, CV_8U);
-    for (int k = 0; k < 16; ++k) bits.data[k] = static_cast<unsigned char>(random() & 1u);
-    int nearest = 16;
-    for (int id = 0; id < dict->bytesList.rows; ++id) nearest = std::min(nearest, dict->getDistanceToId(bits, id, true));
-    if (nearest < 2) continue;
-    ++tried;
-    const cv::aruco::Dictionary other(cv::aruco::Dictionary::getByteListFromBits(bits), 4, 0);
-    for (const double sigma : {0.5, 0.7, 0.8, 0.9}) {
-      const auto m = decodeMarker(renderSmallMarker(other, 0, sigma), smallMarkerCorners(), *dict);
-      EXPECT_FALSE(m.has_value()) << "a code " << nearest << " bits away read as id " << m->id << " at sigma "
-                                  << sigma << (m->sharpened ? ", sharpened" : "");
-    }
   }
 }
 

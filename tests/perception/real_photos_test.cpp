@@ -10,15 +10,19 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
 
+#include <visp3/core/vpImageConvert.h>
 #include <visp3/core/vpIoTools.h>
 
 #include "airground/perception/apriltag_detector.h"
 #include "airground/perception/image_file.h"
 #include "airground/perception/marker_detector_factory.h"
+#include "airground/perception/marker_dictionary.h"
+#include "airground/perception/robust_marker_detector.h"
 #include "dim_image.h"
 #include "visp_images.h"
 
@@ -109,9 +113,11 @@ TEST(RealPhotos, ObliqueSheetOfSixMarkersFromOpenCvsTutorial) {
 }
 
 // Reading a small marker on its sharpened cell means (MarkerDecoderParams) stands on a model
-// of the blur; without checking that model against the cells as sampled, it read a code in
-// each of these photos, which hold no marker of the dictionary: a plot's legend, two
-// screenshots, a wooden board, a ChArUco board on a screen.
+// of the blur. These photos hold no marker of the dictionary (a plot's legend, two
+// screenshots, a wooden board, a ChArUco board on a screen), yet in each the sharpened cells
+// of a candidate read as a code: without checking the model against the cells as sampled
+// (max_sharpened_fit_residual, min_sharpened_mixing), the robust detector reads a false
+// marker in every one.
 TEST(RealPhotos, SharpenedReadsOfSmallCodesDoNotMakeMarkersOfNoise) {
   const std::string examples = "/usr/share/doc/opencv-doc/examples/data/";
   const std::vector<Photo> photos{{std::string(kOpenCvDocImages) + "plane_viz.png", "4X4_50"},
@@ -125,6 +131,16 @@ TEST(RealPhotos, SharpenedReadsOfSmallCodesDoNotMakeMarkersOfNoise) {
     for (const MarkerDetection& d : detectWith("robust", photo, image)) {
       ADD_FAILURE() << photo.path << ": robust reads " << photo.dictionary << " id " << d.id;
     }
+    // The same detector without the check: the photo does make the sharpening read.
+    auto dictionary = predefinedDictionary(photo.dictionary);
+    ASSERT_TRUE(dictionary.ok());
+    RobustMarkerDetectorParams unchecked;
+    unchecked.dictionary = *dictionary;
+    unchecked.decoder.max_sharpened_fit_residual = std::numeric_limits<double>::infinity();
+    unchecked.decoder.min_sharpened_mixing = -std::numeric_limits<double>::infinity();
+    cv::Mat grey;
+    vpImageConvert::convert(image, grey);
+    EXPECT_FALSE(RobustMarkerDetector(unchecked).detectOnGrey(grey).empty()) << photo.path;
   }
 }
 

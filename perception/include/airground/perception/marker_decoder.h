@@ -69,11 +69,13 @@ struct MarkerDecoderParams {
   double sharpen_strength = 0.5;
   /// A read on the sharpened means stands on a model of the blur, so it is kept only where
   /// that model, applied to the code read, explains the cell means as sampled (fitCellBlur):
-  /// a mixing w ≥ 0 (blur mixes cells, it never unmixes them) and a residual RMS at most
-  /// this fraction of the fitted contrast. Measured: the 5 markers of the `strokes` 400 set
+  /// a mixing w ≥ min_sharpened_mixing and a residual RMS at most this fraction of the
+  /// fitted contrast. Measured: the 5 markers of the `strokes` 400 set
   /// the sharpening reads, 0.065 to 0.093; the 5 codes it read on opencv-doc's images
   /// without this check (a plot, screenshots, a wooden board), 0.15 to 0.74.
   double max_sharpened_fit_residual = 0.12;
+  /// Blur mixes cells, it never unmixes them: w < 0 is no blur (2 of those 5 codes).
+  double min_sharpened_mixing = 0.0;
 };
 
 /// The blur model behind sharpenCellMeans, fitted by least squares to the cell means of a
