@@ -70,8 +70,8 @@ struct MarkerDecoderParams {
   /// A read on the sharpened means stands on a model of the blur, so it is kept only where
   /// that model, applied to the code read, explains the cell means as sampled (fitCellBlur):
   /// a mixing w ≥ min_sharpened_mixing and a residual RMS at most this fraction of the
-  /// fitted contrast. Measured: the 5 markers of the `strokes` 400 set
-  /// the sharpening reads, 0.065 to 0.093; the 5 codes it read on opencv-doc's images
+  /// fitted contrast. Measured: the 5 markers of the `strokes` 400 set the sharpening
+  /// reads, 0.065 to 0.093; the 5 codes it read on opencv-doc's images
   /// without this check (a plot, screenshots, a wooden board), 0.15 to 0.74.
   double max_sharpened_fit_residual = 0.12;
   /// Blur mixes cells, it never unmixes them: w < 0 is no blur (2 of those 5 codes).
@@ -85,7 +85,9 @@ struct MarkerDecoderParams {
 struct CellBlurFit {
   double offset = 0.0;
   double contrast = 0.0;
-  /// w: the weight of the neighbours' mean in a cell's mean, relative to its own bit.
+  /// w: the weight of n̄ − b relative to the contrast. In sharpenCellMeans' terms it is 4w,
+  /// the strength α that undoes the blur to first order: the 5 markers of the `strokes`
+  /// 400 set read sharpened fit 0.52 to 0.57, beside the α = 0.5 they are read with.
   double mixing = 0.0;
   /// RMS of the residuals over the contrast (infinite for a contrast ≤ 0).
   double residual = 0.0;
