@@ -6,6 +6,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "airground/perception/quad_fit.h"
 #include "airground/perception/threshold_components.h"
 
 namespace airground::perception {
@@ -20,12 +21,6 @@ std::vector<int> contourThresholdWindows(const ContourCandidateParams& params) {
 }
 
 namespace {
-
-double perimeter(const std::array<cv::Point2f, 4>& q) {
-  double p = 0.0;
-  for (int i = 0; i < 4; ++i) p += cv::norm(q[(i + 1) % 4] - q[i]);
-  return p;
-}
 
 // Mean distance between corresponding corners, at the best of the four cyclic shifts.
 double meanCornerDistance(const std::array<cv::Point2f, 4>& a, const std::array<cv::Point2f, 4>& b) {
@@ -67,7 +62,7 @@ std::vector<MarkerCandidate> quadOutlines(const cv::Mat& dark, cv::Size image_si
     const cv::Point2f d1 = candidate.corners[1] - candidate.corners[0];
     const cv::Point2f d2 = candidate.corners[2] - candidate.corners[0];
     if (d1.x * d2.y - d1.y * d2.x < 0) std::swap(candidate.corners[1], candidate.corners[3]);
-    candidate.side_px = perimeter(candidate.corners) / 4.0;
+    candidate.side_px = quadMeanSide(candidate.corners);
     quads.push_back(candidate);
   }
   return quads;

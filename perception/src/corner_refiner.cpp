@@ -7,6 +7,7 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "airground/perception/quad_fit.h"
 #include "image_sampling.h"
 
 namespace airground::perception {
@@ -355,12 +356,8 @@ std::optional<RefinedCorners> refineMarkerCorners(const cv::Mat& grey,
   // and their final weights (the per-corner confidence).
   std::array<std::vector<double>, 4> sampled, along, weights;
   std::array<cv::Point2d, 4> current;
-  double perimeter = 0.0;
-  for (int i = 0; i < 4; ++i) {
-    current[i] = corners[i];
-    perimeter += cv::norm(corners[(i + 1) % 4] - corners[i]);
-  }
-  const double mean_side = perimeter / 4.0;
+  for (int i = 0; i < 4; ++i) current[i] = corners[i];
+  const double mean_side = quadMeanSide(corners);
   const double max_shift = params.max_corner_shift_fraction * mean_side;
 
   for (int pass = 0; pass < params.passes; ++pass) {

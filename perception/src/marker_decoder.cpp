@@ -6,19 +6,10 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "airground/perception/quad_fit.h"
 #include "image_sampling.h"
 
 namespace airground::perception {
-
-namespace {
-
-double meanSide(const std::array<cv::Point2f, 4>& corners) {
-  double perimeter = 0.0;
-  for (int i = 0; i < 4; ++i) perimeter += cv::norm(corners[(i + 1) % 4] - corners[i]);
-  return perimeter / 4.0;
-}
-
-}  // namespace
 
 double cellSampleFraction(double mean_side_px, int cells, const MarkerDecoderParams& params) {
   const double f = std::max(0.0, params.cell_sample_fraction);
@@ -32,7 +23,7 @@ cv::Mat sampleCellMeans(const cv::Mat& grey, const std::array<cv::Point2f, 4>& c
                         int cells, const MarkerDecoderParams& params) {
   const cv::Point2f unit[4] = {{0.f, 0.f}, {1.f, 0.f}, {1.f, 1.f}, {0.f, 1.f}};
   const cv::Matx33d H(cv::getPerspectiveTransform(unit, corners.data()));
-  const double f = cellSampleFraction(meanSide(corners), cells, params);
+  const double f = cellSampleFraction(quadMeanSide(corners), cells, params);
   const int n = f > 0.0 ? std::max(1, params.samples_per_cell_axis) : 1;
 
   cv::Mat means(cells, cells, CV_64F);
@@ -244,7 +235,7 @@ std::optional<DecodedMarker> decodeMarker(const cv::Mat& grey,
 
   // The contrast checks above stand on the means as sampled; sharpening only moves cells
   // that blur brought across the threshold.
-  if (!(meanSide(corners) / cells < params.sharpen_below_module_px)) return std::nullopt;
+  if (!(quadMeanSide(corners) / cells < params.sharpen_below_module_px)) return std::nullopt;
   const cv::Mat sharp = sharpenCellMeans(means, params.sharpen_strength);
   const cv::Mat sharp_bits = cellBits(sharp, otsuThreshold(sharp));
   const int sharp_bright = cv::countNonZero(sharp_bits);

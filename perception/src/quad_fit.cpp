@@ -23,6 +23,12 @@ MarkerCandidate clockwiseCandidate(const std::vector<cv::Point2f>& quad, double 
   return candidate;
 }
 
+double quadMeanSide(const std::array<cv::Point2f, 4>& quad) {
+  double perimeter = 0.0;
+  for (int i = 0; i < 4; ++i) perimeter += cv::norm(quad[(i + 1) % 4] - quad[i]);
+  return perimeter / 4.0;
+}
+
 bool insideImageBorder(const std::array<cv::Point2f, 4>& quad, cv::Size size, double distance_px) {
   for (const cv::Point2f& p : quad)
     if (p.x < distance_px || p.y < distance_px || p.x > size.width - 1 - distance_px ||

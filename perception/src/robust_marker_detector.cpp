@@ -106,12 +106,6 @@ cv::Point2f centre(const std::array<cv::Point2f, 4>& corners) {
   return 0.25f * (corners[0] + corners[1] + corners[2] + corners[3]);
 }
 
-double meanSide(const std::array<cv::Point2f, 4>& corners) {
-  double perimeter = 0.0;
-  for (int i = 0; i < 4; ++i) perimeter += cv::norm(corners[(i + 1) % 4] - corners[i]);
-  return perimeter / 4.0;
-}
-
 }  // namespace
 
 std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& grey,
@@ -146,7 +140,7 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
   // Refines and decodes a candidate, once per outline.
   auto refineAndDecode = [&](const MarkerCandidate& candidate) {
     const cv::Point2f c = centre(candidate.corners);
-    const double side = meanSide(candidate.corners);
+    const double side = quadMeanSide(candidate.corners);
     if (alreadyRead(c, side)) return Read::kOutlineAlreadyRead;
     if (std::find(unread.begin(), unread.end(), candidate.corners) != unread.end()) return Read::kFailedBefore;
     // Most candidates near the image border are dark regions the border cuts, which do not
@@ -212,11 +206,11 @@ std::vector<MarkerDetection> RobustMarkerDetector::detectOnGrey(const cv::Mat& g
   // may refine); a smaller one is still a cell.
   auto insideARead = [&](const MarkerCandidate& candidate) {
     const cv::Point2f c = centre(candidate.corners);
-    const double side = meanSide(candidate.corners);
+    const double side = quadMeanSide(candidate.corners);
     return std::any_of(found.begin(), found.end(), [&](const Found& f) {
       const std::vector<cv::Point2f> quad(f.marker.corners.begin(), f.marker.corners.end());
       if (!(cv::pointPolygonTest(quad, c, false) > 0.0)) return false;
-      return f.refined || side < (1.0 - params_.same_outline_fraction) * meanSide(f.marker.corners);
+      return f.refined || side < (1.0 - params_.same_outline_fraction) * quadMeanSide(f.marker.corners);
     });
   };
   // 1. The classic pass: every quad outline of the classic pipeline, largest first.

@@ -64,6 +64,15 @@ std::array<cv::Point2f, 4> contourCorners(const cv::Mat& image, double side) {
 }
 
 // The same clockwise corners, starting from the one nearest `first`.
+// Rough corners, as a candidate gives them: each true corner moved `shift` px toward the
+// centre for every `over` px it lies from it.
+std::array<cv::Point2f, 4> towardCentre(const std::array<cv::Point2f, 4>& truth, cv::Point2f centre, float shift,
+                                        float over) {
+  std::array<cv::Point2f, 4> rough;
+  for (int i = 0; i < 4; ++i) rough[i] = truth[i] + shift * (centre - truth[i]) / over;
+  return rough;
+}
+
 std::array<cv::Point2f, 4> startingNear(const std::array<cv::Point2f, 4>& corners, cv::Point2f first) {
   int start = 0;
   for (int k = 1; k < 4; ++k)
@@ -119,8 +128,7 @@ TEST(CornerRefiner, IgnoresADarkStrokeTouchingAnEdge) {
   cv::line(image, cv::Point(cvRound(mid.x), cvRound(mid.y)),
            cv::Point(cvRound(mid.x + 8), cvRound(mid.y - 15)), cv::Scalar(30), 2);
   cv::GaussianBlur(image, image, cv::Size(0, 0), 0.6);
-  std::array<cv::Point2f, 4> rough;
-  for (int i = 0; i < 4; ++i) rough[i] = truth[i] + 0.6f * (cv::Point2f(80, 60) - truth[i]) / 16.0f;
+  const std::array<cv::Point2f, 4> rough = towardCentre(truth, cv::Point2f(80, 60), 0.6f, 16.0f);
   const auto refined = refineMarkerCorners(image, rough);
   ASSERT_TRUE(refined.has_value());
   EXPECT_LT(cornerRms(refined->corners, truth), 0.1);
@@ -144,8 +152,7 @@ TEST(CornerRefiner, AStrokeEndingOnACornerLowersThatCornersConfidenceOnly) {
   cv::line(image, cv::Point(cvRound(c1.x), cvRound(c1.y)), cv::Point(cvRound(c1.x + 14), cvRound(c1.y - 14)),
            cv::Scalar(30), 3);
   cv::GaussianBlur(image, image, cv::Size(0, 0), 0.6);
-  std::array<cv::Point2f, 4> rough;
-  for (int i = 0; i < 4; ++i) rough[i] = truth[i] + 0.6f * (cv::Point2f(80, 60) - truth[i]) / 20.0f;
+  const std::array<cv::Point2f, 4> rough = towardCentre(truth, cv::Point2f(80, 60), 0.6f, 20.0f);
   const auto refined = refineMarkerCorners(image, rough);
   ASSERT_TRUE(refined.has_value());
   EXPECT_LT(refined->confidence[1], 0.8f);
@@ -165,8 +172,7 @@ TEST(CornerRefiner, AStrokeAlongMostOfASideLeavesItsCornerOnTheCleanPart) {
                                      cv::Point(truth[3] + 0.1f * along + 3.5f * outward)};
   cv::fillConvexPoly(image, wedge, cv::Scalar(30), cv::LINE_AA);
   cv::GaussianBlur(image, image, cv::Size(0, 0), 0.6);
-  std::array<cv::Point2f, 4> rough;
-  for (int i = 0; i < 4; ++i) rough[i] = truth[i] + 0.6f * (cv::Point2f(80, 60) - truth[i]) / 12.0f;
+  const std::array<cv::Point2f, 4> rough = towardCentre(truth, cv::Point2f(80, 60), 0.6f, 12.0f);
   const auto refined = refineMarkerCorners(image, rough);
   ASSERT_TRUE(refined.has_value());
   EXPECT_LT(cv::norm(refined->corners[3] - truth[3]), 0.3);
@@ -179,8 +185,7 @@ TEST(CornerRefiner, MeasuresASideWhoseMarginTheImageBorderCuts) {
   // at the border and the edge is measured inside what is left.
   const auto truth = squareCorners({16.5f, 60.0f}, 30.0, 0.0);
   const cv::Mat image = renderQuad(truth, 0.6);
-  std::array<cv::Point2f, 4> rough;
-  for (int i = 0; i < 4; ++i) rough[i] = truth[i] + 1.0f * (cv::Point2f(16.5f, 60.0f) - truth[i]) / 15.0f;
+  const std::array<cv::Point2f, 4> rough = towardCentre(truth, cv::Point2f(16.5f, 60.0f), 1.0f, 15.0f);
   const auto refined = refineMarkerCorners(image, rough);
   ASSERT_TRUE(refined.has_value());
   EXPECT_LT(cornerRms(refined->corners, truth), 0.1);

@@ -36,6 +36,9 @@ struct MarkerCandidate {
 /// clockwise image order (MarkerCandidate::corners).
 MarkerCandidate clockwiseCandidate(const std::vector<cv::Point2f>& quad, double side_px);
 
+/// The mean length of the quad's four sides (its perimeter over 4), in pixels.
+double quadMeanSide(const std::array<cv::Point2f, 4>& quad);
+
 /// Whether every corner of quad is at least distance_px inside an image of size.
 bool insideImageBorder(const std::array<cv::Point2f, 4>& quad, cv::Size size, double distance_px);
 
