@@ -4,23 +4,13 @@
 // a 362×362 one, each run a sixteenth of the pixels of the former 2^21 cap), the rest the
 // pixels, repeated to fill the image. Larger images are the reliability cases' (F25: 320×2,
 // 40000×8) and the probe's.
-#include <algorithm>
 #include <cstdint>
-
-#include <visp3/core/vpImage.h>
 
 #include "marker_detectors.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static airground::fuzz::MarkerDetectors detectors;  // built once: libFuzzer calls this per input
-  if (size < 4) return 0;
-  const unsigned width = 1u + (data[0] | (unsigned{data[1]} << 8));
-  const unsigned max_height = std::max(1u, (1u << 17) / width);
-  const unsigned height = std::min(1u + (data[2] | (unsigned{data[3]} << 8)), max_height);
-  vpImage<unsigned char> image(height, width, 0);
-  const std::size_t n = size - 4;
-  if (n > 0)
-    for (unsigned i = 0; i < image.getSize(); ++i) image.bitmap[i] = data[4 + i % n];
-  detectors.detectAll(image);
+  const auto image = airground::fuzz::rawImage(data, size, 4);
+  if (image) detectors.detectAll(*image);
   return 0;
 }

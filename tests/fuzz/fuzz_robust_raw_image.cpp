@@ -7,26 +7,17 @@
 // cut to keep the image within 2^17 pixels); byte 4 the mode: 0 the general mode (no size,
 // detect(I)), k > 0 the paper mode with the expected side a = k/2 px (0.5 to 127.5 px, also
 // sides larger than the image: detect(I, a)); the rest the pixels, repeated to fill the image.
-#include <algorithm>
 #include <cstdint>
 #include <optional>
-
-#include <visp3/core/vpImage.h>
 
 #include "marker_detectors.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   static airground::fuzz::MarkerDetectors detectors({"robust"});  // built once
-  if (size < 5) return 0;
-  const unsigned width = 1u + (data[0] | (unsigned{data[1]} << 8));
-  const unsigned max_height = std::max(1u, (1u << 17) / width);
-  const unsigned height = std::min(1u + (data[2] | (unsigned{data[3]} << 8)), max_height);
+  const auto image = airground::fuzz::rawImage(data, size, 5);
+  if (!image) return 0;
   std::optional<double> side_px;
   if (data[4] != 0) side_px = data[4] / 2.0;
-  vpImage<unsigned char> image(height, width, 0);
-  const std::size_t n = size - 5;
-  if (n > 0)
-    for (unsigned i = 0; i < image.getSize(); ++i) image.bitmap[i] = data[5 + i % n];
-  detectors.detectAll(image, side_px);
+  detectors.detectAll(*image, side_px);
   return 0;
 }

@@ -1,5 +1,6 @@
 #include "marker_detectors.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 
@@ -9,6 +10,18 @@
 #include "airground/perception/marker_detector_factory.h"
 
 namespace airground::fuzz {
+
+std::optional<vpImage<unsigned char>> rawImage(const std::uint8_t* data, std::size_t size, std::size_t pixels_from) {
+  if (size < std::max<std::size_t>(4, pixels_from)) return std::nullopt;
+  const unsigned width = 1u + (data[0] | (unsigned{data[1]} << 8));
+  const unsigned max_height = std::max(1u, (1u << 17) / width);
+  const unsigned height = std::min(1u + (data[2] | (unsigned{data[3]} << 8)), max_height);
+  vpImage<unsigned char> image(height, width, 0);
+  const std::size_t n = size - pixels_from;
+  if (n > 0)
+    for (unsigned i = 0; i < image.getSize(); ++i) image.bitmap[i] = data[pixels_from + i % n];
+  return image;
+}
 
 MarkerDetectors::MarkerDetectors(std::vector<std::string> names) {
   // OpenCV's parallel loops would spread each input over every core and make a run's speed

@@ -3,6 +3,8 @@
 // pose estimation on, run in turn on one image by the detector fuzz targets, on the calling
 // thread only (OpenCV's own threads off): one fuzzing job is one core.
 
+#include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -14,6 +16,12 @@
 #include "airground/perception/marker_detector_factory.h"
 
 namespace airground::fuzz {
+
+/// The raw-image targets' image: bytes 0–3 give the width and height (1 + a little-endian
+/// 16-bit value each, 1 to 65536; the height cut so that the image stays within 2^17
+/// pixels), the bytes from `pixels_from` on the pixels, repeated to fill the image (black
+/// when there are none). nullopt when the input is shorter than `pixels_from`.
+std::optional<vpImage<unsigned char>> rawImage(const std::uint8_t* data, std::size_t size, std::size_t pixels_from);
 
 class MarkerDetectors {
 public:
