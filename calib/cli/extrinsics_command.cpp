@@ -1,6 +1,5 @@
 // `airground calib extrinsics`: hand-eye calibration of BTC from a pose-pairs file.
 
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -84,6 +83,21 @@ int runExtrinsics(const ExtrinsicsOptions& o) {
     std::cerr << "calib extrinsics: " << file.error().message << "\n";
     return 2;
   }
+  // What is read or written besides the pairs, before the solve: a truth file that does not
+  // read or an output path that cannot be written is refused now, not after it.
+  std::optional<CameraExtrinsics> truth;
+  if (!o.truth_path.empty()) {
+    auto t = readExtrinsicsFile(o.truth_path);
+    if (!t) {
+      std::cerr << "calib extrinsics: --truth: " << t.error().message << "\n";
+      return 2;
+    }
+    truth = *t;
+  }
+  if (const Status writable = checkOutputFiles({o.output_path, o.report_path}); !writable) {
+    std::cerr << "calib extrinsics: " << writable.error().message << "\n";
+    return 2;
+  }
   std::optional<PinholeCamera> camera;
   const std::string camera_path = o.camera_path.empty() ? file->camera : o.camera_path;
   std::vector<HandEyePair> pairs;
@@ -135,17 +149,13 @@ int runExtrinsics(const ExtrinsicsOptions& o) {
               << (check.agrees ? "" : "  DISAGREES") << (check.note.empty() ? "" : ": " + check.note)
               << "\n";
   }
-  if (!o.truth_path.empty()) {
-    auto truth = readExtrinsicsFile(o.truth_path);
-    if (!truth) {
-      std::cerr << "calib extrinsics: --truth: " << truth.error().message << "\n";
-      return 2;
-    }
+  if (truth) {
     std::cout << "against truth: translation error " << std::setprecision(4)
               << 1000.0 * translationDistance(result->bTc, truth->bTc) << " mm, rotation error "
               << rotationAngleDeg(result->bTc, truth->bTc) << " deg\n";
   }
   for (const std::string& problem : result->degeneracies) std::cout << "WARNING degenerate motion: " << problem << "\n";
+  int status = 0;
 
   if (!o.report_path.empty()) {
     nlohmann::json j;
@@ -164,11 +174,10 @@ int runExtrinsics(const ExtrinsicsOptions& o) {
       for (unsigned c = 0; c < 4; ++c) m.push_back(result->bTc[r][c]);
     }
     j["BTC_matrix"] = m;
-    std::ofstream out(o.report_path);
-    out << j.dump(2) << "\n";
-    if (!out) {
-      std::cerr << "calib extrinsics: --report: " << o.report_path << ": cannot write\n";
-      return 1;
+    // A report that cannot be written does not keep the extrinsics from being written.
+    if (const Status written = writeFileAtomically(o.report_path, j.dump(2) + "\n"); !written) {
+      std::cerr << "calib extrinsics: --report: " << written.error().message << "\n";
+      status = 1;
     }
   }
   if (!result->degeneracies.empty() && !o.force) {
@@ -185,7 +194,7 @@ int runExtrinsics(const ExtrinsicsOptions& o) {
     return 1;
   }
   std::cout << "wrote " << o.output_path << "\n";
-  return 0;
+  return status;
 }
 
 }  // namespace

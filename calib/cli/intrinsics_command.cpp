@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -16,6 +15,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <visp3/core/vpImageConvert.h>
 
+#include "airground/core/input_file.h"
 #include "airground/perception/image_file.h"
 
 #include "calib_cli.h"
@@ -117,6 +117,13 @@ int runIntrinsics(const IntrinsicsOptions& o) {
       return 2;
     }
     yaml_path = std::filesystem::path(o.xml_path).replace_extension(".yaml").string();
+  }
+  // The files the calibration will be written to, before it runs: a path that cannot be
+  // written is refused now, not after every view has been detected and solved.
+  if (const Status writable = checkOutputFiles({want_visp ? o.xml_path : "", want_opencv ? yaml_path : "", o.report_path});
+      !writable) {
+    std::cerr << "calib intrinsics: " << writable.error().message << "\n";
+    return 2;
   }
   for (const std::string& image : o.images) {
     if (!std::filesystem::exists(image)) {
@@ -246,10 +253,8 @@ int runIntrinsics(const IntrinsicsOptions& o) {
     std::cout << "  wrote " << (model == CameraModelKind::visp ? o.xml_path : yaml_path) << "\n";
   }
   if (!o.report_path.empty()) {
-    std::ofstream out(o.report_path);
-    out << report.dump(2) << "\n";
-    if (!out) {
-      std::cerr << "calib intrinsics: " << o.report_path << ": cannot write the report\n";
+    if (const Status written = writeFileAtomically(o.report_path, report.dump(2) + "\n"); !written) {
+      std::cerr << "calib intrinsics: " << written.error().message << "\n";
       status = 1;
     }
   }

@@ -51,6 +51,35 @@ Result<std::string> readInputFile(const std::string& path, std::uintmax_t max_by
   return content;
 }
 
+Status checkOutputFile(const std::string& path) {
+  const fs::path p(path);
+  const fs::path folder = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (!fs::is_directory(folder, ec)) return makeError(path + ": cannot write: folder '" + folder.string() + "' does not exist");
+  if (::access(folder.c_str(), W_OK | X_OK) != 0)
+    return makeError(path + ": cannot write: folder '" + folder.string() + "' is not writable");
+  if (fs::is_directory(p, ec)) return makeError(path + ": cannot write: it is a folder");
+  return okStatus();
+}
+
+Status checkOutputFiles(std::initializer_list<std::string> paths) {
+  for (const std::string& path : paths) {
+    if (path.empty()) continue;
+    if (Status writable = checkOutputFile(path); !writable) return writable;
+  }
+  return okStatus();
+}
+
+Status prepareOutputFolder(const std::string& dir) {
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) return makeError(dir + ": cannot create the folder (" + ec.message() + ")");
+  if (!fs::is_directory(dir, ec)) return makeError(dir + ": is not a folder");
+  if (::access(dir.c_str(), W_OK | X_OK) != 0)
+    return makeError(dir + ": the folder is not writable (" + std::strerror(errno) + ")");
+  return okStatus();
+}
+
 Status writeFileAtomically(const std::string& path, std::string_view content) {
   std::error_code ec;
   if (fs::is_directory(path, ec)) return makeError(path + ": is a folder, cannot write a file over it");

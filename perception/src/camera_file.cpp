@@ -226,24 +226,6 @@ Result<CameraModel> readCameraFile(const std::string& path, const std::string& c
   return camera;
 }
 
-namespace {
-
-/// A file can be written at path: its folder exists and is writable, and path is no folder.
-/// Checked first because ViSP's XML writer reports success on a path it cannot write, and
-/// OpenCV's FileStorage logs an error line of its own.
-Status checkWritable(const std::string& path) {
-  const std::filesystem::path p(path);
-  const std::filesystem::path folder = p.has_parent_path() ? p.parent_path() : std::filesystem::path(".");
-  std::error_code ec;
-  if (!std::filesystem::is_directory(folder, ec))
-    return makeError(path + ": cannot write: folder '" + folder.string() + "' does not exist");
-  if (::access(folder.c_str(), W_OK) != 0)
-    return makeError(path + ": cannot write: folder '" + folder.string() + "' is not writable");
-  if (std::filesystem::is_directory(p, ec)) return makeError(path + ": cannot write: it is a folder");
-  return okStatus();
-}
-
-}  // namespace
 
 Status writeVispCameraXml(const std::string& path, const CameraModel& camera,
                           const std::string& camera_name) {
@@ -251,7 +233,9 @@ Status writeVispCameraXml(const std::string& path, const CameraModel& camera,
       std::any_of(camera.opencv_distortion->begin(), camera.opencv_distortion->end(),
                   [](double k) { return k != 0.0; }))
     return makeError(path + ": ViSP camera XML cannot hold OpenCV distortion coefficients");
-  if (Status writable = checkWritable(path); !writable) return writable;
+  // Checked first: ViSP's XML writer reports success on a path it cannot write, and OpenCV's
+  // FileStorage logs an error line of its own.
+  if (Status writable = checkOutputFile(path); !writable) return writable;
   vpXmlParserCamera parser;
   int status = vpXmlParserCamera::SEQUENCE_ERROR;
   try {
@@ -276,7 +260,7 @@ Status writeOpenCvCameraYaml(const std::string& path, const CameraModel& camera)
   } else if (cam.get_projModel() == vpCameraParameters::ProjWithKannalaBrandtDistortion) {
     return makeError(path + ": OpenCV's pinhole YAML cannot hold a Kannala-Brandt model");
   }
-  if (Status writable = checkWritable(path); !writable) return writable;
+  if (Status writable = checkOutputFile(path); !writable) return writable;
   const cv::Matx33d K(cam.get_px(), 0, cam.get_u0(), 0, cam.get_py(), cam.get_v0(), 0, 0, 1);
   try {
     cv::FileStorage fs(path, cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);

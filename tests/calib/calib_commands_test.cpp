@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 
@@ -111,6 +112,56 @@ TEST(CalibIntrinsicsCommand, AnnotateFolderThatCannotBeCreatedExitsNonZero) {
   args.insert(args.end(), {"--annotate", (out / "a_file" / "annotated").string()});
   EXPECT_NE(run(args), 0);
   EXPECT_FALSE(fs::exists(out / "camera.yaml"));
+}
+
+/// run(), with what the command printed on stdout and stderr.
+int runCapturingBoth(std::vector<std::string> args, std::string& stdout_text, std::string& stderr_text) {
+  ::testing::internal::CaptureStdout();
+  const int status = runCapturingStderr(std::move(args), stderr_text);
+  stdout_text = ::testing::internal::GetCapturedStdout();
+  return status;
+}
+
+// Each file the calibration would be written to is checked before any view is detected: a
+// path in a folder that does not exist is one line naming it, and nothing is calibrated.
+TEST(CalibIntrinsicsCommand, OutputThatCannotBeWrittenIsRefusedBeforeCalibrating) {
+  const fs::path out = scratch("unwritable_output");
+  const std::string missing = (out / "no_such_folder").string();
+  for (const std::string option : {"--yaml", "--report"}) {
+    std::vector<std::string> args = intrinsicsArgs(views(), out);
+    const auto at = std::find(args.begin(), args.end(), option);
+    ASSERT_NE(at, args.end());
+    *(at + 1) = missing + "/file";
+    std::string printed, err;
+    EXPECT_EQ(runCapturingBoth(args, printed, err), 2) << option;
+    EXPECT_NE(err.find(missing + "/file: cannot write: folder '" + missing + "' does not exist"), std::string::npos) << err;
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+    EXPECT_EQ(printed, "") << option;  // no view detected, nothing solved
+    EXPECT_FALSE(fs::exists(out / "camera.yaml"));
+  }
+}
+
+// calib extrinsics: a --truth that does not read, or an -o or --report that cannot be
+// written, is refused before the solve (nothing printed on stdout) and writes nothing.
+TEST(CalibExtrinsicsCommand, TruthOrOutputThatCannotBeUsedIsRefusedBeforeSolving) {
+  const fs::path out = scratch("extrinsics_refused_first");
+  ASSERT_EQ(run({"calib", "synth", "extrinsics", "--out", out.string(), "--pairs", "6", "--seed", "3"}), 0);
+  const std::string pairs = (out / "pairs.yaml").string(), written = (out / "extrinsics.yaml").string();
+  const std::string missing = (out / "no_such_folder" / "file.yaml").string();
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases = {
+      {{"-o", written, "--truth", (out / "no_such_truth.yaml").string()}, "--truth: " + (out / "no_such_truth.yaml").string()},
+      {{"-o", missing}, missing + ": cannot write"},
+      {{"-o", written, "--report", missing}, missing + ": cannot write"}};
+  for (const auto& [extra, expected] : cases) {
+    std::vector<std::string> args{"calib", "extrinsics", "--pairs", pairs};
+    args.insert(args.end(), extra.begin(), extra.end());
+    std::string printed, err;
+    EXPECT_EQ(runCapturingBoth(args, printed, err), 2) << expected;
+    EXPECT_NE(err.find(expected), std::string::npos) << err;
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+    EXPECT_EQ(printed.find("RMS residual"), std::string::npos) << printed;
+    EXPECT_FALSE(fs::exists(written));
+  }
 }
 
 TEST(CalibExtrinsicsCommand, ImagePairWithoutTheTargetIsSkippedWithItsReason) {

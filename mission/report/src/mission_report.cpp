@@ -211,12 +211,7 @@ std::string readFile(const std::string& path) {
 }
 
 Status prepareReportFolder(const std::string& directory) {
-  std::error_code ec;
-  fs::create_directories(directory, ec);
-  if (ec) return makeError("--out " + directory + ": cannot create the folder (" + ec.message() + ")");
-  if (!fs::is_directory(directory, ec)) return makeError("--out " + directory + ": is not a folder");
-  if (::access(directory.c_str(), W_OK | X_OK) != 0)
-    return makeError("--out " + directory + ": the folder is not writable (" + std::strerror(errno) + ")");
+  if (Status folder = prepareOutputFolder(directory); !folder) return makeError("--out " + folder.error().message);
   return okStatus();
 }
 

@@ -9,6 +9,7 @@
 // looks complete.
 
 #include <cstdint>
+#include <initializer_list>
 #include <string>
 #include <string_view>
 
@@ -31,6 +32,22 @@ Status checkInputFile(const std::string& path, std::uintmax_t max_bytes = kMaxTe
 /// it cannot be opened or read.
 Result<std::string> readInputFile(const std::string& path,
                                   std::uintmax_t max_bytes = kMaxTextInputBytes);
+
+/// Ok when a file can be written at `path`: its folder exists and is writable, and `path`
+/// is not a folder. Commands check their output files with it before the work whose result
+/// they hold, so that a path that cannot be written is refused at once, not after the work.
+/// Errors: "PATH: cannot write: folder 'F' does not exist", "… folder 'F' is not writable",
+/// "PATH: cannot write: it is a folder".
+Status checkOutputFile(const std::string& path);
+
+/// checkOutputFile on each of `paths` that is not empty (an output not asked for); the
+/// first error.
+Status checkOutputFiles(std::initializer_list<std::string> paths);
+
+/// Creates the folder `dir` (and its parents) when missing; ok when it is then a writable
+/// folder, else "DIR: cannot create the folder (REASON)", "DIR: is not a folder" or "DIR:
+/// the folder is not writable (REASON)". For an output folder, before the work.
+Status prepareOutputFolder(const std::string& dir);
 
 /// Writes `content` to `path` so that `path` either keeps what it had or holds all of
 /// `content`: it is written to a temporary file in the same folder, flushed, then renamed
