@@ -4,6 +4,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "airground/core/input_file.h"
 #include "airground/datasets/dataset_loader.h"
 #include "eval_report.h"
 #include "progress_bar.h"
@@ -28,6 +29,14 @@ int runEval(const EvalOptions& o) {
   if (!dataset) {
     std::fprintf(stderr, "airground dataset eval: %s\n", dataset.error().message.c_str());
     return 1;
+  }
+  // The report's folder before the evaluation: one that cannot be made is refused now, not
+  // after every frame has been read.
+  if (!o.out.empty()) {
+    if (const Status folder = prepareOutputFolder(o.out); !folder) {
+      std::fprintf(stderr, "airground dataset eval: --out %s\n", folder.error().message.c_str());
+      return 1;
+    }
   }
   ProgressBar bar("eval", dataset->frames.size(), o.progress);
   auto result = evaluateDetectors(*dataset, params, [&](std::size_t done, std::size_t) { bar.update(done); });

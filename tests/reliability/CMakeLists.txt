@@ -151,6 +151,7 @@ set_tests_properties(Reliability.DataBaseDataset PROPERTIES FIXTURES_SETUP relia
 foreach(name IN ITEMS DataTruthCutToTwoLines DataTruthIsAFolder DataTruthIsDevZero DataImageAbsolutePath
                       DataImageDotDotPath DataMarkerIdTooLarge DataBlackImagesReport DataGenerateKilled
                       DataFolderWithoutDatasetYaml DataEvalSkipsAnImageTheAprilTagDetectorCannotTake
+                      DataEvalOutThatCannotBeMadeIsRefusedFirst
                       LiveRecordStoppedByABadFrameKeepsTheFramesBefore
                       LivePublishToAClosedPortCountsEveryLine)
   data_case_test(${name})

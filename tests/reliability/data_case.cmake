@@ -97,6 +97,15 @@ elseif(CASE STREQUAL "DataBlackImagesReport")  # F14: nothing detected still giv
       message(FATAL_ERROR "${plot}.png is empty")
     endif()
   endforeach()
+elseif(CASE STREQUAL "DataEvalOutThatCannotBeMadeIsRefusedFirst")
+  # --out under a file: refused with one line naming it before any frame is evaluated (no
+  # table on stdout), not after the whole evaluation.
+  file(WRITE ${ds}/a_file "not a folder\n")
+  run(${A} dataset eval ${ds} --detector opencv --no-progress --out ${ds}/a_file/report)
+  expect(1 "^airground dataset eval: --out [^\n]*/a_file/report: cannot create the folder" ON)
+  if(NOT out STREQUAL "")
+    message(FATAL_ERROR "the evaluation ran before the refusal; stdout: ${out}")
+  endif()
 elseif(CASE STREQUAL "DataGenerateKilled")  # F13: a killed generate leaves no dataset
   set(killed ${WORK}/killed_dataset)
   file(REMOVE_RECURSE ${killed})
