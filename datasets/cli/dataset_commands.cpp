@@ -38,7 +38,7 @@ void addDatasetsCommands(CLI::App& app, CLI::App& /*bench*/, int& exit_code) {
       "eval", "Run detectors on a dataset (airground, ViSP AprilTag benchmark or a folder of "
               "images) and report recall, precision, corner and pose errors, latency");
   eval->add_option("DIR", eval_options->dataset, "Dataset folder")->required();
-  eval->add_option("--detector", eval_options->detectors, "Comma-separated: robust,opencv,apriltag")
+  eval->add_option("--detector", eval_options->detectors, "Comma-separated, of robust, opencv, aruco2014, apriltag")
       ->capture_default_str();
   eval->add_option("--out", eval_options->out, "Report folder: CSV, Markdown, PNG+SVG plots");
   eval->add_flag("--json", eval_options->json, "Print JSON instead of the table");

@@ -162,15 +162,17 @@ std::pair<std::size_t, std::size_t> robustFramesWithAltitude(const EvaluationRes
 }
 
 /// Whether the robust detector was given the altitude: asked for, and possible on some frame
-/// (a folder of images or a recording has no camera height).
+/// (a folder of images or a recording has no camera height). Without the robust detector no
+/// detector was given it.
 bool altitudeKnown(const EvaluationResult& result, const EvaluationParams& params) {
   const auto [robust, given] = robustFramesWithAltitude(result);
-  return params.known_altitude && (robust == 0 || given > 0);
+  return params.known_altitude && robust > 0 && given > 0;
 }
 
 std::string altitudeMode(const EvaluationResult& result, const EvaluationParams& params) {
-  if (!params.known_altitude) return "unknown (the robust detector searches its side range)";
   const auto [robust, given] = robustFramesWithAltitude(result);
+  if (robust == 0) return "not used (only the robust detector takes it, and it did not run)";
+  if (!params.known_altitude) return "unknown (the robust detector searches its side range)";
   if (!altitudeKnown(result, params))
     return "unknown (no frame gives a camera height, with markers of the dataset's side: the robust detector "
            "searches its side range)";

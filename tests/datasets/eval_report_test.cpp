@@ -155,6 +155,22 @@ TEST(EvaluationReport, AltitudeIsUnknownWhereNoFrameGaveIt) {
   EXPECT_EQ(evaluationJson(r, known)["known_altitude"], true);
 }
 
+// The altitude is the robust detector's input only: an evaluation of the other detectors
+// says it was not used, whether or not the frames give a camera height.
+TEST(EvaluationReport, AltitudeIsNotUsedWithoutTheRobustDetector) {
+  EvaluationResult r = withAPartialMarker();
+  r.detectors = {"opencv"};
+  r.frames[0].detector = "opencv";
+  for (MarkerRecord& m : r.markers) m.detector = "opencv";
+  for (const bool known : {true, false}) {
+    EvaluationParams params;
+    params.known_altitude = known;
+    const std::string table = evaluationTable(r, params);
+    EXPECT_NE(table.find("altitude not used (only the robust detector takes it"), std::string::npos) << table;
+    EXPECT_EQ(evaluationJson(r, params)["known_altitude"], false);
+  }
+}
+
 TEST(EvaluationReport, PlotsAreDrawnInAFolderWhoseNameHasAQuoteAndASpace) {
   const fs::path dir = airground::test::uniqueTempDir("report") / "it's a report";
   const Status written = writeEvaluationReport(dir.string(), withAPartialMarker(), EvaluationParams{});
