@@ -1,5 +1,7 @@
 #include "bench_detect_command.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iomanip>
 #include <map>
@@ -64,7 +66,10 @@ public:
     ConsoleReporter::ReportRuns(runs);
     for (const Run& run : runs) {
       if (run.error_occurred) continue;
-      ms_[run.run_name.function_name] = run.GetAdjustedCPUTime();
+      // One run per benchmark, or with repetitions its median (the aggregates come after
+      // the repetitions, so the median overwrites them).
+      const bool median = run.run_type == Run::RT_Aggregate && run.aggregate_name == "median";
+      if (run.run_type == Run::RT_Iteration || median) ms_[run.run_name.function_name] = run.GetAdjustedCPUTime();
     }
   }
   const std::map<std::string, double>& milliseconds() const { return ms_; }
@@ -81,6 +86,16 @@ int runBenchDetect(const BenchDetectOptions& options, std::ostream& out, std::os
   } catch (const std::regex_error& e) {
     err << "airground bench detect: --filter '" << options.filter << "' is not a regular expression (" << e.what()
         << ")\n";
+    return 2;
+  }
+  // Google Benchmark aborts the process on a minimum time that is not positive.
+  if (!(options.min_time_s > 0.0) || !std::isfinite(options.min_time_s)) {
+    err << "airground bench detect: --min-time " << options.min_time_s << ": must be a positive number of seconds\n";
+    return 2;
+  }
+  if (options.repetitions < 1 || options.repetitions > kMaxBenchRepetitions) {
+    err << "airground bench detect: --repetitions " << options.repetitions << " is outside [1, "
+        << kMaxBenchRepetitions << "]\n";
     return 2;
   }
   const std::vector<BenchFrame> frames = {
@@ -115,6 +130,7 @@ int runBenchDetect(const BenchDetectOptions& options, std::ostream& out, std::os
                                          {"robust-range", "robust", false},
                                          {"opencv", "opencv", false}};
   std::vector<std::unique_ptr<MarkerDetector>> owned;
+  std::vector<std::string> names;  // of the benchmarks registered
   size_t expected = 0;
   for (const BenchFrame& frame : frames) {
     for (const Variant& variant : variants) {
@@ -132,14 +148,16 @@ int runBenchDetect(const BenchDetectOptions& options, std::ostream& out, std::os
       MarkerDetector* detector = made->get();
       owned.push_back(std::move(*made));
       const vpImage<unsigned char>* image = &frame.image;
-      benchmark::RegisterBenchmark(("detect/" + variant.name + "/" + frame.name).c_str(),
+      names.push_back("detect/" + variant.name + "/" + frame.name);
+      benchmark::RegisterBenchmark(names.back().c_str(),
                                    [detector, image](benchmark::State& state) {
                                      for (auto _ : state) detector->detect(*image);
                                      state.counters["markers"] = static_cast<double>(
                                          detector->detections().size());
                                    })
           ->Unit(benchmark::kMillisecond)
-          ->MinTime(options.min_time_s);
+          ->MinTime(options.min_time_s)
+          ->Repetitions(options.repetitions);
     }
   }
   // The classic pipeline's first stage alone, as cv::aruco::detectMarkers runs it: an adaptive
@@ -150,7 +168,8 @@ int runBenchDetect(const BenchDetectOptions& options, std::ostream& out, std::os
   for (const BenchFrame& frame : frames) {
     const cv::Mat grey(static_cast<int>(frame.image.getHeight()), static_cast<int>(frame.image.getWidth()),
                        CV_8UC1, const_cast<unsigned char*>(frame.image.bitmap));
-    benchmark::RegisterBenchmark(("detect/classic-contours/" + frame.name).c_str(),
+    names.push_back("detect/classic-contours/" + frame.name);
+    benchmark::RegisterBenchmark(names.back().c_str(),
                                  [grey](benchmark::State& state) {
                                    const ContourCandidateParams classic;
                                    std::size_t contours = 0;
@@ -166,12 +185,36 @@ int runBenchDetect(const BenchDetectOptions& options, std::ostream& out, std::os
                                    state.counters["contours"] = static_cast<double>(contours);
                                  })
         ->Unit(benchmark::kMillisecond)
-        ->MinTime(options.min_time_s);
+        ->MinTime(options.min_time_s)
+        ->Repetitions(options.repetitions);
+  }
+  // A filter that matches nothing is refused here, with one line, before Google Benchmark
+  // says so in its own words (its filter is a POSIX extended regex searched in the name; a
+  // leading '-' negates it).
+  if (!options.filter.empty() && options.filter[0] != '-') {
+    const std::regex re(options.filter, std::regex::extended);
+    if (std::none_of(names.begin(), names.end(), [&](const std::string& n) { return std::regex_search(n, re); })) {
+      benchmark::ClearRegisteredBenchmarks();
+      err << "airground bench detect: --filter '" << options.filter << "' matches no benchmark\n";
+      return 1;
+    }
   }
   // One thread: OpenCV would otherwise spread detectMarkers' thresholds over its pool, and
   // Google Benchmark's CPU time counts the calling thread only.
   const int opencv_threads = cv::getNumThreads();
   cv::setNumThreads(1);
+  // Google Benchmark's flags, set by Initialize: random interleaving when repeating (the
+  // default otherwise, as Initialize resets every flag it does not find). Initialize keeps
+  // argv[0] and prints it with every later run's context: the strings live as long as the
+  // program (ASan found a run reading them after a local copy was freed).
+  {
+    static char program[] = "airground bench detect";
+    static char interleave[] = "--benchmark_enable_random_interleaving=true";
+    std::vector<char*> argv{program};
+    if (options.repetitions > 1) argv.push_back(interleave);
+    int argc = static_cast<int>(argv.size());
+    benchmark::Initialize(&argc, argv.data());
+  }
   RatioReporter reporter;
   reporter.SetOutputStream(&out);
   reporter.SetErrorStream(&err);
@@ -191,7 +234,9 @@ int runBenchDetect(const BenchDetectOptions& options, std::ostream& out, std::os
     out << std::setw(width);
     if (value) out << *value; else out << "n/a";
   };
-  out << "\nCPU time per frame (ms), one thread; ratio = robust / opencv; classic = the classic\n"
+  out << "\nCPU time per frame (ms), one thread";
+  if (options.repetitions > 1) out << ", median of " << options.repetitions << " runs interleaved";
+  out << "; ratio = robust / opencv; classic = the classic\n"
       << "pipeline's thresholds and contours alone / opencv\n"
       << "frame            opencv  robust-known-a  ratio  robust-range  ratio  classic\n";
   int status = owned.size() == expected ? 0 : 1;
@@ -227,6 +272,9 @@ void addBenchDetectCommand(CLI::App& bench, int& exit_code) {
   cmd->add_option("--min-time", options->min_time_s, "Minimum seconds per benchmark")
       ->capture_default_str();
   cmd->add_option("--seed", options->seed, "Seed of the composed frames")->capture_default_str();
+  cmd->add_option("--repetitions", options->repetitions,
+                  "Runs of each benchmark, interleaved at random with the others'; the ratios are the medians'")
+      ->capture_default_str();
   cmd->add_option("--filter", options->filter,
                   "Run only the benchmarks whose name (detect/VARIANT/WxH) matches this regex");
   cmd->add_option("--save-frames", options->save_frames,

@@ -4,6 +4,7 @@
 
 #include "bench_detect_command.h"
 
+#include <cmath>
 #include <filesystem>
 #include <optional>
 #include <sstream>
@@ -77,6 +78,8 @@ TEST(BenchDetectCommand, FilterMatchingNothingIsAnErrorNamingIt) {
   std::ostringstream out, err;
   EXPECT_NE(runBenchDetect(options, out, err), 0);
   EXPECT_NE(err.str().find("--filter 'no-such-detector'"), std::string::npos) << err.str();
+  EXPECT_EQ(err.str().find('\n'), err.str().size() - 1) << err.str();  // one line, not Google Benchmark's too
+  EXPECT_TRUE(out.str().empty()) << out.str();                         // no table of n/a
 }
 
 TEST(BenchDetectCommand, FilterThatIsNotARegularExpressionIsAnErrorSayingSo) {
@@ -86,6 +89,66 @@ TEST(BenchDetectCommand, FilterThatIsNotARegularExpressionIsAnErrorSayingSo) {
   EXPECT_EQ(runBenchDetect(options, out, err), 2);
   EXPECT_NE(err.str().find("--filter '([' is not a regular expression"), std::string::npos) << err.str();
   EXPECT_TRUE(out.str().empty());  // nothing was timed
+}
+
+// With repetitions, each benchmark runs that many times (interleaved with the others) and the
+// ratio table takes the median's CPU time: the table's opencv time is the one of Google
+// Benchmark's "_median" row, to the row's three printed digits.
+TEST(BenchDetectCommand, RepeatedRunsGiveTheTableTheirMedian) {
+  BenchDetectOptions options = quickOptions();
+  options.filter = "opencv/320";
+  options.repetitions = 3;
+  std::ostringstream out, err;
+  ASSERT_EQ(runBenchDetect(options, out, err), 0) << err.str();
+  std::istringstream lines(out.str());
+  std::string line;
+  int repetition_rows = 0;
+  std::optional<double> median_row, table;
+  while (std::getline(lines, line)) {
+    std::istringstream fields(line);
+    std::string name;
+    fields >> name;
+    if (name.rfind("detect/opencv/320x240/", 0) == 0) {
+      double real_ms = 0.0, cpu_ms = 0.0;
+      std::string unit;
+      fields >> real_ms >> unit >> cpu_ms;
+      if (name.size() > 7 && name.compare(name.size() - 7, 7, "_median") == 0) median_row = cpu_ms;
+      else if (name.find('_', name.rfind('/')) == std::string::npos) ++repetition_rows;
+    }
+    if (name == "320x240") {
+      double opencv_ms = 0.0;
+      if (fields >> opencv_ms) table = opencv_ms;
+    }
+  }
+  EXPECT_EQ(repetition_rows, 3) << out.str();
+  EXPECT_NE(out.str().find("median of 3 runs"), std::string::npos) << out.str();
+  ASSERT_TRUE(median_row && table) << out.str();
+  EXPECT_NEAR(*table, *median_row, 0.005 * *median_row + 0.0051) << out.str();
+}
+
+TEST(BenchDetectCommand, RepetitionsOutsideTheirRangeAreAnErrorNamingTheArgument) {
+  for (const int repetitions : {0, -2, kMaxBenchRepetitions + 1}) {
+    BenchDetectOptions options = quickOptions();
+    options.repetitions = repetitions;
+    std::ostringstream out, err;
+    EXPECT_EQ(runBenchDetect(options, out, err), 2) << repetitions;
+    EXPECT_NE(err.str().find("--repetitions " + std::to_string(repetitions)), std::string::npos) << err.str();
+    EXPECT_EQ(err.str().find('\n'), err.str().size() - 1);  // one line
+    EXPECT_TRUE(out.str().empty());  // nothing was timed
+  }
+}
+
+// Google Benchmark aborts on a minimum time that is not positive: refused before it runs.
+TEST(BenchDetectCommand, MinimumTimeThatIsNotPositiveIsAnErrorNamingTheArgument) {
+  for (const double seconds : {0.0, -1.0, std::nan("")}) {
+    BenchDetectOptions options = quickOptions();
+    options.min_time_s = seconds;
+    std::ostringstream out, err;
+    EXPECT_EQ(runBenchDetect(options, out, err), 2) << seconds;
+    EXPECT_NE(err.str().find("--min-time "), std::string::npos) << err.str();
+    EXPECT_EQ(err.str().find('\n'), err.str().size() - 1);  // one line
+    EXPECT_TRUE(out.str().empty());
+  }
 }
 
 TEST(BenchDetectCommand, UnwritableFramesFolderIsAnErrorNamingTheFile) {
