@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <iostream>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -71,13 +73,13 @@ int runAllocationBench(const AllocationBenchOptions& o) {
     return 2;
   }
   const RatioStats s = compareTotals(o);
+  nlohmann::json j;  // with --json, printed once the timings are in it: one JSON value on stdout
   if (o.json) {
-    nlohmann::json j = {{"bench", "allocation"}, {"seed", o.seed}, {"instances", s.instances},
-                        {"robots", {o.min_robots, o.max_robots}}, {"targets", {o.min_targets, o.max_targets}},
-                        {"greedy_over_optimal_total_distance", {{"mean", s.mean}, {"worst", s.worst},
-                          {"worst_instance", {{"robots", s.worst_robots}, {"targets", s.worst_targets}}}}},
-                        {"greedy_optimal_fraction", s.instances ? double(s.greedy_optimal) / s.instances : 0.0}};
-    std::printf("%s\n", j.dump().c_str());
+    j = {{"bench", "allocation"}, {"seed", o.seed}, {"instances", s.instances},
+         {"robots", {o.min_robots, o.max_robots}}, {"targets", {o.min_targets, o.max_targets}},
+         {"greedy_over_optimal_total_distance", {{"mean", s.mean}, {"worst", s.worst},
+           {"worst_instance", {{"robots", s.worst_robots}, {"targets", s.worst_targets}}}}},
+         {"greedy_optimal_fraction", s.instances ? double(s.greedy_optimal) / s.instances : 0.0}};
   } else {
     std::printf("Total distance, greedy (Algorithm 1) / optimal (Hungarian), %d random instances\n"
                 "(%d-%d robots x %d-%d targets in a %.0f m square, seed %llu):\n"
@@ -100,11 +102,21 @@ int runAllocationBench(const AllocationBenchOptions& o) {
     for (const auto& [n, m] : sizes) b->Args({n, m});
     b->Unit(benchmark::kMicrosecond);
   }
-  std::string format = o.json ? "--benchmark_format=json" : "--benchmark_format=console";
-  std::vector<char*> argv = {const_cast<char*>("airground"), format.data()};
+  std::vector<char*> argv = {const_cast<char*>("airground")};
   int argc = static_cast<int>(argv.size());
   benchmark::Initialize(&argc, argv.data());
-  benchmark::RunSpecifiedBenchmarks();
+  if (o.json) {
+    // Google Benchmark's own JSON (context and one entry per timing) as the "timings" field.
+    std::ostringstream timings;
+    benchmark::JSONReporter reporter;
+    reporter.SetOutputStream(&timings);
+    reporter.SetErrorStream(&std::cerr);
+    benchmark::RunSpecifiedBenchmarks(&reporter);
+    j["timings"] = nlohmann::json::parse(timings.str(), nullptr, false);
+    std::printf("%s\n", j.dump().c_str());
+  } else {
+    benchmark::RunSpecifiedBenchmarks();
+  }
   benchmark::Shutdown();
   return 0;
 }

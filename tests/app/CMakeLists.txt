@@ -64,6 +64,12 @@ app_error_test(BenchMissionJobsWithProcessesNamesTheOption 2 "^airground bench m
                bench mission --jobs 2 --processes)
 app_error_test(BenchMergeWithoutPartsNamesTheArgument 2 "^airground bench merge: parts is required" bench merge)
 
+# `bench allocation --json`: one JSON value on stdout, Google Benchmark's timings inside it
+# (it printed them as a second JSON document after its own line).
+add_test(NAME App.BenchAllocationJsonIsOneValueWithTheTimings
+         COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:airground>;bench;allocation;--instances;10;--max-size;10;--json"
+                 "-DFIELDS=greedy_over_optimal_total_distance;timings" -P ${PROJECT_SOURCE_DIR}/tests/support/expect_one_json.cmake)
+
 # `airground --version`: the project's version, then each dependency's on its own line.
 add_test(NAME App.VersionNamesTheDependencies COMMAND airground --version)
 set_tests_properties(App.VersionNamesTheDependencies PROPERTIES PASS_REGULAR_EXPRESSION
