@@ -28,15 +28,19 @@ void addMissionCommands(CLI::App& app, CLI::App& bench, int& exit_code) {
                   "Wall-clock seconds after which the run ends (its report still written, exit 1)")
       ->check(CLI::Range(1.0, 1e6))->capture_default_str();
   run->add_flag("--realtime", mission->realtime, "Pace the simulation to the wall clock");
-  run->add_flag("--processes", mission->processes,
+  // The options of the distributed run need --processes: without it they would be ignored.
+  CLI::Option* processes = run->add_flag("--processes", mission->processes,
                 "One process per node over Cyclone DDS on loopback (docs/distributed.md); real time unless --rate");
   run->add_option("--rate", mission->rate, "With --processes: simulated seconds per wall second")
-      ->check(CLI::Range(0.01, 1000.0))->capture_default_str();
-  run->add_option("--domain", mission->domain, "With --processes: the DDS domain (default: ROS_DOMAIN_ID, else 0)");
+      ->check(CLI::Range(0.01, 1000.0))->capture_default_str()->needs(processes);
+  run->add_option("--domain", mission->domain, "With --processes: the DDS domain (default: ROS_DOMAIN_ID, else 0)")
+      ->needs(processes);
   run->add_option("--dds-config", mission->dds_config,
-                  "With --processes: Cyclone DDS configuration (XML or file URI) added to the loopback one");
+                  "With --processes: Cyclone DDS configuration (XML or file URI) added to the loopback one")
+      ->needs(processes);
   run->add_option("--fault", mission->faults,
-                  "With --processes, for tests: NODE:kill@T, NODE:restart@T or NODE:cut@T+D (T simulated s, D wall s)");
+                  "With --processes, for tests: NODE:kill@T, NODE:restart@T or NODE:cut@T+D (T simulated s, D wall s)")
+      ->needs(processes);
   run->add_flag("--quiet", mission->quiet, "No progress line");
   run->callback([mission, &exit_code] { exit_code = runMissionCommand(*mission); });
 
@@ -113,10 +117,12 @@ void addMissionCommands(CLI::App& app, CLI::App& bench, int& exit_code) {
       ->check(CLI::IsMember(perception::detectorNames()));
   many->add_option("--out", missions->out, "Folder for the failed runs' reports");
   many->add_flag("--json", missions->json, "JSON output");
-  many->add_flag("--processes", missions->processes, "Each world as one process per node over Cyclone DDS on loopback");
+  CLI::Option* many_processes =
+      many->add_flag("--processes", missions->processes, "Each world as one process per node over Cyclone DDS on loopback");
   many->add_option("--rate", missions->rate, "With --processes: simulated seconds per wall second")
-      ->check(CLI::Range(0.01, 1000.0))->capture_default_str();
-  many->add_option("--domain", missions->domain, "With --processes: the DDS domain (default: ROS_DOMAIN_ID, else 0)");
+      ->check(CLI::Range(0.01, 1000.0))->capture_default_str()->needs(many_processes);
+  many->add_option("--domain", missions->domain, "With --processes: the DDS domain (default: ROS_DOMAIN_ID, else 0)")
+      ->needs(many_processes);
   many->add_option("--jobs", missions->jobs, "Worlds run at once on this host, each in its own process")
       ->check(CLI::Range(1, 1024))
       ->capture_default_str();
@@ -134,7 +140,7 @@ void addMissionCommands(CLI::App& app, CLI::App& bench, int& exit_code) {
 
   auto table = std::make_shared<TableOneOptions>();
   CLI::App* table1 = bench.add_subcommand(
-      "table1", "The paper's Table I from the twin: robust and opencv on the same world, the paper's numbers beside");
+      "table1", "The paper's Table I from the twin: robust, opencv and aruco2014 (the paper's [9]) on the same world, the paper's numbers beside");
   table1->add_option("--world", table->world, "World file; default: the built-in reference world");
   table1->add_option("--out", table->out, "Folder for table1.json and table1.md");
   table1->add_flag("--json", table->json, "JSON output");

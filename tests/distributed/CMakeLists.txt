@@ -73,6 +73,13 @@ set_tests_properties(Processes.TheWallClockLimitEndsTheMission Processes.TheUavL
   # cores (beside a mission test, one robot under 30 % loss once lagged into an obstacle).
   RUN_SERIAL TRUE)
 endif()
+# The distributed run's options without --processes would be ignored: refused, naming both.
+airground_error_test(Mission.RateWithoutProcessesIsRefused 2 "^airground mission: --rate requires --processes"
+                     mission --rate 4 --out mission_rate_alone)
+airground_error_test(Mission.FaultWithoutProcessesIsRefused 2 "^airground mission: --fault requires --processes"
+                     mission --fault ugv1:kill@3 --out mission_fault_alone)
+airground_error_test(BenchMission.DomainWithoutProcessesIsRefused 2 "^airground bench mission: --domain requires --processes"
+                     bench mission --domain 3 --worlds 1)
 airground_error_test(Mission.ProcessesBadFault 2 "^airground mission: --fault: 'ugv1:explode@3' is not NODE:kill@T"
                      mission --processes --fault ugv1:explode@3 --out mission_bad_fault)
 airground_error_test(Mission.ProcessesFaultOnNoNode 2 "^airground mission: --fault: 'ugv7:kill@3': no node 'ugv7'"
