@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <mutex>
 #include <ostream>
@@ -30,8 +31,11 @@ Result<std::unique_ptr<perception::MarkerDetector>> makeDetector(const LiveOptio
   choice.dictionary = o.dictionary;
   // The robust detector is given a = f·d/z with every frame (MarkerFrameProcessor), not here.
   Result<std::unique_ptr<perception::MarkerDetector>> d = perception::makeMarkerDetector(choice);
-  if (!d) return makeError("argument --detector: " + d.error().message);
-  return d;
+  if (d) return d;
+  // A known detector that cannot be made was refused for its dictionary (or AprilTag family).
+  const std::vector<std::string> names = perception::detectorNames();
+  const bool known = std::find(names.begin(), names.end(), o.detector) != names.end();
+  return makeError(std::string(known ? "argument --dict: " : "argument --detector: ") + d.error().message);
 }
 
 double secondsSince(std::chrono::steady_clock::time_point t) {
@@ -68,6 +72,14 @@ int runLive(const LiveOptions& o, LiveParts parts, std::ostream& out, std::ostre
   }
   if (o.marker_size_m < 0.0) return fail("argument --marker-size: must be positive");
   if (o.altitude_m < 0.0) return fail("argument --altitude: must be positive");
+  // a = f·d/z: an altitude without the camera's f or the marker's d would be ignored.
+  if (o.altitude_m > 0.0 && (!camera || !(o.marker_size_m > 0.0)))
+    return fail("argument --altitude: needs --camera and --marker-size (a = f·d/z)");
+  // Limits and periods: 0 turns them off; a negative or non-finite one is a mistake.
+  auto seconds = [](double s) { return std::isfinite(s) && s >= 0.0; };
+  if (!seconds(o.pipeline.stats_period_s)) return fail("argument --stats-period: must be a number of seconds >= 0");
+  if (!seconds(o.pipeline.max_duration_s)) return fail("argument --duration: must be a number of seconds >= 0");
+  if (o.pipeline.max_frames < 0) return fail("argument --max-frames: must be >= 0");
   // A recording is a dataset: dataset eval needs its marker side.
   if (!o.record_dir.empty() && !(o.marker_size_m > 0.0))
     return fail("argument --record: needs --marker-size (the recording's dataset.yaml records the marker side)");
@@ -164,7 +176,9 @@ int runLive(const LiveOptions& o, LiveParts parts, std::ostream& out, std::ostre
   const Status ran = pipeline.run(stop);
   const Status recorded = recorder ? recorder->finish() : okStatus();
   if (publisher) publisher->close();  // bounded; what it could not send counts as dropped
-  if (pipeline.started()) {
+  // The summary tells what a run did; a run refused at its first frame (a camera file of
+  // another size, an image the detector cannot take) did nothing, and its error is its one line.
+  if (pipeline.started() && (ran || pipeline.totals().processed > 0)) {
     log(describe(pipeline.totals()));
     log("live: " + parts.source->describeStamps());
   }

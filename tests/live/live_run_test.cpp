@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
 
@@ -218,7 +221,66 @@ TEST(LiveRun, CameraFileThatDoesNotMatchTheFrameSizeIsAClearErrorAndNonZeroExit)
                        "' is calibrated for 800x600 but source '" + dir.string() + "' delivers 640x480"),
             std::string::npos)
       << o.err;
+  EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;  // no summary of a run that did nothing
   EXPECT_TRUE(o.out.empty());
+}
+
+// The detector live makes itself (none given): a dictionary it cannot load is the --dict
+// option's error, a name outside the detectors the --detector option's.
+TEST(LiveRun, UnknownDictionaryNamesTheDictOptionAndUnknownDetectorTheDetectorOption) {
+  const fs::path dir = freshDir("unknown_dictionary");
+  cv::imwrite((dir / "f0.png").string(), cv::Mat(48, 64, CV_8UC1, cv::Scalar(0)));
+  auto runMakingTheDetector = [&](const std::string& detector, const std::string& dictionary) {
+    LiveOptions options;
+    options.source = dir.string();
+    options.detector = detector;
+    options.dictionary = dictionary;
+    options.pipeline.stats_period_s = 0.0;
+    std::ostringstream out, err;
+    std::atomic<bool> stop{false};
+    const int status = runLive(options, LiveParts{}, out, err, stop);
+    EXPECT_NE(status, 0) << detector << " " << dictionary;
+    EXPECT_TRUE(out.str().empty());
+    return err.str();
+  };
+  const std::string dict = runMakingTheDetector("robust", "FOO_1");
+  EXPECT_EQ(dict.rfind("airground live: argument --dict: unknown dictionary 'FOO_1'", 0), 0u) << dict;
+  const std::string family = runMakingTheDetector("apriltag", "99h99");
+  EXPECT_EQ(family.rfind("airground live: argument --dict: ", 0), 0u) << family;
+  const std::string name = runMakingTheDetector("yolo", "4X4_50");
+  EXPECT_EQ(name.rfind("airground live: argument --detector: unknown detector 'yolo'", 0), 0u) << name;
+}
+
+// Options live would otherwise ignore or misread: one line naming each, before any frame.
+TEST(LiveRun, AltitudeWithoutItsCameraAndNegativeLimitsAreRefusedNamingTheOption) {
+  const fs::path dir = freshDir("refused_options");
+  cv::imwrite((dir / "f0.png").string(), cv::Mat(48, 64, CV_8UC1, cv::Scalar(0)));
+  const std::vector<std::pair<std::function<void(LiveOptions&)>, std::string>> cases = {
+      {[](LiveOptions& o) { o.altitude_m = 2.0; }, "argument --altitude: needs --camera and --marker-size"},
+      {[](LiveOptions& o) { o.altitude_m = 2.0, o.marker_size_m = 0.2; }, "argument --altitude: needs --camera"},
+      {[](LiveOptions& o) { o.pipeline.max_duration_s = -5.0; }, "argument --duration: "},
+      {[](LiveOptions& o) { o.pipeline.max_duration_s = std::nan(""); }, "argument --duration: "},
+      {[](LiveOptions& o) { o.pipeline.max_frames = -1; }, "argument --max-frames: "}};
+  for (const auto& [set, expected] : cases) {
+    LiveOptions options;
+    options.source = dir.string();
+    set(options);
+    const Outcome o = run(options);
+    EXPECT_EQ(o.exit_code, 1) << expected;
+    EXPECT_EQ(o.err.rfind("airground live: " + expected, 0), 0u) << o.err;
+    EXPECT_EQ(std::count(o.err.begin(), o.err.end(), '\n'), 1) << o.err;
+    EXPECT_TRUE(o.out.empty()) << expected;
+  }
+  // --stats-period: run() sets it to 0 itself, so through runLive directly.
+  LiveOptions options;
+  options.source = dir.string();
+  options.pipeline.stats_period_s = -1.0;
+  std::ostringstream out, err;
+  std::atomic<bool> stop{false};
+  LiveParts parts;
+  parts.detector = std::make_unique<testing::PixelIdDetector>();
+  EXPECT_EQ(runLive(options, std::move(parts), out, err, stop), 1);
+  EXPECT_EQ(err.str().rfind("airground live: argument --stats-period: ", 0), 0u) << err.str();
 }
 
 TEST(LiveRun, PoseSourceWithoutExtrinsicsIsAnError) {
