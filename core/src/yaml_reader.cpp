@@ -98,9 +98,17 @@ std::string escapedText(const std::string& text, std::size_t max_chars) {
   return out;
 }
 
-int yamlNestingDepth(const std::string& text, int stop_at) {
+int yamlNestingDepth(const std::string& text, int stop_at, int* deepest_line) {
   int deepest = 0;
   int flow = 0;
+  int line = 1;  // of the text, 1-based
+  if (deepest_line) *deepest_line = 0;
+  // The deepest so far, and the line where it was first reached.
+  const auto reach = [&](int depth) {
+    if (depth <= deepest) return;
+    deepest = depth;
+    if (deepest_line) *deepest_line = line;
+  };
   std::vector<std::size_t> indents;  // block indentation levels open at this point
   bool in_single = false, in_double = false;
   std::size_t i = 0;
@@ -129,7 +137,7 @@ int yamlNestingDepth(const std::string& text, int stop_at) {
       const char c = text[j];
       const char before = j > i ? text[j - 1] : ' ';
       if (in_double) {
-        if (c == '\\') ++j;
+        if (c == '\\' && j + 1 < n && text[j + 1] != '\n') ++j;  // an escape, but not of the line break
         else if (c == '"') in_double = false;
         continue;
       }
@@ -143,11 +151,12 @@ int yamlNestingDepth(const std::string& text, int stop_at) {
       }
       if (c == '"' && isFlowOrSpace(before)) in_double = true;
       else if (c == '\'' && isFlowOrSpace(before)) in_single = true;
-      else if (c == '[' || c == '{') deepest = std::max(deepest, line_depth + ++flow);
+      else if (c == '[' || c == '{') reach(line_depth + ++flow);
       else if ((c == ']' || c == '}') && flow > 0) --flow;
     }
-    deepest = std::max(deepest, line_depth + flow);
+    reach(line_depth + flow);
     i = j + 1;
+    ++line;
   }
   return deepest;
 }
@@ -349,8 +358,9 @@ YamlDocument::YamlDocument(YAML::Node root, std::string source, const YamlLimits
     : root_(std::move(root)), source_(std::move(source)), limits_(std::make_shared<YamlLimits>(limits)) {}
 
 Result<YamlDocument> YamlDocument::parse(const std::string& text, const std::string& source, const YamlLimits& limits) {
-  if (yamlNestingDepth(text, limits.max_depth) > limits.max_depth)
-    return makeError(source + ": lists and maps nested deeper than " + std::to_string(limits.max_depth) + " levels");
+  if (int line = 0; yamlNestingDepth(text, limits.max_depth, &line) > limits.max_depth)
+    return makeError(source + ":" + std::to_string(line) + ": lists and maps nested deeper than " +
+                     std::to_string(limits.max_depth) + " levels");
   std::vector<YAML::Node> documents;
   try {
     // Count the documents first, with a handler that builds nothing, and stop past the

@@ -183,16 +183,26 @@ TEST(YamlReader, RefusesUnknownAndMissingFields) {
 }
 
 TEST(YamlReader, RefusesDeepNestingBeforeParsing) {  // F02
-  EXPECT_EQ(parseError("a: " + std::string(100000, '[') + "\n"), "f.yaml: lists and maps nested deeper than 64 levels");
+  // The error names the line where the limit is passed.
+  EXPECT_EQ(parseError("a: 1\n# [[[[\nb: " + std::string(100000, '[') + "\n"),
+            "f.yaml:3: lists and maps nested deeper than 64 levels");
   std::string dashes;
   for (int i = 0; i < 100000; ++i) dashes += "- ";
-  EXPECT_EQ(parseError(dashes + "x\n"), "f.yaml: lists and maps nested deeper than 64 levels");
-  std::string indented;
+  EXPECT_EQ(parseError(dashes + "x\n"), "f.yaml:1: lists and maps nested deeper than 64 levels");
+  std::string indented;  // line i + 1 is i + 1 levels deep
   for (int i = 0; i < 100; ++i) indented += std::string(static_cast<std::size_t>(i), ' ') + "k" + std::to_string(i) + ":\n";
-  EXPECT_EQ(parseError(indented), "f.yaml: lists and maps nested deeper than 64 levels");
+  EXPECT_EQ(parseError(indented), "f.yaml:65: lists and maps nested deeper than 64 levels");
+  // A bracket list that opens on line 2 and nests deeper on line 4 (a quoted string with an
+  // escaped line break on line 3 in between): named at line 4.
+  const std::string flow = "a:\n  [\"x\\\n y\",\n" + std::string(70, '[') + "\n";
+  EXPECT_EQ(parseError(flow), "f.yaml:4: lists and maps nested deeper than 64 levels");
   // Brackets in comments and quoted strings do not count.
   EXPECT_TRUE(YamlDocument::parse("a: '" + std::string(100, '[') + "' # " + std::string(100, '{') + "\n", "f.yaml").ok());
-  EXPECT_EQ(yamlNestingDepth("a: {b: [1, [2]]}\nc:\n  d:\n    - - e\n", 100), 4);
+  int line = -1;
+  EXPECT_EQ(yamlNestingDepth("a: {b: [1, [2]]}\nc:\n  d:\n    - - e\n", 100, &line), 4);
+  EXPECT_EQ(line, 1);  // reached first on line 1 ({b: [1, [2]]}), again on line 4
+  EXPECT_EQ(yamlNestingDepth("", 100, &line), 0);
+  EXPECT_EQ(line, 0);
 }
 
 // Fuzzing found it (fuzz_world): an alias inside its own anchor makes yaml-cpp's tree a

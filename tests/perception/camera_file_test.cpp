@@ -284,7 +284,7 @@ TEST(CameraFile, RefusesDeeplyNestedOpenCvYamlBeforeParsing) {  // F02: SIGSEGV 
   const std::string path = writeTempFile("deep.yml", "%YAML:1.0\n---\na: " + std::string(100000, '[') + "\n");
   const auto camera = readCameraFile(path);
   ASSERT_FALSE(camera);
-  EXPECT_EQ(camera.error().message, path + ": lists and maps nested deeper than 64 levels");
+  EXPECT_EQ(camera.error().message, path + ":3: lists and maps nested deeper than 64 levels");
 }
 
 TEST(CameraFile, RefusesAnEmptyKeyInOpenCvYamlNamingTheLine) {  // F24: "basic_string::_M_create"

@@ -89,7 +89,7 @@ TEST(MarkerDictionary, RefusesDeeplyNestedYamlBeforeParsing) {  // F02: SIGSEGV 
   const std::string path = writeTempFile("dict_deep.yml", "%YAML:1.0\n---\na: " + std::string(100000, '[') + "\n");
   const auto d = loadDictionary(path);
   ASSERT_FALSE(d);
-  EXPECT_EQ(d.error().message, path + ": lists and maps nested deeper than 64 levels");
+  EXPECT_EQ(d.error().message, path + ":3: lists and maps nested deeper than 64 levels");
 }
 
 TEST(MarkerDictionary, RefusesADuplicatedMarkerNamingBothLines) {  // F21

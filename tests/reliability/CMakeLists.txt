@@ -68,10 +68,10 @@ case_test(DetectF01LongCommentCameraIsRead 1
           "^airground detect: [^\n]*one.png: image is 1x1 but camera file [^\n]*F01_camera_longcomment.xml is for 320x240\n$"
           detect ${cases}/one.png --camera ${generated}/F01_camera_longcomment.xml)
 case_test(DetectF02DeepNestedCamera 2
-          "^airground detect: [^\n]*F02_deep_nested_opencv.yaml: lists and maps nested deeper than 64 levels"
+          "^airground detect: [^\n]*F02_deep_nested_opencv.yaml:3: lists and maps nested deeper than 64 levels"
           detect ${cases}/one.png --camera ${generated}/F02_deep_nested_opencv.yaml)
 case_test(DetectF02DeepNestedDictionary 2
-          "^airground detect: [^\n]*F02_deep_nested_opencv.yaml: lists and maps nested deeper than 64 levels"
+          "^airground detect: [^\n]*F02_deep_nested_opencv.yaml:3: lists and maps nested deeper than 64 levels"
           detect ${cases}/one.png --dict ${generated}/F02_deep_nested_opencv.yaml)
 case_test(DetectF17CameraPxNan 2
           "^airground detect: [^\n]*F17_camera_px_nan.xml:19: <px> must be a finite number, got 'nan'"

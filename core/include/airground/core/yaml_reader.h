@@ -168,8 +168,10 @@ private:
 };
 
 /// The deepest nesting of the text's flow brackets and block indentation levels, without
-/// parsing it (comments and quoted strings skipped); stops counting past `stop_at`.
-int yamlNestingDepth(const std::string& text, int stop_at);
+/// parsing it (comments and quoted strings skipped); stops counting past `stop_at`. With
+/// `deepest_line`, the 1-based line where that depth is first reached (0 for an empty text):
+/// the line an error past the limit names.
+int yamlNestingDepth(const std::string& text, int stop_at, int* deepest_line = nullptr);
 
 /// Runs `read` (which reads through YamlNode/YamlMap and may throw YamlFailure) and returns
 /// its value, or the failure's message as an Error.
