@@ -336,6 +336,12 @@ struct BadSynthOption {
   std::string option;
 };
 
+/// The arguments, as a user would type them (gtest prints the parameter with the test).
+void PrintTo(const BadSynthOption& option, std::ostream* os) {
+  *os << "calib synth";
+  for (const std::string& arg : option.args) *os << ' ' << arg;
+}
+
 class CalibSynthCommandBadNumber : public ::testing::TestWithParam<BadSynthOption> {};
 
 TEST_P(CalibSynthCommandBadNumber, ExitsTwoWithOneLineNamingTheOptionAndWritesNothing) {

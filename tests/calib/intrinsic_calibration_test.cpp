@@ -10,6 +10,12 @@
 #include "airground/calib/synthetic_calibration.h"
 
 namespace airground::calib {
+
+// gtest prints each parameter in the test's name and in its failures: the model by its name,
+// not its bytes. Static, and outside the unnamed namespace, so that argument-dependent lookup
+// finds it.
+static void PrintTo(CameraModelKind model, std::ostream* os) { *os << (model == CameraModelKind::visp ? "visp" : "opencv"); }
+
 namespace {
 
 constexpr double kCornerNoisePx = 0.3;  // SyntheticIntrinsicsParams' default, the figure

@@ -10,6 +10,11 @@
 #include "point_rms.h"
 
 namespace airground::calib {
+
+// gtest prints each parameter in the test's name and in its failures: the pattern by its
+// name, not its bytes (outside the unnamed namespace, for argument-dependent lookup).
+static void PrintTo(PatternKind kind, std::ostream* os) { *os << patternKindName(kind); }
+
 namespace {
 
 PinholeCamera testCamera() {

@@ -108,6 +108,9 @@ struct BenchmarkFamily {
   double size_scale;      ///< inner-code side over outer side, as ViSP's test
 };
 
+/// The family's image, by its file stem (gtest prints the parameter with the test).
+void PrintTo(const BenchmarkFamily& f, std::ostream* os) { *os << f.file_stem; }
+
 class AprilTagBenchmark : public ::testing::TestWithParam<BenchmarkFamily> {};
 
 TEST_P(AprilTagBenchmark, RenderedTagsMeetViSPsPoseAndCornerTolerances) {
